@@ -1,0 +1,56 @@
+#pragma once
+// Monte Carlo over a scenario: every run feeds its plots through a Registrar (the same engine as
+// the live service) and the errors of the fused and per-target estimates are accumulated per
+// step. Runs are spread over threads but summed in a fixed order, so the statistics do not
+// depend on the thread count.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "radreg/scenario.hpp"
+
+namespace radreg {
+
+struct MonteCarloOptions {
+  int runs = 100;
+  std::uint64_t seed = 1;
+  EstimatorKind estimator = EstimatorKind::relinearized;
+  int workers = 0;  // Registrar worker threads inside each run
+  int threads = 1;  // runs executed in parallel
+  bool dump = false;
+  // Called in run order with the CSV rows (no header) of a block of runs.
+  std::function<void(const std::string& plots_csv, const std::string& estimates_csv)> dump_sink;
+  // Called from worker threads with the number of runs finished.
+  std::function<void(int finished, int total)> progress;
+};
+
+struct EstimateStatistics {
+  std::string name;              // "fused" or "target/<id>"
+  Eigen::MatrixXd squared_error;  // steps x 3N: sum over runs of (estimate - truth)^2
+  Eigen::VectorXd nees_sum;       // steps
+  Eigen::VectorXd count;          // steps: runs that had this estimate at that step
+
+  double rmse(int k, int column) const;  // k = 1..steps
+  double mean_nees(int k) const;
+};
+
+struct MonteCarloResult {
+  std::vector<SiteId> sites;
+  int steps = 0;
+  int runs = 0;
+  std::vector<EstimateStatistics> estimates;  // fused first, then targets by id
+  Eigen::MatrixXd crlb;                       // steps x 3N, sqrt(diag(J^-1))
+  const EstimateStatistics& fused() const { return estimates.front(); }
+};
+
+MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options);
+
+inline const char* component_name(int c) {
+  static const char* names[] = {"range_m", "azimuth_rad", "elevation_rad"};
+  return names[c];
+}
+
+}  // namespace radreg

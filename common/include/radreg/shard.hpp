@@ -1,0 +1,84 @@
+#pragma once
+// The targets one worker owns: their pending plots, the pairing of those plots into
+// co-observations, and their filters. A shard is touched by one thread at a time only.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "radreg/information.hpp"
+#include "radreg/site_model.hpp"
+#include "radreg/target_filter.hpp"
+
+namespace radreg {
+
+struct PendingPlot {
+  std::int64_t stamp_ns = 0;
+  int slot = 0;
+  std::uint64_t sequence = 0;
+  Eigen::Vector3d polar = Eigen::Vector3d::Zero();
+};
+
+struct TargetState {
+  explicit TargetState(EstimatorKind kind, const Prior& prior) : filter(kind, prior) {}
+  std::vector<PendingPlot> pending;  // sorted by (stamp, slot, sequence)
+  TargetFilter filter;
+  int pairs_in_epoch = 0;
+  std::int64_t last_pair_stamp_ns = 0;
+};
+
+struct TargetEstimate {
+  TargetId target_id = 0;
+  Estimate estimate;
+  int pairs_used = 0;
+};
+
+// What closing one epoch did in one shard.
+struct ShardEpochResult {
+  std::uint64_t pairs = 0;             // co-observations applied
+  std::uint64_t unpaired_plots = 0;    // plots no other site saw within the tolerance
+  std::vector<TargetId> new_targets;   // targets whose filter was created in this epoch
+  std::vector<TargetEstimate> updated; // per-target estimates of targets with new pairs
+};
+
+struct EpochCommand {
+  std::int64_t epoch_end_ns = 0;        // plots stamped before this are anchors
+  std::int64_t pairing_tolerance_ns = 0;
+  const Eigen::VectorXd* linearization = nullptr;  // per-site bias for relinearized
+  bool per_target_estimates = false;
+};
+
+class Shard {
+ public:
+  Shard(EstimatorKind kind, const std::vector<std::unique_ptr<SiteModel>>* sites,
+        const Prior* prior);
+
+  void add_plot(TargetId target, const PendingPlot& plot);
+  void close_epoch(const EpochCommand& command, ShardEpochResult& result);
+  // After a site registration: every filter grows to the prior's dimension.
+  void resize_filters();
+
+  const TargetFilter* filter(TargetId target) const;
+  std::size_t target_count() const { return targets_.size(); }
+  std::size_t pending_plots() const { return pending_count_; }
+
+ private:
+  void pair_target(TargetId id, TargetState& state, const EpochCommand& command,
+                   ShardEpochResult& result);
+
+  EstimatorKind kind_;
+  const std::vector<std::unique_ptr<SiteModel>>* sites_;
+  const Prior* prior_;
+  std::map<TargetId, TargetState> targets_;
+  std::vector<TargetId> with_pending_;  // targets holding pending plots, unordered
+  std::size_t pending_count_ = 0;
+  // Scratch, kept to avoid allocation per epoch.
+  std::vector<SiteMeasurement> group_;
+  std::vector<std::size_t> group_index_;
+  GroupObservation group_observation_;
+  PairObservation pair_observation_;
+};
+
+}  // namespace radreg

@@ -1,0 +1,53 @@
+#include "radreg/crlb.hpp"
+
+#include <Eigen/Cholesky>
+#include <memory>
+
+#include "radreg/information.hpp"
+
+namespace radreg {
+
+Eigen::MatrixXd crlb_sd(const Scenario& sc) {
+  std::vector<std::unique_ptr<SiteModel>> sites;
+  for (std::size_t i = 0; i < sc.sites.size(); ++i) {
+    sites.push_back(std::make_unique<SiteModel>(sc.sites[i].descriptor, static_cast<int>(i)));
+  }
+  const int n = 3 * static_cast<int>(sites.size());
+  const RegistrarConfig cfg = registrar_config_for(sc);
+  Information fisher(n);
+  for (int i = 0; i < static_cast<int>(sites.size()); ++i) {
+    fisher.matrix(3 * i, 3 * i) = 1.0 / (cfg.prior_sd.range_m * cfg.prior_sd.range_m);
+    fisher.matrix(3 * i + 1, 3 * i + 1) = 1.0 / (cfg.prior_sd.azimuth_rad * cfg.prior_sd.azimuth_rad);
+    fisher.matrix(3 * i + 2, 3 * i + 2) =
+        1.0 / (cfg.prior_sd.elevation_rad * cfg.prior_sd.elevation_rad);
+  }
+  Eigen::MatrixXd out(sc.steps, n);
+  std::vector<SiteMeasurement> group;
+  GroupObservation obs;
+  for (int k = 1; k <= sc.steps; ++k) {
+    for (const ScenarioTarget& target : sc.targets) {
+      const auto position = sc.target_position(target, k);
+      if (!position) continue;
+      group.clear();
+      for (std::size_t i = 0; i < sites.size(); ++i) {
+        const Eigen::Vector3d truth =
+            enu_to_polar(sites[i]->frame.ecef_to_enu(*position));
+        if (sc.sites[i].max_range_m && truth[0] > *sc.sites[i].max_range_m) continue;
+        group.push_back({sites[i].get(), truth, Eigen::Vector3d::Zero()});
+      }
+      if (group.size() < 2) continue;
+      build_co_observation<Eigen::Dynamic>(group, obs);
+      add_co_observation(obs, fisher);
+    }
+    const Eigen::MatrixXd bound =
+        fisher.matrix.llt().solve(Eigen::MatrixXd::Identity(n, n));
+    out.row(k - 1) = bound.diagonal().cwiseSqrt().transpose();
+  }
+  return out;
+}
+
+double nees(const Eigen::VectorXd& error, const Eigen::MatrixXd& covariance) {
+  return error.dot(covariance.llt().solve(error));
+}
+
+}  // namespace radreg

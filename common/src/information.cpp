@@ -1,0 +1,48 @@
+#include "radreg/information.hpp"
+
+#include <stdexcept>
+
+namespace radreg {
+
+void Information::resize(int dim) {
+  const int old = this->dim();
+  if (dim == old) return;
+  matrix.conservativeResize(dim, dim);
+  vector.conservativeResize(dim);
+  if (dim > old) {
+    matrix.rightCols(dim - old).setZero();
+    matrix.bottomRows(dim - old).setZero();
+    vector.tail(dim - old).setZero();
+  }
+}
+
+Information& Information::operator+=(const Information& other) {
+  matrix += other.matrix;
+  vector += other.vector;
+  return *this;
+}
+
+void Information::set_zero() {
+  matrix.setZero();
+  vector.setZero();
+}
+
+Information Prior::information() const {
+  Information info(static_cast<int>(mean.size()));
+  info.matrix.diagonal() = variance.cwiseInverse();
+  info.vector = mean.cwiseQuotient(variance);
+  return info;
+}
+
+Estimate solve_information(const Information& total) {
+  Eigen::LLT<Eigen::MatrixXd> llt(total.matrix);
+  if (llt.info() != Eigen::Success) {
+    throw std::runtime_error("information matrix is not positive definite");
+  }
+  Estimate e;
+  e.bias = llt.solve(total.vector);
+  e.covariance = llt.solve(Eigen::MatrixXd::Identity(total.dim(), total.dim()));
+  return e;
+}
+
+}  // namespace radreg
