@@ -1,4 +1,5 @@
 add_library(radreg_engine
+  src/app.cpp
   src/crlb.cpp
   src/geodesy.cpp
   src/information.cpp
@@ -13,5 +14,5 @@ add_library(radreg_engine
 )
 target_include_directories(radreg_engine PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(radreg_engine PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt Threads::Threads
+target_link_libraries(radreg_engine PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt spdlog::spdlog CLI11::CLI11 Threads::Threads
   ${GeographicLib_LIBRARIES})

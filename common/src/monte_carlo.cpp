@@ -144,6 +144,7 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
         const int first = b * kRunsPerBlock;
         const int last = std::min(opt.runs, first + kRunsPerBlock);
         for (int run = first; run < last; ++run) {
+          if (opt.cancel != nullptr && opt.cancel->load()) throw Cancelled();
           run_one(sc, opt, run, block);
           const int f = ++finished;
           if (opt.progress) opt.progress(f, opt.runs);

@@ -5,7 +5,9 @@
 // depend on the thread count.
 
 #include <Eigen/Core>
+#include <atomic>
 #include <cstdint>
+#include <stdexcept>
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,6 +25,8 @@ struct MonteCarloOptions {
   bool dump = false;
   // Called in run order with the CSV rows (no header) of a block of runs.
   std::function<void(const std::string& plots_csv, const std::string& estimates_csv)> dump_sink;
+  // Checked between runs: when it turns true the Monte Carlo stops and throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
   // Called from worker threads with the number of runs finished.
   std::function<void(int finished, int total)> progress;
 };
@@ -44,6 +48,10 @@ struct MonteCarloResult {
   std::vector<EstimateStatistics> estimates;  // fused first, then targets by id
   Eigen::MatrixXd crlb;                       // steps x 3N, sqrt(diag(J^-1))
   const EstimateStatistics& fused() const { return estimates.front(); }
+};
+
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
 };
 
 MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options);

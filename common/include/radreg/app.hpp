@@ -1,0 +1,28 @@
+#pragma once
+// What every radreg executable shares: exit codes, log level, and SIGINT/SIGTERM handling.
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <string>
+
+namespace radreg::app {
+
+enum ExitCode : int {
+  kOk = 0,
+  kRuntimeError = 1,
+  kUsageError = 2,
+  kConfigError = 3,
+  kInterrupted = 130,
+};
+
+// Adds --version and --log-level to an app; the level is applied by apply_log_level().
+void add_common_options(CLI::App& app, std::string& log_level);
+// Throws CLI::ValidationError for an unknown level.
+void apply_log_level(const std::string& level);
+
+// After install_stop_handlers(), SIGINT and SIGTERM set the flag that stop_requested() reads.
+void install_stop_handlers();
+bool stop_requested();
+const std::atomic<bool>& stop_flag();
+
+}  // namespace radreg::app

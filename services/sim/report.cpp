@@ -1,0 +1,179 @@
+#include "report.hpp"
+
+#include <fmt/format.h>
+#include <fmt/os.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace radreg::sim {
+namespace {
+
+nlohmann::json series(const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < v.size(); ++i) {
+    if (std::isfinite(v[i])) {
+      a.push_back(v[i]);
+    } else {
+      a.push_back(nullptr);
+    }
+  }
+  return a;
+}
+
+Eigen::VectorXd rmse_series(const EstimateStatistics& s, int column, int steps) {
+  Eigen::VectorXd v(steps);
+  for (int k = 1; k <= steps; ++k) v[k - 1] = s.rmse(k, column);
+  return v;
+}
+
+Eigen::VectorXd nees_series(const EstimateStatistics& s, int steps) {
+  Eigen::VectorXd v(steps);
+  for (int k = 1; k <= steps; ++k) v[k - 1] = s.mean_nees(k);
+  return v;
+}
+
+}  // namespace
+
+std::pair<double, double> nees_band(int dim, int runs) {
+  const double nu = static_cast<double>(dim) * runs;
+  const auto quantile = [nu](double z) {
+    const double a = 2.0 / (9.0 * nu);
+    return nu * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
+  };
+  return {quantile(-1.959963984540054) / runs, quantile(1.959963984540054) / runs};
+}
+
+void write_summary_json(const std::filesystem::path& file, const RunInfo& info,
+                        const MonteCarloResult& r) {
+  nlohmann::json j;
+  j["scenario"] = info.scenario;
+  j["estimator"] = info.estimator;
+  j["runs"] = info.runs;
+  j["seed"] = info.seed;
+  j["steps"] = r.steps;
+  j["sites"] = r.sites;
+  nlohmann::json rmse, crlb, nees;
+  for (const auto& e : r.estimates) {
+    nlohmann::json per_site;
+    for (std::size_t i = 0; i < r.sites.size(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        per_site[r.sites[i]][component_name(c)] =
+            series(rmse_series(e, 3 * static_cast<int>(i) + c, r.steps));
+      }
+    }
+    rmse[e.name] = per_site;
+    nees[e.name] = series(nees_series(e, r.steps));
+  }
+  for (std::size_t i = 0; i < r.sites.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      crlb[r.sites[i]][component_name(c)] = series(r.crlb.col(3 * static_cast<int>(i) + c));
+    }
+  }
+  j["rmse"] = rmse;
+  j["crlb"] = crlb;
+  j["nees"] = nees;
+  const auto band = nees_band(3 * static_cast<int>(r.sites.size()), info.runs);
+  j["nees_band_95"] = {band.first, band.second};
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+  out << j.dump(1) << '\n';
+}
+
+void write_rmse_csv(const std::filesystem::path& file, const RunInfo& info,
+                    const MonteCarloResult& r) {
+  auto out = fmt::output_file(file.string());
+  out.print("estimator,estimate,site,component,k,rmse,crlb\n");
+  for (const auto& e : r.estimates) {
+    for (std::size_t i = 0; i < r.sites.size(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        const int col = 3 * static_cast<int>(i) + c;
+        for (int k = 1; k <= r.steps; ++k) {
+          out.print("{},{},{},{},{},{:.9g},{:.9g}\n", info.estimator, e.name, r.sites[i],
+                    component_name(c), k, e.rmse(k, col), r.crlb(k - 1, col));
+        }
+      }
+    }
+  }
+}
+
+std::vector<std::filesystem::path> draw_figures(const std::filesystem::path& dir,
+                                                const RunInfo& info,
+                                                const MonteCarloResult& r) {
+  namespace fs = std::filesystem;
+  const fs::path data_dir = dir / "figure-data";
+  fs::create_directories(data_dir);
+  std::vector<fs::path> pngs;
+  std::string script = "set terminal pngcairo size 1500,450 font ',10'\nset datafile missing 'nan'\n";
+  const char* labels[] = {"range bias RMSE (m)", "azimuth bias RMSE (rad)",
+                          "elevation bias RMSE (rad)"};
+  for (std::size_t i = 0; i < r.sites.size(); ++i) {
+    const fs::path data = data_dir / fmt::format("rmse_{}.dat", r.sites[i]);
+    {
+      auto out = fmt::output_file(data.string());
+      for (int k = 1; k <= r.steps; ++k) {
+        out.print("{}", k);
+        for (int c = 0; c < 3; ++c) {
+          const int col = 3 * static_cast<int>(i) + c;
+          out.print(" {:.9g}", r.crlb(k - 1, col));
+          for (const auto& e : r.estimates) out.print(" {:.9g}", e.rmse(k, col));
+        }
+        out.print("\n");
+      }
+    }
+    const fs::path png = dir / fmt::format("rmse_{}.png", r.sites[i]);
+    pngs.push_back(png);
+    const int per_component = 1 + static_cast<int>(r.estimates.size());
+    script += fmt::format("set output '{}'\nset multiplot layout 1,3 title '{} — site {} ({}, {} runs)'\n",
+                          png.string(), info.scenario, r.sites[i], info.estimator, info.runs);
+    script += "set logscale y\nset grid\nset key top right\nset xlabel 'k (step)'\n";
+    for (int c = 0; c < 3; ++c) {
+      const int base = 2 + c * per_component;
+      script += fmt::format("set ylabel '{}'\nplot '{}' using 1:{} with lines lw 2 dt 2 lc rgb 'black' title 'CRLB'",
+                            labels[c], data.string(), base);
+      for (std::size_t e = 0; e < r.estimates.size(); ++e) {
+        const bool fused = e == 0;
+        script += fmt::format(", '' using 1:{} with lines lw {} title '{}'", base + 1 + e,
+                              fused ? 3 : 1, r.estimates[e].name);
+      }
+      script += "\n";
+    }
+    script += "unset multiplot\nunset logscale y\n";
+  }
+  const fs::path nees_data = data_dir / "nees.dat";
+  {
+    auto out = fmt::output_file(nees_data.string());
+    for (int k = 1; k <= r.steps; ++k) {
+      out.print("{} {:.9g}\n", k, r.fused().mean_nees(k));
+    }
+  }
+  const auto band = nees_band(3 * static_cast<int>(r.sites.size()), info.runs);
+  const fs::path nees_png = dir / "nees.png";
+  pngs.push_back(nees_png);
+  script += fmt::format(
+      "set terminal pngcairo size 800,450 font ',10'\nset output '{}'\n"
+      "set title 'Mean NEES of the fused estimate ({}, {} runs, dim {})'\nset xlabel 'k (step)'\n"
+      "set ylabel 'NEES'\nset logscale y\nset grid\n"
+      "plot '{}' using 1:2 with lines lw 2 title 'fused', {} with lines dt 2 lc rgb 'black' "
+      "title '95 % band', {} with lines dt 2 lc rgb 'black' notitle, {} with lines lc rgb 'gray' title 'dim'\n",
+      nees_png.string(), info.estimator, info.runs, 3 * r.sites.size(), nees_data.string(),
+      band.first, band.second, 3 * r.sites.size());
+  const fs::path script_file = data_dir / "figures.gp";
+  {
+    std::ofstream out(script_file);
+    out << script;
+  }
+  const std::string command = "gnuplot '" + script_file.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  if (status != 0) {
+    throw std::runtime_error("gnuplot failed (exit status " + std::to_string(status) +
+                             ") on " + script_file.string() +
+                             "; install gnuplot-nox (deploy/install-deps.sh) or use --no-figures");
+  }
+  return pngs;
+}
+
+}  // namespace radreg::sim
