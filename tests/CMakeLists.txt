@@ -1,1 +1,32 @@
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+include(GoogleTest)
 
+# One binary per label; every test carries its label so `ctest -L unit` etc. select a subset.
+add_executable(radreg-unit-tests
+  unit/config_test.cpp
+  unit/filter_test.cpp
+  unit/geodesy_test.cpp
+  unit/observation_test.cpp
+  unit/registrar_test.cpp
+  unit/scenario_test.cpp
+)
+target_link_libraries(radreg-unit-tests PRIVATE radreg_engine GTest::gtest_main)
+target_compile_definitions(radreg-unit-tests PRIVATE
+  RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(radreg-unit-tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(radreg-accuracy-tests accuracy/accuracy_test.cpp)
+target_link_libraries(radreg-accuracy-tests PRIVATE radreg_engine GTest::gtest_main)
+target_compile_definitions(radreg-accuracy-tests PRIVATE
+  RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(radreg-accuracy-tests PROPERTIES LABELS accuracy TIMEOUT 900
+  DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(bench)
+
+# The simulator's command line and outputs, end to end.
+add_test(NAME sim.outputs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/check_sim_outputs.sh $<TARGET_FILE:radreg-sim>
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/zhang2013.yaml ${CMAKE_CURRENT_BINARY_DIR}/sim-check)
+set_tests_properties(sim.outputs PROPERTIES LABELS integration TIMEOUT 300)

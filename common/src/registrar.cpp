@@ -210,7 +210,7 @@ std::optional<RejectReason> Registrar::submit(const Plot& plot) {
     clock.has_stamp = true;
   }
   if (!newest_stamp_ns_ || plot.stamp_ns > *newest_stamp_ns_) newest_stamp_ns_ = plot.stamp_ns;
-  if (!next_epoch_) next_epoch_ = epoch;
+  if (!first_stamp_ns_) first_stamp_ns_ = plot.stamp_ns;
   ++open_epochs_[epoch];
 
   PendingPlot pending{plot.stamp_ns, static_cast<int>(it->second), plot.sequence,
@@ -233,8 +233,11 @@ std::optional<std::int64_t> Registrar::watermark() const {
   if (!newest_stamp_ns_) return std::nullopt;
   std::optional<std::int64_t> oldest;
   for (const SiteClock& c : clocks_) {
-    if (!c.has_stamp || c.latest_stamp_ns < *newest_stamp_ns_ - config_.site_timeout_ns) continue;
-    if (!oldest || c.latest_stamp_ns < *oldest) oldest = c.latest_stamp_ns;
+    // A registered site that has sent nothing yet holds the watermark at the first stamp seen,
+    // until its timeout: its first plots are not late merely for being its first.
+    const std::int64_t latest = c.has_stamp ? c.latest_stamp_ns : *first_stamp_ns_;
+    if (latest < *newest_stamp_ns_ - config_.site_timeout_ns) continue;
+    if (!oldest || latest < *oldest) oldest = latest;
   }
   if (!oldest) return std::nullopt;
   return *oldest - config_.allowed_lateness_ns;

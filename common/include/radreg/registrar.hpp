@@ -127,6 +127,7 @@ class Registrar {
   std::map<std::int64_t, std::uint64_t> open_epochs_;  // epoch -> plots queued in it
   std::optional<std::int64_t> next_epoch_;  // lowest epoch not yet closed
   std::optional<std::int64_t> newest_stamp_ns_;
+  std::optional<std::int64_t> first_stamp_ns_;
   Eigen::VectorXd linearization_;
   RegistrarCounters counters_;
   std::optional<EpochEstimate> latest_;

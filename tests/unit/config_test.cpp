@@ -1,0 +1,108 @@
+// Scenario files: the project's own load, and every kind of mistake is named precisely.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "radreg/scenario.hpp"
+#include "radreg/yaml_reader.hpp"
+#include "test_support.hpp"
+
+namespace radreg {
+namespace {
+
+const char* kGood = R"(version: 1
+name: tiny
+sites:
+  - id: A
+    lat_deg: 60
+    lon_deg: 10
+    height_m: 0
+    sigma_range_m: 100
+    sigma_azimuth_deg: 0.1
+    sigma_elevation_deg: 0.1
+    bias: {range_m: 100, azimuth_rad: 0.001, elevation_rad: 0.002}
+  - id: B
+    lat_deg: 61
+    lon_deg: 11
+    height_m: 10
+    sigma_range_m: 100
+    sigma_azimuth_deg: 0.1
+    sigma_elevation_deg: 0.1
+    bias: {range_m: 100, azimuth_rad: 0.001, elevation_rad: 0.002}
+targets:
+  - id: 1
+    trajectory: {type: linear, frame: A, p0_m: [1000, 2000, 3000], velocity_mps: [100, 0, 0]}
+sampling:
+  period_s: 1
+  steps: 10
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// Expects parsing to fail with a message holding every one of the parts.
+void expect_error(const std::string& text, std::initializer_list<std::string> parts) {
+  try {
+    parse_scenario(text, "bad.yaml");
+    ADD_FAILURE() << "no error for:\n" << text;
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    for (const auto& part : parts) EXPECT_NE(what.find(part), std::string::npos) << what;
+  }
+}
+
+TEST(ScenarioConfig, ProjectScenariosLoad) {
+  const Scenario paper = load_scenario(test::scenario_path("zhang2013.yaml"));
+  EXPECT_EQ(paper.sites.size(), 2u);
+  EXPECT_EQ(paper.targets.size(), 4u);
+  EXPECT_EQ(paper.steps, 100);
+  EXPECT_EQ(paper.runs, 100);
+  EXPECT_NEAR(paper.sites[0].descriptor.height_m, 0.0275 * kMetresPerNauticalMile, 1e-9);
+  EXPECT_NEAR(paper.sites[1].descriptor.height_m, 0.1182 * kMetresPerNauticalMile, 1e-9);
+  EXPECT_NEAR(paper.sites[0].descriptor.sigma_azimuth_rad, 0.1 * kDegToRad, 1e-15);
+  EXPECT_DOUBLE_EQ(paper.registrar.prior_sd.range_m, 2000.0);
+  const Scenario three = load_scenario(test::scenario_path("three-site.yaml"));
+  EXPECT_EQ(three.sites.size(), 3u);
+}
+
+TEST(ScenarioConfig, GoodTextParses) {
+  const Scenario s = parse_scenario(kGood, "good.yaml");
+  EXPECT_EQ(s.name, "tiny");
+  EXPECT_EQ(s.registrar.estimator, EstimatorKind::relinearized);
+}
+
+TEST(ScenarioConfig, ErrorsNameFileKeyLineValueAndWhatIsAllowed) {
+  expect_error(replace(kGood, "sigma_range_m: 100\n    sigma_azimuth_deg: 0.1\n    sigma_elevation_deg: 0.1\n    bias: {range_m: 100, azimuth_rad: 0.001, elevation_rad: 0.002}\n  - id: B",
+                       "sigma_range_m: -4\n    sigma_azimuth_deg: 0.1\n    sigma_elevation_deg: 0.1\n    bias: {range_m: 100, azimuth_rad: 0.001, elevation_rad: 0.002}\n  - id: B"),
+               {"bad.yaml:8:", "sites[0].sigma_range_m", "\"-4\"", "positive"});
+  expect_error(replace(kGood, "lat_deg: 61", "lat_deg: 91"),
+               {"bad.yaml:13:", "sites[1].lat_deg", "\"91\"", "-90 to 90"});
+  expect_error(replace(kGood, "frame: A", "frame: Q"), {"targets[0].trajectory.frame", "\"Q\"", "names no site"});
+  expect_error(replace(kGood, "steps: 10", "stepz: 10"), {"sampling.stepz", "unknown key", "allowed here"});
+  expect_error(replace(kGood, "version: 1", "version: 2"), {"bad.yaml:1:", "version", "\"2\"", "1 to 1"});
+  expect_error(replace(kGood, "type: linear", "type: spiral"), {"trajectory.type", "\"spiral\"", "linear, waypoints"});
+  expect_error(replace(kGood, "period_s: 1", "period_s: fast"), {"sampling.period_s", "\"fast\"", "not a finite number"});
+  expect_error(replace(kGood, "  - id: B", "  - id: A"), {"sites[1].id", "duplicate site id"});
+  expect_error(replace(kGood, "p0_m: [1000, 2000, 3000]", "p0_m: [1000, 2000]"), {"p0_m", "3 numbers"});
+  expect_error(replace(kGood, "sampling:\n  period_s: 1\n  steps: 10\n", ""), {"missing required key 'sampling'"});
+  expect_error(std::string(kGood) + "filter: {estimator: ekf}\n", {"filter.estimator", "\"ekf\"", "paper, relinearized"});
+  expect_error(std::string(kGood) + "filter: {pairing_tolerance_s: 0.7}\n", {"filter.pairing_tolerance_s", "half"});
+  expect_error("version: 1\nsites: [\n", {"bad.yaml:", "not valid YAML"});
+}
+
+TEST(ScenarioConfig, MissingFileIsNamed) {
+  try {
+    load_scenario("/nonexistent/dir/scenario.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/scenario.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace radreg

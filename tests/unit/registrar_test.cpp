@@ -1,0 +1,278 @@
+#include "radreg/registrar.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "test_support.hpp"
+
+namespace radreg {
+namespace {
+
+struct Outcome {
+  std::vector<EpochEstimate> epochs;
+  RegistrarCounters counters;
+};
+
+Outcome feed(const Scenario& sc, RegistrarConfig cfg, const std::vector<Plot>& plots) {
+  Outcome out;
+  Registrar reg(cfg, [&](const EpochEstimate& e) { out.epochs.push_back(e); });
+  for (const auto& s : sc.sites) reg.register_site(s.descriptor);
+  for (const Plot& p : plots) reg.submit(p);
+  reg.flush();
+  out.counters = reg.counters();
+  return out;
+}
+
+void expect_identical(const Outcome& a, const Outcome& b) {
+  ASSERT_EQ(a.epochs.size(), b.epochs.size());
+  for (std::size_t i = 0; i < a.epochs.size(); ++i) {
+    const auto& x = a.epochs[i];
+    const auto& y = b.epochs[i];
+    EXPECT_EQ(x.epoch_index, y.epoch_index);
+    EXPECT_EQ(x.pairs_used, y.pairs_used);
+    // Bit for bit: the same sums in the same order.
+    EXPECT_TRUE(x.fused.bias == y.fused.bias) << "epoch " << x.epoch_index;
+    EXPECT_TRUE(x.fused.covariance == y.fused.covariance) << "epoch " << x.epoch_index;
+    ASSERT_EQ(x.targets.size(), y.targets.size());
+    for (std::size_t t = 0; t < x.targets.size(); ++t) {
+      EXPECT_EQ(x.targets[t].target_id, y.targets[t].target_id);
+      EXPECT_TRUE(x.targets[t].estimate.bias == y.targets[t].estimate.bias);
+    }
+  }
+}
+
+class RegistrarOnPaper : public ::testing::TestWithParam<EstimatorKind> {
+ protected:
+  void SetUp() override {
+    sc_ = load_scenario(test::scenario_path("zhang2013.yaml"));
+    cfg_ = registrar_config_for(sc_);
+    cfg_.estimator = GetParam();
+    plots_ = test::run_plots(sc_, 3);
+  }
+  Scenario sc_;
+  RegistrarConfig cfg_;
+  std::vector<Plot> plots_;
+};
+
+TEST_P(RegistrarOnPaper, SameResultForEveryWorkerCount) {
+  const Outcome inline_run = feed(sc_, cfg_, plots_);
+  ASSERT_EQ(inline_run.epochs.size(), static_cast<std::size_t>(sc_.steps));
+  EXPECT_EQ(inline_run.counters.pairs, 4u * sc_.steps);
+  for (int workers : {1, 2, 4}) {
+    RegistrarConfig c = cfg_;
+    c.workers = workers;
+    expect_identical(inline_run, feed(sc_, c, plots_));
+  }
+}
+
+TEST_P(RegistrarOnPaper, ArrivalOrderWithinTheAllowedLatenessDoesNotChangeTheResult) {
+  cfg_.allowed_lateness_ns = 3 * cfg_.epoch_ns;
+  const Outcome ordered = feed(sc_, cfg_, plots_);
+  // Shuffle inside blocks of 3 steps: nothing arrives later than the allowed lateness.
+  std::vector<Plot> shuffled = plots_;
+  std::mt19937 rng(5);
+  const std::size_t block = 3 * 8;  // 3 steps x 2 sites x 4 targets
+  for (std::size_t i = 0; i < shuffled.size(); i += block) {
+    auto end = shuffled.begin() + static_cast<std::ptrdiff_t>(std::min(shuffled.size(), i + block));
+    std::shuffle(shuffled.begin() + static_cast<std::ptrdiff_t>(i), end, rng);
+  }
+  // Sequence numbers must still rise per site: renumber in arrival order.
+  std::map<SiteId, std::uint64_t> seq;
+  for (Plot& p : shuffled) p.sequence = ++seq[p.site_id];
+  const Outcome reordered = feed(sc_, cfg_, shuffled);
+  EXPECT_EQ(reordered.counters.rejected_total(), 0u);
+  for (std::size_t r = 0; r < kRejectReasonCount; ++r) {
+    EXPECT_EQ(reordered.counters.rejected[r], 0u) << to_string(static_cast<RejectReason>(r));
+  }
+  expect_identical(ordered, reordered);
+}
+
+TEST_P(RegistrarOnPaper, BadPlotsAreCountedByReasonAndChangeNothing) {
+  const Outcome clean = feed(sc_, cfg_, plots_);
+  std::vector<Plot> dirty;
+  RejectCounts expected{};
+  std::uint64_t extra = 0;
+  auto add_bad = [&](Plot p, RejectReason r) {
+    dirty.push_back(p);
+    ++expected[static_cast<std::size_t>(r)];
+  };
+  for (std::size_t i = 0; i < plots_.size(); ++i) {
+    const Plot& good = plots_[i];
+    dirty.push_back(good);
+    if (i % 50 != 7) continue;
+    Plot p = good;
+    // Bad plots carry the sequence of the good one: they are rejected before the sequence check
+    // can see them, so the good stream stays in order.
+    p.range_m = std::numeric_limits<double>::quiet_NaN();
+    add_bad(p, RejectReason::not_finite);
+    p = good;
+    p.azimuth_rad = std::numeric_limits<double>::infinity();
+    add_bad(p, RejectReason::not_finite);
+    p = good;
+    p.range_m = -5.0;
+    add_bad(p, RejectReason::range_not_positive);
+    p = good;
+    p.azimuth_rad = 7.0;
+    add_bad(p, RejectReason::azimuth_out_of_range);
+    p = good;
+    p.elevation_rad = 1.6;
+    add_bad(p, RejectReason::elevation_out_of_range);
+    p = good;
+    p.site_id = "Z";
+    add_bad(p, RejectReason::unknown_site);
+    add_bad(good, RejectReason::duplicate_sequence);
+    p = good;
+    p.sequence = good.sequence - 1;
+    if (good.sequence > 1) add_bad(p, RejectReason::stale_sequence);
+    p = good;
+    p.stamp_ns += 7200LL * 1'000'000'000;
+    p.sequence = good.sequence + 1'000'000;  // a fresh sequence: only the time is wrong
+    add_bad(p, RejectReason::time_jump);
+    ++extra;
+  }
+  const Outcome result = feed(sc_, cfg_, dirty);
+  ASSERT_GT(extra, 0u);
+  for (std::size_t r = 0; r < kRejectReasonCount; ++r) {
+    EXPECT_EQ(result.counters.rejected[r], expected[r]) << to_string(static_cast<RejectReason>(r));
+  }
+  EXPECT_EQ(result.counters.accepted, plots_.size());
+  expect_identical(clean, result);
+}
+
+INSTANTIATE_TEST_SUITE_P(Estimators, RegistrarOnPaper,
+                         ::testing::Values(EstimatorKind::relinearized, EstimatorKind::paper),
+                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+
+class RegistrarBasics : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    sc_ = load_scenario(test::scenario_path("zhang2013.yaml"));
+    cfg_ = registrar_config_for(sc_);
+  }
+  Plot plot(const char* site, TargetId target, double t_s, std::uint64_t seq) const {
+    Plot p;
+    p.site_id = site;
+    p.target_id = target;
+    p.stamp_ns = static_cast<std::int64_t>(std::llround(t_s * 1e9));
+    p.sequence = seq;
+    p.range_m = 100000;
+    p.azimuth_rad = 1.0;
+    p.elevation_rad = 0.01;
+    return p;
+  }
+  Scenario sc_;
+  RegistrarConfig cfg_;
+};
+
+TEST_F(RegistrarBasics, PlotsFurtherApartThanTheToleranceAreNotPaired) {
+  cfg_.pairing_tolerance_ns = 50'000'000;
+  Registrar reg(cfg_, nullptr);
+  for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
+  reg.submit(plot("A", 1, 1.00, 1));
+  reg.submit(plot("B", 1, 1.04, 1));  // pairs with A
+  reg.submit(plot("A", 2, 1.10, 2));
+  reg.submit(plot("B", 2, 1.20, 2));  // 100 ms apart: two unpaired plots
+  reg.flush();
+  EXPECT_EQ(reg.counters().pairs, 1u);
+  EXPECT_EQ(reg.counters().unpaired_plots, 2u);
+}
+
+TEST_F(RegistrarBasics, PlotForAClosedEpochIsLate) {
+  Registrar reg(cfg_, nullptr);
+  for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
+  std::uint64_t seq_a = 0, seq_b = 0;
+  for (int k = 1; k <= 5; ++k) {
+    reg.submit(plot("A", 1, k, ++seq_a));
+    reg.submit(plot("B", 1, k, ++seq_b));
+  }
+  EXPECT_GE(reg.counters().epochs_closed, 3u);
+  EXPECT_EQ(reg.submit(plot("A", 1, 2.0, ++seq_a)), RejectReason::late);
+  EXPECT_EQ(reg.counters().rejected[static_cast<std::size_t>(RejectReason::late)], 1u);
+}
+
+TEST_F(RegistrarBasics, ASilentSiteStopsHoldingTheWatermark) {
+  cfg_.site_timeout_ns = 5'000'000'000;
+  std::vector<EpochEstimate> out;
+  Registrar reg(cfg_, [&](const EpochEstimate& e) { out.push_back(e); });
+  for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
+  reg.submit(plot("B", 1, 1, 1));
+  for (int k = 1; k <= 20; ++k) reg.submit(plot("A", 1, k, static_cast<std::uint64_t>(k)));
+  // B fell silent at t = 1 s: after its timeout the epochs close on A's clock alone.
+  EXPECT_GE(reg.counters().epochs_closed, 10u);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].pairs_in_epoch, 1u);
+}
+
+TEST_F(RegistrarBasics, RejectsInvalidSiteDescriptors) {
+  Registrar reg(cfg_, nullptr);
+  SiteDescriptor d = sc_.sites[0].descriptor;
+  d.sigma_range_m = 0;
+  EXPECT_THROW(reg.register_site(d), std::invalid_argument);
+  d = sc_.sites[0].descriptor;
+  d.lat_deg = 95;
+  EXPECT_THROW(reg.register_site(d), std::invalid_argument);
+  d.lat_deg = std::nan("");
+  EXPECT_THROW(reg.register_site(d), std::invalid_argument);
+  EXPECT_EQ(reg.register_site(sc_.sites[0].descriptor), SiteRegistration::added);
+  EXPECT_EQ(reg.register_site(sc_.sites[0].descriptor), SiteRegistration::unchanged);
+  d = sc_.sites[0].descriptor;
+  d.sigma_range_m = 300;
+  EXPECT_EQ(reg.register_site(d), SiteRegistration::updated);
+}
+
+TEST_F(RegistrarBasics, RejectsInvalidConfiguration) {
+  RegistrarConfig c = cfg_;
+  c.pairing_tolerance_ns = c.epoch_ns;
+  EXPECT_THROW(Registrar(c, nullptr), std::invalid_argument);
+  c = cfg_;
+  c.prior_sd.range_m = 0;
+  EXPECT_THROW(Registrar(c, nullptr), std::invalid_argument);
+  c = cfg_;
+  c.workers = -1;
+  EXPECT_THROW(Registrar(c, nullptr), std::invalid_argument);
+}
+
+TEST_F(RegistrarBasics, ASiteRegisteredLaterGrowsTheBiasVector) {
+  std::vector<EpochEstimate> out;
+  Registrar reg(cfg_, [&](const EpochEstimate& e) { out.push_back(e); });
+  reg.register_site(sc_.sites[0].descriptor);
+  reg.register_site(sc_.sites[1].descriptor);
+  const auto plots = test::run_plots(sc_, 0, 10);
+  for (const Plot& p : plots) reg.submit(p);
+  reg.flush();
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out.back().fused.bias.size(), 6);
+  SiteDescriptor c = sc_.sites[0].descriptor;
+  c.site_id = "C";
+  c.lat_deg = 69.5;
+  reg.register_site(c);
+  const auto more = test::run_plots(sc_, 0, 12);
+  for (std::size_t i = plots.size(); i < more.size(); ++i) reg.submit(more[i]);
+  reg.flush();
+  EXPECT_EQ(out.back().fused.bias.size(), 9);
+  EXPECT_EQ(out.back().sites, (std::vector<SiteId>{"A", "B", "C"}));
+  // C has no plots: its bias stays at the prior.
+  EXPECT_DOUBLE_EQ(out.back().fused.covariance(6, 6), cfg_.prior_sd.range_m * cfg_.prior_sd.range_m);
+}
+
+TEST(RegistrarThreeSites, GroupsOfThreeAreOneCoObservation) {
+  const Scenario sc = load_scenario(test::scenario_path("three-site.yaml"));
+  RegistrarConfig cfg = registrar_config_for(sc);
+  const auto plots = test::run_plots(sc, 0);
+  const Outcome a = feed(sc, cfg, plots);
+  // Every target at every step is one co-observation, whether 2 or 3 sites saw it.
+  std::map<std::pair<TargetId, std::int64_t>, int> seen;
+  for (const Plot& p : plots) ++seen[{p.target_id, p.stamp_ns}];
+  std::uint64_t groups = 0;
+  for (const auto& [key, n] : seen) groups += n >= 2 ? 1 : 0;
+  EXPECT_EQ(a.counters.pairs, groups);
+  cfg.workers = 3;
+  expect_identical(a, feed(sc, cfg, plots));
+}
+
+}  // namespace
+}  // namespace radreg
