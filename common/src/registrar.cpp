@@ -2,6 +2,8 @@
 
 #include <concurrentqueue/blockingconcurrentqueue.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <latch>
 #include <stdexcept>
@@ -20,6 +22,8 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
 }
+
+constexpr std::size_t kBatch = 256;
 
 // splitmix64 finaliser: spreads sequential target ids evenly over the shards.
 std::uint64_t mix(std::uint64_t x) {
@@ -57,15 +61,15 @@ void validate(const RegistrarConfig& c) {
 class Registrar::WorkerPool {
  public:
   struct Task {
-    enum class Kind { plot, close, barrier, stop } kind = Kind::plot;
-    TargetId target = 0;
-    PendingPlot plot;
+    enum class Kind { plots, close, barrier, stop } kind = Kind::plots;
+    std::vector<std::pair<TargetId, PendingPlot>> plots;
     const EpochCommand* command = nullptr;
     ShardEpochResult* result = nullptr;
     std::latch* done = nullptr;
   };
 
-  explicit WorkerPool(std::vector<std::unique_ptr<Shard>>& shards) : queues_(shards.size()) {
+  explicit WorkerPool(std::vector<std::unique_ptr<Shard>>& shards)
+      : queues_(shards.size()), queued_plots_(shards.size()) {
     for (std::size_t i = 0; i < shards.size(); ++i) {
       threads_.emplace_back([this, i, shard = shards[i].get()] { run(i, *shard); });
     }
@@ -78,8 +82,14 @@ class Registrar::WorkerPool {
     }
     for (auto& t : threads_) t.join();
   }
-  void push(std::size_t shard, Task&& task) { queues_[shard].enqueue(std::move(task)); }
-  std::size_t depth(std::size_t shard) const { return queues_[shard].size_approx(); }
+  void push(std::size_t shard, Task&& task) {
+    queued_plots_[shard].fetch_add(task.plots.size(), std::memory_order_relaxed);
+    queues_[shard].enqueue(std::move(task));
+  }
+  // Plots handed to the worker and not yet taken into its shard.
+  std::size_t depth(std::size_t shard) const {
+    return queued_plots_[shard].load(std::memory_order_relaxed);
+  }
   std::size_t size() const { return queues_.size(); }
 
  private:
@@ -89,7 +99,10 @@ class Registrar::WorkerPool {
     for (;;) {
       queue.wait_dequeue(task);
       switch (task.kind) {
-        case Task::Kind::plot: shard.add_plot(task.target, task.plot); break;
+        case Task::Kind::plots:
+          for (const auto& [target, plot] : task.plots) shard.add_plot(target, plot);
+          queued_plots_[index].fetch_sub(task.plots.size(), std::memory_order_relaxed);
+          break;
         case Task::Kind::close:
           shard.close_epoch(*task.command, *task.result);
           task.done->count_down();
@@ -101,6 +114,7 @@ class Registrar::WorkerPool {
   }
 
   std::vector<moodycamel::BlockingConcurrentQueue<Task>> queues_;
+  std::vector<std::atomic<std::size_t>> queued_plots_;
   std::vector<std::jthread> threads_;
 };
 
@@ -113,6 +127,7 @@ Registrar::Registrar(const RegistrarConfig& config, Sink sink)
     shards_.push_back(std::make_unique<Shard>(config_.estimator, &sites_, &prior_));
   }
   shard_results_.resize(shards_.size());
+  outbox_.resize(shards_.size());
   if (config_.workers > 0) pool_ = std::make_unique<WorkerPool>(shards_);
 }
 
@@ -217,11 +232,8 @@ std::optional<RejectReason> Registrar::submit(const Plot& plot) {
                       Eigen::Vector3d(plot.range_m, plot.azimuth_rad, plot.elevation_rad)};
   const std::size_t shard = shard_of(plot.target_id);
   if (pool_) {
-    WorkerPool::Task task;
-    task.kind = WorkerPool::Task::Kind::plot;
-    task.target = plot.target_id;
-    task.plot = pending;
-    pool_->push(shard, std::move(task));
+    outbox_[shard].emplace_back(plot.target_id, pending);
+    if (outbox_[shard].size() >= kBatch) send_outbox(shard);
   } else {
     shards_[shard]->add_plot(plot.target_id, pending);
   }
@@ -266,8 +278,18 @@ void Registrar::flush() {
   }
 }
 
+void Registrar::send_outbox(std::size_t shard) {
+  if (outbox_[shard].empty()) return;
+  WorkerPool::Task task;
+  task.kind = WorkerPool::Task::Kind::plots;
+  task.plots.swap(outbox_[shard]);
+  outbox_[shard].reserve(kBatch);
+  pool_->push(shard, std::move(task));
+}
+
 void Registrar::wait_idle() {
   if (!pool_) return;
+  for (std::size_t i = 0; i < outbox_.size(); ++i) send_outbox(i);
   std::latch done(static_cast<std::ptrdiff_t>(pool_->size()));
   for (std::size_t i = 0; i < pool_->size(); ++i) {
     WorkerPool::Task task;
@@ -289,6 +311,7 @@ void Registrar::close_epoch(std::int64_t epoch) {
   if (pool_) {
     std::latch done(static_cast<std::ptrdiff_t>(shards_.size()));
     for (std::size_t i = 0; i < shards_.size(); ++i) {
+      send_outbox(i);
       WorkerPool::Task task;
       task.kind = WorkerPool::Task::Kind::close;
       task.command = &command;
@@ -303,12 +326,19 @@ void Registrar::close_epoch(std::int64_t epoch) {
 
   std::uint64_t pairs = 0;
   std::vector<TargetEstimate> updated;
+  const std::size_t known = fusion_order_.size();
   for (std::size_t i = 0; i < shards_.size(); ++i) {
     ShardEpochResult& r = shard_results_[i];
     pairs += r.pairs;
     counters_.unpaired_plots += r.unpaired_plots;
-    for (TargetId id : r.new_targets) fusion_order_.emplace(id, i);
+    fusion_order_.insert(fusion_order_.end(), r.new_targets.begin(), r.new_targets.end());
     for (auto& t : r.updated) updated.push_back(std::move(t));
+  }
+  if (fusion_order_.size() != known) {
+    const auto by_id = [](const auto& a, const auto& b) { return a.first < b.first; };
+    std::sort(fusion_order_.begin() + static_cast<std::ptrdiff_t>(known), fusion_order_.end(), by_id);
+    std::inplace_merge(fusion_order_.begin(), fusion_order_.begin() + static_cast<std::ptrdiff_t>(known),
+                       fusion_order_.end(), by_id);
   }
   ++counters_.epochs_closed;
   if (pairs == 0) return;
@@ -319,7 +349,7 @@ void Registrar::close_epoch(std::int64_t epoch) {
   const int n = prior_.mean.size();
   Information total = config_.estimator == EstimatorKind::relinearized ? prior_information_
                                                                       : Information(n);
-  for (const auto& [id, shard] : fusion_order_) shards_[shard]->filter(id)->add_fusion_terms(total);
+  for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(total);
 
   EpochEstimate out;
   out.epoch_index = epoch;
@@ -352,7 +382,7 @@ const SiteModel* Registrar::site(const SiteId& id) const {
 std::vector<std::size_t> Registrar::queue_depths() const {
   std::vector<std::size_t> d;
   if (!pool_) return d;
-  for (std::size_t i = 0; i < pool_->size(); ++i) d.push_back(pool_->depth(i));
+  for (std::size_t i = 0; i < pool_->size(); ++i) d.push_back(outbox_[i].size() + pool_->depth(i));
   return d;
 }
 

@@ -14,7 +14,7 @@ void Shard::add_plot(TargetId target, const PendingPlot& plot) {
     it = targets_.try_emplace(target, kind_, *prior_).first;
   }
   auto& pending = it->second.pending;
-  if (pending.empty()) with_pending_.push_back(target);
+  if (pending.empty()) with_pending_.emplace_back(target, &it->second);
   const auto later = [](const PendingPlot& a, const PendingPlot& b) {
     if (a.stamp_ns != b.stamp_ns) return a.stamp_ns < b.stamp_ns;
     if (a.slot != b.slot) return a.slot < b.slot;
@@ -29,19 +29,19 @@ void Shard::add_plot(TargetId target, const PendingPlot& plot) {
 void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
   result = ShardEpochResult{};
   // Sorted so that filters are updated, and reported, in target order.
-  std::sort(with_pending_.begin(), with_pending_.end());
-  std::vector<TargetId> still_pending;
-  for (TargetId id : with_pending_) {
-    TargetState& state = targets_.at(id);
-    const bool is_new = state.filter.pairs_applied() == 0;
-    pair_target(id, state, command, result);
-    if (is_new && state.filter.pairs_applied() > 0) result.new_targets.push_back(id);
-    if (state.pairs_in_epoch > 0 && command.per_target_estimates) {
-      result.updated.push_back({id, state.filter.estimate(*prior_), state.filter.pairs_applied()});
+  std::sort(with_pending_.begin(), with_pending_.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::size_t kept = 0;
+  for (auto& [id, state] : with_pending_) {
+    const bool is_new = state->filter.pairs_applied() == 0;
+    pair_target(id, *state, command, result);
+    if (is_new && state->filter.pairs_applied() > 0) result.new_targets.emplace_back(id, &state->filter);
+    if (state->pairs_in_epoch > 0 && command.per_target_estimates) {
+      result.updated.push_back({id, state->filter.estimate(*prior_), state->filter.pairs_applied()});
     }
-    if (!state.pending.empty()) still_pending.push_back(id);
+    if (!state->pending.empty()) with_pending_[kept++] = {id, state};
   }
-  with_pending_.swap(still_pending);
+  with_pending_.resize(kept);
 }
 
 void Shard::pair_target(TargetId /*id*/, TargetState& state, const EpochCommand& command,

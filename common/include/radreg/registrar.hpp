@@ -92,6 +92,7 @@ class Registrar {
   std::vector<SiteId> site_ids() const;
   const SiteModel* site(const SiteId& id) const;
   std::size_t active_targets() const { return fusion_order_.size(); }
+  // Per worker: plots submitted and not yet in the worker's shard (empty when inline).
   std::vector<std::size_t> queue_depths() const;
   const RegistrarConfig& config() const { return config_; }
 
@@ -123,7 +124,12 @@ class Registrar {
   std::vector<std::unique_ptr<Shard>> shards_;
   std::unique_ptr<WorkerPool> pool_;
   std::vector<ShardEpochResult> shard_results_;
-  std::map<TargetId, std::size_t> fusion_order_;  // target -> shard, targets with pairs
+  // Every target with a co-observation, sorted by id: the fixed order of the fusion sum.
+  std::vector<std::pair<TargetId, const TargetFilter*>> fusion_order_;
+  // Plots waiting to go to each worker: sent in batches, since a queue operation per plot
+  // would cost more than the plot's own work.
+  std::vector<std::vector<std::pair<TargetId, PendingPlot>>> outbox_;
+  void send_outbox(std::size_t shard);
   std::map<std::int64_t, std::uint64_t> open_epochs_;  // epoch -> plots queued in it
   std::optional<std::int64_t> next_epoch_;  // lowest epoch not yet closed
   std::optional<std::int64_t> newest_stamp_ns_;

@@ -4,7 +4,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <map>
+#include <unordered_map>
+#include <utility>
 #include <memory>
 #include <vector>
 
@@ -39,7 +40,9 @@ struct TargetEstimate {
 struct ShardEpochResult {
   std::uint64_t pairs = 0;             // co-observations applied
   std::uint64_t unpaired_plots = 0;    // plots no other site saw within the tolerance
-  std::vector<TargetId> new_targets;   // targets whose filter was created in this epoch
+  // Targets whose first co-observation came in this epoch, by id; the filter lives as long as
+  // the shard.
+  std::vector<std::pair<TargetId, const TargetFilter*>> new_targets;
   std::vector<TargetEstimate> updated; // per-target estimates of targets with new pairs
 };
 
@@ -71,8 +74,10 @@ class Shard {
   EstimatorKind kind_;
   const std::vector<std::unique_ptr<SiteModel>>* sites_;
   const Prior* prior_;
-  std::map<TargetId, TargetState> targets_;
-  std::vector<TargetId> with_pending_;  // targets holding pending plots, unordered
+  // Node-based: TargetState addresses stay valid, so with_pending_ and the registrar's fusion
+  // list can point at them.
+  std::unordered_map<TargetId, TargetState> targets_;
+  std::vector<std::pair<TargetId, TargetState*>> with_pending_;  // targets holding pending plots
   std::size_t pending_count_ = 0;
   // Scratch, kept to avoid allocation per epoch.
   std::vector<SiteMeasurement> group_;
