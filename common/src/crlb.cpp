@@ -17,7 +17,8 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
   Information fisher(n);
   for (int i = 0; i < static_cast<int>(sites.size()); ++i) {
     fisher.matrix(3 * i, 3 * i) = 1.0 / (cfg.prior_sd.range_m * cfg.prior_sd.range_m);
-    fisher.matrix(3 * i + 1, 3 * i + 1) = 1.0 / (cfg.prior_sd.azimuth_rad * cfg.prior_sd.azimuth_rad);
+    fisher.matrix(3 * i + 1, 3 * i + 1) =
+        1.0 / (cfg.prior_sd.azimuth_rad * cfg.prior_sd.azimuth_rad);
     fisher.matrix(3 * i + 2, 3 * i + 2) =
         1.0 / (cfg.prior_sd.elevation_rad * cfg.prior_sd.elevation_rad);
   }
@@ -30,8 +31,7 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
       if (!position) continue;
       group.clear();
       for (std::size_t i = 0; i < sites.size(); ++i) {
-        const Eigen::Vector3d truth =
-            enu_to_polar(sites[i]->frame.ecef_to_enu(*position));
+        const Eigen::Vector3d truth = enu_to_polar(sites[i]->frame.ecef_to_enu(*position));
         if (sc.sites[i].max_range_m && truth[0] > *sc.sites[i].max_range_m) continue;
         group.push_back({sites[i].get(), truth, Eigen::Vector3d::Zero()});
       }
@@ -39,8 +39,7 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
       build_co_observation<Eigen::Dynamic>(group, obs);
       add_co_observation(obs, fisher);
     }
-    const Eigen::MatrixXd bound =
-        fisher.matrix.llt().solve(Eigen::MatrixXd::Identity(n, n));
+    const Eigen::MatrixXd bound = fisher.matrix.llt().solve(Eigen::MatrixXd::Identity(n, n));
     out.row(k - 1) = bound.diagonal().cwiseSqrt().transpose();
   }
   return out;

@@ -1,8 +1,8 @@
 #include "radreg/monte_carlo.hpp"
 
+#include <fmt/format.h>
 #include <atomic>
 #include <cmath>
-#include <fmt/format.h>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -53,8 +53,7 @@ void dump_estimate(std::string& out, int run, int k, const std::string& name,
     for (int c = 0; c < 3; ++c) {
       const int row = 3 * static_cast<int>(i) + c;
       fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{:.17g},{:.17g}\n", run, k, name,
-                     sites[i], component_name(c), e.bias[row],
-                     std::sqrt(e.covariance(row, row)));
+                     sites[i], component_name(c), e.bias[row], std::sqrt(e.covariance(row, row)));
     }
   }
 }
@@ -75,9 +74,9 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
     for (auto& g : generators) {
       for (const Plot& p : g.step(k)) {
         if (opt.dump) {
-          fmt::format_to(std::back_inserter(block.plots_csv), "{},{},{},{},{},{:.17g},{:.17g},{:.17g}\n",
-                         run, p.site_id, p.target_id, k, p.stamp_ns, p.range_m, p.azimuth_rad,
-                         p.elevation_rad);
+          fmt::format_to(std::back_inserter(block.plots_csv),
+                         "{},{},{},{},{},{:.17g},{:.17g},{:.17g}\n", run, p.site_id, p.target_id, k,
+                         p.stamp_ns, p.range_m, p.azimuth_rad, p.elevation_rad);
         }
         registrar.submit(p);
       }
@@ -97,13 +96,15 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
     // The estimate at step k is the one of the last epoch closed at or before k.
     while (next < epochs.size() && epochs[next].epoch_index <= k) {
       current[0] = epochs[next].fused;
-      for (const TargetEstimate& t : epochs[next].targets) current[index.at(t.target_id)] = t.estimate;
+      for (const TargetEstimate& t : epochs[next].targets)
+        current[index.at(t.target_id)] = t.estimate;
       ++next;
     }
     for (std::size_t i = 0; i < current.size(); ++i) {
       if (!current[i]) continue;
       record(block.stats[i], k, *current[i], truth);
-      if (opt.dump) dump_estimate(block.estimates_csv, run, k, block.stats[i].name, sites, *current[i]);
+      if (opt.dump)
+        dump_estimate(block.estimates_csv, run, k, block.stats[i].name, sites, *current[i]);
     }
   }
 }

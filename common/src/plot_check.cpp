@@ -6,16 +6,26 @@ namespace radreg {
 
 std::string_view to_string(RejectReason reason) {
   switch (reason) {
-    case RejectReason::not_finite: return "not_finite";
-    case RejectReason::range_not_positive: return "range_not_positive";
-    case RejectReason::azimuth_out_of_range: return "azimuth_out_of_range";
-    case RejectReason::elevation_out_of_range: return "elevation_out_of_range";
-    case RejectReason::unknown_site: return "unknown_site";
-    case RejectReason::duplicate_sequence: return "duplicate_sequence";
-    case RejectReason::stale_sequence: return "stale_sequence";
-    case RejectReason::time_jump: return "time_jump";
-    case RejectReason::late: return "late";
-    case RejectReason::count_: break;
+    case RejectReason::not_finite:
+      return "not_finite";
+    case RejectReason::range_not_positive:
+      return "range_not_positive";
+    case RejectReason::azimuth_out_of_range:
+      return "azimuth_out_of_range";
+    case RejectReason::elevation_out_of_range:
+      return "elevation_out_of_range";
+    case RejectReason::unknown_site:
+      return "unknown_site";
+    case RejectReason::duplicate_sequence:
+      return "duplicate_sequence";
+    case RejectReason::stale_sequence:
+      return "stale_sequence";
+    case RejectReason::time_jump:
+      return "time_jump";
+    case RejectReason::late:
+      return "late";
+    case RejectReason::count_:
+      break;
   }
   return "unknown";
 }

@@ -42,8 +42,8 @@ std::uint64_t RegistrarCounters::rejected_total() const {
 }
 
 void validate(const RegistrarConfig& c) {
-  require(c.workers >= 0 && c.workers <= 256, "workers must be in [0, 256], got " +
-                                                  std::to_string(c.workers));
+  require(c.workers >= 0 && c.workers <= 256,
+          "workers must be in [0, 256], got " + std::to_string(c.workers));
   require(c.epoch_ns > 0, "epoch must be positive");
   require(c.pairing_tolerance_ns >= 0 && c.pairing_tolerance_ns < c.epoch_ns,
           "pairing tolerance must be in [0, epoch)");
@@ -107,8 +107,11 @@ class Registrar::WorkerPool {
           shard.close_epoch(*task.command, *task.result);
           task.done->count_down();
           break;
-        case Task::Kind::barrier: task.done->count_down(); break;
-        case Task::Kind::stop: return;
+        case Task::Kind::barrier:
+          task.done->count_down();
+          break;
+        case Task::Kind::stop:
+          return;
       }
     }
   }
@@ -209,9 +212,8 @@ std::optional<RejectReason> Registrar::submit(const Plot& plot) {
     return reject(plot.sequence == clock.last_sequence ? RejectReason::duplicate_sequence
                                                        : RejectReason::stale_sequence);
   }
-  if (newest_stamp_ns_ &&
-      std::abs(static_cast<double>(plot.stamp_ns - *newest_stamp_ns_)) >
-          static_cast<double>(config_.max_time_jump_ns)) {
+  if (newest_stamp_ns_ && std::abs(static_cast<double>(plot.stamp_ns - *newest_stamp_ns_)) >
+                              static_cast<double>(config_.max_time_jump_ns)) {
     return reject(RejectReason::time_jump);
   }
   const std::int64_t epoch = epoch_of(plot.stamp_ns);
@@ -336,8 +338,10 @@ void Registrar::close_epoch(std::int64_t epoch) {
   }
   if (fusion_order_.size() != known) {
     const auto by_id = [](const auto& a, const auto& b) { return a.first < b.first; };
-    std::sort(fusion_order_.begin() + static_cast<std::ptrdiff_t>(known), fusion_order_.end(), by_id);
-    std::inplace_merge(fusion_order_.begin(), fusion_order_.begin() + static_cast<std::ptrdiff_t>(known),
+    std::sort(fusion_order_.begin() + static_cast<std::ptrdiff_t>(known), fusion_order_.end(),
+              by_id);
+    std::inplace_merge(fusion_order_.begin(),
+                       fusion_order_.begin() + static_cast<std::ptrdiff_t>(known),
                        fusion_order_.end(), by_id);
   }
   ++counters_.epochs_closed;
@@ -347,8 +351,8 @@ void Registrar::close_epoch(std::int64_t epoch) {
   // Eq. 10-11 in target order. relinearized counts the prior once (DESIGN §4); paper sums
   // every target's P_i^-1, its prior included, as printed.
   const int n = prior_.mean.size();
-  Information total = config_.estimator == EstimatorKind::relinearized ? prior_information_
-                                                                      : Information(n);
+  Information total =
+      config_.estimator == EstimatorKind::relinearized ? prior_information_ : Information(n);
   for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(total);
 
   EpochEstimate out;
@@ -359,8 +363,9 @@ void Registrar::close_epoch(std::int64_t epoch) {
   out.targets_used = fusion_order_.size();
   out.pairs_used = counters_.pairs;
   out.pairs_in_epoch = pairs;
-  std::sort(updated.begin(), updated.end(),
-            [](const TargetEstimate& a, const TargetEstimate& b) { return a.target_id < b.target_id; });
+  std::sort(updated.begin(), updated.end(), [](const TargetEstimate& a, const TargetEstimate& b) {
+    return a.target_id < b.target_id;
+  });
   out.targets = std::move(updated);
   if (config_.estimator == EstimatorKind::relinearized) linearization_ = out.fused.bias;
   latest_ = out;

@@ -60,7 +60,8 @@ Trajectory parse_trajectory(const YamlField& f, const Scenario& sc) {
     t.kind = Trajectory::Kind::linear;
     const YamlField frame = f["frame"];
     t.frame_site = sc.site_index(frame.text());
-    if (t.frame_site < 0) frame.fail("value \"" + frame.text() + "\" names no site of this scenario");
+    if (t.frame_site < 0)
+      frame.fail("value \"" + frame.text() + "\" names no site of this scenario");
     t.p0_m = vector3(f["p0_m"]);
     t.velocity_mps = vector3(f["velocity_mps"]);
     return t;
@@ -151,8 +152,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
 }
 
 Scenario parse_scenario_field(const YamlField& root) {
-  root.only_keys({"version", "name", "description", "sites", "targets", "sampling", "filter",
-                  "runs", "seed"});
+  root.only_keys(
+      {"version", "name", "description", "sites", "targets", "sampling", "filter", "runs", "seed"});
   root["version"].integer_in(1, 1);
   Scenario sc;
   sc.source = root.file();
@@ -226,15 +227,13 @@ std::uint64_t run_seed(std::uint64_t seed, int run, int site_index) {
                   static_cast<std::uint64_t>(site_index));
 }
 
-PlotGenerator::PlotGenerator(const Scenario& scenario, std::uint64_t seed, int run,
-                             int site_index)
+PlotGenerator::PlotGenerator(const Scenario& scenario, std::uint64_t seed, int run, int site_index)
     : scenario_(scenario),
       site_index_(site_index),
-      frame_(Geodetic{scenario.sites[static_cast<std::size_t>(site_index)].descriptor.lat_deg *
-                          kDegToRad,
-                      scenario.sites[static_cast<std::size_t>(site_index)].descriptor.lon_deg *
-                          kDegToRad,
-                      scenario.sites[static_cast<std::size_t>(site_index)].descriptor.height_m}),
+      frame_(Geodetic{
+          scenario.sites[static_cast<std::size_t>(site_index)].descriptor.lat_deg * kDegToRad,
+          scenario.sites[static_cast<std::size_t>(site_index)].descriptor.lon_deg * kDegToRad,
+          scenario.sites[static_cast<std::size_t>(site_index)].descriptor.height_m}),
       noise_(run_seed(seed, run, site_index)) {}
 
 std::vector<Plot> PlotGenerator::step(int k) {
@@ -253,8 +252,8 @@ std::vector<Plot> PlotGenerator::step(int k) {
     p.sequence = ++sequence_;
     // measured = true + bias + noise (DESIGN §4)
     p.range_m = truth[0] + site.true_bias.range_m + d.sigma_range_m * noise_.normal();
-    p.azimuth_rad = wrap_two_pi(truth[1] + site.true_bias.azimuth_rad +
-                                d.sigma_azimuth_rad * noise_.normal());
+    p.azimuth_rad =
+        wrap_two_pi(truth[1] + site.true_bias.azimuth_rad + d.sigma_azimuth_rad * noise_.normal());
     p.elevation_rad =
         truth[2] + site.true_bias.elevation_rad + d.sigma_elevation_rad * noise_.normal();
     plots.push_back(p);

@@ -35,9 +35,11 @@ void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
   for (auto& [id, state] : with_pending_) {
     const bool is_new = state->filter.pairs_applied() == 0;
     pair_target(id, *state, command, result);
-    if (is_new && state->filter.pairs_applied() > 0) result.new_targets.emplace_back(id, &state->filter);
+    if (is_new && state->filter.pairs_applied() > 0)
+      result.new_targets.emplace_back(id, &state->filter);
     if (state->pairs_in_epoch > 0 && command.per_target_estimates) {
-      result.updated.push_back({id, state->filter.estimate(*prior_), state->filter.pairs_applied()});
+      result.updated.push_back(
+          {id, state->filter.estimate(*prior_), state->filter.pairs_applied()});
     }
     if (!state->pending.empty()) with_pending_[kept++] = {id, state};
   }
@@ -60,8 +62,9 @@ void Shard::pair_target(TargetId /*id*/, TargetState& state, const EpochCommand&
     const std::int64_t limit = pending[anchor].stamp_ns + command.pairing_tolerance_ns;
     for (std::size_t j = anchor + 1; j < pending.size() && pending[j].stamp_ns <= limit; ++j) {
       if (used[j]) continue;
-      const bool site_taken = std::any_of(group_index_.begin(), group_index_.end(),
-                                          [&](std::size_t g) { return pending[g].slot == pending[j].slot; });
+      const bool site_taken =
+          std::any_of(group_index_.begin(), group_index_.end(),
+                      [&](std::size_t g) { return pending[g].slot == pending[j].slot; });
       if (!site_taken) group_index_.push_back(j);
     }
     for (std::size_t g : group_index_) used[g] = true;
@@ -112,7 +115,7 @@ void Shard::resize_filters() {
 const TargetFilter* Shard::filter(TargetId target) const {
   auto it = targets_.find(target);
   return it == targets_.end() || it->second.filter.pairs_applied() == 0 ? nullptr
-                                                                         : &it->second.filter;
+                                                                        : &it->second.filter;
 }
 
 }  // namespace radreg

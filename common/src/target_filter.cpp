@@ -62,8 +62,7 @@ void TargetFilter::resize(const Prior& prior) {
   covariance_.conservativeResize(n, n);
   covariance_.rightCols(n - old).setZero();
   covariance_.bottomRows(n - old).setZero();
-  covariance_.bottomRightCorner(n - old, n - old) =
-      prior.variance.tail(n - old).asDiagonal();
+  covariance_.bottomRightCorner(n - old, n - old) = prior.variance.tail(n - old).asDiagonal();
 }
 
 }  // namespace radreg

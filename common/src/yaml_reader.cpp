@@ -32,8 +32,8 @@ YamlField::YamlField(YAML::Node node, std::string file, std::string path, int li
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), line_(line) {}
 
 void YamlField::fail(const std::string& why) const {
-  throw ConfigError(file_ + ":" + std::to_string(line_) + ": " + (path_.empty() ? "<root>" : path_) +
-                    ": " + why);
+  throw ConfigError(file_ + ":" + std::to_string(line_) + ": " +
+                    (path_.empty() ? "<root>" : path_) + ": " + why);
 }
 
 std::string YamlField::raw() const {
@@ -133,7 +133,8 @@ long long YamlField::integer_in(long long lo, long long hi) const {
 }
 
 std::string YamlField::text() const {
-  if (!node_.IsScalar() || node_.Scalar().empty()) fail("expected a non-empty string, got " + raw());
+  if (!node_.IsScalar() || node_.Scalar().empty())
+    fail("expected a non-empty string, got " + raw());
   return node_.Scalar();
 }
 

@@ -43,8 +43,8 @@ class Progress {
     const double eta = done > 0 ? elapsed * (total_ - done) / done : 0.0;
     const int width = 30;
     const int filled = done * width / total_;
-    std::fprintf(stderr, "%s[%s%s] %d/%d runs  %.1f s elapsed, %.1f s left%s",
-                 tty_ ? "\r" : "", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+    std::fprintf(stderr, "%s[%s%s] %d/%d runs  %.1f s elapsed, %.1f s left%s", tty_ ? "\r" : "",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
                  std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), done, total_,
                  elapsed, eta, tty_ ? (done == total_ ? "\n" : "") : "\n");
     std::fflush(stderr);
@@ -64,8 +64,9 @@ class Progress {
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   using namespace radreg;
-  CLI::App cli{"radreg-sim: Monte Carlo of a radar-network bias registration scenario, run through "
-               "the radreg engine. Writes summary.json, rmse.csv and PNG figures to --out."};
+  CLI::App cli{
+      "radreg-sim: Monte Carlo of a radar-network bias registration scenario, run through "
+      "the radreg engine. Writes summary.json, rmse.csv and PNG figures to --out."};
   std::string scenario_file;
   std::optional<int> runs;
   std::optional<std::uint64_t> seed;
@@ -76,10 +77,10 @@ int main(int argc, char** argv) {
   bool dump = false;
   bool no_figures = false;
   std::string log_level = "info";
-  auto* scenario_opt = cli.add_option("--scenario,--config", scenario_file,
-                                      "scenario YAML file (schema version 1)")
-                           ->required()
-                           ->check(CLI::ExistingFile);
+  auto* scenario_opt =
+      cli.add_option("--scenario,--config", scenario_file, "scenario YAML file (schema version 1)")
+          ->required()
+          ->check(CLI::ExistingFile);
   (void)scenario_opt;
   cli.add_option("--runs", runs, "Monte Carlo runs (default: the scenario's runs)")
       ->check(CLI::Range(1, 10000000));
@@ -140,10 +141,11 @@ int main(int argc, char** argv) {
         estimates_csv->print("{}", estimates);
       };
     }
-    spdlog::info("scenario {} ({}): {} sites, {} targets, {} steps; {} runs, seed {}, estimator {}, "
-                 "{} threads",
-                 scenario.name, scenario_file, scenario.sites.size(), scenario.targets.size(),
-                 scenario.steps, opt.runs, opt.seed, info.estimator, opt.threads);
+    spdlog::info(
+        "scenario {} ({}): {} sites, {} targets, {} steps; {} runs, seed {}, estimator {}, "
+        "{} threads",
+        scenario.name, scenario_file, scenario.sites.size(), scenario.targets.size(),
+        scenario.steps, opt.runs, opt.seed, info.estimator, opt.threads);
     Progress progress(opt.runs);
     opt.progress = [&](int done, int total) {
       (void)total;
@@ -157,7 +159,8 @@ int main(int argc, char** argv) {
     sim::write_summary_json(out / "summary.json", info, result);
     sim::write_rmse_csv(out / "rmse.csv", info, result);
     if (!no_figures) {
-      for (const auto& png : sim::draw_figures(out, info, result)) spdlog::info("figure {}", png.string());
+      for (const auto& png : sim::draw_figures(out, info, result))
+        spdlog::info("figure {}", png.string());
     }
     // The table a person reads first: the fused estimate at the last step against the bound.
     const int k = result.steps;

@@ -101,13 +101,13 @@ void write_rmse_csv(const std::filesystem::path& file, const RunInfo& info,
 }
 
 std::vector<std::filesystem::path> draw_figures(const std::filesystem::path& dir,
-                                                const RunInfo& info,
-                                                const MonteCarloResult& r) {
+                                                const RunInfo& info, const MonteCarloResult& r) {
   namespace fs = std::filesystem;
   const fs::path data_dir = dir / "figure-data";
   fs::create_directories(data_dir);
   std::vector<fs::path> pngs;
-  std::string script = "set terminal pngcairo size 1500,450 font ',10'\nset datafile missing 'nan'\n";
+  std::string script =
+      "set terminal pngcairo size 1500,450 font ',10'\nset datafile missing 'nan'\n";
   const char* labels[] = {"range bias RMSE (m)", "azimuth bias RMSE (rad)",
                           "elevation bias RMSE (rad)"};
   for (std::size_t i = 0; i < r.sites.size(); ++i) {
@@ -127,13 +127,15 @@ std::vector<std::filesystem::path> draw_figures(const std::filesystem::path& dir
     const fs::path png = dir / fmt::format("rmse_{}.png", r.sites[i]);
     pngs.push_back(png);
     const int per_component = 1 + static_cast<int>(r.estimates.size());
-    script += fmt::format("set output '{}'\nset multiplot layout 1,3 title '{} — site {} ({}, {} runs)'\n",
-                          png.string(), info.scenario, r.sites[i], info.estimator, info.runs);
+    script += fmt::format(
+        "set output '{}'\nset multiplot layout 1,3 title '{} — site {} ({}, {} runs)'\n",
+        png.string(), info.scenario, r.sites[i], info.estimator, info.runs);
     script += "set logscale y\nset grid\nset key top right\nset xlabel 'k (step)'\n";
     for (int c = 0; c < 3; ++c) {
       const int base = 2 + c * per_component;
-      script += fmt::format("set ylabel '{}'\nplot '{}' using 1:{} with lines lw 2 dt 2 lc rgb 'black' title 'CRLB'",
-                            labels[c], data.string(), base);
+      script += fmt::format(
+          "set ylabel '{}'\nplot '{}' using 1:{} with lines lw 2 dt 2 lc rgb 'black' title 'CRLB'",
+          labels[c], data.string(), base);
       for (std::size_t e = 0; e < r.estimates.size(); ++e) {
         const bool fused = e == 0;
         script += fmt::format(", '' using 1:{} with lines lw {} title '{}'", base + 1 + e,
@@ -158,7 +160,8 @@ std::vector<std::filesystem::path> draw_figures(const std::filesystem::path& dir
       "set title 'Mean NEES of the fused estimate ({}, {} runs, dim {})'\nset xlabel 'k (step)'\n"
       "set ylabel 'NEES'\nset logscale y\nset grid\n"
       "plot '{}' using 1:2 with lines lw 2 title 'fused', {} with lines dt 2 lc rgb 'black' "
-      "title '95 % band', {} with lines dt 2 lc rgb 'black' notitle, {} with lines lc rgb 'gray' title 'dim'\n",
+      "title '95 % band', {} with lines dt 2 lc rgb 'black' notitle, {} with lines lc rgb 'gray' "
+      "title 'dim'\n",
       nees_png.string(), info.estimator, info.runs, 3 * r.sites.size(), nees_data.string(),
       band.first, band.second, 3 * r.sites.size());
   const fs::path script_file = data_dir / "figures.gp";
@@ -169,8 +172,8 @@ std::vector<std::filesystem::path> draw_figures(const std::filesystem::path& dir
   const std::string command = "gnuplot '" + script_file.string() + "' 2>&1";
   const int status = std::system(command.c_str());
   if (status != 0) {
-    throw std::runtime_error("gnuplot failed (exit status " + std::to_string(status) +
-                             ") on " + script_file.string() +
+    throw std::runtime_error("gnuplot failed (exit status " + std::to_string(status) + ") on " +
+                             script_file.string() +
                              "; install gnuplot-nox (deploy/install-deps.sh) or use --no-figures");
   }
   return pngs;

@@ -34,12 +34,15 @@ void print_table(const MonteCarloResult& r, const char* estimator, int k) {
     for (int c = 0; c < 3; ++c) {
       const int col = 3 * static_cast<int>(i) + c;
       fmt::print("{:<5} {:<14} {:>12.5g} {:>12.5g} {:>9.3f}", r.sites[i], component_name(c),
-                 r.fused().rmse(k, col), r.crlb(k - 1, col), r.fused().rmse(k, col) / r.crlb(k - 1, col));
-      for (std::size_t t = 1; t < r.estimates.size(); ++t) fmt::print(" {:>12.5g}", r.estimates[t].rmse(k, col));
+                 r.fused().rmse(k, col), r.crlb(k - 1, col),
+                 r.fused().rmse(k, col) / r.crlb(k - 1, col));
+      for (std::size_t t = 1; t < r.estimates.size(); ++t)
+        fmt::print(" {:>12.5g}", r.estimates[t].rmse(k, col));
       fmt::print("\n");
     }
   }
-  fmt::print("mean NEES of the fused estimate: {:.3f} (dim {})\n", r.fused().mean_nees(k), 3 * r.sites.size());
+  fmt::print("mean NEES of the fused estimate: {:.3f} (dim {})\n", r.fused().mean_nees(k),
+             3 * r.sites.size());
 }
 
 TEST(Accuracy, RelinearizedSitsOnTheCramerRaoBoundWithAConsistentCovariance) {

@@ -1,5 +1,6 @@
 // radreg-bench-engine: the engine's hot paths. Run it on an idle machine:
-//   build/release/bin/radreg-bench-engine --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/release/bin/radreg-bench-engine --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 // pair_update/2_sites is one pair update: Z', H', R built from two plots plus one per-target
 // filter update (the default, relinearized, information form).
 
@@ -31,7 +32,8 @@ SiteDescriptor make_site(int i) {
 
 struct Network {
   explicit Network(int site_count) {
-    for (int i = 0; i < site_count; ++i) sites.push_back(std::make_unique<SiteModel>(make_site(i), i));
+    for (int i = 0; i < site_count; ++i)
+      sites.push_back(std::make_unique<SiteModel>(make_site(i), i));
     prior.mean = Eigen::VectorXd::Zero(3 * site_count);
     prior.variance = Eigen::VectorXd::Constant(3 * site_count, 1.0);
     for (int i = 0; i < site_count; ++i) prior.variance[3 * i] = 4e6;
@@ -39,7 +41,8 @@ struct Network {
   // Measurements of one random aircraft by every site.
   std::vector<Eigen::Vector3d> measure(std::mt19937_64& rng) const {
     std::uniform_real_distribution<double> lat(57.2, 58.6), lon(10.2, 12.5), h(3000, 12000);
-    const Eigen::Vector3d x = geodetic_to_ecef({lat(rng) * kDegToRad, lon(rng) * kDegToRad, h(rng)});
+    const Eigen::Vector3d x =
+        geodetic_to_ecef({lat(rng) * kDegToRad, lon(rng) * kDegToRad, h(rng)});
     std::vector<Eigen::Vector3d> m;
     for (const auto& s : sites) m.push_back(enu_to_polar(s->frame.ecef_to_enu(x)));
     return m;
@@ -54,10 +57,14 @@ void pair_update(benchmark::State& state, int site_count) {
   std::vector<std::array<SiteMeasurement, 2>> pairs;
   for (int i = 0; i < 1024; ++i) {
     const auto m = net.measure(rng);
-    const int a = i % site_count, b = (i * 7 + 1) % site_count == a ? (a + 1) % site_count
-                                                                      : (i * 7 + 1) % site_count;
-    pairs.push_back({SiteMeasurement{net.sites[static_cast<std::size_t>(std::min(a, b))].get(), m[static_cast<std::size_t>(std::min(a, b))], Eigen::Vector3d(100, 1e-3, 2e-3)},
-                     SiteMeasurement{net.sites[static_cast<std::size_t>(std::max(a, b))].get(), m[static_cast<std::size_t>(std::max(a, b))], Eigen::Vector3d(-50, 2e-3, 1e-3)}});
+    const int a = i % site_count,
+              b = (i * 7 + 1) % site_count == a ? (a + 1) % site_count : (i * 7 + 1) % site_count;
+    pairs.push_back({SiteMeasurement{net.sites[static_cast<std::size_t>(std::min(a, b))].get(),
+                                     m[static_cast<std::size_t>(std::min(a, b))],
+                                     Eigen::Vector3d(100, 1e-3, 2e-3)},
+                     SiteMeasurement{net.sites[static_cast<std::size_t>(std::max(a, b))].get(),
+                                     m[static_cast<std::size_t>(std::max(a, b))],
+                                     Eigen::Vector3d(-50, 2e-3, 1e-3)}});
   }
   TargetFilter filter(EstimatorKind::relinearized, net.prior);
   PairObservation obs;
@@ -103,7 +110,9 @@ void group_update_8_sites(benchmark::State& state) {
   for (int i = 0; i < 256; ++i) {
     const auto m = net.measure(rng);
     std::vector<SiteMeasurement> g;
-    for (int s = 0; s < 8; ++s) g.push_back({net.sites[static_cast<std::size_t>(s)].get(), m[static_cast<std::size_t>(s)], Eigen::Vector3d::Zero()});
+    for (int s = 0; s < 8; ++s)
+      g.push_back({net.sites[static_cast<std::size_t>(s)].get(), m[static_cast<std::size_t>(s)],
+                   Eigen::Vector3d::Zero()});
     groups.push_back(g);
   }
   TargetFilter filter(EstimatorKind::relinearized, net.prior);

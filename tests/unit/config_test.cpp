@@ -77,21 +77,34 @@ TEST(ScenarioConfig, GoodTextParses) {
 }
 
 TEST(ScenarioConfig, ErrorsNameFileKeyLineValueAndWhatIsAllowed) {
-  expect_error(replace(kGood, "sigma_range_m: 100\n    sigma_azimuth_deg: 0.1\n    sigma_elevation_deg: 0.1\n    bias: {range_m: 100, azimuth_rad: 0.001, elevation_rad: 0.002}\n  - id: B",
-                       "sigma_range_m: -4\n    sigma_azimuth_deg: 0.1\n    sigma_elevation_deg: 0.1\n    bias: {range_m: 100, azimuth_rad: 0.001, elevation_rad: 0.002}\n  - id: B"),
-               {"bad.yaml:8:", "sites[0].sigma_range_m", "\"-4\"", "positive"});
+  expect_error(
+      replace(kGood,
+              "sigma_range_m: 100\n    sigma_azimuth_deg: 0.1\n    sigma_elevation_deg: 0.1\n    "
+              "bias: {range_m: 100, azimuth_rad: 0.001, elevation_rad: 0.002}\n  - id: B",
+              "sigma_range_m: -4\n    sigma_azimuth_deg: 0.1\n    sigma_elevation_deg: 0.1\n    "
+              "bias: {range_m: 100, azimuth_rad: 0.001, elevation_rad: 0.002}\n  - id: B"),
+      {"bad.yaml:8:", "sites[0].sigma_range_m", "\"-4\"", "positive"});
   expect_error(replace(kGood, "lat_deg: 61", "lat_deg: 91"),
                {"bad.yaml:13:", "sites[1].lat_deg", "\"91\"", "-90 to 90"});
-  expect_error(replace(kGood, "frame: A", "frame: Q"), {"targets[0].trajectory.frame", "\"Q\"", "names no site"});
-  expect_error(replace(kGood, "steps: 10", "stepz: 10"), {"sampling.stepz", "unknown key", "allowed here"});
-  expect_error(replace(kGood, "version: 1", "version: 2"), {"bad.yaml:1:", "version", "\"2\"", "1 to 1"});
-  expect_error(replace(kGood, "type: linear", "type: spiral"), {"trajectory.type", "\"spiral\"", "linear, waypoints"});
-  expect_error(replace(kGood, "period_s: 1", "period_s: fast"), {"sampling.period_s", "\"fast\"", "not a finite number"});
+  expect_error(replace(kGood, "frame: A", "frame: Q"),
+               {"targets[0].trajectory.frame", "\"Q\"", "names no site"});
+  expect_error(replace(kGood, "steps: 10", "stepz: 10"),
+               {"sampling.stepz", "unknown key", "allowed here"});
+  expect_error(replace(kGood, "version: 1", "version: 2"),
+               {"bad.yaml:1:", "version", "\"2\"", "1 to 1"});
+  expect_error(replace(kGood, "type: linear", "type: spiral"),
+               {"trajectory.type", "\"spiral\"", "linear, waypoints"});
+  expect_error(replace(kGood, "period_s: 1", "period_s: fast"),
+               {"sampling.period_s", "\"fast\"", "not a finite number"});
   expect_error(replace(kGood, "  - id: B", "  - id: A"), {"sites[1].id", "duplicate site id"});
-  expect_error(replace(kGood, "p0_m: [1000, 2000, 3000]", "p0_m: [1000, 2000]"), {"p0_m", "3 numbers"});
-  expect_error(replace(kGood, "sampling:\n  period_s: 1\n  steps: 10\n", ""), {"missing required key 'sampling'"});
-  expect_error(std::string(kGood) + "filter: {estimator: ekf}\n", {"filter.estimator", "\"ekf\"", "paper, relinearized"});
-  expect_error(std::string(kGood) + "filter: {pairing_tolerance_s: 0.7}\n", {"filter.pairing_tolerance_s", "half"});
+  expect_error(replace(kGood, "p0_m: [1000, 2000, 3000]", "p0_m: [1000, 2000]"),
+               {"p0_m", "3 numbers"});
+  expect_error(replace(kGood, "sampling:\n  period_s: 1\n  steps: 10\n", ""),
+               {"missing required key 'sampling'"});
+  expect_error(std::string(kGood) + "filter: {estimator: ekf}\n",
+               {"filter.estimator", "\"ekf\"", "paper, relinearized"});
+  expect_error(std::string(kGood) + "filter: {pairing_tolerance_s: 0.7}\n",
+               {"filter.pairing_tolerance_s", "half"});
   expect_error("version: 1\nsites: [\n", {"bad.yaml:", "not valid YAML"});
 }
 

@@ -1,8 +1,8 @@
 #include "radreg/geodesy.hpp"
 
+#include <gtest/gtest.h>
 #include <Eigen/LU>
 #include <GeographicLib/LocalCartesian.hpp>
-#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -14,14 +14,13 @@ namespace {
 struct Place {
   double lat_deg, lon_deg, height_m;
 };
-const Place kPlaces[] = {{68.92, -137.25, 50.93},  {70.17, -124.72, 218.9}, {0.0, 0.0, 0.0},
-                         {-33.9, 151.2, 40.0},     {89.9, 10.0, 1000.0},    {-60.0, -179.9, -20.0},
+const Place kPlaces[] = {{68.92, -137.25, 50.93}, {70.17, -124.72, 218.9}, {0.0, 0.0, 0.0},
+                         {-33.9, 151.2, 40.0},    {89.9, 10.0, 1000.0},    {-60.0, -179.9, -20.0},
                          {45.0, 90.0, 8000.0}};
 
 TEST(Geodesy, EnuToEcefMatchesGeographicLibLocalCartesianWithinOneMillimetre) {
-  const Eigen::Vector3d offsets[] = {{10000, -15000, 3500}, {-250000, 400000, -30000},
-                                     {0, 0, 0},             {1, 2, 3},
-                                     {500000, 0, 12000}};
+  const Eigen::Vector3d offsets[] = {
+      {10000, -15000, 3500}, {-250000, 400000, -30000}, {0, 0, 0}, {1, 2, 3}, {500000, 0, 12000}};
   for (const Place& p : kPlaces) {
     const SiteFrame frame(Geodetic{p.lat_deg * kDegToRad, p.lon_deg * kDegToRad, p.height_m});
     const GeographicLib::LocalCartesian reference(p.lat_deg, p.lon_deg, p.height_m);
@@ -68,8 +67,8 @@ TEST(Geodesy, RotationIsOrthonormalWithUpAlongTheNormal) {
     EXPECT_LT((t.transpose() * t - Eigen::Matrix3d::Identity()).norm(), 1e-14);
     EXPECT_NEAR(t.determinant(), 1.0, 1e-14);
     // Up is the ellipsoid normal: a point 1 km above lies 1 km along the third column.
-    const Eigen::Vector3d up = geodetic_to_ecef({g.lat_rad, g.lon_rad, g.height_m + 1000.0}) -
-                               geodetic_to_ecef(g);
+    const Eigen::Vector3d up =
+        geodetic_to_ecef({g.lat_rad, g.lon_rad, g.height_m + 1000.0}) - geodetic_to_ecef(g);
     EXPECT_LT((up - 1000.0 * t.col(2)).norm(), 1e-6);
   }
 }

@@ -26,8 +26,9 @@ SiteDescriptor site(const char* id, double lat, double lon, double h) {
 }
 
 TEST(Observation, JacobianMatchesNumericDerivative) {
-  for (const Eigen::Vector3d& m : {Eigen::Vector3d(50000, 0.4, 0.1), Eigen::Vector3d(480000, 4.2, -0.3),
-                                   Eigen::Vector3d(1200, 2.9, 1.2)}) {
+  for (const Eigen::Vector3d& m :
+       {Eigen::Vector3d(50000, 0.4, 0.1), Eigen::Vector3d(480000, 4.2, -0.3),
+        Eigen::Vector3d(1200, 2.9, 1.2)}) {
     const Eigen::Matrix3d h = polar_bias_jacobian(m);
     Eigen::Matrix3d numeric;
     const double steps[] = {1e-3, 1e-8, 1e-8};
@@ -66,7 +67,8 @@ class ThreeSites : public ::testing::Test {
 TEST_F(ThreeSites, NoiseFreeDifferencesAreDesignTimesBiasWhenLinearisedAtTheTruth) {
   // Linearised at the true bias, the corrected measurements are the true ones and d = H' beta.
   std::vector<SiteMeasurement> m;
-  for (int i = 0; i < 3; ++i) m.push_back({sites_[i].get(), measured(i, true), bias_.segment<3>(3 * i)});
+  for (int i = 0; i < 3; ++i)
+    m.push_back({sites_[i].get(), measured(i, true), bias_.segment<3>(3 * i)});
   GroupObservation obs;
   build_co_observation<Eigen::Dynamic>(m, obs);
   ASSERT_EQ(obs.design.rows(), 6);
@@ -77,7 +79,8 @@ TEST_F(ThreeSites, NoiseFreeDifferencesAreDesignTimesBiasWhenLinearisedAtTheTrut
 
 TEST_F(ThreeSites, StackedCovarianceIsTheDesignTimesSiteNoise) {
   std::vector<SiteMeasurement> m;
-  for (int i = 0; i < 3; ++i) m.push_back({sites_[i].get(), measured(i, false), Eigen::Vector3d::Zero()});
+  for (int i = 0; i < 3; ++i)
+    m.push_back({sites_[i].get(), measured(i, false), Eigen::Vector3d::Zero()});
   GroupObservation obs;
   build_co_observation<Eigen::Dynamic>(m, obs);
   // Noise enters exactly as the bias does, so R = H' Sigma H'^T with Sigma block-diagonal.

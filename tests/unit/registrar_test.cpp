@@ -145,7 +145,9 @@ TEST_P(RegistrarOnPaper, BadPlotsAreCountedByReasonAndChangeNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Estimators, RegistrarOnPaper,
                          ::testing::Values(EstimatorKind::relinearized, EstimatorKind::paper),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+                         [](const auto& param_info) {
+                           return std::string(to_string(param_info.param));
+                         });
 
 class RegistrarBasics : public ::testing::Test {
  protected:
@@ -256,7 +258,8 @@ TEST_F(RegistrarBasics, ASiteRegisteredLaterGrowsTheBiasVector) {
   EXPECT_EQ(out.back().fused.bias.size(), 9);
   EXPECT_EQ(out.back().sites, (std::vector<SiteId>{"A", "B", "C"}));
   // C has no plots: its bias stays at the prior.
-  EXPECT_DOUBLE_EQ(out.back().fused.covariance(6, 6), cfg_.prior_sd.range_m * cfg_.prior_sd.range_m);
+  EXPECT_DOUBLE_EQ(out.back().fused.covariance(6, 6),
+                   cfg_.prior_sd.range_m * cfg_.prior_sd.range_m);
 }
 
 TEST(RegistrarThreeSites, GroupsOfThreeAreOneCoObservation) {

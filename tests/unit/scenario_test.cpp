@@ -38,7 +38,8 @@ TEST(Scenario, PlotsAreTruthPlusBiasPlusNoiseAndReproducible) {
   PlotGenerator g(sc, 1, 0, 1);
   for (int k = 1; k <= steps; ++k) {
     const auto plots = g.step(k);
-    const Eigen::Vector3d truth = enu_to_polar(b.ecef_to_enu(*sc.target_position(sc.targets[0], k)));
+    const Eigen::Vector3d truth =
+        enu_to_polar(b.ecef_to_enu(*sc.target_position(sc.targets[0], k)));
     sum += Eigen::Vector3d(plots[0].range_m, plots[0].azimuth_rad, plots[0].elevation_rad) - truth;
   }
   const Eigen::Vector3d mean = sum / steps;

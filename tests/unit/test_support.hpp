@@ -15,7 +15,8 @@ inline std::string scenario_path(const std::string& name) {
 // Every plot of one Monte Carlo run, in the order the sites publish them step by step.
 inline std::vector<Plot> run_plots(const Scenario& sc, int run, int steps = -1) {
   std::vector<PlotGenerator> gens;
-  for (std::size_t i = 0; i < sc.sites.size(); ++i) gens.emplace_back(sc, sc.seed, run, static_cast<int>(i));
+  for (std::size_t i = 0; i < sc.sites.size(); ++i)
+    gens.emplace_back(sc, sc.seed, run, static_cast<int>(i));
   std::vector<Plot> plots;
   const int last = steps < 0 ? sc.steps : steps;
   for (int k = 1; k <= last; ++k) {

@@ -15,8 +15,8 @@ struct Information {
   Eigen::MatrixXd matrix;  // sum G^T R^-1 G  (3N x 3N)
   Eigen::VectorXd vector;  // sum G^T R^-1 d  (3N)
 
-  explicit Information(int dim = 0) : matrix(Eigen::MatrixXd::Zero(dim, dim)),
-                                      vector(Eigen::VectorXd::Zero(dim)) {}
+  explicit Information(int dim = 0)
+      : matrix(Eigen::MatrixXd::Zero(dim, dim)), vector(Eigen::VectorXd::Zero(dim)) {}
   int dim() const { return static_cast<int>(vector.size()); }
   // Grows to dim, zero in the new rows and columns (a newly registered site).
   void resize(int dim);
@@ -52,8 +52,8 @@ void add_co_observation(const CoObservation<K>& obs, Information& info) {
 
 // The Gaussian prior beta ~ N(beta0, P0) with P0 diagonal, in information form.
 struct Prior {
-  Eigen::VectorXd mean;      // beta0
-  Eigen::VectorXd variance;  // diag(P0)
+  Eigen::VectorXd mean;             // beta0
+  Eigen::VectorXd variance;         // diag(P0)
   Information information() const;  // P0^-1, P0^-1 beta0
   Eigen::MatrixXd covariance() const { return variance.asDiagonal(); }
 };

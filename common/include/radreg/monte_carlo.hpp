@@ -7,8 +7,8 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
-#include <stdexcept>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,7 +32,7 @@ struct MonteCarloOptions {
 };
 
 struct EstimateStatistics {
-  std::string name;              // "fused" or "target/<id>"
+  std::string name;               // "fused" or "target/<id>"
   Eigen::MatrixXd squared_error;  // steps x 3N: sum over runs of (estimate - truth)^2
   Eigen::VectorXd nees_sum;       // steps
   Eigen::VectorXd count;          // steps: runs that had this estimate at that step

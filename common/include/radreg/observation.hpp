@@ -21,8 +21,8 @@ namespace radreg {
 
 struct SiteMeasurement {
   const SiteModel* site = nullptr;
-  Eigen::Vector3d polar;       // measured (range_m, azimuth_rad, elevation_rad)
-  Eigen::Vector3d lin_bias;    // the bias the model is linearised at (zero for the paper)
+  Eigen::Vector3d polar;     // measured (range_m, azimuth_rad, elevation_rad)
+  Eigen::Vector3d lin_bias;  // the bias the model is linearised at (zero for the paper)
 };
 
 // K sites known at compile time (K = 2 is the hot path), or Eigen::Dynamic.
@@ -30,12 +30,13 @@ template <int K>
 struct CoObservation {
   static constexpr int kRows = K == Eigen::Dynamic ? Eigen::Dynamic : 3 * (K - 1);
   static constexpr int kCols = K == Eigen::Dynamic ? Eigen::Dynamic : 3 * K;
-  using Sites = std::conditional_t<K == Eigen::Dynamic, std::vector<int>, std::array<int, (K > 0 ? K : 1)>>;
+  using Sites =
+      std::conditional_t<K == Eigen::Dynamic, std::vector<int>, std::array<int, (K > 0 ? K : 1)>>;
 
-  Sites slots{};                                      // beta slot of each site, reference first
-  Eigen::Matrix<double, kRows, kCols> design;         // H' on the involved sites' columns
-  Eigen::Matrix<double, kRows, kRows> noise_cov;      // R = H' Sigma H'^T
-  Eigen::Matrix<double, kRows, 1> pseudo_measurement; // d, such that d = H' beta + noise
+  Sites slots{};                                       // beta slot of each site, reference first
+  Eigen::Matrix<double, kRows, kCols> design;          // H' on the involved sites' columns
+  Eigen::Matrix<double, kRows, kRows> noise_cov;       // R = H' Sigma H'^T
+  Eigen::Matrix<double, kRows, 1> pseudo_measurement;  // d, such that d = H' beta + noise
 
   int site_count() const { return static_cast<int>(slots.size()); }
 };

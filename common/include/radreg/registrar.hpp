@@ -40,8 +40,8 @@ struct RegistrarConfig {
   std::int64_t allowed_lateness_ns = 0;
   std::int64_t site_timeout_ns = 30'000'000'000;  // a silent site stops holding the watermark
   std::int64_t max_time_jump_ns = 3'600'000'000'000;
-  SiteBias prior_mean{};                          // beta0, the same for every site
-  SiteBias prior_sd{2000.0, 0.02, 0.03};          // sqrt(diag(P0)) per site
+  SiteBias prior_mean{};                  // beta0, the same for every site
+  SiteBias prior_sd{2000.0, 0.02, 0.03};  // sqrt(diag(P0)) per site
   bool per_target_estimates = true;
 };
 
@@ -50,11 +50,11 @@ void validate(const RegistrarConfig& config);
 
 struct EpochEstimate {
   std::int64_t epoch_index = 0;
-  std::int64_t stamp_ns = 0;   // end of the epoch
-  std::vector<SiteId> sites;   // slot order: bias rows [3i, 3i+3) belong to sites[i]
+  std::int64_t stamp_ns = 0;  // end of the epoch
+  std::vector<SiteId> sites;  // slot order: bias rows [3i, 3i+3) belong to sites[i]
   Estimate fused;
   std::size_t targets_used = 0;
-  std::uint64_t pairs_used = 0;      // since start
+  std::uint64_t pairs_used = 0;  // since start
   std::uint64_t pairs_in_epoch = 0;
   std::vector<TargetEstimate> targets;  // targets with new pairs in this epoch, by id
 };
@@ -131,7 +131,7 @@ class Registrar {
   std::vector<std::vector<std::pair<TargetId, PendingPlot>>> outbox_;
   void send_outbox(std::size_t shard);
   std::map<std::int64_t, std::uint64_t> open_epochs_;  // epoch -> plots queued in it
-  std::optional<std::int64_t> next_epoch_;  // lowest epoch not yet closed
+  std::optional<std::int64_t> next_epoch_;             // lowest epoch not yet closed
   std::optional<std::int64_t> newest_stamp_ns_;
   std::optional<std::int64_t> first_stamp_ns_;
   Eigen::VectorXd linearization_;

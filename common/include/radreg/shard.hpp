@@ -4,9 +4,9 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <utility>
-#include <memory>
 #include <vector>
 
 #include "radreg/information.hpp"
@@ -38,16 +38,16 @@ struct TargetEstimate {
 
 // What closing one epoch did in one shard.
 struct ShardEpochResult {
-  std::uint64_t pairs = 0;             // co-observations applied
-  std::uint64_t unpaired_plots = 0;    // plots no other site saw within the tolerance
+  std::uint64_t pairs = 0;           // co-observations applied
+  std::uint64_t unpaired_plots = 0;  // plots no other site saw within the tolerance
   // Targets whose first co-observation came in this epoch, by id; the filter lives as long as
   // the shard.
   std::vector<std::pair<TargetId, const TargetFilter*>> new_targets;
-  std::vector<TargetEstimate> updated; // per-target estimates of targets with new pairs
+  std::vector<TargetEstimate> updated;  // per-target estimates of targets with new pairs
 };
 
 struct EpochCommand {
-  std::int64_t epoch_end_ns = 0;        // plots stamped before this are anchors
+  std::int64_t epoch_end_ns = 0;  // plots stamped before this are anchors
   std::int64_t pairing_tolerance_ns = 0;
   const Eigen::VectorXd* linearization = nullptr;  // per-site bias for relinearized
   bool per_target_estimates = false;

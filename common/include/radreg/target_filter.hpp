@@ -73,8 +73,8 @@ void TargetFilter::kalman_update(const CoObservation<K>& obs) {
   Eigen::Matrix<double, kRows, 1> predicted = Eigen::Matrix<double, kRows, 1>::Zero(rows);
   for (int a = 0; a < k; ++a) {
     const int ra = 3 * obs.slots[a];
-    pht.noalias() += covariance_.middleCols<3>(ra) *
-                     obs.design.template middleCols<3>(3 * a).transpose();
+    pht.noalias() +=
+        covariance_.middleCols<3>(ra) * obs.design.template middleCols<3>(3 * a).transpose();
     predicted.noalias() += obs.design.template middleCols<3>(3 * a) * bias_.segment<3>(ra);
   }
   Eigen::Matrix<double, kRows, kRows> innovation_cov = obs.noise_cov;

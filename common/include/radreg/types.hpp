@@ -15,7 +15,7 @@ using TargetId = std::uint64_t;
 struct Plot {
   SiteId site_id;
   TargetId target_id = 0;
-  std::int64_t stamp_ns = 0;  // measurement time, ns since the UTC epoch
+  std::int64_t stamp_ns = 0;   // measurement time, ns since the UTC epoch
   std::uint64_t sequence = 0;  // per-site, strictly increasing
   double range_m = 0.0;
   double azimuth_rad = 0.0;

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# THE test command: installs what is missing, builds, runs every ctest label, then the unit
+# tests again under ASan+UBSan. Non-zero on any failure.
+#   tests/run.sh            everything
+#   LABELS=unit tests/run.sh   only the labels given (a ctest -L regex), still with the asan pass
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+top=$(cd "$here/.." && pwd)
+cd "$top"
+
+start=$(date +%s)
+step() { printf '\n==> %s (%ss)\n' "$*" "$(( $(date +%s) - start ))"; }
+
+step "dependencies"
+bash deploy/install-deps.sh
+
+jobs=$(nproc)
+step "configure + build: release"
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$jobs"
+
+step "tests: release (labels: ${LABELS:-all})"
+if [ -n "${LABELS:-}" ]; then
+  ctest --preset release -L "$LABELS"
+else
+  ctest --preset release
+fi
+
+step "configure + build: asan (ASan + UBSan)"
+cmake --preset asan >/dev/null
+cmake --build --preset asan -j "$jobs" --target radreg-unit-tests
+
+step "tests: asan, label unit"
+ctest --preset asan
+
+step "all tests passed"
