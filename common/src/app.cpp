@@ -13,7 +13,7 @@ extern "C" void on_stop_signal(int) { g_stop.store(true); }
 }  // namespace
 
 void add_common_options(CLI::App& app, std::string& log_level) {
-  app.set_version_flag("--version", std::string("radreg ") + kVersion);
+  app.set_version_flag("--version", std::string("radreg ") + radreg::kVersion);
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();

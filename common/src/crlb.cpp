@@ -5,7 +5,7 @@
 
 #include "radreg/information.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 Eigen::MatrixXd crlb_sd(const Scenario& sc) {
   std::vector<std::unique_ptr<SiteModel>> sites;
@@ -49,4 +49,4 @@ double nees(const Eigen::VectorXd& error, const Eigen::MatrixXd& covariance) {
   return error.dot(covariance.llt().solve(error));
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

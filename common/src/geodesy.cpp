@@ -5,7 +5,7 @@
 
 #include "radreg/types.hpp"
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 constexpr double kRadToDeg = 180.0 / kPi;
 }
@@ -84,4 +84,4 @@ double wrap_two_pi(double angle_rad) {
   return a;
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

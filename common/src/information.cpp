@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace radreg {
+namespace radreg::core {
 
 void Information::resize(int dim) {
   const int old = this->dim();
@@ -45,4 +45,4 @@ Estimate solve_information(const Information& total) {
   return e;
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

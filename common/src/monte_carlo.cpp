@@ -10,7 +10,7 @@
 
 #include "radreg/crlb.hpp"
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 constexpr int kRunsPerBlock = 10;
@@ -180,4 +180,4 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
   return result;
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

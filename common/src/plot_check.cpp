@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace radreg {
+namespace radreg::core {
 
 std::string_view to_string(RejectReason reason) {
   switch (reason) {
@@ -41,4 +41,4 @@ std::optional<RejectReason> check_plot_values(const Plot& plot) {
   return std::nullopt;
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

@@ -10,7 +10,7 @@
 #include <string>
 #include <thread>
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {
@@ -391,4 +391,4 @@ std::vector<std::size_t> Registrar::queue_depths() const {
   return d;
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

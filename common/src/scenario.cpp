@@ -5,7 +5,7 @@
 
 #include "radreg/yaml_reader.hpp"
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 std::uint64_t splitmix(std::uint64_t x) {
@@ -261,4 +261,4 @@ std::vector<Plot> PlotGenerator::step(int k) {
   return plots;
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace radreg {
+namespace radreg::core {
 
 Shard::Shard(EstimatorKind kind, const std::vector<std::unique_ptr<SiteModel>>* sites,
              const Prior* prior)
@@ -118,4 +118,4 @@ const TargetFilter* Shard::filter(TargetId target) const {
                                                                         : &it->second.filter;
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

@@ -1,6 +1,6 @@
 #include "radreg/site_model.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 SiteModel::SiteModel(const SiteDescriptor& d, int slot_index)
     : descriptor(d),
@@ -9,4 +9,4 @@ SiteModel::SiteModel(const SiteDescriptor& d, int slot_index)
                      d.sigma_elevation_rad * d.sigma_elevation_rad),
       slot(slot_index) {}
 
-}  // namespace radreg
+}  // namespace radreg::core

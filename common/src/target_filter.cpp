@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace radreg {
+namespace radreg::core {
 
 std::string_view to_string(EstimatorKind kind) {
   return kind == EstimatorKind::paper ? "paper" : "relinearized";
@@ -65,4 +65,4 @@ void TargetFilter::resize(const Prior& prior) {
   covariance_.bottomRightCorner(n - old, n - old) = prior.variance.tail(n - old).asDiagonal();
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

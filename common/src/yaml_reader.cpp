@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace radreg {
+namespace radreg::core {
 
 YamlField YamlField::load_file(const std::string& path) {
   std::ifstream in(path);
@@ -156,4 +156,4 @@ bool YamlField::boolean() const {
   fail("value " + raw() + " is not a boolean; allowed: true, false");
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

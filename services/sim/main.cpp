@@ -63,7 +63,9 @@ class Progress {
 
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
-  using namespace radreg;
+  using namespace radreg::core;
+  namespace app = radreg::app;
+  namespace sim = radreg::sim;
   CLI::App cli{
       "radreg-sim: Monte Carlo of a radar-network bias registration scenario, run through "
       "the radreg engine. Writes summary.json, rmse.csv and PNG figures to --out."};

@@ -9,7 +9,7 @@
 
 #include "radreg/monte_carlo.hpp"
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 std::string scenario_path(const char* name) {
@@ -95,4 +95,4 @@ TEST(Accuracy, ThreeSitesRelinearizedOnTheBound) {
 }
 
 }  // namespace
-}  // namespace radreg
+}  // namespace radreg::core

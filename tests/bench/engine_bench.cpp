@@ -15,7 +15,7 @@
 #include "radreg/registrar.hpp"
 #include "radreg/target_filter.hpp"
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 SiteDescriptor make_site(int i) {
@@ -208,6 +208,6 @@ BENCHMARK(registrar_throughput)
     ->UseRealTime();
 
 }  // namespace
-}  // namespace radreg
+}  // namespace radreg::core
 
 BENCHMARK_MAIN();

@@ -9,7 +9,7 @@
 #include "radreg/yaml_reader.hpp"
 #include "test_support.hpp"
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 const char* kGood = R"(version: 1
@@ -118,4 +118,4 @@ TEST(ScenarioConfig, MissingFileIsNamed) {
 }
 
 }  // namespace
-}  // namespace radreg
+}  // namespace radreg::core

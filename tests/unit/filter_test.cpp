@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 // Two sites of the paper and random noisy pair observations of a few targets.
@@ -141,4 +141,4 @@ TEST(Estimator, ParsesNames) {
 }
 
 }  // namespace
-}  // namespace radreg
+}  // namespace radreg::core

@@ -8,7 +8,7 @@
 
 #include "radreg/types.hpp"
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 struct Place {
@@ -97,4 +97,4 @@ TEST(Geodesy, WrapTwoPi) {
 }
 
 }  // namespace
-}  // namespace radreg
+}  // namespace radreg::core

@@ -10,7 +10,7 @@
 
 #include "radreg/information.hpp"
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 SiteDescriptor site(const char* id, double lat, double lon, double h) {
@@ -154,4 +154,4 @@ TEST_F(ThreeSites, PairFastPathEqualsTheGeneralPath) {
 }
 
 }  // namespace
-}  // namespace radreg
+}  // namespace radreg::core

@@ -9,7 +9,7 @@
 
 #include "test_support.hpp"
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 struct Outcome {
@@ -278,4 +278,4 @@ TEST(RegistrarThreeSites, GroupsOfThreeAreOneCoObservation) {
 }
 
 }  // namespace
-}  // namespace radreg
+}  // namespace radreg::core

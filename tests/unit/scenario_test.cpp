@@ -8,7 +8,7 @@
 #include "radreg/monte_carlo.hpp"
 #include "test_support.hpp"
 
-namespace radreg {
+namespace radreg::core {
 namespace {
 
 TEST(Scenario, PaperTracksAreInSiteAsEnuFrame) {
@@ -103,4 +103,4 @@ TEST(MonteCarlo, CrlbShrinksWithEveryStep) {
 }
 
 }  // namespace
-}  // namespace radreg
+}  // namespace radreg::core

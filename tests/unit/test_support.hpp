@@ -6,7 +6,7 @@
 
 #include "radreg/scenario.hpp"
 
-namespace radreg::test {
+namespace radreg::core::test {
 
 inline std::string scenario_path(const std::string& name) {
   return std::string(RADREG_SOURCE_DIR) + "/deploy/scenarios/" + name;
@@ -27,4 +27,4 @@ inline std::vector<Plot> run_plots(const Scenario& sc, int run, int steps = -1) 
   return plots;
 }
 
-}  // namespace radreg::test
+}  // namespace radreg::core::test

@@ -7,7 +7,7 @@
 
 #include "radreg/scenario.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 // Row k-1 holds the bound after step k (k = 1..steps); 3 columns per site.
 Eigen::MatrixXd crlb_sd(const Scenario& scenario);
@@ -15,4 +15,4 @@ Eigen::MatrixXd crlb_sd(const Scenario& scenario);
 // NEES = e^T P^-1 e with e = estimate - truth.
 double nees(const Eigen::VectorXd& error, const Eigen::MatrixXd& covariance);
 
-}  // namespace radreg
+}  // namespace radreg::core

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-namespace radreg {
+namespace radreg::core {
 
 struct Geodetic {
   double lat_rad = 0.0;
@@ -50,4 +50,4 @@ void polar_to_enu_with_jacobian(const Eigen::Vector3d& polar, Eigen::Vector3d& e
 // Wraps an angle to [0, 2*pi).
 double wrap_two_pi(double angle_rad);
 
-}  // namespace radreg
+}  // namespace radreg::core

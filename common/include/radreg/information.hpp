@@ -9,7 +9,7 @@
 
 #include "radreg/observation.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 struct Information {
   Eigen::MatrixXd matrix;  // sum G^T R^-1 G  (3N x 3N)
@@ -65,4 +65,4 @@ struct Estimate {
 };
 Estimate solve_information(const Information& total);
 
-}  // namespace radreg
+}  // namespace radreg::core

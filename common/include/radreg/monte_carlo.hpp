@@ -14,7 +14,7 @@
 
 #include "radreg/scenario.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 struct MonteCarloOptions {
   int runs = 100;
@@ -61,4 +61,4 @@ inline const char* component_name(int c) {
   return names[c];
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

@@ -17,7 +17,7 @@
 #include "radreg/geodesy.hpp"
 #include "radreg/site_model.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 struct SiteMeasurement {
   const SiteModel* site = nullptr;
@@ -97,4 +97,4 @@ void build_co_observation(std::span<const SiteMeasurement> measurements, CoObser
   }
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

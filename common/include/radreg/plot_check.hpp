@@ -8,7 +8,7 @@
 
 #include "radreg/types.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 enum class RejectReason : std::size_t {
   not_finite,              // NaN or infinite range, angle or stamp
@@ -31,4 +31,4 @@ std::optional<RejectReason> check_plot_values(const Plot& plot);
 
 using RejectCounts = std::array<std::uint64_t, kRejectReasonCount>;
 
-}  // namespace radreg
+}  // namespace radreg::core

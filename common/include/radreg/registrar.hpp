@@ -29,7 +29,7 @@
 #include "radreg/target_filter.hpp"
 #include "radreg/types.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 struct RegistrarConfig {
   EstimatorKind estimator = EstimatorKind::relinearized;
@@ -139,4 +139,4 @@ class Registrar {
   std::optional<EpochEstimate> latest_;
 };
 
-}  // namespace radreg
+}  // namespace radreg::core

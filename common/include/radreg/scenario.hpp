@@ -15,7 +15,7 @@
 #include "radreg/registrar.hpp"
 #include "radreg/types.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 struct ScenarioSite {
   SiteDescriptor descriptor;
@@ -102,4 +102,4 @@ class PlotGenerator {
 
 std::uint64_t run_seed(std::uint64_t seed, int run, int site_index);
 
-}  // namespace radreg
+}  // namespace radreg::core

@@ -13,7 +13,7 @@
 #include "radreg/site_model.hpp"
 #include "radreg/target_filter.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 struct PendingPlot {
   std::int64_t stamp_ns = 0;
@@ -86,4 +86,4 @@ class Shard {
   PairObservation pair_observation_;
 };
 
-}  // namespace radreg
+}  // namespace radreg::core

@@ -6,7 +6,7 @@
 #include "radreg/geodesy.hpp"
 #include "radreg/types.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 struct SiteModel {
   SiteModel(const SiteDescriptor& d, int slot);
@@ -17,4 +17,4 @@ struct SiteModel {
   int slot = 0;                    // beta rows [3*slot, 3*slot+3)
 };
 
-}  // namespace radreg
+}  // namespace radreg::core

@@ -12,7 +12,7 @@
 #include "radreg/information.hpp"
 #include "radreg/observation.hpp"
 
-namespace radreg {
+namespace radreg::core {
 
 enum class EstimatorKind { paper, relinearized };
 
@@ -90,4 +90,4 @@ void TargetFilter::kalman_update(const CoObservation<K>& obs) {
   covariance_ = 0.5 * (covariance_ + covariance_.transpose()).eval();
 }
 
-}  // namespace radreg
+}  // namespace radreg::core

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-namespace radreg {
+namespace radreg::core {
 
 using SiteId = std::string;
 // Cooperative target identity, e.g. a Mode S address.
@@ -45,4 +45,4 @@ inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kDegToRad = kPi / 180.0;
 inline constexpr double kMetresPerNauticalMile = 1852.0;
 
-}  // namespace radreg
+}  // namespace radreg::core

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace radreg {
+namespace radreg::core {
 
 class ConfigError : public std::runtime_error {
  public:
@@ -56,4 +56,4 @@ class YamlField {
   int line_ = 0;
 };
 
-}  // namespace radreg
+}  // namespace radreg::core
