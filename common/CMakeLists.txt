@@ -8,6 +8,7 @@ add_library(radreg_engine
   src/registrar.cpp
   src/scenario.cpp
   src/shard.cpp
+  src/site_gate.cpp
   src/site_model.cpp
   src/target_filter.cpp
   src/yaml_reader.cpp

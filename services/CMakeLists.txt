@@ -1,1 +1,10 @@
 add_subdirectory(sim)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+add_subdirectory(dds)
+add_subdirectory(registrar)
+add_subdirectory(site)
+add_subdirectory(monitor)

@@ -10,6 +10,7 @@ add_executable(radreg-unit-tests
   unit/observation_test.cpp
   unit/registrar_test.cpp
   unit/scenario_test.cpp
+  unit/site_gate_test.cpp
 )
 target_link_libraries(radreg-unit-tests PRIVATE radreg_engine GTest::gtest_main)
 target_compile_definitions(radreg-unit-tests PRIVATE

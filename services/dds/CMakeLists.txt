@@ -1,0 +1,25 @@
+# Type support generated from idl/ at build time.
+set(RADREG_IDL ${PROJECT_SOURCE_DIR}/idl/radreg.idl)
+set(RADREG_GEN ${CMAKE_BINARY_DIR}/generated/idl)
+set(RADREG_GEN_SOURCES ${RADREG_GEN}/radreg.cxx ${RADREG_GEN}/radregPubSubTypes.cxx)
+add_custom_command(
+  OUTPUT ${RADREG_GEN_SOURCES} ${RADREG_GEN}/radreg.h ${RADREG_GEN}/radregPubSubTypes.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${RADREG_GEN}
+  COMMAND ${FASTDDSGEN} -replace -d ${RADREG_GEN} ${RADREG_IDL}
+  DEPENDS ${RADREG_IDL}
+  COMMENT "fastddsgen idl/radreg.idl"
+  VERBATIM)
+add_library(radreg_types STATIC ${RADREG_GEN_SOURCES})
+# Generated code is not ours to fix: no warnings as errors there, and its headers are system ones.
+target_compile_options(radreg_types PRIVATE -w)
+target_include_directories(radreg_types SYSTEM PUBLIC ${RADREG_GEN})
+target_link_libraries(radreg_types PUBLIC fastrtps fastcdr)
+
+add_library(radreg_dds STATIC
+  convert.cpp
+  dds_config.cpp
+  participant.cpp
+  qos.cpp
+)
+target_include_directories(radreg_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(radreg_dds PUBLIC radreg_engine radreg_types)

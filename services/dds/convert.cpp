@@ -1,0 +1,102 @@
+#include "dds/convert.hpp"
+
+#include <cmath>
+
+namespace radreg::dds {
+namespace {
+
+std::vector<radreg::SiteBias> site_biases(const core::Estimate& e,
+                                          const std::vector<core::SiteId>& sites) {
+  std::vector<radreg::SiteBias> out;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    const int r = 3 * static_cast<int>(i);
+    radreg::SiteBias b;
+    b.site_id(sites[i]);
+    b.range_m(e.bias[r]);
+    b.azimuth_rad(e.bias[r + 1]);
+    b.elevation_rad(e.bias[r + 2]);
+    b.sd_range_m(std::sqrt(e.covariance(r, r)));
+    b.sd_azimuth_rad(std::sqrt(e.covariance(r + 1, r + 1)));
+    b.sd_elevation_rad(std::sqrt(e.covariance(r + 2, r + 2)));
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+std::vector<double> row_major(const Eigen::MatrixXd& m) {
+  std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(m.size()));
+  for (int r = 0; r < m.rows(); ++r) {
+    for (int c = 0; c < m.cols(); ++c) out.push_back(m(r, c));
+  }
+  return out;
+}
+
+}  // namespace
+
+core::Plot to_core(const radreg::Plot& p) {
+  core::Plot c;
+  c.site_id = p.site_id();
+  c.target_id = p.target_id();
+  c.stamp_ns = p.stamp_ns();
+  c.sequence = p.sequence_number();
+  c.range_m = p.range_m();
+  c.azimuth_rad = p.azimuth_rad();
+  c.elevation_rad = p.elevation_rad();
+  return c;
+}
+
+radreg::Plot to_wire(const core::Plot& c) {
+  radreg::Plot p;
+  p.site_id(c.site_id);
+  p.target_id(c.target_id);
+  p.stamp_ns(c.stamp_ns);
+  p.sequence_number(c.sequence);
+  p.range_m(c.range_m);
+  p.azimuth_rad(c.azimuth_rad);
+  p.elevation_rad(c.elevation_rad);
+  return p;
+}
+
+core::SiteDescriptor to_core(const radreg::SiteDescriptor& s) {
+  return {s.site_id(),       s.lat_deg(),           s.lon_deg(),
+          s.height_m(),      s.sigma_range_m(),     s.sigma_azimuth_rad(),
+          s.sigma_elevation_rad()};
+}
+
+radreg::SiteDescriptor to_wire(const core::SiteDescriptor& c) {
+  radreg::SiteDescriptor s;
+  s.site_id(c.site_id);
+  s.lat_deg(c.lat_deg);
+  s.lon_deg(c.lon_deg);
+  s.height_m(c.height_m);
+  s.sigma_range_m(c.sigma_range_m);
+  s.sigma_azimuth_rad(c.sigma_azimuth_rad);
+  s.sigma_elevation_rad(c.sigma_elevation_rad);
+  return s;
+}
+
+radreg::BiasEstimate to_wire(const core::EpochEstimate& e, const std::string& estimator) {
+  radreg::BiasEstimate b;
+  b.stamp_ns(e.stamp_ns);
+  b.estimator(estimator);
+  b.sites(site_biases(e.fused, e.sites));
+  b.covariance(row_major(e.fused.covariance));
+  b.targets_used(static_cast<std::uint32_t>(e.targets_used));
+  b.pairs_used(e.pairs_used);
+  b.epoch_index(e.epoch_index);
+  return b;
+}
+
+radreg::TargetBias to_wire(const core::TargetEstimate& t, const std::vector<core::SiteId>& sites,
+                           std::int64_t stamp_ns) {
+  radreg::TargetBias b;
+  b.target_id(t.target_id);
+  b.stamp_ns(stamp_ns);
+  b.sites(site_biases(t.estimate, sites));
+  b.covariance(row_major(t.estimate.covariance));
+  b.pairs_used(static_cast<std::uint32_t>(t.pairs_used));
+  return b;
+}
+
+}  // namespace radreg::dds

@@ -1,0 +1,32 @@
+#include "dds/dds_config.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace radreg::dds {
+
+std::string resolve_path(const core::YamlField& field) {
+  const std::filesystem::path p(field.text());
+  if (p.is_absolute()) return p.string();
+  return (std::filesystem::path(field.file()).parent_path() / p).lexically_normal().string();
+}
+
+DdsSettings parse_dds_settings(const core::YamlField& root) {
+  DdsSettings s;
+  if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env != nullptr && *env) {
+    s.qos_profiles = env;
+  }
+  auto dds = root.optional("dds");
+  if (!dds) return s;
+  dds->only_keys({"domain", "qos_profiles"});
+  if (auto d = dds->optional("domain")) s.domain = static_cast<int>(d->integer_in(0, 232));
+  if (auto q = dds->optional("qos_profiles")) {
+    s.qos_profiles = resolve_path(*q);
+    if (!std::filesystem::is_regular_file(s.qos_profiles)) {
+      q->fail("file \"" + s.qos_profiles + "\" does not exist");
+    }
+  }
+  return s;
+}
+
+}  // namespace radreg::dds

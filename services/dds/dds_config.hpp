@@ -1,0 +1,18 @@
+#pragma once
+// The `dds:` section every service config shares, and path resolution relative to the file.
+
+#include <string>
+
+#include "dds/participant.hpp"
+#include "radreg/yaml_reader.hpp"
+
+namespace radreg::dds {
+
+// dds: {domain: 0..232, qos_profiles: FILE (relative to the config file)}. Missing: defaults;
+// FASTRTPS_DEFAULT_PROFILES_FILE in the environment is used when qos_profiles is not set.
+DdsSettings parse_dds_settings(const core::YamlField& root);
+
+// A path from a config file, relative to that file's directory unless absolute.
+std::string resolve_path(const core::YamlField& field);
+
+}  // namespace radreg::dds

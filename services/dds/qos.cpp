@@ -1,0 +1,97 @@
+#include "dds/qos.hpp"
+
+namespace radreg::dds {
+namespace {
+
+fdds::DataWriterQos writer(fdds::ReliabilityQosPolicyKind reliability,
+                           fdds::DurabilityQosPolicyKind durability, int depth) {
+  fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
+  q.reliability().kind = reliability;
+  q.durability().kind = durability;
+  q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = depth;
+  return q;
+}
+
+fdds::DataReaderQos reader(fdds::ReliabilityQosPolicyKind reliability,
+                           fdds::DurabilityQosPolicyKind durability, int depth) {
+  fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
+  q.reliability().kind = reliability;
+  q.durability().kind = durability;
+  q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = depth;
+  return q;
+}
+
+// Keyed topics: the default max_instances (10) would refuse the 11th site or target.
+template <typename Qos>
+Qos many_instances(Qos q, int instances) {
+  q.resource_limits().max_instances = instances;
+  q.resource_limits().max_samples_per_instance = q.history().depth;
+  q.resource_limits().max_samples = instances * q.history().depth;
+  return q;
+}
+
+}  // namespace
+
+fdds::DataWriterQos plots_writer_qos(int history_depth) {
+  auto q = writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
+                  history_depth);
+  q.resource_limits().max_instances = 1;
+  q.resource_limits().max_samples = history_depth;
+  q.resource_limits().max_samples_per_instance = history_depth;
+  q.resource_limits().allocated_samples = std::min(history_depth, 4096);
+  // Heartbeats often enough that a reader's gaps are repaired within milliseconds.
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
+  return q;
+}
+
+fdds::DataReaderQos plots_reader_qos(int max_samples) {
+  auto q = reader(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1);
+  q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+  q.resource_limits().max_instances = 1;
+  q.resource_limits().max_samples = max_samples;
+  q.resource_limits().max_samples_per_instance = max_samples;
+  q.resource_limits().allocated_samples = std::min(max_samples, 4096);
+  return q;
+}
+
+fdds::DataWriterQos sites_writer_qos() {
+  return many_instances(
+      writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1), 256);
+}
+
+fdds::DataReaderQos sites_reader_qos() {
+  return many_instances(
+      reader(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1), 256);
+}
+
+fdds::DataWriterQos bias_writer_qos() {
+  return writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1);
+}
+
+fdds::DataReaderQos bias_reader_qos(int depth) {
+  return reader(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, depth);
+}
+
+fdds::DataWriterQos target_bias_writer_qos() {
+  return many_instances(
+      writer(fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 1), 100000);
+}
+
+fdds::DataReaderQos target_bias_reader_qos() {
+  return many_instances(
+      reader(fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 1), 100000);
+}
+
+fdds::DataWriterQos status_writer_qos() {
+  return many_instances(
+      writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1), 64);
+}
+
+fdds::DataReaderQos status_reader_qos() {
+  return many_instances(
+      reader(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1), 64);
+}
+
+}  // namespace radreg::dds

@@ -1,0 +1,41 @@
+#pragma once
+// The QoS of every radreg topic (DESIGN §2), set explicitly on both sides. A Fast DDS XML
+// profiles file may override any of them: a profile named "<topic>.writer" or "<topic>.reader"
+// (e.g. "radreg/plots.writer") replaces the code default for that entity.
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <string>
+
+namespace radreg::dds {
+
+namespace topic {
+inline constexpr const char* kSites = "radreg/sites";
+inline constexpr const char* kPlots = "radreg/plots";
+inline constexpr const char* kBias = "radreg/bias";
+inline constexpr const char* kTargetBias = "radreg/target_bias";
+inline constexpr const char* kStatus = "radreg/status";
+}  // namespace topic
+
+namespace fdds = eprosima::fastdds::dds;
+
+// Plots: reliable, transient-local, keep-last `history_depth`, one instance. The history is
+// what a site can hand to a registrar that starts (or reconnects) late: depth >= plot rate x
+// the longest registrar absence to bridge.
+fdds::DataWriterQos plots_writer_qos(int history_depth);
+// Keep-all, so that a slow reader pushes back on the writer instead of dropping.
+fdds::DataReaderQos plots_reader_qos(int max_samples);
+// Sites: reliable, transient-local, keep-last 1 per site.
+fdds::DataWriterQos sites_writer_qos();
+fdds::DataReaderQos sites_reader_qos();
+// Bias: reliable, transient-local, keep-last 1: a display that joins late gets the latest.
+fdds::DataWriterQos bias_writer_qos();
+fdds::DataReaderQos bias_reader_qos(int depth);
+// Per-target diagnostics: best effort, volatile, keep-last 1 per target.
+fdds::DataWriterQos target_bias_writer_qos();
+fdds::DataReaderQos target_bias_reader_qos();
+// Status: reliable, transient-local, keep-last 1 per registrar.
+fdds::DataWriterQos status_writer_qos();
+fdds::DataReaderQos status_reader_qos();
+
+}  // namespace radreg::dds
