@@ -5,6 +5,7 @@ add_library(radreg_engine
   src/information.cpp
   src/monte_carlo.cpp
   src/plot_check.cpp
+  src/publication_policy.cpp
   src/registrar.cpp
   src/scenario.cpp
   src/shard.cpp

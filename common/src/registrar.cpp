@@ -48,7 +48,7 @@ void validate(const RegistrarConfig& c) {
   require(c.pairing_tolerance_ns >= 0 && c.pairing_tolerance_ns < c.epoch_ns,
           "pairing tolerance must be in [0, epoch)");
   require(c.allowed_lateness_ns >= 0, "allowed lateness must not be negative");
-  require(c.site_timeout_ns > 0, "site timeout must be positive");
+  require(c.site_timeout_ns >= 0, "site timeout must not be negative");
   require(c.max_time_jump_ns > 0, "max time jump must be positive");
   const double sd[] = {c.prior_sd.range_m, c.prior_sd.azimuth_rad, c.prior_sd.elevation_rad};
   for (double s : sd) require(std::isfinite(s) && s > 0.0, "prior sd must be positive and finite");
@@ -222,6 +222,7 @@ std::optional<RejectReason> Registrar::submit(const Plot& plot) {
   ++counters_.accepted;
   clock.last_sequence = plot.sequence;
   clock.has_sequence = true;
+  clock.silent = false;
   if (!clock.has_stamp || plot.stamp_ns > clock.latest_stamp_ns) {
     clock.latest_stamp_ns = plot.stamp_ns;
     clock.has_stamp = true;
@@ -250,7 +251,8 @@ std::optional<std::int64_t> Registrar::watermark() const {
     // A registered site that has sent nothing yet holds the watermark at the first stamp seen,
     // until its timeout: its first plots are not late merely for being its first.
     const std::int64_t latest = c.has_stamp ? c.latest_stamp_ns : *first_stamp_ns_;
-    if (latest < *newest_stamp_ns_ - config_.site_timeout_ns) continue;
+    if (c.silent) continue;
+    if (config_.site_timeout_ns > 0 && latest < *newest_stamp_ns_ - config_.site_timeout_ns) continue;
     if (!oldest || latest < *oldest) oldest = latest;
   }
   if (!oldest) return std::nullopt;
@@ -287,6 +289,13 @@ void Registrar::send_outbox(std::size_t shard) {
   task.plots.swap(outbox_[shard]);
   outbox_[shard].reserve(kBatch);
   pool_->push(shard, std::move(task));
+}
+
+void Registrar::mark_site_silent(const SiteId& id) {
+  auto it = slot_by_id_.find(id);
+  if (it == slot_by_id_.end() || clocks_[it->second].silent) return;
+  clocks_[it->second].silent = true;
+  close_ready_epochs();
 }
 
 void Registrar::wait_idle() {

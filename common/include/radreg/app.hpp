@@ -12,6 +12,7 @@ enum ExitCode : int {
   kRuntimeError = 1,
   kUsageError = 2,
   kConfigError = 3,
+  kTimeout = 4,  // waited for something (e.g. an estimate) that did not come
   kInterrupted = 130,
 };
 

@@ -38,7 +38,10 @@ struct RegistrarConfig {
   std::int64_t epoch_offset_ns = 0;  // epoch e covers [offset + e*epoch, offset + (e+1)*epoch)
   std::int64_t pairing_tolerance_ns = 50'000'000;
   std::int64_t allowed_lateness_ns = 0;
-  std::int64_t site_timeout_ns = 30'000'000'000;  // a silent site stops holding the watermark
+  // A site whose latest stamp is this far behind the newest stops holding the watermark
+  // (event time; 0 = never: a live service decides silence on the wall clock instead, with
+  // mark_site_silent()).
+  std::int64_t site_timeout_ns = 30'000'000'000;
   std::int64_t max_time_jump_ns = 3'600'000'000'000;
   SiteBias prior_mean{};                  // beta0, the same for every site
   SiteBias prior_sd{2000.0, 0.02, 0.03};  // sqrt(diag(P0)) per site
@@ -86,12 +89,15 @@ class Registrar {
   std::optional<RejectReason> submit(const Plot& plot);
   // Closes every epoch still open: the end of a finite stream.
   void flush();
+  // The site stops holding the watermark until its next accepted plot (it fell silent).
+  void mark_site_silent(const SiteId& id);
 
   const RegistrarCounters& counters() const { return counters_; }
   const std::optional<EpochEstimate>& latest() const { return latest_; }
   std::vector<SiteId> site_ids() const;
   const SiteModel* site(const SiteId& id) const;
   std::size_t active_targets() const { return fusion_order_.size(); }
+  bool has_open_epochs() const { return !open_epochs_.empty(); }
   // Per worker: plots submitted and not yet in the worker's shard (empty when inline).
   std::vector<std::size_t> queue_depths() const;
   const RegistrarConfig& config() const { return config_; }
@@ -103,6 +109,7 @@ class Registrar {
     bool has_sequence = false;
     std::int64_t latest_stamp_ns = 0;
     bool has_stamp = false;
+    bool silent = false;
   };
 
   std::int64_t epoch_of(std::int64_t stamp_ns) const;

@@ -1,0 +1,49 @@
+# radreg-registrar configuration (schema version 1). Every key is optional; the values shown
+# are the defaults unless marked "(example)". Units: SI, radians; durations in seconds.
+version: 1
+
+dds:
+  domain: 0                  # DDS domain id, 0..232 (--domain overrides)
+  # qos_profiles: ../qos/radreg-qos.xml   # Fast DDS XML profiles overriding the code's QoS;
+  #                                       # relative to this file. Default: none, or the file
+  #                                       # named by FASTRTPS_DEFAULT_PROFILES_FILE.
+
+registrar:
+  id: registrar              # registrar_id in radreg/bias and radreg/status
+  expected_sites: [A, B]     # (example) plots are held until these sites have announced
+                             # themselves, so no site's first plots are lost; default: none
+  startup_wait_s: 10         # ...or until this long after the first plot
+  unknown_site_wait_s: 5     # a plot of an unannounced site waits this long, then is rejected
+                             # as unknown_site
+  idle_flush_s: 2            # no plot for this long: close every open epoch (end of a replay);
+                             # 0 = never
+  plot_reader_depth: 100000  # plots the reader may hold before it pushes back on the sites
+
+engine:
+  estimator: relinearized    # relinearized (default) or paper (the method exactly as printed)
+  workers: 1                 # engine worker threads; 0 = on the engine thread. The estimate is
+                             # the same for every value.
+  epoch_s: 1                 # event-time window; its co-observations are applied together
+  epoch_offset_s: -0.5       # (example) epoch e covers [offset + e*epoch, offset + (e+1)*epoch):
+                             # -0.5 centres the epochs on whole seconds, as radreg-sim does for
+                             # a 1 s scenario. Default 0.
+  pairing_tolerance_s: 0.1   # (example) plots of one target from different sites this close in
+                             # time are one co-observation. Default 0.05. Must be < epoch_s.
+  allowed_lateness_s: 0      # how far behind the slowest active site a plot may be
+  site_timeout_s: 30         # a site from which no plot arrived for this long (wall clock)
+                             # stops holding epochs open, until its next plot
+  max_time_jump_s: 3600      # a plot this far from the newest stamp is rejected (time_jump)
+  prior:                     # beta ~ N(beta0, diag(sd^2)) for every site
+    beta0: {range_m: 0, azimuth_rad: 0, elevation_rad: 0}
+    sd: {range_m: 2000, azimuth_rad: 0.02, elevation_rad: 0.03}
+
+publish:
+  bias_period_s: 1           # radreg/bias at least this often (the latest estimate)
+  change_fraction: 0.25      # ...and at once when a site's estimate moves by more than this
+                             # fraction of its sd since the last publication (0: every epoch)
+  target_bias: true          # per-target estimates on radreg/target_bias
+  status_period_s: 1         # radreg/status period
+  converged_sd:              # converged = every site's sd at or below these
+    range_m: 100
+    azimuth_rad: 0.001
+    elevation_rad: 0.001

@@ -1,0 +1,27 @@
+# radreg-site configuration (schema version 1) for site A of the three-site scenario: it publishes
+# A's plots of Monte Carlo run `run` of deploy/scenarios/three-site.yaml, which
+#   radreg-sim --scenario deploy/scenarios/three-site.yaml --seed 7 --runs 1 --dump
+# reproduces (run 0; for run r use --runs r+1 and read run r).
+version: 1
+
+dds:
+  domain: 0                  # DDS domain id, 0..232 (--domain overrides)
+  # qos_profiles: ../qos/radreg-qos.xml
+
+site:
+  id: A                      # must be a site of the scenario (or have a descriptor below)
+  source: scenario           # scenario: generate this site's plots of one Monte Carlo run;
+                             # csv: replay a plots.csv written by radreg-sim --dump
+  scenario: ../scenarios/three-site.yaml   # relative to this file
+  run: 0                     # Monte Carlo run (--run overrides)
+  # seed: 7                  # default: the scenario's seed
+  # csv: plots.csv           # with source: csv (rows of this site and run are replayed)
+  # descriptor:              # with source: csv and no scenario: where the site is
+  #   {lat_deg: 68.92, lon_deg: -137.25, height_m: 50.93, sigma_range_m: 400,
+  #    sigma_azimuth_deg: 0.1, sigma_elevation_deg: 0.1}
+  speed: 1                   # times real time, or max (--speed overrides)
+  history_depth: 100000      # plots kept for a registrar that joins or reconnects late:
+                             # depth >= plot rate x the longest registrar absence to bridge
+                             # (the paper's site: 4 plots/s, so 100000 covers ~7 hours)
+  linger_s: 30               # after the last plot: wait this long for the registrar to
+                             # acknowledge every plot, then exit (1 if it did not)

@@ -1,0 +1,50 @@
+#include "bias_json.hpp"
+
+namespace radreg::monitor {
+
+nlohmann::json to_json(const radreg::BiasEstimate& b) {
+  nlohmann::json sites = nlohmann::json::array();
+  for (const auto& s : b.sites()) {
+    sites.push_back({{"site_id", s.site_id()},
+                     {"range_m", s.range_m()},
+                     {"azimuth_rad", s.azimuth_rad()},
+                     {"elevation_rad", s.elevation_rad()},
+                     {"sd_range_m", s.sd_range_m()},
+                     {"sd_azimuth_rad", s.sd_azimuth_rad()},
+                     {"sd_elevation_rad", s.sd_elevation_rad()}});
+  }
+  return {{"stamp_ns", b.stamp_ns()},
+          {"estimator", b.estimator()},
+          {"sites", sites},
+          {"covariance", b.covariance()},
+          {"targets_used", b.targets_used()},
+          {"pairs_used", b.pairs_used()},
+          {"converged", b.converged()},
+          {"epoch_index", b.epoch_index()},
+          {"publication", b.publication()},
+          {"published_ns", b.published_ns()},
+          {"registrar_id", b.registrar_id()}};
+}
+
+nlohmann::json to_json(const radreg::RegistrarStatus& s) {
+  nlohmann::json rejected = nlohmann::json::object();
+  for (const auto& r : s.rejected()) rejected[r.reason()] = r.count();
+  return {{"registrar_id", s.registrar_id()},
+          {"version", s.version()},
+          {"estimator", s.estimator()},
+          {"published_ns", s.published_ns()},
+          {"received", s.received()},
+          {"accepted", s.accepted()},
+          {"rejected", rejected},
+          {"pairs", s.pairs()},
+          {"unpaired_plots", s.unpaired_plots()},
+          {"epochs_closed", s.epochs_closed()},
+          {"active_targets", s.active_targets()},
+          {"sites", s.sites()},
+          {"queue_depth", s.queue_depth()},
+          {"worker_queue_depths", s.worker_queue_depths()},
+          {"bias_publications", s.bias_publications()},
+          {"health", s.health()}};
+}
+
+}  // namespace radreg::monitor

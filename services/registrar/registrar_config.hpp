@@ -1,0 +1,30 @@
+#pragma once
+// radreg-registrar's configuration file (see deploy/config/registrar.yaml for every key).
+
+#include <string>
+#include <vector>
+
+#include "dds/participant.hpp"
+#include "radreg/publication_policy.hpp"
+#include "radreg/registrar.hpp"
+
+namespace radreg::registrar {
+
+struct RegistrarServiceConfig {
+  dds::DdsSettings dds;
+  std::string id = "registrar";
+  std::vector<core::SiteId> expected_sites;
+  double startup_wait_s = 10.0;
+  double unknown_site_wait_s = 5.0;
+  double idle_flush_s = 2.0;  // close every open epoch when no plot came for this long (0: never)
+  core::RegistrarConfig engine;
+  core::PublicationSettings publication;
+  bool publish_target_bias = true;
+  double status_period_s = 1.0;
+  int plot_reader_depth = 100000;
+};
+
+// Throws core::ConfigError (file, key, line, value, what is allowed).
+RegistrarServiceConfig load_registrar_config(const std::string& path);
+
+}  // namespace radreg::registrar

@@ -1,0 +1,242 @@
+#include "registrar_service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "dds/convert.hpp"
+#include "radreg/version.hpp"
+
+namespace radreg::registrar {
+
+namespace fdds = eprosima::fastdds::dds;
+
+// DDS threads: take every sample and enqueue it, nothing else.
+class RegistrarService::PlotListener : public fdds::DataReaderListener {
+ public:
+  explicit PlotListener(moodycamel::BlockingConcurrentQueue<Event>& q) : queue_(q) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    radreg::Plot wire;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      Event e;
+      e.kind = Event::Kind::plot;
+      e.plot = dds::to_core(wire);
+      queue_.enqueue(std::move(e));
+    }
+  }
+
+ private:
+  moodycamel::BlockingConcurrentQueue<Event>& queue_;
+};
+
+class RegistrarService::SiteListener : public fdds::DataReaderListener {
+ public:
+  explicit SiteListener(moodycamel::BlockingConcurrentQueue<Event>& q) : queue_(q) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    radreg::SiteDescriptor wire;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      Event e;
+      e.kind = Event::Kind::site;
+      e.site = dds::to_core(wire);
+      queue_.enqueue(std::move(e));
+    }
+  }
+
+ private:
+  moodycamel::BlockingConcurrentQueue<Event>& queue_;
+};
+
+namespace {
+// The live service decides that a site fell silent on the wall clock (plots arriving), not on
+// event time: a site replaying at full speed may be far ahead of another in event time.
+core::RegistrarConfig live_engine_config(core::RegistrarConfig c) {
+  c.site_timeout_ns = 0;
+  return c;
+}
+}  // namespace
+
+RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
+    : config_(config),
+      registrar_(live_engine_config(config.engine), [this](const core::EpochEstimate& e) { on_estimate(e); }),
+      gate_(config.expected_sites, std::llround(config.startup_wait_s * 1e9),
+            std::llround(config.unknown_site_wait_s * 1e9), 1'000'000),
+      policy_(config.publication),
+      site_timeout_ns_(config.engine.site_timeout_ns) {
+  participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
+  bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
+  target_writer_ = participant_->writer(participant_->target_bias_topic(), dds::target_bias_writer_qos());
+  status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
+  site_listener_ = std::make_unique<SiteListener>(events_);
+  plot_listener_ = std::make_unique<PlotListener>(events_);
+  sites_reader_ = participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), site_listener_.get());
+  plots_reader_ = participant_->reader(participant_->plots_topic(),
+                                       dds::plots_reader_qos(config_.plot_reader_depth), plot_listener_.get());
+}
+
+RegistrarService::~RegistrarService() {
+  // Stop the listeners before the queue they fill goes away.
+  if (plots_reader_ != nullptr) plots_reader_->set_listener(nullptr);
+  if (sites_reader_ != nullptr) sites_reader_->set_listener(nullptr);
+  participant_.reset();
+}
+
+std::int64_t RegistrarService::now_ns() const {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+void RegistrarService::run(const std::atomic<bool>& stop) {
+  spdlog::info("registrar {} on domain {}: estimator {}, {} workers, epoch {} s, expecting sites [{}]",
+               config_.id, config_.dds.domain, core::to_string(config_.engine.estimator),
+               config_.engine.workers, static_cast<double>(config_.engine.epoch_ns) * 1e-9,
+               fmt::join(config_.expected_sites, ", "));
+  std::vector<Event> batch(1024);
+  std::vector<core::Plot> ready;
+  std::int64_t last_plot_ns = now_ns();
+  std::int64_t last_status_ns = 0;
+  const auto status_period = std::llround(config_.status_period_s * 1e9);
+  const auto idle_flush = std::llround(config_.idle_flush_s * 1e9);
+  publish_status();
+  while (!stop.load()) {
+    const std::size_t n =
+        events_.wait_dequeue_bulk_timed(batch.begin(), batch.size(), std::chrono::milliseconds(20));
+    const std::int64_t now = now_ns();
+    ready.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      Event& e = batch[i];
+      if (e.kind == Event::Kind::site) {
+        try {
+          const auto what = registrar_.register_site(e.site);
+          if (what != core::SiteRegistration::unchanged) {
+            spdlog::info("site {} {}: {:.5f} deg, {:.5f} deg, {:.1f} m", e.site.site_id,
+                         what == core::SiteRegistration::added ? "registered" : "updated",
+                         e.site.lat_deg, e.site.lon_deg, e.site.height_m);
+          }
+          gate_.site_registered(e.site.site_id, now, ready);
+          last_heard_ns_.try_emplace(e.site.site_id, now);
+        } catch (const std::invalid_argument& err) {
+          ++invalid_sites_;
+          spdlog::warn("SiteDescriptor rejected: {}", err.what());
+        }
+      } else {
+        last_plot_ns = now;
+        if (auto it = last_heard_ns_.find(e.plot.site_id); it != last_heard_ns_.end()) {
+          it->second = now;
+          silent_.erase(e.plot.site_id);
+        }
+        gate_.offer(e.plot, now, ready);
+      }
+    }
+    gate_.poll(now, ready);
+    for (const core::Plot& p : ready) submit(p);
+    check_silence(now);
+    if (idle_flush > 0 && now - last_plot_ns >= idle_flush && gate_.held() == 0 &&
+        registrar_.has_open_epochs()) {
+      spdlog::info("no plot for {} s: closing the open epochs", config_.idle_flush_s);
+      registrar_.flush();
+    }
+    if (registrar_.latest() && policy_.due(now)) publish_bias(*registrar_.latest());
+    if (now - last_status_ns >= status_period) {
+      publish_status();
+      last_status_ns = now;
+    }
+  }
+  publish_status();
+  spdlog::info("registrar {}: stopping; {} plots received, {} accepted, {} rejected, {} pairs",
+               config_.id, registrar_.counters().received, registrar_.counters().accepted,
+               registrar_.counters().rejected_total(), registrar_.counters().pairs);
+}
+
+void RegistrarService::check_silence(std::int64_t now) {
+  if (site_timeout_ns_ <= 0) return;
+  for (const auto& [site, heard] : last_heard_ns_) {
+    if (now - heard < site_timeout_ns_ || silent_.count(site) != 0) continue;
+    silent_.insert(site);
+    spdlog::warn("site {}: no plot for {} s; it no longer holds epochs open", site,
+                 static_cast<double>(site_timeout_ns_) * 1e-9);
+    registrar_.mark_site_silent(site);
+  }
+}
+
+void RegistrarService::submit(const core::Plot& plot) {
+  if (auto reason = registrar_.submit(plot)) log_rejection(plot, *reason);
+}
+
+void RegistrarService::log_rejection(const core::Plot& plot, core::RejectReason reason) {
+  // At most once per reason per second, with the count of those not logged.
+  const auto r = static_cast<std::size_t>(reason);
+  const std::int64_t now = now_ns();
+  if (now - last_logged_ns_[r] < 1'000'000'000) {
+    ++unlogged_[r];
+    return;
+  }
+  spdlog::warn("plot rejected ({}): site {} target {} sequence {} stamp {} range {} az {} el {}{}",
+               core::to_string(reason), plot.site_id, plot.target_id, plot.sequence, plot.stamp_ns,
+               plot.range_m, plot.azimuth_rad, plot.elevation_rad,
+               unlogged_[r] > 0 ? fmt::format(" (+{} more since the last message)", unlogged_[r]) : "");
+  last_logged_ns_[r] = now;
+  unlogged_[r] = 0;
+}
+
+void RegistrarService::on_estimate(const core::EpochEstimate& e) {
+  if (policy_.on_estimate(e)) publish_bias(e);
+  if (config_.publish_target_bias) {
+    for (const auto& t : e.targets) {
+      radreg::TargetBias wire = dds::to_wire(t, e.sites, e.stamp_ns);
+      target_writer_->write(&wire);
+    }
+  }
+}
+
+void RegistrarService::publish_bias(const core::EpochEstimate& e) {
+  radreg::BiasEstimate wire = dds::to_wire(e, std::string(core::to_string(config_.engine.estimator)));
+  wire.converged(policy_.converged(e));
+  wire.publication(++publications_);
+  const std::int64_t now = now_ns();
+  wire.published_ns(now);
+  wire.registrar_id(config_.id);
+  if (!bias_writer_->write(&wire)) spdlog::error("cannot write BiasEstimate {}", publications_);
+  policy_.published(e, now);
+}
+
+void RegistrarService::publish_status() {
+  const auto& c = registrar_.counters();
+  radreg::RegistrarStatus s;
+  s.registrar_id(config_.id);
+  s.version(radreg::kVersion);
+  s.estimator(std::string(core::to_string(config_.engine.estimator)));
+  s.published_ns(now_ns());
+  s.received(c.received);
+  s.accepted(c.accepted);
+  std::vector<radreg::RejectCount> rejected;
+  for (std::size_t r = 0; r < core::kRejectReasonCount; ++r) {
+    radreg::RejectCount rc;
+    rc.reason(std::string(core::to_string(static_cast<core::RejectReason>(r))));
+    rc.count(c.rejected[r]);
+    rejected.push_back(rc);
+  }
+  s.rejected(rejected);
+  s.pairs(c.pairs);
+  s.unpaired_plots(c.unpaired_plots);
+  s.epochs_closed(c.epochs_closed);
+  s.active_targets(static_cast<std::uint32_t>(registrar_.active_targets()));
+  s.sites(static_cast<std::uint32_t>(registrar_.site_ids().size()));
+  s.queue_depth(events_.size_approx() + gate_.held());
+  std::vector<std::uint64_t> depths;
+  for (auto d : registrar_.queue_depths()) depths.push_back(d);
+  s.worker_queue_depths(depths);
+  s.bias_publications(publications_);
+  std::string health = "ok";
+  if (!registrar_.latest()) health = "waiting";
+  if (gate_.overflowed() > 0) health = "degraded: site gate overflowed";
+  if (invalid_sites_ > 0) health = "degraded: invalid SiteDescriptor received";
+  s.health(health);
+  status_writer_->write(&s);
+}
+
+}  // namespace radreg::registrar

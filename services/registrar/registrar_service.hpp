@@ -1,0 +1,70 @@
+#pragma once
+// The DDS side of the registrar: listeners that only enqueue, and one engine thread that owns
+// the Registrar, the site gate and every publication. No engine work runs on a DDS thread.
+
+#include <concurrentqueue/blockingconcurrentqueue.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "dds/participant.hpp"
+#include "radreg.h"
+#include "radreg/publication_policy.hpp"
+#include "radreg/registrar.hpp"
+#include "radreg/site_gate.hpp"
+#include "registrar_config.hpp"
+
+namespace radreg::registrar {
+
+class RegistrarService {
+ public:
+  explicit RegistrarService(const RegistrarServiceConfig& config);
+  ~RegistrarService();
+  // Runs until stop becomes true. Throws dds::DdsError on middleware failures.
+  void run(const std::atomic<bool>& stop);
+
+ private:
+  struct Event {
+    enum class Kind { plot, site } kind = Kind::plot;
+    core::Plot plot;
+    core::SiteDescriptor site;
+  };
+  class PlotListener;
+  class SiteListener;
+
+  void on_estimate(const core::EpochEstimate& e);
+  void publish_bias(const core::EpochEstimate& e);
+  void publish_status();
+  void submit(const core::Plot& plot);
+  void log_rejection(const core::Plot& plot, core::RejectReason reason);
+  std::int64_t now_ns() const;
+
+  RegistrarServiceConfig config_;
+  std::unique_ptr<dds::Participant> participant_;
+  moodycamel::BlockingConcurrentQueue<Event> events_;
+  std::unique_ptr<PlotListener> plot_listener_;
+  std::unique_ptr<SiteListener> site_listener_;
+  eprosima::fastdds::dds::DataReader* plots_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* sites_reader_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* target_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
+
+  core::Registrar registrar_;
+  core::SiteGate gate_;
+  core::PublicationPolicy policy_;
+  std::uint64_t publications_ = 0;
+  std::uint64_t invalid_sites_ = 0;
+  std::int64_t site_timeout_ns_ = 0;  // wall clock
+  std::map<core::SiteId, std::int64_t> last_heard_ns_;  // wall clock, per registered site
+  std::set<core::SiteId> silent_;
+  void check_silence(std::int64_t now);
+  std::array<std::int64_t, core::kRejectReasonCount> last_logged_ns_{};
+  std::array<std::uint64_t, core::kRejectReasonCount> unlogged_{};
+};
+
+}  // namespace radreg::registrar

@@ -1,0 +1,31 @@
+#pragma once
+// radreg-site's configuration file (see deploy/config/site-a.yaml for every key).
+
+#include <optional>
+#include <string>
+
+#include "dds/participant.hpp"
+#include "radreg/types.hpp"
+
+namespace radreg::site {
+
+struct SiteConfig {
+  dds::DdsSettings dds;
+  core::SiteId id;
+  enum class Source { scenario, csv } source = Source::scenario;
+  std::string scenario;  // scenario file (source: scenario; or the descriptor for csv)
+  int run = 0;           // Monte Carlo run whose plots this site publishes
+  std::optional<std::uint64_t> seed;  // default: the scenario's seed
+  std::string csv;       // plots.csv of radreg-sim --dump (source: csv)
+  std::optional<core::SiteDescriptor> descriptor;  // overrides the scenario's
+  double speed = 1.0;    // x real time; 0 = as fast as the transport allows
+  int history_depth = 100000;
+  double linger_s = 30.0;  // after the source ends: wait this long for delivery
+};
+
+// Throws core::ConfigError (file, key, line, value, what is allowed).
+SiteConfig load_site_config(const std::string& path);
+// "max" or a positive number; throws std::invalid_argument.
+double parse_speed(const std::string& text);
+
+}  // namespace radreg::site
