@@ -31,3 +31,17 @@ add_test(NAME sim.outputs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/check_sim_outputs.sh $<TARGET_FILE:radreg-sim>
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/zhang2013.yaml ${CMAKE_CURRENT_BINARY_DIR}/sim-check)
 set_tests_properties(sim.outputs PROPERTIES LABELS integration TIMEOUT 300)
+
+# The distributed service on loopback; every test on its own DDS domain.
+add_executable(radreg-test-publisher integration/bad_publisher.cpp)
+target_link_libraries(radreg-test-publisher PRIVATE radreg_dds nlohmann_json::nlohmann_json)
+set(RADREG_IT ${CMAKE_CURRENT_SOURCE_DIR}/integration)
+set(RADREG_BIN ${CMAKE_BINARY_DIR}/bin)
+function(radreg_integration name script domain)
+  add_test(NAME integration.${name}
+    COMMAND ${RADREG_IT}/${script} ${RADREG_BIN} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/it-${name} ${domain} ${ARGN})
+  set_tests_properties(integration.${name} PROPERTIES LABELS integration TIMEOUT 180)
+endfunction()
+radreg_integration(equivalence.relinearized equivalence.sh 61 relinearized)
+radreg_integration(equivalence.paper equivalence.sh 62 paper)

@@ -153,7 +153,7 @@ void Registrar::rebuild_prior() {
   if (n > old) linearization_.tail(n - old) = prior_.mean.tail(n - old);
 }
 
-SiteRegistration Registrar::register_site(const SiteDescriptor& d) {
+void validate(const SiteDescriptor& d) {
   require(!d.site_id.empty(), "site_id must not be empty");
   require(std::isfinite(d.lat_deg) && std::abs(d.lat_deg) <= 90.0,
           "site " + d.site_id + ": lat_deg must be in [-90, 90]");
@@ -164,6 +164,10 @@ SiteRegistration Registrar::register_site(const SiteDescriptor& d) {
   for (double s : {d.sigma_range_m, d.sigma_azimuth_rad, d.sigma_elevation_rad}) {
     require(std::isfinite(s) && s > 0.0, "site " + d.site_id + ": noise sigmas must be positive");
   }
+}
+
+SiteRegistration Registrar::register_site(const SiteDescriptor& d) {
+  validate(d);
   wait_idle();
   auto it = slot_by_id_.find(d.site_id);
   if (it != slot_by_id_.end()) {

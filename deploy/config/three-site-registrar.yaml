@@ -45,5 +45,5 @@ publish:
   status_period_s: 1         # radreg/status period
   converged_sd:              # converged = every site's sd at or below these
     range_m: 100
-    azimuth_rad: 0.001
-    elevation_rad: 0.001
+    azimuth_rad: 0.002
+    elevation_rad: 0.002

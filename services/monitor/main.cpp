@@ -17,6 +17,7 @@
 #include "dds/dds_config.hpp"
 #include "dds/participant.hpp"
 #include "radreg/app.hpp"
+#include "radreg/scenario.hpp"
 #include "radreg/yaml_reader.hpp"
 
 namespace {
@@ -52,6 +53,27 @@ class Latest : public fdds::DataReaderListener {
   std::uint64_t count_ = 0;
 };
 
+// The estimate against a scenario's true biases: what a demo ends with.
+void print_truth(const radreg::BiasEstimate& b, const radreg::core::Scenario& truth) {
+  fmt::print("\nfinal estimate (epoch {}, {} pairs) vs the true bias of {}\n", b.epoch_index(),
+             b.pairs_used(), truth.name);
+  fmt::print("{:<6} {:<14} {:>14} {:>12} {:>14} {:>10}\n", "site", "component", "estimate", "sd", "true",
+             "error/sd");
+  for (const auto& site : b.sites()) {
+    const int i = truth.site_index(site.site_id());
+    if (i < 0) continue;
+    const auto& t = truth.sites[static_cast<std::size_t>(i)].true_bias;
+    const double est[] = {site.range_m(), site.azimuth_rad(), site.elevation_rad()};
+    const double sd[] = {site.sd_range_m(), site.sd_azimuth_rad(), site.sd_elevation_rad()};
+    const double tru[] = {t.range_m, t.azimuth_rad, t.elevation_rad};
+    const char* names[] = {"range_m", "azimuth_rad", "elevation_rad"};
+    for (int c = 0; c < 3; ++c) {
+      fmt::print("{:<6} {:<14} {:>14.6g} {:>12.4g} {:>14.6g} {:>+10.2f}\n", site.site_id(), names[c], est[c],
+                 sd[c], tru[c], (est[c] - tru[c]) / sd[c]);
+    }
+  }
+}
+
 void print_table(const radreg::BiasEstimate& b, const std::optional<radreg::RegistrarStatus>& s,
                  bool tty) {
   std::string out;
@@ -84,8 +106,10 @@ int main(int argc, char** argv) {
   CLI::App cli{"radreg-monitor: shows the fused radar biases published on radreg/bias, like a C2 display."};
   std::string config_file;
   std::optional<int> domain;
-  bool once = false, json = false;
+  bool once = false, json = false, show_status = false;
   double timeout_s = 10.0;
+  double every_s = 0.0;
+  std::string truth_file;
   std::string log_level = "warn";
   cli.add_option("--config", config_file, "optional YAML with a dds: section (domain, qos_profiles)")
       ->check(CLI::ExistingFile);
@@ -95,6 +119,13 @@ int main(int argc, char** argv) {
   cli.add_option("--timeout", timeout_s, "with --once: seconds to wait for an estimate before failing")
       ->check(CLI::Range(0.0, 86400.0))
       ->capture_default_str();
+  cli.add_flag("--status", show_status,
+               "with --once --json: print the latest RegistrarStatus instead of the estimate");
+  cli.add_option("--every", every_s, "live mode: redraw at most every this many seconds")
+      ->check(CLI::Range(0.0, 3600.0));
+  cli.add_option("--truth", truth_file,
+                 "a scenario file: also show the estimate against its true biases")
+      ->check(CLI::ExistingFile);
   app::add_common_options(cli, log_level);
   try {
     cli.parse(argc, argv);
@@ -118,6 +149,13 @@ int main(int argc, char** argv) {
     return app::kConfigError;
   }
   if (domain) settings.domain = *domain;
+  std::optional<radreg::core::Scenario> truth;
+  try {
+    if (!truth_file.empty()) truth = radreg::core::load_scenario(truth_file);
+  } catch (const radreg::core::ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return app::kConfigError;
+  }
 
   try {
     rdds::Participant participant(settings, "radreg-monitor");
@@ -128,16 +166,28 @@ int main(int argc, char** argv) {
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
     const bool tty = isatty(1) != 0;
     std::uint64_t shown = 0;
+    auto last_draw = Clock::now() - std::chrono::hours(1);
     int code = app::kOk;
     while (!app::stop_requested()) {
       std::uint64_t count = 0;
       const auto latest = bias.get(&count);
-      if (once) {
+      if (once && show_status) {
+        if (const auto s = status.get()) {
+          fmt::print("{}\n", radreg::monitor::to_json(*s).dump());
+          break;
+        }
+        if (Clock::now() >= deadline) {
+          spdlog::error("no RegistrarStatus on domain {} within {} s", settings.domain, timeout_s);
+          code = app::kTimeout;
+          break;
+        }
+      } else if (once) {
         if (latest) {
           if (json) {
             fmt::print("{}\n", radreg::monitor::to_json(*latest).dump());
           } else {
             print_table(*latest, status.get(), false);
+            if (truth) print_truth(*latest, *truth);
           }
           break;
         }
@@ -146,8 +196,10 @@ int main(int argc, char** argv) {
           code = app::kTimeout;
           break;
         }
-      } else if (latest && count != shown) {
+      } else if (latest && count != shown &&
+                 Clock::now() - last_draw >= std::chrono::duration<double>(every_s)) {
         shown = count;
+        last_draw = Clock::now();
         if (json) {
           fmt::print("{}\n", radreg::monitor::to_json(*latest).dump());
           std::fflush(stdout);

@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "dds/convert.hpp"
@@ -111,18 +113,19 @@ void RegistrarService::run(const std::atomic<bool>& stop) {
       Event& e = batch[i];
       if (e.kind == Event::Kind::site) {
         try {
-          const auto what = registrar_.register_site(e.site);
-          if (what != core::SiteRegistration::unchanged) {
-            spdlog::info("site {} {}: {:.5f} deg, {:.5f} deg, {:.1f} m", e.site.site_id,
-                         what == core::SiteRegistration::added ? "registered" : "updated",
-                         e.site.lat_deg, e.site.lon_deg, e.site.height_m);
-          }
-          gate_.site_registered(e.site.site_id, now, ready);
-          last_heard_ns_.try_emplace(e.site.site_id, now);
+          core::validate(e.site);
         } catch (const std::invalid_argument& err) {
           ++invalid_sites_;
           spdlog::warn("SiteDescriptor rejected: {}", err.what());
+          continue;
         }
+        if (gate_.open()) {
+          register_site(e.site, now);
+        } else {
+          pending_sites_.push_back(e.site);
+        }
+        gate_.site_registered(e.site.site_id, now, ready);
+        register_pending_sites(now);
       } else {
         last_plot_ns = now;
         if (auto it = last_heard_ns_.find(e.plot.site_id); it != last_heard_ns_.end()) {
@@ -133,6 +136,7 @@ void RegistrarService::run(const std::atomic<bool>& stop) {
       }
     }
     gate_.poll(now, ready);
+    register_pending_sites(now);
     for (const core::Plot& p : ready) submit(p);
     check_silence(now);
     if (idle_flush > 0 && now - last_plot_ns >= idle_flush && gate_.held() == 0 &&
@@ -150,6 +154,29 @@ void RegistrarService::run(const std::atomic<bool>& stop) {
   spdlog::info("registrar {}: stopping; {} plots received, {} accepted, {} rejected, {} pairs",
                config_.id, registrar_.counters().received, registrar_.counters().accepted,
                registrar_.counters().rejected_total(), registrar_.counters().pairs);
+}
+
+void RegistrarService::register_pending_sites(std::int64_t now) {
+  if (!gate_.open() || pending_sites_.empty()) return;
+  const auto rank = [this](const core::SiteDescriptor& d) {
+    const auto& x = config_.expected_sites;
+    return std::pair(static_cast<std::size_t>(std::find(x.begin(), x.end(), d.site_id) - x.begin()),
+                     d.site_id);
+  };
+  std::stable_sort(pending_sites_.begin(), pending_sites_.end(),
+                   [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+  for (const auto& d : pending_sites_) register_site(d, now);
+  pending_sites_.clear();
+}
+
+void RegistrarService::register_site(const core::SiteDescriptor& site, std::int64_t now) {
+  const auto what = registrar_.register_site(site);
+  if (what != core::SiteRegistration::unchanged) {
+    spdlog::info("site {} {}: {:.5f} deg, {:.5f} deg, {:.1f} m", site.site_id,
+                 what == core::SiteRegistration::added ? "registered" : "updated", site.lat_deg,
+                 site.lon_deg, site.height_m);
+  }
+  last_heard_ns_.try_emplace(site.site_id, now);
 }
 
 void RegistrarService::check_silence(std::int64_t now) {

@@ -63,6 +63,11 @@ class RegistrarService {
   std::map<core::SiteId, std::int64_t> last_heard_ns_;  // wall clock, per registered site
   std::set<core::SiteId> silent_;
   void check_silence(std::int64_t now);
+  // Descriptors that came while the gate was closed: registered when it opens, in the order of
+  // expected_sites, so the bias vector's site order does not depend on discovery order.
+  std::vector<core::SiteDescriptor> pending_sites_;
+  void register_site(const core::SiteDescriptor& site, std::int64_t now);
+  void register_pending_sites(std::int64_t now);
   std::array<std::int64_t, core::kRejectReasonCount> last_logged_ns_{};
   std::array<std::uint64_t, core::kRejectReasonCount> unlogged_{};
 };

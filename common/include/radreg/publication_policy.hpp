@@ -14,7 +14,7 @@ namespace radreg::core {
 struct PublicationSettings {
   std::int64_t period_ns = 1'000'000'000;  // republish the latest at least this often
   double change_fraction = 0.25;           // 0: publish every epoch
-  SiteBias converged_sd{50.0, 0.001, 0.001};
+  SiteBias converged_sd{100.0, 0.002, 0.002};
 };
 
 class PublicationPolicy {

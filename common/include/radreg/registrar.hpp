@@ -48,8 +48,9 @@ struct RegistrarConfig {
   bool per_target_estimates = true;
 };
 
-// Throws std::invalid_argument naming the bad field.
+// Throw std::invalid_argument naming the bad field.
 void validate(const RegistrarConfig& config);
+void validate(const SiteDescriptor& site);
 
 struct EpochEstimate {
   std::int64_t epoch_index = 0;

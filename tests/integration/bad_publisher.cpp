@@ -1,0 +1,101 @@
+// radreg-test-publisher: publishes every site's plots of one Monte Carlo run of a scenario, as
+// radreg-site would, with bad plots mixed in (NaN, inf, negative range, angles out of range,
+// an unknown site, duplicate and stale sequences, a jump in time). Writes what it sent, reason
+// by reason, as JSON, for the test to compare with the registrar's status.
+
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "dds/convert.hpp"
+#include "dds/participant.hpp"
+#include "radreg/plot_check.hpp"
+#include "radreg/scenario.hpp"
+
+int main(int argc, char** argv) {
+  namespace core = radreg::core;
+  namespace rdds = radreg::dds;
+  CLI::App cli{"radreg-test-publisher: a run's plots with bad plots mixed in (for tests)"};
+  int domain = 0, run = 0, every = 50;
+  std::string scenario_file, out_file;
+  cli.add_option("--domain", domain)->required();
+  cli.add_option("--scenario", scenario_file)->required()->check(CLI::ExistingFile);
+  cli.add_option("--run", run);
+  cli.add_option("--every", every, "one batch of bad plots after every N good ones");
+  cli.add_option("--out", out_file, "JSON file of what was sent")->required();
+  CLI11_PARSE(cli, argc, argv);
+
+  const core::Scenario sc = core::load_scenario(scenario_file);
+  rdds::Participant participant({domain, ""}, "radreg-test-publisher");
+  auto* sites = participant.writer(participant.sites_topic(), rdds::sites_writer_qos());
+  auto* plots = participant.writer(participant.plots_topic(), rdds::plots_writer_qos(100000));
+  for (const auto& s : sc.sites) {
+    radreg::SiteDescriptor d = rdds::to_wire(s.descriptor);
+    sites->write(&d);
+  }
+  std::vector<core::PlotGenerator> gens;
+  for (std::size_t i = 0; i < sc.sites.size(); ++i) gens.emplace_back(sc, sc.seed, run, static_cast<int>(i));
+
+  std::map<std::string, std::uint64_t> sent;
+  std::uint64_t good = 0;
+  auto write = [&](const core::Plot& p) {
+    radreg::Plot w = rdds::to_wire(p);
+    if (!plots->write(&w)) throw std::runtime_error("write failed");
+  };
+  auto bad = [&](core::Plot p, core::RejectReason r) {
+    write(p);
+    ++sent[std::string(core::to_string(r))];
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int k = 1; k <= sc.steps; ++k) {
+    for (auto& g : gens) {
+      for (const core::Plot& p : g.step(k)) {
+        write(p);
+        ++good;
+        if (good % static_cast<std::uint64_t>(every) != 0) continue;
+        core::Plot b = p;
+        b.range_m = nan;
+        bad(b, core::RejectReason::not_finite);
+        b = p;
+        b.azimuth_rad = inf;
+        bad(b, core::RejectReason::not_finite);
+        b = p;
+        b.range_m = -10.0;
+        bad(b, core::RejectReason::range_not_positive);
+        b = p;
+        b.azimuth_rad = 7.0;
+        bad(b, core::RejectReason::azimuth_out_of_range);
+        b = p;
+        b.elevation_rad = -1.7;
+        bad(b, core::RejectReason::elevation_out_of_range);
+        b = p;
+        b.site_id = "Z";
+        bad(b, core::RejectReason::unknown_site);
+        bad(p, core::RejectReason::duplicate_sequence);
+        if (p.sequence > 1) {
+          b = p;
+          b.sequence = p.sequence - 1;
+          bad(b, core::RejectReason::stale_sequence);
+        }
+        b = p;
+        b.stamp_ns += 7200LL * 1'000'000'000;
+        b.sequence = p.sequence + 1'000'000;
+        bad(b, core::RejectReason::time_jump);
+      }
+    }
+  }
+  std::uint64_t bad_total = 0;
+  for (const auto& [r, n] : sent) bad_total += n;
+  nlohmann::json j = {{"good", good}, {"bad", bad_total}, {"rejected", sent}};
+  std::ofstream(out_file) << j.dump() << "\n";
+  // Deliver before leaving: wait for the registrar and its acknowledgements.
+  rdds::wait_for_reader(plots, 30.0, nullptr);
+  plots->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(30, 0));
+  return 0;
+}

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Registrar first, then sites A and B at full speed: every plot received and accepted, and the
+# final estimate equals radreg-sim on the same run's plots (same seed and estimator) to 1e-9.
+BIN=$1 TOP=$2 WORK=$3 DOMAIN=$4 ESTIMATOR=${5:-relinearized}
+source "$(dirname "$0")/lib.sh"
+rm -rf "$WORK" && mkdir -p "$WORK"
+sed "s/estimator: relinearized    #/estimator: $ESTIMATOR    #/" "$TOP/deploy/config/registrar.yaml" >"$WORK/registrar.yaml"
+start registrar "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN"
+sleep 1
+"$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed max --run 2 >"$WORK/a.log" 2>&1 &
+a=$!
+"$BIN/radreg-site" --config "$TOP/deploy/config/site-b.yaml" --domain "$DOMAIN" --speed max --run 2 >"$WORK/b.log" 2>&1 || fail "site B: $(cat "$WORK/b.log")"
+wait $a || fail "site A: $(cat "$WORK/a.log")"
+wait_status 20 "s['received'] == 800 and s['accepted'] == 800 and s['pairs'] == 400 and s['epochs_closed'] >= 100" ||
+  fail "not every plot received and accepted"
+compare_with_sim "$TOP/deploy/scenarios/zhang2013.yaml" 2 "$ESTIMATOR"
+echo "ok"

@@ -1,0 +1,54 @@
+# Shared by the integration tests: process control and checks. Source it; set BIN and DOMAIN.
+set -euo pipefail
+pids=()
+fail() { echo "FAIL: $*" >&2; exit 1; }
+cleanup() {
+  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+}
+trap cleanup EXIT
+start() {  # start NAME CMD...: runs in the background, output to $WORK/NAME.log
+  local name=$1; shift
+  "$@" >"$WORK/$name.log" 2>&1 &
+  pids+=($!)
+  eval "pid_$name=$!"
+}
+# Runs the registrar's status query until the python condition on `s` holds, or times out.
+wait_status() {  # wait_status TIMEOUT_S PY_CONDITION
+  local deadline=$(( $(date +%s) + $1 ))
+  while [ "$(date +%s)" -lt "$deadline" ]; do
+    if "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --status --timeout 2 >"$WORK/status.json" 2>/dev/null &&
+       python3 -c "import json,sys; s=json.load(open('$WORK/status.json')); sys.exit(0 if ($2) else 1)"; then
+      return 0
+    fi
+    sleep 0.5
+  done
+  echo "last status: $(cat "$WORK/status.json" 2>/dev/null)" >&2
+  return 1
+}
+# Compares the registrar's latest estimate with radreg-sim's fused estimate at the last step.
+compare_with_sim() {  # compare_with_sim SCENARIO RUN ESTIMATOR
+  local scenario=$1 run=$2 estimator=$3
+  "$BIN/radreg-sim" --scenario "$scenario" --runs $((run + 1)) --estimator "$estimator" --dump \
+    --no-figures --threads 1 --out "$WORK/sim" >/dev/null 2>&1 || fail "radreg-sim failed"
+  "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" ||
+    fail "no BiasEstimate"
+  python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$run" <<'PY'
+import csv, json, sys
+bias = json.load(open(sys.argv[1]))
+run = sys.argv[3]
+rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == run and r["estimate"] == "fused"]
+last = max(int(r["k"]) for r in rows)
+sim = {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == last}
+assert bias["epoch_index"] == last, (bias["epoch_index"], last)
+worst = 0.0
+for s in bias["sites"]:
+    for c in ("range_m", "azimuth_rad", "elevation_rad"):
+        v, sd = sim[(s["site_id"], c)]
+        for got, want in ((s[c], v), (s["sd_" + c], sd)):
+            rel = abs(got - want) / max(abs(want), 1e-300)
+            worst = max(worst, rel)
+            assert rel <= 1e-9, (s["site_id"], c, got, want, rel)
+print(f"estimate equals radreg-sim: worst relative difference {worst:.3g}")
+PY
+}
