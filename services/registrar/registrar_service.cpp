@@ -13,43 +13,14 @@ namespace radreg::registrar {
 
 namespace fdds = eprosima::fastdds::dds;
 
-// DDS threads: take every sample and enqueue it, nothing else.
-class RegistrarService::PlotListener : public fdds::DataReaderListener {
+// DDS threads: post a wake-up, nothing else.
+class RegistrarService::WakeListener : public fdds::DataReaderListener {
  public:
-  explicit PlotListener(moodycamel::BlockingConcurrentQueue<Event>& q) : queue_(q) {}
-  void on_data_available(fdds::DataReader* reader) override {
-    radreg::Plot wire;
-    fdds::SampleInfo info;
-    while (reader->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      Event e;
-      e.kind = Event::Kind::plot;
-      e.plot = dds::to_core(wire);
-      queue_.enqueue(std::move(e));
-    }
-  }
+  explicit WakeListener(moodycamel::BlockingConcurrentQueue<int>& q) : queue_(q) {}
+  void on_data_available(fdds::DataReader* /*reader*/) override { queue_.enqueue(1); }
 
  private:
-  moodycamel::BlockingConcurrentQueue<Event>& queue_;
-};
-
-class RegistrarService::SiteListener : public fdds::DataReaderListener {
- public:
-  explicit SiteListener(moodycamel::BlockingConcurrentQueue<Event>& q) : queue_(q) {}
-  void on_data_available(fdds::DataReader* reader) override {
-    radreg::SiteDescriptor wire;
-    fdds::SampleInfo info;
-    while (reader->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      Event e;
-      e.kind = Event::Kind::site;
-      e.site = dds::to_core(wire);
-      queue_.enqueue(std::move(e));
-    }
-  }
-
- private:
-  moodycamel::BlockingConcurrentQueue<Event>& queue_;
+  moodycamel::BlockingConcurrentQueue<int>& queue_;
 };
 
 namespace {
@@ -72,11 +43,10 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
   bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
   target_writer_ = participant_->writer(participant_->target_bias_topic(), dds::target_bias_writer_qos());
   status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
-  site_listener_ = std::make_unique<SiteListener>(events_);
-  plot_listener_ = std::make_unique<PlotListener>(events_);
-  sites_reader_ = participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), site_listener_.get());
+  listener_ = std::make_unique<WakeListener>(wake_);
+  sites_reader_ = participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), listener_.get());
   plots_reader_ = participant_->reader(participant_->plots_topic(),
-                                       dds::plots_reader_qos(config_.plot_reader_depth), plot_listener_.get());
+                                       dds::plots_reader_qos(config_.plot_reader_depth), listener_.get());
 }
 
 RegistrarService::~RegistrarService() {
@@ -97,44 +67,23 @@ void RegistrarService::run(const std::atomic<bool>& stop) {
                config_.id, config_.dds.domain, core::to_string(config_.engine.estimator),
                config_.engine.workers, static_cast<double>(config_.engine.epoch_ns) * 1e-9,
                fmt::join(config_.expected_sites, ", "));
-  std::vector<Event> batch(1024);
+  std::vector<int> wakes(256);
   std::vector<core::Plot> ready;
   std::int64_t last_plot_ns = now_ns();
   std::int64_t last_status_ns = 0;
   const auto status_period = std::llround(config_.status_period_s * 1e9);
   const auto idle_flush = std::llround(config_.idle_flush_s * 1e9);
   publish_status();
+  bool more = false;
   while (!stop.load()) {
-    const std::size_t n =
-        events_.wait_dequeue_bulk_timed(batch.begin(), batch.size(), std::chrono::milliseconds(20));
+    // Sleep until a listener says there is data (or 20 ms), unless the last pass left some.
+    if (!more) wake_.wait_dequeue_bulk_timed(wakes.begin(), wakes.size(), std::chrono::milliseconds(20));
+    while (wake_.try_dequeue_bulk(wakes.begin(), wakes.size()) > 0) {
+    }
     const std::int64_t now = now_ns();
     ready.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      Event& e = batch[i];
-      if (e.kind == Event::Kind::site) {
-        try {
-          core::validate(e.site);
-        } catch (const std::invalid_argument& err) {
-          ++invalid_sites_;
-          spdlog::warn("SiteDescriptor rejected: {}", err.what());
-          continue;
-        }
-        if (gate_.open()) {
-          register_site(e.site, now);
-        } else {
-          pending_sites_.push_back(e.site);
-        }
-        gate_.site_registered(e.site.site_id, now, ready);
-        register_pending_sites(now);
-      } else {
-        last_plot_ns = now;
-        if (auto it = last_heard_ns_.find(e.plot.site_id); it != last_heard_ns_.end()) {
-          it->second = now;
-          silent_.erase(e.plot.site_id);
-        }
-        gate_.offer(e.plot, now, ready);
-      }
-    }
+    take_sites(now, ready);
+    more = take_plots(now, ready, last_plot_ns) > 0;
     gate_.poll(now, ready);
     register_pending_sites(now);
     for (const core::Plot& p : ready) submit(p);
@@ -154,6 +103,51 @@ void RegistrarService::run(const std::atomic<bool>& stop) {
   spdlog::info("registrar {}: stopping; {} plots received, {} accepted, {} rejected, {} pairs",
                config_.id, registrar_.counters().received, registrar_.counters().accepted,
                registrar_.counters().rejected_total(), registrar_.counters().pairs);
+}
+
+void RegistrarService::take_sites(std::int64_t now, std::vector<core::Plot>& ready) {
+  radreg::SiteDescriptor wire;
+  fdds::SampleInfo info;
+  while (sites_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    const core::SiteDescriptor site = dds::to_core(wire);
+    try {
+      core::validate(site);
+    } catch (const std::invalid_argument& err) {
+      ++invalid_sites_;
+      spdlog::warn("SiteDescriptor rejected: {}", err.what());
+      continue;
+    }
+    if (gate_.open()) {
+      register_site(site, now);
+    } else {
+      spdlog::info("site {} announced; held until every expected site has", site.site_id);
+      pending_sites_.push_back(site);
+    }
+    gate_.site_registered(site.site_id, now, ready);
+    register_pending_sites(now);
+  }
+}
+
+// Takes up to a batch of plots; returns how many more may be waiting (0 if the reader is empty).
+std::size_t RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& ready,
+                                         std::int64_t& last_plot_ns) {
+  constexpr std::size_t kBatch = 4096;
+  radreg::Plot wire;
+  fdds::SampleInfo info;
+  std::size_t taken = 0;
+  while (taken < kBatch && plots_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    ++taken;
+    core::Plot plot = dds::to_core(wire);
+    last_plot_ns = now;
+    if (auto it = last_heard_ns_.find(plot.site_id); it != last_heard_ns_.end()) {
+      it->second = now;
+      silent_.erase(plot.site_id);
+    }
+    gate_.offer(plot, now, ready);
+  }
+  return taken == kBatch ? 1 : 0;
 }
 
 void RegistrarService::register_pending_sites(std::int64_t now) {
@@ -253,7 +247,7 @@ void RegistrarService::publish_status() {
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_.active_targets()));
   s.sites(static_cast<std::uint32_t>(registrar_.site_ids().size()));
-  s.queue_depth(events_.size_approx() + gate_.held());
+  s.queue_depth(plots_reader_->get_unread_count() + gate_.held());
   std::vector<std::uint64_t> depths;
   for (auto d : registrar_.queue_depths()) depths.push_back(d);
   s.worker_queue_depths(depths);

@@ -28,13 +28,7 @@ class RegistrarService {
   void run(const std::atomic<bool>& stop);
 
  private:
-  struct Event {
-    enum class Kind { plot, site } kind = Kind::plot;
-    core::Plot plot;
-    core::SiteDescriptor site;
-  };
-  class PlotListener;
-  class SiteListener;
+  class WakeListener;
 
   void on_estimate(const core::EpochEstimate& e);
   void publish_bias(const core::EpochEstimate& e);
@@ -45,9 +39,12 @@ class RegistrarService {
 
   RegistrarServiceConfig config_;
   std::unique_ptr<dds::Participant> participant_;
-  moodycamel::BlockingConcurrentQueue<Event> events_;
-  std::unique_ptr<PlotListener> plot_listener_;
-  std::unique_ptr<SiteListener> site_listener_;
+  // DDS threads only post a wake-up here; the engine thread takes the samples itself, so one
+  // thread takes from each reader (order kept) and a missed callback costs at most one poll.
+  moodycamel::BlockingConcurrentQueue<int> wake_;
+  std::unique_ptr<WakeListener> listener_;
+  void take_sites(std::int64_t now, std::vector<core::Plot>& ready);
+  std::size_t take_plots(std::int64_t now, std::vector<core::Plot>& ready, std::int64_t& last_plot_ns);
   eprosima::fastdds::dds::DataReader* plots_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* sites_reader_ = nullptr;
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;

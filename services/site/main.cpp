@@ -118,19 +118,24 @@ int main(int argc, char** argv) {
     spdlog::info("site {}: source ended, {} plots published ({} failed); waiting up to {} s for delivery",
                  config.id, written, failed, config.linger_s);
     // Deliver what was written: wait for a registrar, then for its acknowledgements.
-    if (!rdds::wait_for_reader(plots, config.linger_s, &app::stop_flag())) {
+    if (!rdds::wait_for_reader(plots, config.linger_s, &app::stop_flag()) ||
+        !rdds::wait_for_reader(sites, config.linger_s, &app::stop_flag())) {
       if (app::stop_requested()) return app::kOk;
       spdlog::error("site {}: no registrar subscribed within {} s; {} plots undelivered", config.id,
                     config.linger_s, written);
       return app::kRuntimeError;
     }
     const auto deadline = Clock::now() + std::chrono::duration<double>(config.linger_s);
-    while (plots->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 200'000'000)) !=
-           ReturnCode_t::RETCODE_OK) {
-      if (app::stop_requested()) return app::kOk;
-      if (Clock::now() > deadline) {
-        spdlog::error("site {}: plots not acknowledged within {} s", config.id, config.linger_s);
-        return app::kRuntimeError;
+    // The descriptor too: a registrar that joined late has no use for plots of an unknown site.
+    for (auto* writer : {plots, sites}) {
+      while (writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 200'000'000)) !=
+             ReturnCode_t::RETCODE_OK) {
+        if (app::stop_requested()) return app::kOk;
+        if (Clock::now() > deadline) {
+          spdlog::error("site {}: {} not acknowledged within {} s", config.id,
+                        writer == plots ? "plots" : "SiteDescriptor", config.linger_s);
+          return app::kRuntimeError;
+        }
       }
     }
     spdlog::info("site {}: all {} plots delivered", config.id, written);

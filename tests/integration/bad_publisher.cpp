@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
   std::ofstream(out_file) << j.dump() << "\n";
   // Deliver before leaving: wait for the registrar and its acknowledgements.
   rdds::wait_for_reader(plots, 30.0, nullptr);
+  rdds::wait_for_reader(sites, 30.0, nullptr);
   plots->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(30, 0));
+  sites->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(30, 0));
   return 0;
 }

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Sites first: they publish everything before a registrar exists; the registrar, started
+# later, still gets every plot from the sites' transient-local history. Then a monitor that
+# joins late gets the last estimate from the bias topic's history, every time in 20 tries.
+BIN=$1 TOP=$2 WORK=$3 DOMAIN=$4
+source "$(dirname "$0")/lib.sh"
+rm -rf "$WORK" && mkdir -p "$WORK"
+start a "$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed max --run 1
+start b "$BIN/radreg-site" --config "$TOP/deploy/config/site-b.yaml" --domain "$DOMAIN" --speed max --run 1
+sleep 3
+grep -q "source ended, 400 plots published" "$WORK/a.log" || fail "site A did not publish first: $(cat "$WORK/a.log")"
+grep -q "source ended, 400 plots published" "$WORK/b.log" || fail "site B did not publish first"
+start registrar "$BIN/radreg-registrar" --config "$TOP/deploy/config/registrar.yaml" --domain "$DOMAIN"
+wait "$pid_a" || fail "site A: $(cat "$WORK/a.log")"
+wait "$pid_b" || fail "site B: $(cat "$WORK/b.log")"
+wait_status 20 "s['received'] == 800 and s['accepted'] == 800 and s['pairs'] == 400" ||
+  fail "registrar started last did not get every plot"
+compare_with_sim "$TOP/deploy/scenarios/zhang2013.yaml" 1 relinearized
+# The sites are gone; the registrar has published. Late monitors, 20 times.
+for i in $(seq 1 20); do
+  "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 5 >"$WORK/late-$i.json" ||
+    fail "late monitor $i got no estimate"
+  python3 -c "import json; j=json.load(open('$WORK/late-$i.json')); assert j['pairs_used'] == 400, j['pairs_used']" ||
+    fail "late monitor $i got an old estimate"
+done
+echo "20/20 late monitors got the last estimate"
+echo "ok"
