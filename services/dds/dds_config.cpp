@@ -18,8 +18,14 @@ DdsSettings parse_dds_settings(const core::YamlField& root) {
   }
   auto dds = root.optional("dds");
   if (!dds) return s;
-  dds->only_keys({"domain", "qos_profiles"});
+  dds->only_keys({"domain", "qos_profiles", "shm_segment_mb", "shm_port_queue"});
   if (auto d = dds->optional("domain")) s.domain = static_cast<int>(d->integer_in(0, 232));
+  if (auto f = dds->optional("shm_segment_mb")) {
+    s.shm_segment_bytes = static_cast<std::uint32_t>(f->integer_in(0, 1024)) * 1024U * 1024U;
+  }
+  if (auto f = dds->optional("shm_port_queue")) {
+    s.shm_port_queue = static_cast<std::uint32_t>(f->integer_in(16, 1'000'000));
+  }
   if (auto q = dds->optional("qos_profiles")) {
     s.qos_profiles = resolve_path(*q);
     if (!std::filesystem::is_regular_file(s.qos_profiles)) {

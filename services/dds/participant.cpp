@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include <atomic>
 #include <chrono>
@@ -45,6 +47,17 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
   fdds::DomainParticipantQos pqos = fdds::PARTICIPANT_QOS_DEFAULT;
   if (profiles_) factory->get_participant_qos_from_profile("radreg.participant", pqos);
   pqos.name(name);
+  if (settings.shm_segment_bytes > 0) {
+    // Bursts of small plots overflow the default 512 KiB shared-memory segment; what overflows
+    // is lost and must be repaired by the reliability protocol, which caps the throughput.
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->segment_size(settings.shm_segment_bytes);
+    shm->port_queue_capacity(settings.shm_port_queue);
+    pqos.transport().use_builtin_transports = false;
+    pqos.transport().user_transports.push_back(shm);
+    pqos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(settings.domain), pqos);
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DomainParticipant on domain " + std::to_string(settings.domain));

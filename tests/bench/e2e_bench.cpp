@@ -1,0 +1,365 @@
+// radreg-bench e2e: the service path against raw Fast DDS, in one run, on loopback.
+//  (a) raw: one writer -> one reader (another process) of the Plot type with the plots QoS:
+//      throughput of N plots as fast as they go, and latency at a paced rate;
+//  (b) service: this process plays two sites, a radreg-registrar process runs the engine:
+//      plots/s processed with none lost, and the latency from a plot's write to the reception
+//      of the first BiasEstimate that includes it, at the same paced rate.
+// Prints one JSON object with --json. Run: build/release/bin/radreg-bench e2e --json
+
+#include <fmt/format.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "dds/convert.hpp"
+#include "dds/participant.hpp"
+#include "radreg/scenario.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace core = radreg::core;
+namespace rdds = radreg::dds;
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+
+constexpr radreg::core::TargetId kEndOfPhase = 0xFFFFFFFFFFFFFFFFULL;
+
+std::int64_t wall_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1),
+                                                           std::round(p * static_cast<double>(v.size() - 1))));
+  return v[i];
+}
+
+struct Options {
+  int domain = 90;
+  int plots = 20000;
+  double rate = 10000;
+  double latency_s = 3.0;
+  std::string registrar;
+  bool json = false;
+  int reader_depth = 100000;
+  int window = 2000;
+  int shm_mb = 16;
+  int shm_queue = 8192;
+};
+
+rdds::DdsSettings settings(const Options& o, int domain) {
+  rdds::DdsSettings s;
+  s.domain = domain;
+  s.shm_segment_bytes = static_cast<std::uint32_t>(o.shm_mb * 1024 * 1024);
+  s.shm_port_queue = static_cast<std::uint32_t>(o.shm_queue);
+  return s;
+}
+
+// Paces writes at `rate` per second for `seconds`, calling write(i) for each.
+template <typename F>
+void paced(double rate, double seconds, F&& write) {
+  const auto start = Clock::now();
+  const auto total = static_cast<std::int64_t>(rate * seconds);
+  for (std::int64_t i = 0; i < total; ++i) {
+    const auto when = start + std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 * static_cast<double>(i) / rate));
+    while (Clock::now() < when) {
+    }
+    write(i);
+  }
+}
+
+// The raw reader, in a child process: counts phase 1, records latencies in phase 2, and writes
+// {last_receive_ns, received, latencies_us[]} to `out`.
+int raw_reader(const Options& o, const std::string& out) {
+  rdds::Participant participant(settings(o, o.domain), "radreg-bench raw reader");
+  auto* reader = participant.reader(participant.plots_topic(), rdds::plots_reader_qos(o.reader_depth));
+  std::uint64_t received = 0;
+  std::int64_t last_ns = 0;
+  std::vector<double> latencies;
+  int phase = 1;
+  radreg::Plot p;
+  fdds::SampleInfo info;
+  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  while (phase <= 2 && Clock::now() < deadline) {
+    if (reader->take_next_sample(&p, &info) != ReturnCode_t::RETCODE_OK) {
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+      continue;
+    }
+    if (!info.valid_data) continue;
+    const std::int64_t now = wall_ns();
+    if (p.target_id() == kEndOfPhase) {
+      ++phase;
+      continue;
+    }
+    if (phase == 1) {
+      ++received;
+      last_ns = now;
+    } else {
+      latencies.push_back(static_cast<double>(now - p.stamp_ns()) * 1e-3);
+    }
+  }
+  nlohmann::json j = {{"last_receive_ns", last_ns}, {"received", received}, {"latencies_us", latencies}};
+  std::ofstream(out) << j.dump();
+  return 0;
+}
+
+struct Geometry {
+  std::vector<core::SiteDescriptor> sites;
+  std::vector<std::array<Eigen::Vector3d, 2>> polar;  // per target, per site
+};
+
+Geometry paper_geometry(int targets) {
+  Geometry g;
+  g.sites.push_back({"A", 68.92, -137.25, 50.93, 400, 0.1 * core::kDegToRad, 0.1 * core::kDegToRad});
+  g.sites.push_back({"B", 70.17, -124.72, 218.9, 400, 0.1 * core::kDegToRad, 0.1 * core::kDegToRad});
+  const core::SiteFrame a(core::Geodetic{68.92 * core::kDegToRad, -137.25 * core::kDegToRad, 50.93});
+  const core::SiteFrame b(core::Geodetic{70.17 * core::kDegToRad, -124.72 * core::kDegToRad, 218.9});
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> e(-60000, 60000), u(2000, 11000);
+  for (int t = 0; t < targets; ++t) {
+    const Eigen::Vector3d x = a.enu_to_ecef({e(rng), e(rng), u(rng)});
+    g.polar.push_back({core::enu_to_polar(a.ecef_to_enu(x)), core::enu_to_polar(b.ecef_to_enu(x))});
+  }
+  return g;
+}
+
+int run_e2e(const Options& o) {
+  namespace fs = std::filesystem;
+  const fs::path work = fs::temp_directory_path() / fmt::format("radreg-bench-{}", getpid());
+  fs::create_directories(work);
+  const std::string raw_out = (work / "raw.json").string();
+
+  // (a) raw. Fork before this process touches DDS.
+  const pid_t child = fork();
+  if (child == 0) _exit(raw_reader(o, raw_out));
+  double raw_plots_per_s = 0, raw_p50 = 0, raw_p99 = 0;
+  std::uint64_t raw_received = 0;
+  {
+    rdds::Participant participant(settings(o, o.domain), "radreg-bench raw writer");
+    auto* writer = participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
+    if (!rdds::wait_for_reader(writer, 20, nullptr)) throw std::runtime_error("raw reader did not match");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    radreg::Plot p;
+    p.site_id("A");
+    p.range_m(100000);
+    p.azimuth_rad(1);
+    p.elevation_rad(0.1);
+    const std::int64_t first = wall_ns();
+    for (int i = 0; i < o.plots; ++i) {
+      p.target_id(static_cast<std::uint64_t>(i % 100));
+      p.sequence_number(static_cast<std::uint64_t>(i + 1));
+      p.stamp_ns(first + i);
+      writer->write(&p);
+      if ((i + 1) % o.window == 0) writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+    }
+    p.target_id(kEndOfPhase);
+    writer->write(&p);
+    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(30, 0));
+    paced(o.rate, o.latency_s, [&](std::int64_t i) {
+      p.target_id(static_cast<std::uint64_t>(i % 100));
+      p.stamp_ns(wall_ns());
+      writer->write(&p);
+    });
+    p.target_id(kEndOfPhase);
+    writer->write(&p);
+    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(30, 0));
+    int status = 0;
+    waitpid(child, &status, 0);
+    const auto r = nlohmann::json::parse(std::ifstream(raw_out));
+    raw_received = r["received"].get<std::uint64_t>();
+    raw_plots_per_s = static_cast<double>(raw_received) /
+                      (static_cast<double>(r["last_receive_ns"].get<std::int64_t>() - first) * 1e-9);
+    const auto lat = r["latencies_us"].get<std::vector<double>>();
+    raw_p50 = percentile(lat, 0.5);
+    raw_p99 = percentile(lat, 0.99);
+  }
+
+  // (b) the service.
+  const int domain = o.domain + 1;
+  const fs::path config = work / "registrar.yaml";
+  std::ofstream(config) << fmt::format(R"(version: 1
+dds: {{domain: {}, shm_segment_mb: {}, shm_port_queue: {}}}
+registrar: {{id: bench, expected_sites: [A, B], idle_flush_s: 5, plot_reader_depth: {}}}
+engine: {{estimator: relinearized, workers: 0, epoch_s: 0.01, pairing_tolerance_s: 0.001}}
+publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_period_s: 0.02}}
+)",
+                                       domain, o.shm_mb, o.shm_queue, std::max(o.plots + 10, 1000));
+  const std::string log = (work / "registrar.log").string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::string config_arg = config.string();
+  std::vector<char*> args{const_cast<char*>(o.registrar.c_str()), const_cast<char*>("--config"),
+                          config_arg.data(), nullptr};
+  pid_t registrar = 0;
+  if (posix_spawn(&registrar, o.registrar.c_str(), &actions, nullptr, args.data(), environ) != 0) {
+    throw std::runtime_error("cannot start " + o.registrar);
+  }
+  double service_plots_per_s = 0, p50 = 0, p99 = 0;
+  std::uint64_t accepted = 0, lost = 0;
+  {
+    rdds::Participant participant(settings(o, domain), "radreg-bench sites");
+    auto* sites = participant.writer(participant.sites_topic(), rdds::sites_writer_qos());
+    auto* writer = participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
+    auto* bias = participant.reader(participant.bias_topic(), rdds::bias_reader_qos(10000));
+    auto* status = participant.reader(participant.status_topic(), rdds::status_reader_qos());
+    const Geometry g = paper_geometry(100);
+    for (const auto& s : g.sites) {
+      radreg::SiteDescriptor d = rdds::to_wire(s);
+      sites->write(&d);
+    }
+    if (!rdds::wait_for_reader(writer, 20, nullptr)) throw std::runtime_error("registrar did not match");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::uint64_t sequence[2] = {0, 0};
+    radreg::Plot p;
+    auto write_pair = [&](int target, std::int64_t stamp) {
+      for (int s = 0; s < 2; ++s) {
+        const auto& m = g.polar[static_cast<std::size_t>(target)][static_cast<std::size_t>(s)];
+        p.site_id(g.sites[static_cast<std::size_t>(s)].site_id);
+        p.target_id(static_cast<std::uint64_t>(target));
+        p.stamp_ns(stamp);
+        p.sequence_number(++sequence[s]);
+        p.range_m(m[0]);
+        p.azimuth_rad(m[1]);
+        p.elevation_rad(m[2]);
+        writer->write(&p);
+      }
+    };
+    // Throughput: event time runs 10 us per pair, so 10 ms epochs of 1000 pairs close as we go.
+    const std::int64_t base = wall_ns() - 600'000'000'000LL;
+    const std::int64_t first = wall_ns();
+    for (int i = 0; i < o.plots / 2; ++i) {
+      write_pair(i % 100, base + 10'000LL * i);
+      if ((2 * i + 2) % o.window == 0) writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+    }
+    const std::uint64_t sent = static_cast<std::uint64_t>(o.plots / 2) * 2;
+    radreg::RegistrarStatus st;
+    fdds::SampleInfo info;
+    std::int64_t done_ns = 0;
+    const auto deadline = Clock::now() + std::chrono::seconds(60);
+    while (Clock::now() < deadline && done_ns == 0) {
+      while (status->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data && st.accepted() >= sent) done_ns = wall_ns();
+        accepted = st.accepted();
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    service_plots_per_s = static_cast<double>(accepted) / (static_cast<double>(done_ns - first) * 1e-9);
+    lost = sent - std::min(sent, accepted);
+
+    // Latency: stamps are the write times; a plot is in the first estimate whose stamp is past it.
+    std::this_thread::sleep_for(std::chrono::milliseconds(5300));  // let the idle flush pass
+    radreg::BiasEstimate b;
+    while (bias->take_next_sample(&b, &info) == ReturnCode_t::RETCODE_OK) {
+    }
+    std::vector<std::int64_t> written;
+    std::vector<std::pair<std::int64_t, std::int64_t>> estimates;  // (stamp, received)
+    std::atomic<bool> reading{true};
+    std::thread receiver([&] {
+      fdds::SampleInfo i2;
+      radreg::BiasEstimate e;
+      while (reading.load()) {
+        while (bias->take_next_sample(&e, &i2) == ReturnCode_t::RETCODE_OK) {
+          if (i2.valid_data) estimates.emplace_back(e.stamp_ns(), wall_ns());
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+      }
+    });
+    paced(o.rate / 2, o.latency_s, [&](std::int64_t i) {
+      const std::int64_t now = wall_ns();
+      written.push_back(now);
+      write_pair(static_cast<int>(i % 100), now);
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    reading = false;
+    receiver.join();
+    std::vector<double> lat;
+    std::size_t e = 0;
+    for (std::int64_t w : written) {
+      while (e < estimates.size() && estimates[e].first <= w) ++e;
+      if (e < estimates.size()) lat.push_back(static_cast<double>(estimates[e].second - w) * 1e-3);
+    }
+    p50 = percentile(lat, 0.5);
+    p99 = percentile(lat, 0.99);
+  }
+  kill(registrar, SIGINT);
+  int st = 0;
+  waitpid(registrar, &st, 0);
+
+  nlohmann::json j = {
+      {"raw_plots_per_s", raw_plots_per_s},
+      {"raw_received", raw_received},
+      {"service_plots_per_s", service_plots_per_s},
+      {"ratio", service_plots_per_s / raw_plots_per_s},
+      {"plots_lost", lost},
+      {"plots", o.plots},
+      {"latency_rate_plots_per_s", o.rate},
+      {"latency_p50_us", p50},
+      {"latency_p99_us", p99},
+      {"raw_latency_p50_us", raw_p50},
+      {"raw_latency_p99_us", raw_p99},
+      {"epoch_s", 0.01},
+      {"note", "service latency includes waiting for the 10 ms epoch to close (event time)"}};
+  if (o.json) {
+    fmt::print("{}\n", j.dump());
+  } else {
+    fmt::print("{}\n", j.dump(2));
+  }
+  if (lost == 0) {
+    fs::remove_all(work);
+  } else {
+    fmt::print(stderr, "radreg-bench: {} plots lost; registrar log kept in {}\n", lost, log);
+  }
+  return lost == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"radreg-bench: end-to-end benchmarks of the radreg service"};
+  Options o;
+  auto* e2e = cli.add_subcommand("e2e", "raw Fast DDS vs site -> registrar, throughput and latency");
+  e2e->add_option("--domain", o.domain, "DDS domain of the raw test (the service uses domain + 1)")
+      ->capture_default_str();
+  e2e->add_option("--plots", o.plots, "plots in each throughput test")->capture_default_str();
+  e2e->add_option("--rate", o.rate, "plots/s in the latency tests")->capture_default_str();
+  e2e->add_option("--latency-seconds", o.latency_s, "duration of each latency test")->capture_default_str();
+  e2e->add_option("--registrar", o.registrar, "radreg-registrar binary (default: next to this one)");
+  e2e->add_flag("--json", o.json, "one JSON object on stdout");
+  e2e->add_option("--window", o.window, "throughput tests: wait for acknowledgements every this many plots")->capture_default_str();
+  e2e->add_option("--shm-mb", o.shm_mb, "shared-memory segment size (0: Fast DDS default)")->capture_default_str();
+  e2e->add_option("--shm-queue", o.shm_queue, "shared-memory port queue (messages)")->capture_default_str();
+  e2e->add_option("--reader-depth", o.reader_depth, "raw reader history (samples)")->capture_default_str();
+  cli.require_subcommand(1);
+  CLI11_PARSE(cli, argc, argv);
+  if (o.registrar.empty()) {
+    o.registrar = (std::filesystem::canonical("/proc/self/exe").parent_path() / "radreg-registrar").string();
+  }
+  try {
+    return run_e2e(o);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "radreg-bench: {}\n", e.what());
+    return 1;
+  }
+}
