@@ -45,6 +45,8 @@ function(radreg_integration name script domain)
 endfunction()
 radreg_integration(equivalence.relinearized equivalence.sh 61 relinearized)
 radreg_integration(equivalence.paper equivalence.sh 62 paper)
+radreg_integration(equivalence.qos_profiles equivalence.sh 66 relinearized
+  ${PROJECT_SOURCE_DIR}/deploy/qos/radreg-qos.xml)
 radreg_integration(start_orders start_orders.sh 63)
 radreg_integration(bad_input bad_input.sh 64)
 radreg_integration(signals_and_config signals_and_config.sh 65)

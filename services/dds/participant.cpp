@@ -5,6 +5,8 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
+#include <spdlog/spdlog.h>
+
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -80,7 +82,10 @@ Participant::~Participant() {
 
 fdds::DataWriter* Participant::writer(fdds::Topic* topic, fdds::DataWriterQos qos,
                                       fdds::DataWriterListener* listener) {
-  if (profiles_) publisher_->get_datawriter_qos_from_profile(topic->get_name() + ".writer", qos);
+  if (profiles_ && publisher_->get_datawriter_qos_from_profile(topic->get_name() + ".writer", qos) ==
+                       ReturnCode_t::RETCODE_OK) {
+    spdlog::info("QoS of the {} writer from XML profile {}.writer", topic->get_name(), topic->get_name());
+  }
   fdds::DataWriter* w = publisher_->create_datawriter(topic, qos, listener);
   if (w == nullptr) throw DdsError("cannot create a writer for " + topic->get_name() + " (QoS inconsistent?)");
   return w;
@@ -88,7 +93,10 @@ fdds::DataWriter* Participant::writer(fdds::Topic* topic, fdds::DataWriterQos qo
 
 fdds::DataReader* Participant::reader(fdds::Topic* topic, fdds::DataReaderQos qos,
                                       fdds::DataReaderListener* listener) {
-  if (profiles_) subscriber_->get_datareader_qos_from_profile(topic->get_name() + ".reader", qos);
+  if (profiles_ && subscriber_->get_datareader_qos_from_profile(topic->get_name() + ".reader", qos) ==
+                       ReturnCode_t::RETCODE_OK) {
+    spdlog::info("QoS of the {} reader from XML profile {}.reader", topic->get_name(), topic->get_name());
+  }
   fdds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
   if (r == nullptr) throw DdsError("cannot create a reader for " + topic->get_name() + " (QoS inconsistent?)");
   return r;

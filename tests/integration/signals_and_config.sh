@@ -48,6 +48,10 @@ bad_config site "$WORK/bad-site.yaml" "bad-site.yaml:$line: site.speed" \
 printf 'version: 1\ndds:\n  domian: 3\n' >"$WORK/bad-monitor.yaml"
 bad_config monitor "$WORK/bad-monitor.yaml" "bad-monitor.yaml:3: dds.domian: unknown key" \
   "$BIN/radreg-monitor" --config "$WORK/bad-monitor.yaml" --once
+sed 's|  # qos_profiles: ../qos/radreg-qos.xml   #|  qos_profiles: /nonexistent/qos.xml   #|' "$TOP/deploy/config/registrar.yaml" >"$WORK/bad-qos.yaml"
+line=$(grep -n 'qos_profiles: /nonexistent' "$WORK/bad-qos.yaml" | cut -d: -f1)
+bad_config registrar-qos "$WORK/bad-qos.yaml" "bad-qos.yaml:$line: dds.qos_profiles: file \"/nonexistent/qos.xml\" does not exist" \
+  "$BIN/radreg-registrar" --config "$WORK/bad-qos.yaml"
 # Usage errors are not config errors.
 code=0; "$BIN/radreg-registrar" --no-such-flag >/dev/null 2>&1 || code=$?
 [ $code -eq 2 ] || fail "usage error gave $code, want 2"
