@@ -256,7 +256,8 @@ std::optional<std::int64_t> Registrar::watermark() const {
     // until its timeout: its first plots are not late merely for being its first.
     const std::int64_t latest = c.has_stamp ? c.latest_stamp_ns : *first_stamp_ns_;
     if (c.silent) continue;
-    if (config_.site_timeout_ns > 0 && latest < *newest_stamp_ns_ - config_.site_timeout_ns) continue;
+    if (config_.site_timeout_ns > 0 && latest < *newest_stamp_ns_ - config_.site_timeout_ns)
+      continue;
     if (!oldest || latest < *oldest) oldest = latest;
   }
   if (!oldest) return std::nullopt;

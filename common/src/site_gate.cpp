@@ -20,9 +20,8 @@ void SiteGate::offer(const Plot& plot, std::int64_t now_ns, std::vector<Plot>& r
     started_ = true;
     first_offer_ns_ = now_ns;
   }
-  const bool site_held = std::any_of(held_.begin(), held_.end(), [&](const Held& h) {
-    return h.plot.site_id == plot.site_id;
-  });
+  const bool site_held = std::any_of(held_.begin(), held_.end(),
+                                     [&](const Held& h) { return h.plot.site_id == plot.site_id; });
   if (open_ && registered_.count(plot.site_id) != 0 && !site_held) {
     ready.push_back(plot);
   } else {

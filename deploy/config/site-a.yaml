@@ -6,6 +6,9 @@ version: 1
 
 dds:
   domain: 0                  # DDS domain id, 0..232 (--domain overrides)
+  # transport: shm+udp       # or udp: no shared memory (containers; env RADREG_DDS_TRANSPORT)
+  # shm_segment_mb: 16       # shared-memory segment; Fast DDS's 512 KiB drops plot bursts
+  # shm_port_queue: 8192     # shared-memory port queue, messages
   # qos_profiles: ../qos/radreg-qos.xml
 
 site:

@@ -59,8 +59,12 @@ radreg::Plot to_wire(const core::Plot& c) {
 }
 
 core::SiteDescriptor to_core(const radreg::SiteDescriptor& s) {
-  return {s.site_id(),       s.lat_deg(),           s.lon_deg(),
-          s.height_m(),      s.sigma_range_m(),     s.sigma_azimuth_rad(),
+  return {s.site_id(),
+          s.lat_deg(),
+          s.lon_deg(),
+          s.height_m(),
+          s.sigma_range_m(),
+          s.sigma_azimuth_rad(),
           s.sigma_elevation_rad()};
 }
 

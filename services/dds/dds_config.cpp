@@ -16,9 +16,18 @@ DdsSettings parse_dds_settings(const core::YamlField& root) {
   if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env != nullptr && *env) {
     s.qos_profiles = env;
   }
+  if (const char* env = std::getenv("RADREG_DDS_TRANSPORT"); env != nullptr && *env) {
+    const std::string t = env;
+    if (t != "udp" && t != "shm+udp") {
+      throw core::ConfigError("RADREG_DDS_TRANSPORT: value \"" + t +
+                              "\" is not allowed; allowed: udp, shm+udp");
+    }
+    s.udp_only = t == "udp";
+  }
   auto dds = root.optional("dds");
   if (!dds) return s;
-  dds->only_keys({"domain", "qos_profiles", "shm_segment_mb", "shm_port_queue"});
+  dds->only_keys({"domain", "qos_profiles", "transport", "shm_segment_mb", "shm_port_queue"});
+  if (auto t = dds->optional("transport")) s.udp_only = t->one_of({"shm+udp", "udp"}) == "udp";
   if (auto d = dds->optional("domain")) s.domain = static_cast<int>(d->integer_in(0, 232));
   if (auto f = dds->optional("shm_segment_mb")) {
     s.shm_segment_bytes = static_cast<std::uint32_t>(f->integer_in(0, 1024)) * 1024U * 1024U;

@@ -8,8 +8,9 @@
 
 namespace radreg::dds {
 
-// dds: {domain: 0..232, qos_profiles: FILE (relative to the config file)}. Missing: defaults;
-// FASTRTPS_DEFAULT_PROFILES_FILE in the environment is used when qos_profiles is not set.
+// dds: {domain: 0..232, qos_profiles: FILE (relative to the config file), transport: shm+udp|udp,
+// shm_segment_mb, shm_port_queue}. Missing: defaults; FASTRTPS_DEFAULT_PROFILES_FILE and
+// RADREG_DDS_TRANSPORT in the environment apply unless the file sets the key.
 DdsSettings parse_dds_settings(const core::YamlField& root);
 
 // A path from a config file, relative to that file's directory unless absolute.

@@ -1,9 +1,9 @@
 #include "dds/participant.hpp"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -23,7 +23,8 @@ fdds::Topic* make_topic(fdds::DomainParticipant* participant, const char* name) 
   if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(std::string("cannot register type for ") + name);
   }
-  fdds::Topic* topic = participant->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::Topic* topic =
+      participant->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) throw DdsError(std::string("cannot create topic ") + name);
   return topic;
 }
@@ -49,7 +50,11 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
   fdds::DomainParticipantQos pqos = fdds::PARTICIPANT_QOS_DEFAULT;
   if (profiles_) factory->get_participant_qos_from_profile("radreg.participant", pqos);
   pqos.name(name);
-  if (settings.shm_segment_bytes > 0) {
+  if (settings.udp_only) {
+    pqos.transport().use_builtin_transports = false;
+    pqos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  } else if (settings.shm_segment_bytes > 0) {
     // Bursts of small plots overflow the default 512 KiB shared-memory segment; what overflows
     // is lost and must be repaired by the reliability protocol, which caps the throughput.
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
@@ -62,11 +67,13 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
   }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(settings.domain), pqos);
   if (participant_ == nullptr) {
-    throw DdsError("cannot create a DomainParticipant on domain " + std::to_string(settings.domain));
+    throw DdsError("cannot create a DomainParticipant on domain " +
+                   std::to_string(settings.domain));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  if (publisher_ == nullptr || subscriber_ == nullptr) throw DdsError("cannot create publisher/subscriber");
+  if (publisher_ == nullptr || subscriber_ == nullptr)
+    throw DdsError("cannot create publisher/subscriber");
   sites_ = make_topic<radreg::SiteDescriptorPubSubType>(participant_, topic::kSites);
   plots_ = make_topic<radreg::PlotPubSubType>(participant_, topic::kPlots);
   bias_ = make_topic<radreg::BiasEstimatePubSubType>(participant_, topic::kBias);
@@ -82,23 +89,27 @@ Participant::~Participant() {
 
 fdds::DataWriter* Participant::writer(fdds::Topic* topic, fdds::DataWriterQos qos,
                                       fdds::DataWriterListener* listener) {
-  if (profiles_ && publisher_->get_datawriter_qos_from_profile(topic->get_name() + ".writer", qos) ==
-                       ReturnCode_t::RETCODE_OK) {
-    spdlog::info("QoS of the {} writer from XML profile {}.writer", topic->get_name(), topic->get_name());
+  if (profiles_ && publisher_->get_datawriter_qos_from_profile(topic->get_name() + ".writer",
+                                                               qos) == ReturnCode_t::RETCODE_OK) {
+    spdlog::info("QoS of the {} writer from XML profile {}.writer", topic->get_name(),
+                 topic->get_name());
   }
   fdds::DataWriter* w = publisher_->create_datawriter(topic, qos, listener);
-  if (w == nullptr) throw DdsError("cannot create a writer for " + topic->get_name() + " (QoS inconsistent?)");
+  if (w == nullptr)
+    throw DdsError("cannot create a writer for " + topic->get_name() + " (QoS inconsistent?)");
   return w;
 }
 
 fdds::DataReader* Participant::reader(fdds::Topic* topic, fdds::DataReaderQos qos,
                                       fdds::DataReaderListener* listener) {
-  if (profiles_ && subscriber_->get_datareader_qos_from_profile(topic->get_name() + ".reader", qos) ==
-                       ReturnCode_t::RETCODE_OK) {
-    spdlog::info("QoS of the {} reader from XML profile {}.reader", topic->get_name(), topic->get_name());
+  if (profiles_ && subscriber_->get_datareader_qos_from_profile(topic->get_name() + ".reader",
+                                                                qos) == ReturnCode_t::RETCODE_OK) {
+    spdlog::info("QoS of the {} reader from XML profile {}.reader", topic->get_name(),
+                 topic->get_name());
   }
   fdds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
-  if (r == nullptr) throw DdsError("cannot create a reader for " + topic->get_name() + " (QoS inconsistent?)");
+  if (r == nullptr)
+    throw DdsError("cannot create a reader for " + topic->get_name() + " (QoS inconsistent?)");
   return r;
 }
 

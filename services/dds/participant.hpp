@@ -31,6 +31,8 @@ struct DdsSettings {
   // 0: Fast DDS's default transports.
   std::uint32_t shm_segment_bytes = 16U * 1024U * 1024U;
   std::uint32_t shm_port_queue = 8192;
+  // UDPv4 only: for hosts that share no /dev/shm (containers, separate machines).
+  bool udp_only = false;
 };
 
 class Participant {

@@ -35,8 +35,8 @@ Qos many_instances(Qos q, int instances) {
 }  // namespace
 
 fdds::DataWriterQos plots_writer_qos(int history_depth) {
-  auto q = writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS,
-                  history_depth);
+  auto q =
+      writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, history_depth);
   q.resource_limits().max_instances = 1;
   q.resource_limits().max_samples = history_depth;
   q.resource_limits().max_samples_per_instance = history_depth;
@@ -75,13 +75,13 @@ fdds::DataReaderQos bias_reader_qos(int depth) {
 }
 
 fdds::DataWriterQos target_bias_writer_qos() {
-  return many_instances(
-      writer(fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 1), 100000);
+  return many_instances(writer(fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 1),
+                        100000);
 }
 
 fdds::DataReaderQos target_bias_reader_qos() {
-  return many_instances(
-      reader(fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 1), 100000);
+  return many_instances(reader(fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 1),
+                        100000);
 }
 
 fdds::DataWriterQos status_writer_qos() {

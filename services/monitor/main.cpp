@@ -57,8 +57,8 @@ class Latest : public fdds::DataReaderListener {
 void print_truth(const radreg::BiasEstimate& b, const radreg::core::Scenario& truth) {
   fmt::print("\nfinal estimate (epoch {}, {} pairs) vs the true bias of {}\n", b.epoch_index(),
              b.pairs_used(), truth.name);
-  fmt::print("{:<6} {:<14} {:>14} {:>12} {:>14} {:>10}\n", "site", "component", "estimate", "sd", "true",
-             "error/sd");
+  fmt::print("{:<6} {:<14} {:>14} {:>12} {:>14} {:>10}\n", "site", "component", "estimate", "sd",
+             "true", "error/sd");
   for (const auto& site : b.sites()) {
     const int i = truth.site_index(site.site_id());
     if (i < 0) continue;
@@ -68,8 +68,8 @@ void print_truth(const radreg::BiasEstimate& b, const radreg::core::Scenario& tr
     const double tru[] = {t.range_m, t.azimuth_rad, t.elevation_rad};
     const char* names[] = {"range_m", "azimuth_rad", "elevation_rad"};
     for (int c = 0; c < 3; ++c) {
-      fmt::print("{:<6} {:<14} {:>14.6g} {:>12.4g} {:>14.6g} {:>+10.2f}\n", site.site_id(), names[c], est[c],
-                 sd[c], tru[c], (est[c] - tru[c]) / sd[c]);
+      fmt::print("{:<6} {:<14} {:>14.6g} {:>12.4g} {:>14.6g} {:>+10.2f}\n", site.site_id(),
+                 names[c], est[c], sd[c], tru[c], (est[c] - tru[c]) / sd[c]);
     }
   }
 }
@@ -80,21 +80,21 @@ void print_table(const radreg::BiasEstimate& b, const std::optional<radreg::Regi
   if (tty) out += "\033[H\033[2J";
   out += fmt::format("radreg-monitor  registrar {}  estimator {}  epoch {}  publication {}\n",
                      b.registrar_id(), b.estimator(), b.epoch_index(), b.publication());
-  out += fmt::format("targets used {}  pairs used {}  converged {}\n\n", b.targets_used(), b.pairs_used(),
-                     b.converged() ? "yes" : "no");
+  out += fmt::format("targets used {}  pairs used {}  converged {}\n\n", b.targets_used(),
+                     b.pairs_used(), b.converged() ? "yes" : "no");
   out += fmt::format("{:<8} {:>12} {:>10} {:>14} {:>12} {:>14} {:>12}\n", "site", "range_m", "sd",
                      "azimuth_rad", "sd", "elevation_rad", "sd");
   for (const auto& site : b.sites()) {
-    out += fmt::format("{:<8} {:>12.2f} {:>10.2f} {:>14.6f} {:>12.6f} {:>14.6f} {:>12.6f}\n", site.site_id(),
-                       site.range_m(), site.sd_range_m(), site.azimuth_rad(), site.sd_azimuth_rad(),
-                       site.elevation_rad(), site.sd_elevation_rad());
+    out += fmt::format("{:<8} {:>12.2f} {:>10.2f} {:>14.6f} {:>12.6f} {:>14.6f} {:>12.6f}\n",
+                       site.site_id(), site.range_m(), site.sd_range_m(), site.azimuth_rad(),
+                       site.sd_azimuth_rad(), site.elevation_rad(), site.sd_elevation_rad());
   }
   if (s) {
     std::uint64_t rejected = 0;
     for (const auto& r : s->rejected()) rejected += r.count();
-    out += fmt::format("\nhealth {}  plots received {}  accepted {}  rejected {}  active targets {}  queue {}\n",
-                       s->health(), s->received(), s->accepted(), rejected, s->active_targets(),
-                       s->queue_depth());
+    out += fmt::format(
+        "\nhealth {}  plots received {}  accepted {}  rejected {}  active targets {}  queue {}\n",
+        s->health(), s->received(), s->accepted(), rejected, s->active_targets(), s->queue_depth());
   }
   std::fputs(out.c_str(), stdout);
   std::fflush(stdout);
@@ -103,7 +103,8 @@ void print_table(const radreg::BiasEstimate& b, const std::optional<radreg::Regi
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"radreg-monitor: shows the fused radar biases published on radreg/bias, like a C2 display."};
+  CLI::App cli{
+      "radreg-monitor: shows the fused radar biases published on radreg/bias, like a C2 display."};
   std::string config_file;
   std::optional<int> domain;
   bool once = false, json = false, show_status = false;
@@ -111,12 +112,15 @@ int main(int argc, char** argv) {
   double every_s = 0.0;
   std::string truth_file;
   std::string log_level = "warn";
-  cli.add_option("--config", config_file, "optional YAML with a dds: section (domain, qos_profiles)")
+  cli.add_option("--config", config_file,
+                 "optional YAML with a dds: section (domain, qos_profiles)")
       ->check(CLI::ExistingFile);
-  cli.add_option("--domain", domain, "DDS domain id, overrides the config")->check(CLI::Range(0, 232));
+  cli.add_option("--domain", domain, "DDS domain id, overrides the config")
+      ->check(CLI::Range(0, 232));
   cli.add_flag("--once", once, "print the latest estimate and exit");
   cli.add_flag("--json", json, "print as JSON (field names as in idl/radreg.idl)");
-  cli.add_option("--timeout", timeout_s, "with --once: seconds to wait for an estimate before failing")
+  cli.add_option("--timeout", timeout_s,
+                 "with --once: seconds to wait for an estimate before failing")
       ->check(CLI::Range(0.0, 86400.0))
       ->capture_default_str();
   cli.add_flag("--status", show_status,
@@ -161,8 +165,10 @@ int main(int argc, char** argv) {
     rdds::Participant participant(settings, "radreg-monitor");
     Latest<radreg::BiasEstimate> bias;
     Latest<radreg::RegistrarStatus> status;
-    auto* bias_reader = participant.reader(participant.bias_topic(), rdds::bias_reader_qos(1), &bias);
-    auto* status_reader = participant.reader(participant.status_topic(), rdds::status_reader_qos(), &status);
+    auto* bias_reader =
+        participant.reader(participant.bias_topic(), rdds::bias_reader_qos(1), &bias);
+    auto* status_reader =
+        participant.reader(participant.status_topic(), rdds::status_reader_qos(), &status);
     const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
     const bool tty = isatty(1) != 0;
     std::uint64_t shown = 0;

@@ -13,16 +13,19 @@
 
 int main(int argc, char** argv) {
   namespace app = radreg::app;
-  CLI::App cli{"radreg-registrar: estimates every radar site's bias from the plots on radreg/plots "
-               "and publishes the fused estimate on radreg/bias."};
+  CLI::App cli{
+      "radreg-registrar: estimates every radar site's bias from the plots on radreg/plots "
+      "and publishes the fused estimate on radreg/bias."};
   std::string config_file;
   std::optional<int> domain;
   std::optional<int> workers;
   std::string log_level = "info";
-  cli.add_option("--config", config_file, "registrar configuration YAML (see deploy/config/registrar.yaml)")
+  cli.add_option("--config", config_file,
+                 "registrar configuration YAML (see deploy/config/registrar.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
-  cli.add_option("--domain", domain, "DDS domain id, overrides dds.domain")->check(CLI::Range(0, 232));
+  cli.add_option("--domain", domain, "DDS domain id, overrides dds.domain")
+      ->check(CLI::Range(0, 232));
   cli.add_option("--workers", workers, "engine worker threads, overrides engine.workers")
       ->check(CLI::Range(0, 256));
   app::add_common_options(cli, log_level);

@@ -21,7 +21,8 @@ core::SiteBias parse_components(const core::YamlField& f, bool positive) {
   core::SiteBias b;
   auto get = [&](const char* key, double limit) {
     const core::YamlField v = f[key];
-    return positive ? v.positive() : v.number_in(-limit, limit, fmt::format("-{} to {}", limit, limit));
+    return positive ? v.positive()
+                    : v.number_in(-limit, limit, fmt::format("-{} to {}", limit, limit));
   };
   b.range_m = get("range_m", 1e5);
   b.azimuth_rad = get("azimuth_rad", 0.5);
@@ -45,7 +46,8 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
       for (const auto& s : f->sequence()) c.expected_sites.push_back(s.text());
     }
     if (auto f = r->optional("startup_wait_s")) c.startup_wait_s = seconds_in(*f, 0, 3600);
-    if (auto f = r->optional("unknown_site_wait_s")) c.unknown_site_wait_s = seconds_in(*f, 0, 3600);
+    if (auto f = r->optional("unknown_site_wait_s"))
+      c.unknown_site_wait_s = seconds_in(*f, 0, 3600);
     if (auto f = r->optional("idle_flush_s")) c.idle_flush_s = seconds_in(*f, 0, 86400);
     if (auto f = r->optional("plot_reader_depth")) {
       c.plot_reader_depth = static_cast<int>(f->integer_in(1000, 10000000));
@@ -65,7 +67,8 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
       g.pairing_tolerance_ns = ns(seconds_in(*f, 0, 10));
       if (g.pairing_tolerance_ns >= g.epoch_ns) f->fail("must be less than engine.epoch_s");
     }
-    if (auto f = e->optional("allowed_lateness_s")) g.allowed_lateness_ns = ns(seconds_in(*f, 0, 3600));
+    if (auto f = e->optional("allowed_lateness_s"))
+      g.allowed_lateness_ns = ns(seconds_in(*f, 0, 3600));
     if (auto f = e->optional("site_timeout_s")) g.site_timeout_ns = ns(seconds_in(*f, 1e-3, 86400));
     if (auto f = e->optional("max_time_jump_s")) g.max_time_jump_ns = ns(seconds_in(*f, 1e-3, 1e6));
     if (auto p = e->optional("prior")) {
@@ -75,15 +78,17 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
     }
   }
   if (auto p = root.optional("publish")) {
-    p->only_keys({"bias_period_s", "change_fraction", "target_bias", "status_period_s",
-                  "converged_sd"});
-    if (auto f = p->optional("bias_period_s")) c.publication.period_ns = ns(seconds_in(*f, 1e-3, 3600));
+    p->only_keys(
+        {"bias_period_s", "change_fraction", "target_bias", "status_period_s", "converged_sd"});
+    if (auto f = p->optional("bias_period_s"))
+      c.publication.period_ns = ns(seconds_in(*f, 1e-3, 3600));
     if (auto f = p->optional("change_fraction")) {
       c.publication.change_fraction = f->number_in(0, 100, "0 to 100 (fractions of the sd)");
     }
     if (auto f = p->optional("target_bias")) c.publish_target_bias = f->boolean();
     if (auto f = p->optional("status_period_s")) c.status_period_s = seconds_in(*f, 1e-2, 3600);
-    if (auto f = p->optional("converged_sd")) c.publication.converged_sd = parse_components(*f, true);
+    if (auto f = p->optional("converged_sd"))
+      c.publication.converged_sd = parse_components(*f, true);
   }
   c.engine.per_target_estimates = c.publish_target_bias;
   try {

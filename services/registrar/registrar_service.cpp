@@ -34,19 +34,23 @@ core::RegistrarConfig live_engine_config(core::RegistrarConfig c) {
 
 RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
     : config_(config),
-      registrar_(live_engine_config(config.engine), [this](const core::EpochEstimate& e) { on_estimate(e); }),
+      registrar_(live_engine_config(config.engine),
+                 [this](const core::EpochEstimate& e) { on_estimate(e); }),
       gate_(config.expected_sites, std::llround(config.startup_wait_s * 1e9),
             std::llround(config.unknown_site_wait_s * 1e9), 1'000'000),
       policy_(config.publication),
       site_timeout_ns_(config.engine.site_timeout_ns) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
   bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
-  target_writer_ = participant_->writer(participant_->target_bias_topic(), dds::target_bias_writer_qos());
+  target_writer_ =
+      participant_->writer(participant_->target_bias_topic(), dds::target_bias_writer_qos());
   status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
   listener_ = std::make_unique<WakeListener>(wake_);
-  sites_reader_ = participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), listener_.get());
-  plots_reader_ = participant_->reader(participant_->plots_topic(),
-                                       dds::plots_reader_qos(config_.plot_reader_depth), listener_.get());
+  sites_reader_ =
+      participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), listener_.get());
+  plots_reader_ =
+      participant_->reader(participant_->plots_topic(),
+                           dds::plots_reader_qos(config_.plot_reader_depth), listener_.get());
 }
 
 RegistrarService::~RegistrarService() {
@@ -63,10 +67,11 @@ std::int64_t RegistrarService::now_ns() const {
 }
 
 void RegistrarService::run(const std::atomic<bool>& stop) {
-  spdlog::info("registrar {} on domain {}: estimator {}, {} workers, epoch {} s, expecting sites [{}]",
-               config_.id, config_.dds.domain, core::to_string(config_.engine.estimator),
-               config_.engine.workers, static_cast<double>(config_.engine.epoch_ns) * 1e-9,
-               fmt::join(config_.expected_sites, ", "));
+  spdlog::info(
+      "registrar {} on domain {}: estimator {}, {} workers, epoch {} s, expecting sites [{}]",
+      config_.id, config_.dds.domain, core::to_string(config_.engine.estimator),
+      config_.engine.workers, static_cast<double>(config_.engine.epoch_ns) * 1e-9,
+      fmt::join(config_.expected_sites, ", "));
   std::vector<int> wakes(256);
   std::vector<core::Plot> ready;
   std::int64_t last_plot_ns = now_ns();
@@ -77,7 +82,8 @@ void RegistrarService::run(const std::atomic<bool>& stop) {
   bool more = false;
   while (!stop.load()) {
     // Sleep until a listener says there is data (or 20 ms), unless the last pass left some.
-    if (!more) wake_.wait_dequeue_bulk_timed(wakes.begin(), wakes.size(), std::chrono::milliseconds(20));
+    if (!more)
+      wake_.wait_dequeue_bulk_timed(wakes.begin(), wakes.size(), std::chrono::milliseconds(20));
     while (wake_.try_dequeue_bulk(wakes.begin(), wakes.size()) > 0) {
     }
     const std::int64_t now = now_ns();
@@ -136,7 +142,8 @@ std::size_t RegistrarService::take_plots(std::int64_t now, std::vector<core::Plo
   radreg::Plot wire;
   fdds::SampleInfo info;
   std::size_t taken = 0;
-  while (taken < kBatch && plots_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
+  while (taken < kBatch &&
+         plots_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     ++taken;
     core::Plot plot = dds::to_core(wire);
@@ -196,10 +203,11 @@ void RegistrarService::log_rejection(const core::Plot& plot, core::RejectReason 
     ++unlogged_[r];
     return;
   }
-  spdlog::warn("plot rejected ({}): site {} target {} sequence {} stamp {} range {} az {} el {}{}",
-               core::to_string(reason), plot.site_id, plot.target_id, plot.sequence, plot.stamp_ns,
-               plot.range_m, plot.azimuth_rad, plot.elevation_rad,
-               unlogged_[r] > 0 ? fmt::format(" (+{} more since the last message)", unlogged_[r]) : "");
+  spdlog::warn(
+      "plot rejected ({}): site {} target {} sequence {} stamp {} range {} az {} el {}{}",
+      core::to_string(reason), plot.site_id, plot.target_id, plot.sequence, plot.stamp_ns,
+      plot.range_m, plot.azimuth_rad, plot.elevation_rad,
+      unlogged_[r] > 0 ? fmt::format(" (+{} more since the last message)", unlogged_[r]) : "");
   last_logged_ns_[r] = now;
   unlogged_[r] = 0;
 }
@@ -215,7 +223,8 @@ void RegistrarService::on_estimate(const core::EpochEstimate& e) {
 }
 
 void RegistrarService::publish_bias(const core::EpochEstimate& e) {
-  radreg::BiasEstimate wire = dds::to_wire(e, std::string(core::to_string(config_.engine.estimator)));
+  radreg::BiasEstimate wire =
+      dds::to_wire(e, std::string(core::to_string(config_.engine.estimator)));
   wire.converged(policy_.converged(e));
   wire.publication(++publications_);
   const std::int64_t now = now_ns();

@@ -44,7 +44,8 @@ class RegistrarService {
   moodycamel::BlockingConcurrentQueue<int> wake_;
   std::unique_ptr<WakeListener> listener_;
   void take_sites(std::int64_t now, std::vector<core::Plot>& ready);
-  std::size_t take_plots(std::int64_t now, std::vector<core::Plot>& ready, std::int64_t& last_plot_ns);
+  std::size_t take_plots(std::int64_t now, std::vector<core::Plot>& ready,
+                         std::int64_t& last_plot_ns);
   eprosima::fastdds::dds::DataReader* plots_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* sites_reader_ = nullptr;
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;
@@ -56,7 +57,7 @@ class RegistrarService {
   core::PublicationPolicy policy_;
   std::uint64_t publications_ = 0;
   std::uint64_t invalid_sites_ = 0;
-  std::int64_t site_timeout_ns_ = 0;  // wall clock
+  std::int64_t site_timeout_ns_ = 0;                    // wall clock
   std::map<core::SiteId, std::int64_t> last_heard_ns_;  // wall clock, per registered site
   std::set<core::SiteId> silent_;
   void check_silence(std::int64_t now);

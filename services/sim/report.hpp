@@ -7,9 +7,9 @@
 #include "radreg/monte_carlo.hpp"
 
 namespace radreg::sim {
+using core::component_name;
 using core::EstimateStatistics;
 using core::MonteCarloResult;
-using core::component_name;
 
 struct RunInfo {
   std::string scenario;

@@ -27,7 +27,8 @@ namespace rdds = radreg::dds;
 bool sleep_until(Clock::time_point when) {
   while (Clock::now() < when) {
     if (app::stop_requested()) return false;
-    std::this_thread::sleep_for(std::min<Clock::duration>(when - Clock::now(), std::chrono::milliseconds(50)));
+    std::this_thread::sleep_for(
+        std::min<Clock::duration>(when - Clock::now(), std::chrono::milliseconds(50)));
   }
   return !app::stop_requested();
 }
@@ -35,8 +36,9 @@ bool sleep_until(Clock::time_point when) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"radreg-site: announces a radar site and publishes its plots on DDS "
-               "(topics radreg/sites and radreg/plots)."};
+  CLI::App cli{
+      "radreg-site: announces a radar site and publishes its plots on DDS "
+      "(topics radreg/sites and radreg/plots)."};
   std::string config_file;
   std::optional<int> domain;
   std::string speed_text;
@@ -45,9 +47,11 @@ int main(int argc, char** argv) {
   cli.add_option("--config", config_file, "site configuration YAML (see deploy/config/site-a.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
-  cli.add_option("--domain", domain, "DDS domain id, overrides dds.domain")->check(CLI::Range(0, 232));
+  cli.add_option("--domain", domain, "DDS domain id, overrides dds.domain")
+      ->check(CLI::Range(0, 232));
   cli.add_option("--speed", speed_text, "times real time, or \"max\"; overrides site.speed");
-  cli.add_option("--run", run, "Monte Carlo run to publish; overrides site.run")->check(CLI::Range(0, 10000000));
+  cli.add_option("--run", run, "Monte Carlo run to publish; overrides site.run")
+      ->check(CLI::Range(0, 10000000));
   app::add_common_options(cli, log_level);
   try {
     cli.parse(argc, argv);
@@ -78,12 +82,15 @@ int main(int argc, char** argv) {
   try {
     rdds::Participant participant(config.dds, "radreg-site " + config.id);
     auto* sites = participant.writer(participant.sites_topic(), rdds::sites_writer_qos());
-    auto* plots = participant.writer(participant.plots_topic(), rdds::plots_writer_qos(config.history_depth));
+    auto* plots =
+        participant.writer(participant.plots_topic(), rdds::plots_writer_qos(config.history_depth));
     radreg::SiteDescriptor wire_site = rdds::to_wire(descriptor);
     if (!sites->write(&wire_site)) throw rdds::DdsError("cannot write the SiteDescriptor");
-    spdlog::info("site {} on domain {}: {:.5f} deg, {:.5f} deg, {:.1f} m; publishing {} plots at {}",
-                 config.id, config.dds.domain, descriptor.lat_deg, descriptor.lon_deg, descriptor.height_m,
-                 source->size_hint(), config.speed > 0 ? fmt::format("{}x real time", config.speed) : "max speed");
+    spdlog::info(
+        "site {} on domain {}: {:.5f} deg, {:.5f} deg, {:.1f} m; publishing {} plots at {}",
+        config.id, config.dds.domain, descriptor.lat_deg, descriptor.lon_deg, descriptor.height_m,
+        source->size_hint(),
+        config.speed > 0 ? fmt::format("{}x real time", config.speed) : "max speed");
 
     std::uint64_t written = 0, failed = 0;
     std::optional<std::int64_t> first_stamp;
@@ -115,8 +122,9 @@ int main(int argc, char** argv) {
       spdlog::info("site {}: stopped after {} plots", config.id, written);
       return app::kOk;
     }
-    spdlog::info("site {}: source ended, {} plots published ({} failed); waiting up to {} s for delivery",
-                 config.id, written, failed, config.linger_s);
+    spdlog::info(
+        "site {}: source ended, {} plots published ({} failed); waiting up to {} s for delivery",
+        config.id, written, failed, config.linger_s);
     // Deliver what was written: wait for a registrar, then for its acknowledgements.
     if (!rdds::wait_for_reader(plots, config.linger_s, &app::stop_flag()) ||
         !rdds::wait_for_reader(sites, config.linger_s, &app::stop_flag())) {

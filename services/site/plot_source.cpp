@@ -64,9 +64,11 @@ std::vector<core::Plot> read_plots_csv(const std::string& path, const core::Site
   std::getline(in, line);
   const std::string header = "run,site,target,k,stamp_ns,range_m,azimuth_rad,elevation_rad";
   if (line != header) {
-    throw core::ConfigError(path + ":1: expected the header \"" + header + "\", got \"" + line + "\"");
+    throw core::ConfigError(path + ":1: expected the header \"" + header + "\", got \"" + line +
+                            "\"");
   }
-  const char* names[] = {"run", "site", "target", "k", "stamp_ns", "range_m", "azimuth_rad", "elevation_rad"};
+  const char* names[] = {"run",      "site",    "target",      "k",
+                         "stamp_ns", "range_m", "azimuth_rad", "elevation_rad"};
   std::vector<core::Plot> plots;
   std::size_t number = 1;
   std::uint64_t sequence = 0;
@@ -94,7 +96,8 @@ std::vector<core::Plot> read_plots_csv(const std::string& path, const core::Site
     auto real = [&](int c) {
       char* end = nullptr;
       const double v = std::strtod(cells[c].c_str(), &end);
-      if (cells[c].empty() || *end != '\0') csv_fail(path, number, names[c], cells[c], "is not a number");
+      if (cells[c].empty() || *end != '\0')
+        csv_fail(path, number, names[c], cells[c], "is not a number");
       return v;
     };
     if (integer(0) != run || cells[1] != site) continue;
@@ -103,7 +106,8 @@ std::vector<core::Plot> read_plots_csv(const std::string& path, const core::Site
     p.target_id = static_cast<core::TargetId>(integer(2));
     p.stamp_ns = integer(4);
     if (!plots.empty() && p.stamp_ns < last_stamp) {
-      csv_fail(path, number, "stamp_ns", cells[4], "is earlier than the previous row's of this site");
+      csv_fail(path, number, "stamp_ns", cells[4],
+               "is earlier than the previous row's of this site");
     }
     last_stamp = p.stamp_ns;
     p.sequence = ++sequence;
@@ -135,7 +139,8 @@ std::unique_ptr<PlotSource> make_source(const SiteConfig& c, core::SiteDescripto
   }
   auto plots = read_plots_csv(c.csv, c.id, c.run);
   if (plots.empty()) {
-    throw core::ConfigError(c.csv + ": no rows for site \"" + c.id + "\" and run " + std::to_string(c.run));
+    throw core::ConfigError(c.csv + ": no rows for site \"" + c.id + "\" and run " +
+                            std::to_string(c.run));
   }
   return std::make_unique<ReplaySource>(std::move(plots));
 }

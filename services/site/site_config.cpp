@@ -32,7 +32,8 @@ SiteConfig load_site_config(const std::string& path) {
   c.source = source == "csv" ? SiteConfig::Source::csv : SiteConfig::Source::scenario;
   if (auto f = s.optional("scenario")) c.scenario = dds::resolve_path(*f);
   if (auto f = s.optional("run")) c.run = static_cast<int>(f->integer_in(0, 10000000));
-  if (auto f = s.optional("seed")) c.seed = static_cast<std::uint64_t>(f->integer_in(0, 0x7FFFFFFFFFFFFFFFLL));
+  if (auto f = s.optional("seed"))
+    c.seed = static_cast<std::uint64_t>(f->integer_in(0, 0x7FFFFFFFFFFFFFFFLL));
   if (auto f = s.optional("csv")) c.csv = dds::resolve_path(*f);
   if (auto f = s.optional("speed")) {
     try {
@@ -41,7 +42,8 @@ SiteConfig load_site_config(const std::string& path) {
       f->fail(e.what());
     }
   }
-  if (auto f = s.optional("history_depth")) c.history_depth = static_cast<int>(f->integer_in(1, 10000000));
+  if (auto f = s.optional("history_depth"))
+    c.history_depth = static_cast<int>(f->integer_in(1, 10000000));
   if (auto f = s.optional("linger_s")) c.linger_s = f->number_in(0, 86400, "0 to 86400 s");
   if (auto d = s.optional("descriptor")) {
     d->only_keys({"lat_deg", "lon_deg", "height_m", "sigma_range_m", "sigma_azimuth_deg",

@@ -13,12 +13,12 @@ struct SiteConfig {
   dds::DdsSettings dds;
   core::SiteId id;
   enum class Source { scenario, csv } source = Source::scenario;
-  std::string scenario;  // scenario file (source: scenario; or the descriptor for csv)
-  int run = 0;           // Monte Carlo run whose plots this site publishes
+  std::string scenario;               // scenario file (source: scenario; or the descriptor for csv)
+  int run = 0;                        // Monte Carlo run whose plots this site publishes
   std::optional<std::uint64_t> seed;  // default: the scenario's seed
-  std::string csv;       // plots.csv of radreg-sim --dump (source: csv)
+  std::string csv;                    // plots.csv of radreg-sim --dump (source: csv)
   std::optional<core::SiteDescriptor> descriptor;  // overrides the scenario's
-  double speed = 1.0;    // x real time; 0 = as fast as the transport allows
+  double speed = 1.0;  // x real time; 0 = as fast as the transport allows
   int history_depth = 100000;
   double linger_s = 30.0;  // after the source ends: wait this long for delivery
 };

@@ -6,8 +6,8 @@
 //      of the first BiasEstimate that includes it, at the same paced rate.
 // Prints one JSON object with --json. Run: build/release/bin/radreg-bench e2e --json
 
-#include <fmt/format.h>
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -49,8 +49,8 @@ std::int64_t wall_ns() {
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1),
-                                                           std::round(p * static_cast<double>(v.size() - 1))));
+  const auto i = static_cast<std::size_t>(std::min<double>(
+      static_cast<double>(v.size() - 1), std::round(p * static_cast<double>(v.size() - 1))));
   return v[i];
 }
 
@@ -81,7 +81,8 @@ void paced(double rate, double seconds, F&& write) {
   const auto start = Clock::now();
   const auto total = static_cast<std::int64_t>(rate * seconds);
   for (std::int64_t i = 0; i < total; ++i) {
-    const auto when = start + std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 * static_cast<double>(i) / rate));
+    const auto when = start + std::chrono::nanoseconds(
+                                  static_cast<std::int64_t>(1e9 * static_cast<double>(i) / rate));
     while (Clock::now() < when) {
     }
     write(i);
@@ -92,7 +93,8 @@ void paced(double rate, double seconds, F&& write) {
 // {last_receive_ns, received, latencies_us[]} to `out`.
 int raw_reader(const Options& o, const std::string& out) {
   rdds::Participant participant(settings(o, o.domain), "radreg-bench raw reader");
-  auto* reader = participant.reader(participant.plots_topic(), rdds::plots_reader_qos(o.reader_depth));
+  auto* reader =
+      participant.reader(participant.plots_topic(), rdds::plots_reader_qos(o.reader_depth));
   std::uint64_t received = 0;
   std::int64_t last_ns = 0;
   std::vector<double> latencies;
@@ -118,7 +120,8 @@ int raw_reader(const Options& o, const std::string& out) {
       latencies.push_back(static_cast<double>(now - p.stamp_ns()) * 1e-3);
     }
   }
-  nlohmann::json j = {{"last_receive_ns", last_ns}, {"received", received}, {"latencies_us", latencies}};
+  nlohmann::json j = {
+      {"last_receive_ns", last_ns}, {"received", received}, {"latencies_us", latencies}};
   std::ofstream(out) << j.dump();
   return 0;
 }
@@ -130,10 +133,14 @@ struct Geometry {
 
 Geometry paper_geometry(int targets) {
   Geometry g;
-  g.sites.push_back({"A", 68.92, -137.25, 50.93, 400, 0.1 * core::kDegToRad, 0.1 * core::kDegToRad});
-  g.sites.push_back({"B", 70.17, -124.72, 218.9, 400, 0.1 * core::kDegToRad, 0.1 * core::kDegToRad});
-  const core::SiteFrame a(core::Geodetic{68.92 * core::kDegToRad, -137.25 * core::kDegToRad, 50.93});
-  const core::SiteFrame b(core::Geodetic{70.17 * core::kDegToRad, -124.72 * core::kDegToRad, 218.9});
+  g.sites.push_back(
+      {"A", 68.92, -137.25, 50.93, 400, 0.1 * core::kDegToRad, 0.1 * core::kDegToRad});
+  g.sites.push_back(
+      {"B", 70.17, -124.72, 218.9, 400, 0.1 * core::kDegToRad, 0.1 * core::kDegToRad});
+  const core::SiteFrame a(
+      core::Geodetic{68.92 * core::kDegToRad, -137.25 * core::kDegToRad, 50.93});
+  const core::SiteFrame b(
+      core::Geodetic{70.17 * core::kDegToRad, -124.72 * core::kDegToRad, 218.9});
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> e(-60000, 60000), u(2000, 11000);
   for (int t = 0; t < targets; ++t) {
@@ -156,8 +163,10 @@ int run_e2e(const Options& o) {
   std::uint64_t raw_received = 0;
   {
     rdds::Participant participant(settings(o, o.domain), "radreg-bench raw writer");
-    auto* writer = participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
-    if (!rdds::wait_for_reader(writer, 20, nullptr)) throw std::runtime_error("raw reader did not match");
+    auto* writer =
+        participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
+    if (!rdds::wait_for_reader(writer, 20, nullptr))
+      throw std::runtime_error("raw reader did not match");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     radreg::Plot p;
     p.site_id("A");
@@ -170,7 +179,8 @@ int run_e2e(const Options& o) {
       p.sequence_number(static_cast<std::uint64_t>(i + 1));
       p.stamp_ns(first + i);
       writer->write(&p);
-      if ((i + 1) % o.window == 0) writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+      if ((i + 1) % o.window == 0)
+        writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
     }
     p.target_id(kEndOfPhase);
     writer->write(&p);
@@ -187,8 +197,9 @@ int run_e2e(const Options& o) {
     waitpid(child, &status, 0);
     const auto r = nlohmann::json::parse(std::ifstream(raw_out));
     raw_received = r["received"].get<std::uint64_t>();
-    raw_plots_per_s = static_cast<double>(raw_received) /
-                      (static_cast<double>(r["last_receive_ns"].get<std::int64_t>() - first) * 1e-9);
+    raw_plots_per_s =
+        static_cast<double>(raw_received) /
+        (static_cast<double>(r["last_receive_ns"].get<std::int64_t>() - first) * 1e-9);
     const auto lat = r["latencies_us"].get<std::vector<double>>();
     raw_p50 = percentile(lat, 0.5);
     raw_p99 = percentile(lat, 0.99);
@@ -221,7 +232,8 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
   {
     rdds::Participant participant(settings(o, domain), "radreg-bench sites");
     auto* sites = participant.writer(participant.sites_topic(), rdds::sites_writer_qos());
-    auto* writer = participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
+    auto* writer =
+        participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
     auto* bias = participant.reader(participant.bias_topic(), rdds::bias_reader_qos(10000));
     auto* status = participant.reader(participant.status_topic(), rdds::status_reader_qos());
     const Geometry g = paper_geometry(100);
@@ -229,7 +241,8 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
       radreg::SiteDescriptor d = rdds::to_wire(s);
       sites->write(&d);
     }
-    if (!rdds::wait_for_reader(writer, 20, nullptr)) throw std::runtime_error("registrar did not match");
+    if (!rdds::wait_for_reader(writer, 20, nullptr))
+      throw std::runtime_error("registrar did not match");
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     std::uint64_t sequence[2] = {0, 0};
     radreg::Plot p;
@@ -251,7 +264,8 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
     const std::int64_t first = wall_ns();
     for (int i = 0; i < o.plots / 2; ++i) {
       write_pair(i % 100, base + 10'000LL * i);
-      if ((2 * i + 2) % o.window == 0) writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+      if ((2 * i + 2) % o.window == 0)
+        writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
     }
     const std::uint64_t sent = static_cast<std::uint64_t>(o.plots / 2) * 2;
     radreg::RegistrarStatus st;
@@ -265,7 +279,8 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    service_plots_per_s = static_cast<double>(accepted) / (static_cast<double>(done_ns - first) * 1e-9);
+    service_plots_per_s =
+        static_cast<double>(accepted) / (static_cast<double>(done_ns - first) * 1e-9);
     lost = sent - std::min(sent, accepted);
 
     // Latency: stamps are the write times; a plot is in the first estimate whose stamp is past it.
@@ -339,22 +354,31 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
 int main(int argc, char** argv) {
   CLI::App cli{"radreg-bench: end-to-end benchmarks of the radreg service"};
   Options o;
-  auto* e2e = cli.add_subcommand("e2e", "raw Fast DDS vs site -> registrar, throughput and latency");
+  auto* e2e =
+      cli.add_subcommand("e2e", "raw Fast DDS vs site -> registrar, throughput and latency");
   e2e->add_option("--domain", o.domain, "DDS domain of the raw test (the service uses domain + 1)")
       ->capture_default_str();
   e2e->add_option("--plots", o.plots, "plots in each throughput test")->capture_default_str();
   e2e->add_option("--rate", o.rate, "plots/s in the latency tests")->capture_default_str();
-  e2e->add_option("--latency-seconds", o.latency_s, "duration of each latency test")->capture_default_str();
-  e2e->add_option("--registrar", o.registrar, "radreg-registrar binary (default: next to this one)");
+  e2e->add_option("--latency-seconds", o.latency_s, "duration of each latency test")
+      ->capture_default_str();
+  e2e->add_option("--registrar", o.registrar,
+                  "radreg-registrar binary (default: next to this one)");
   e2e->add_flag("--json", o.json, "one JSON object on stdout");
-  e2e->add_option("--window", o.window, "throughput tests: wait for acknowledgements every this many plots")->capture_default_str();
-  e2e->add_option("--shm-mb", o.shm_mb, "shared-memory segment size (0: Fast DDS default)")->capture_default_str();
-  e2e->add_option("--shm-queue", o.shm_queue, "shared-memory port queue (messages)")->capture_default_str();
-  e2e->add_option("--reader-depth", o.reader_depth, "raw reader history (samples)")->capture_default_str();
+  e2e->add_option("--window", o.window,
+                  "throughput tests: wait for acknowledgements every this many plots")
+      ->capture_default_str();
+  e2e->add_option("--shm-mb", o.shm_mb, "shared-memory segment size (0: Fast DDS default)")
+      ->capture_default_str();
+  e2e->add_option("--shm-queue", o.shm_queue, "shared-memory port queue (messages)")
+      ->capture_default_str();
+  e2e->add_option("--reader-depth", o.reader_depth, "raw reader history (samples)")
+      ->capture_default_str();
   cli.require_subcommand(1);
   CLI11_PARSE(cli, argc, argv);
   if (o.registrar.empty()) {
-    o.registrar = (std::filesystem::canonical("/proc/self/exe").parent_path() / "radreg-registrar").string();
+    o.registrar =
+        (std::filesystem::canonical("/proc/self/exe").parent_path() / "radreg-registrar").string();
   }
   try {
     return run_e2e(o);

@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
     sites->write(&d);
   }
   std::vector<core::PlotGenerator> gens;
-  for (std::size_t i = 0; i < sc.sites.size(); ++i) gens.emplace_back(sc, sc.seed, run, static_cast<int>(i));
+  for (std::size_t i = 0; i < sc.sites.size(); ++i)
+    gens.emplace_back(sc, sc.seed, run, static_cast<int>(i));
 
   std::map<std::string, std::uint64_t> sent;
   std::uint64_t good = 0;

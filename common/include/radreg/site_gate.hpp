@@ -10,8 +10,8 @@
 //    as unknown_site, counted).
 // Times are wall-clock ns supplied by the caller, so the gate is testable without a clock.
 
-#include <cstdint>
 #include <algorithm>
+#include <cstdint>
 #include <deque>
 #include <set>
 #include <vector>
