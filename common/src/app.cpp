@@ -24,6 +24,19 @@ void apply_log_level(const std::string& level) {
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
 }
 
+std::optional<int> parse_command_line(CLI::App& cli, int argc, char** argv,
+                                      const std::string& log_level) {
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? kOk : kUsageError;
+  }
+  apply_log_level(log_level);
+  install_stop_handlers();
+  return std::nullopt;
+}
+
 void install_stop_handlers() {
   struct sigaction action {};
   action.sa_handler = on_stop_signal;

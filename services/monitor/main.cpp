@@ -131,14 +131,7 @@ int main(int argc, char** argv) {
                  "a scenario file: also show the estimate against its true biases")
       ->check(CLI::ExistingFile);
   app::add_common_options(cli, log_level);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = cli.exit(e);
-    return code == 0 ? app::kOk : app::kUsageError;
-  }
-  app::apply_log_level(log_level);
-  app::install_stop_handlers();
+  if (auto done = app::parse_command_line(cli, argc, argv, log_level)) return *done;
 
   rdds::DdsSettings settings;
   try {

@@ -29,14 +29,7 @@ int main(int argc, char** argv) {
   cli.add_option("--workers", workers, "engine worker threads, overrides engine.workers")
       ->check(CLI::Range(0, 256));
   app::add_common_options(cli, log_level);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = cli.exit(e);
-    return code == 0 ? app::kOk : app::kUsageError;
-  }
-  app::apply_log_level(log_level);
-  app::install_stop_handlers();
+  if (auto done = app::parse_command_line(cli, argc, argv, log_level)) return *done;
   radreg::registrar::RegistrarServiceConfig config;
   try {
     config = radreg::registrar::load_registrar_config(config_file);

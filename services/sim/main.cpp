@@ -102,14 +102,7 @@ int main(int argc, char** argv) {
   cli.add_flag("--dump", dump, "also write plots.csv and estimates.csv (every run and step)");
   cli.add_flag("--no-figures", no_figures, "do not draw the PNG figures");
   app::add_common_options(cli, log_level);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = cli.exit(e);
-    return code == 0 ? app::kOk : app::kUsageError;
-  }
-  app::apply_log_level(log_level);
-  app::install_stop_handlers();
+  if (auto done = app::parse_command_line(cli, argc, argv, log_level)) return *done;
 
   Scenario scenario;
   try {

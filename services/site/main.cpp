@@ -53,14 +53,7 @@ int main(int argc, char** argv) {
   cli.add_option("--run", run, "Monte Carlo run to publish; overrides site.run")
       ->check(CLI::Range(0, 10000000));
   app::add_common_options(cli, log_level);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = cli.exit(e);
-    return code == 0 ? app::kOk : app::kUsageError;
-  }
-  app::apply_log_level(log_level);
-  app::install_stop_handlers();
+  if (auto done = app::parse_command_line(cli, argc, argv, log_level)) return *done;
 
   radreg::site::SiteConfig config;
   core::SiteDescriptor descriptor;
