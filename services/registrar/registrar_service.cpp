@@ -14,18 +14,13 @@ namespace radreg::registrar {
 namespace fdds = eprosima::fastdds::dds;
 
 // DDS threads: post a wake-up, nothing else.
-// Only when the engine thread sleeps: a wake-up per sample would cost a futex call each.
 class RegistrarService::WakeListener : public fdds::DataReaderListener {
  public:
-  WakeListener(moodycamel::BlockingConcurrentQueue<int>& q, std::atomic<bool>& sleeping)
-      : queue_(q), sleeping_(sleeping) {}
-  void on_data_available(fdds::DataReader* /*reader*/) override {
-    if (sleeping_.exchange(false)) queue_.enqueue(1);
-  }
+  explicit WakeListener(moodycamel::BlockingConcurrentQueue<int>& q) : queue_(q) {}
+  void on_data_available(fdds::DataReader* /*reader*/) override { queue_.enqueue(1); }
 
  private:
   moodycamel::BlockingConcurrentQueue<int>& queue_;
-  std::atomic<bool>& sleeping_;
 };
 
 namespace {
@@ -50,7 +45,7 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
   target_writer_ =
       participant_->writer(participant_->target_bias_topic(), dds::target_bias_writer_qos());
   status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
-  listener_ = std::make_unique<WakeListener>(wake_, sleeping_);
+  listener_ = std::make_unique<WakeListener>(wake_);
   sites_reader_ =
       participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), listener_.get());
   plots_reader_ =

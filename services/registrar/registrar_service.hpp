@@ -42,7 +42,6 @@ class RegistrarService {
   // DDS threads only post a wake-up here; the engine thread takes the samples itself, so one
   // thread takes from each reader (order kept) and a missed callback costs at most one poll.
   moodycamel::BlockingConcurrentQueue<int> wake_;
-  std::atomic<bool> sleeping_{false};
   std::unique_ptr<WakeListener> listener_;
   void take_sites(std::int64_t now, std::vector<core::Plot>& ready);
   std::size_t take_plots(std::int64_t now, std::vector<core::Plot>& ready,
