@@ -23,8 +23,12 @@ void SiteGate::offer(const Plot& plot, std::int64_t now_ns, std::vector<Plot>& r
   const bool site_held = std::any_of(held_.begin(), held_.end(),
                                      [&](const Held& h) { return h.plot.site_id == plot.site_id; });
   if (open_ && registered_.count(plot.site_id) != 0 && !site_held) {
+    // The common case: nothing is held for this site. Time-outs of other held plots are
+    // poll()'s job, so this path allocates nothing.
     ready.push_back(plot);
-  } else {
+    return;
+  }
+  {
     held_.push_back({plot, now_ns});
     if (held_.size() > max_held_) {
       // Full: the oldest goes on as it is, rather than anything being dropped silently.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "dds/convert.hpp"
@@ -135,18 +136,18 @@ void RegistrarService::take_sites(std::int64_t now, std::vector<core::Plot>& rea
   }
 }
 
-// Takes up to a batch of plots; returns how many more may be waiting (0 if the reader is empty).
+// Takes up to a batch of plots at once (one reader lock, samples on loan); returns non-zero
+// when the reader may hold more.
 std::size_t RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& ready,
                                          std::int64_t& last_plot_ns) {
-  constexpr std::size_t kBatch = 4096;
-  radreg::Plot wire;
-  fdds::SampleInfo info;
-  std::size_t taken = 0;
-  while (taken < kBatch &&
-         plots_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    ++taken;
-    core::Plot plot = dds::to_core(wire);
+  constexpr std::int32_t kBatch = 4096;
+  fdds::LoanableSequence<radreg::Plot> data;
+  fdds::SampleInfoSeq infos;
+  if (plots_reader_->take(data, infos, kBatch) != ReturnCode_t::RETCODE_OK) return 0;
+  const auto taken = static_cast<std::size_t>(data.length());
+  for (fdds::LoanableCollection::size_type i = 0; i < data.length(); ++i) {
+    if (!infos[i].valid_data) continue;
+    core::Plot plot = dds::to_core(data[i]);
     last_plot_ns = now;
     if (auto it = last_heard_ns_.find(plot.site_id); it != last_heard_ns_.end()) {
       it->second = now;
@@ -154,7 +155,8 @@ std::size_t RegistrarService::take_plots(std::int64_t now, std::vector<core::Plo
     }
     gate_.offer(plot, now, ready);
   }
-  return taken == kBatch ? 1 : 0;
+  plots_reader_->return_loan(data, infos);
+  return taken == static_cast<std::size_t>(kBatch) ? 1 : 0;
 }
 
 void RegistrarService::register_pending_sites(std::int64_t now) {
