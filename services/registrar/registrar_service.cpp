@@ -4,7 +4,6 @@
 
 #include <algorithm>
 
-#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "dds/convert.hpp"
@@ -136,18 +135,19 @@ void RegistrarService::take_sites(std::int64_t now, std::vector<core::Plot>& rea
   }
 }
 
-// Takes up to a batch of plots at once (one reader lock, samples on loan); returns non-zero
-// when the reader may hold more.
+// Takes up to a batch of plots; returns non-zero when the reader may hold more. (A loaned
+// take() of 4096 at once measured slower here than take_next_sample: ratio 0.31-0.52 vs 0.68-0.71.)
 std::size_t RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& ready,
                                          std::int64_t& last_plot_ns) {
-  constexpr std::int32_t kBatch = 4096;
-  fdds::LoanableSequence<radreg::Plot> data;
-  fdds::SampleInfoSeq infos;
-  if (plots_reader_->take(data, infos, kBatch) != ReturnCode_t::RETCODE_OK) return 0;
-  const auto taken = static_cast<std::size_t>(data.length());
-  for (fdds::LoanableCollection::size_type i = 0; i < data.length(); ++i) {
-    if (!infos[i].valid_data) continue;
-    core::Plot plot = dds::to_core(data[i]);
+  constexpr std::size_t kBatch = 4096;
+  radreg::Plot wire;
+  fdds::SampleInfo info;
+  std::size_t taken = 0;
+  while (taken < kBatch &&
+         plots_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    ++taken;
+    core::Plot plot = dds::to_core(wire);
     last_plot_ns = now;
     if (auto it = last_heard_ns_.find(plot.site_id); it != last_heard_ns_.end()) {
       it->second = now;
@@ -155,8 +155,7 @@ std::size_t RegistrarService::take_plots(std::int64_t now, std::vector<core::Plo
     }
     gate_.offer(plot, now, ready);
   }
-  plots_reader_->return_loan(data, infos);
-  return taken == static_cast<std::size_t>(kBatch) ? 1 : 0;
+  return taken == kBatch ? 1 : 0;
 }
 
 void RegistrarService::register_pending_sites(std::int64_t now) {
