@@ -18,8 +18,14 @@
           <max_samples>100000</max_samples>
           <max_instances>1</max_instances>
           <max_samples_per_instance>100000</max_samples_per_instance>
+          <allocated_samples>4096</allocated_samples>
         </resourceLimitsQos>
       </topic>
+      <!-- heartbeats every 10 ms: a reader's gaps are repaired, and a writer waiting for
+           acknowledgements is answered, within milliseconds -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod>
+      </times>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -32,6 +38,7 @@
           <max_samples>100000</max_samples>
           <max_instances>1</max_instances>
           <max_samples_per_instance>100000</max_samples_per_instance>
+          <allocated_samples>4096</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>

@@ -41,8 +41,10 @@ fdds::DataWriterQos plots_writer_qos(int history_depth) {
   q.resource_limits().max_samples = history_depth;
   q.resource_limits().max_samples_per_instance = history_depth;
   q.resource_limits().allocated_samples = std::min(history_depth, 4096);
-  // Heartbeats often enough that a reader's gaps are repaired within milliseconds.
-  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
+  // Heartbeats every 10 ms: a reader's gaps are repaired, and a writer waiting for
+  // acknowledgements is answered, within milliseconds (50 ms measured 20-30 % less throughput
+  // in radreg-bench e2e).
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 10'000'000);
   return q;
 }
 
