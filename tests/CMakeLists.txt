@@ -50,5 +50,6 @@ radreg_integration(equivalence.qos_profiles equivalence.sh 66 relinearized
 radreg_integration(start_orders start_orders.sh 63)
 radreg_integration(bad_input bad_input.sh 64)
 radreg_integration(signals_and_config signals_and_config.sh 65)
+radreg_integration(csv_replay csv_replay.sh 68)
 radreg_integration(netns netns.sh 67)
 set_tests_properties(integration.netns PROPERTIES SKIP_RETURN_CODE 77)
