@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev libgeographiclib-dev libspdlog-dev libfmt-dev libyaml-cpp-dev
   libcli11-dev nlohmann-json3-dev libconcurrentqueue-dev
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev iproute2 procps
+  libgtest-dev libgmock-dev libbenchmark-dev iproute2 procps python3
   # figures
   gnuplot-nox
 )
