@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
     radreg::SiteDescriptor wire_site = rdds::to_wire(descriptor);
     if (!sites->write(&wire_site)) throw rdds::DdsError("cannot write the SiteDescriptor");
     spdlog::info(
-        "site {} on domain {}: {:.5f} deg, {:.5f} deg, {:.1f} m; publishing {} plots at {}",
+        "site {} on domain {}: {:.5f} deg, {:.5f} deg, {:.1f} m; publishing up to {} plots at {}",
         config.id, config.dds.domain, descriptor.lat_deg, descriptor.lon_deg, descriptor.height_m,
         source->size_hint(),
         config.speed > 0 ? fmt::format("{}x real time", config.speed) : "max speed");

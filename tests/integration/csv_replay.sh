@@ -26,7 +26,7 @@ start registrar "$BIN/radreg-registrar" --config "$TOP/deploy/config/registrar.y
 a=$!
 "$BIN/radreg-site" --config "$WORK/site-B.yaml" --domain "$DOMAIN" >"$WORK/b.log" 2>&1 || fail "site B: $(cat "$WORK/b.log")"
 wait $a || fail "site A: $(cat "$WORK/a.log")"
-grep -q "publishing 400 plots" "$WORK/a.log" || fail "site A did not replay 400 plots: $(cat "$WORK/a.log")"
+grep -q "source ended, 400 plots published" "$WORK/a.log" || fail "site A did not replay 400 plots: $(cat "$WORK/a.log")"
 wait_status 20 "s['accepted'] == 800 and s['pairs'] == 400" || fail "not every replayed plot arrived"
 compare_with_sim "$TOP/deploy/scenarios/zhang2013.yaml" 3 relinearized
 # A replay file with a bad row is a config error naming the file, the line and the column.
