@@ -14,14 +14,9 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
   }
   const int n = 3 * static_cast<int>(sites.size());
   const RegistrarConfig cfg = registrar_config_for(sc);
-  Information fisher(n);
-  for (int i = 0; i < static_cast<int>(sites.size()); ++i) {
-    fisher.matrix(3 * i, 3 * i) = 1.0 / (cfg.prior_sd.range_m * cfg.prior_sd.range_m);
-    fisher.matrix(3 * i + 1, 3 * i + 1) =
-        1.0 / (cfg.prior_sd.azimuth_rad * cfg.prior_sd.azimuth_rad);
-    fisher.matrix(3 * i + 2, 3 * i + 2) =
-        1.0 / (cfg.prior_sd.elevation_rad * cfg.prior_sd.elevation_rad);
-  }
+  // J starts at P0^-1; its vector part is not used.
+  Information fisher =
+      make_prior(cfg.prior_mean, cfg.prior_sd, static_cast<int>(sites.size())).information();
   Eigen::MatrixXd out(sc.steps, n);
   std::vector<SiteMeasurement> group;
   GroupObservation obs;

@@ -34,6 +34,18 @@ Information Prior::information() const {
   return info;
 }
 
+Prior make_prior(const SiteBias& mean, const SiteBias& sd, int sites) {
+  Prior p;
+  p.mean.resize(kBiasPerSite * sites);
+  p.variance.resize(kBiasPerSite * sites);
+  for (int i = 0; i < sites; ++i) {
+    p.mean.segment<3>(3 * i) << mean.range_m, mean.azimuth_rad, mean.elevation_rad;
+    p.variance.segment<3>(3 * i) << sd.range_m * sd.range_m, sd.azimuth_rad * sd.azimuth_rad,
+        sd.elevation_rad * sd.elevation_rad;
+  }
+  return p;
+}
+
 Estimate solve_information(const Information& total) {
   Eigen::LLT<Eigen::MatrixXd> llt(total.matrix);
   if (llt.info() != Eigen::Success) {

@@ -138,15 +138,7 @@ Registrar::~Registrar() = default;
 
 void Registrar::rebuild_prior() {
   const int n = static_cast<int>(sites_.size()) * kBiasPerSite;
-  prior_.mean.resize(n);
-  prior_.variance.resize(n);
-  const auto& m = config_.prior_mean;
-  const auto& s = config_.prior_sd;
-  for (int i = 0; i < static_cast<int>(sites_.size()); ++i) {
-    prior_.mean.segment<3>(3 * i) << m.range_m, m.azimuth_rad, m.elevation_rad;
-    prior_.variance.segment<3>(3 * i) << s.range_m * s.range_m, s.azimuth_rad * s.azimuth_rad,
-        s.elevation_rad * s.elevation_rad;
-  }
+  prior_ = make_prior(config_.prior_mean, config_.prior_sd, static_cast<int>(sites_.size()));
   prior_information_ = prior_.information();
   const int old = static_cast<int>(linearization_.size());
   linearization_.conservativeResize(n);

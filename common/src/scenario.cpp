@@ -21,21 +21,6 @@ Eigen::Vector3d vector3(const YamlField& f) {
   return {items[0].number(), items[1].number(), items[2].number()};
 }
 
-SiteBias parse_bias(const YamlField& f, bool positive) {
-  f.only_keys({"range_m", "azimuth_rad", "elevation_rad"});
-  SiteBias b;
-  if (positive) {
-    b.range_m = f["range_m"].positive();
-    b.azimuth_rad = f["azimuth_rad"].positive();
-    b.elevation_rad = f["elevation_rad"].positive();
-  } else {
-    b.range_m = f["range_m"].number_in(-1e5, 1e5, "-100000 to 100000 m");
-    b.azimuth_rad = f["azimuth_rad"].number_in(-0.5, 0.5, "-0.5 to 0.5 rad");
-    b.elevation_rad = f["elevation_rad"].number_in(-0.5, 0.5, "-0.5 to 0.5 rad");
-  }
-  return b;
-}
-
 ScenarioSite parse_site(const YamlField& f) {
   f.only_keys({"id", "lat_deg", "lon_deg", "height_m", "sigma_range_m", "sigma_azimuth_deg",
                "sigma_elevation_deg", "bias", "max_range_m"});
@@ -47,7 +32,7 @@ ScenarioSite parse_site(const YamlField& f) {
   s.descriptor.sigma_range_m = f["sigma_range_m"].positive();
   s.descriptor.sigma_azimuth_rad = f["sigma_azimuth_deg"].positive() * kDegToRad;
   s.descriptor.sigma_elevation_rad = f["sigma_elevation_deg"].positive() * kDegToRad;
-  s.true_bias = parse_bias(f["bias"], false);
+  s.true_bias = parse_site_bias(f["bias"], false);
   if (auto r = f.optional("max_range_m")) s.max_range_m = r->positive();
   return s;
 }
@@ -92,8 +77,8 @@ void parse_filter(const YamlField& f, RegistrarConfig& c) {
   }
   if (auto p = f.optional("prior")) {
     p->only_keys({"beta0", "sd"});
-    c.prior_mean = parse_bias((*p)["beta0"], false);
-    c.prior_sd = parse_bias((*p)["sd"], true);
+    c.prior_mean = parse_site_bias((*p)["beta0"], false);
+    c.prior_sd = parse_site_bias((*p)["sd"], true);
   }
   if (auto t = f.optional("pairing_tolerance_s")) {
     c.pairing_tolerance_ns = std::llround(t->number_in(0.0, 10.0, "0 to 10 s") * 1e9);
@@ -102,6 +87,21 @@ void parse_filter(const YamlField& f, RegistrarConfig& c) {
 }
 
 }  // namespace
+
+SiteBias parse_site_bias(const YamlField& f, bool positive) {
+  f.only_keys({"range_m", "azimuth_rad", "elevation_rad"});
+  SiteBias b;
+  if (positive) {
+    b.range_m = f["range_m"].positive();
+    b.azimuth_rad = f["azimuth_rad"].positive();
+    b.elevation_rad = f["elevation_rad"].positive();
+  } else {
+    b.range_m = f["range_m"].number_in(-1e5, 1e5, "-100000 to 100000 m");
+    b.azimuth_rad = f["azimuth_rad"].number_in(-0.5, 0.5, "-0.5 to 0.5 rad");
+    b.elevation_rad = f["elevation_rad"].number_in(-0.5, 0.5, "-0.5 to 0.5 rad");
+  }
+  return b;
+}
 
 std::int64_t Scenario::stamp_of_step(int k) const {
   return start_stamp_ns + std::llround(static_cast<double>(k) * period_s * 1e9);

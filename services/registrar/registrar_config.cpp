@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "dds/dds_config.hpp"
+#include "radreg/scenario.hpp"
 #include "radreg/yaml_reader.hpp"
 
 namespace radreg::registrar {
@@ -15,20 +16,6 @@ double seconds_in(const core::YamlField& f, double lo, double hi) {
 }
 
 std::int64_t ns(double s) { return std::llround(s * 1e9); }
-
-core::SiteBias parse_components(const core::YamlField& f, bool positive) {
-  f.only_keys({"range_m", "azimuth_rad", "elevation_rad"});
-  core::SiteBias b;
-  auto get = [&](const char* key, double limit) {
-    const core::YamlField v = f[key];
-    return positive ? v.positive()
-                    : v.number_in(-limit, limit, fmt::format("-{} to {}", limit, limit));
-  };
-  b.range_m = get("range_m", 1e5);
-  b.azimuth_rad = get("azimuth_rad", 0.5);
-  b.elevation_rad = get("elevation_rad", 0.5);
-  return b;
-}
 
 }  // namespace
 
@@ -73,8 +60,8 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
     if (auto f = e->optional("max_time_jump_s")) g.max_time_jump_ns = ns(seconds_in(*f, 1e-3, 1e6));
     if (auto p = e->optional("prior")) {
       p->only_keys({"beta0", "sd"});
-      g.prior_mean = parse_components((*p)["beta0"], false);
-      g.prior_sd = parse_components((*p)["sd"], true);
+      g.prior_mean = core::parse_site_bias((*p)["beta0"], false);
+      g.prior_sd = core::parse_site_bias((*p)["sd"], true);
     }
   }
   if (auto p = root.optional("publish")) {
@@ -88,7 +75,7 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
     if (auto f = p->optional("target_bias")) c.publish_target_bias = f->boolean();
     if (auto f = p->optional("status_period_s")) c.status_period_s = seconds_in(*f, 1e-2, 3600);
     if (auto f = p->optional("converged_sd"))
-      c.publication.converged_sd = parse_components(*f, true);
+      c.publication.converged_sd = core::parse_site_bias(*f, true);
   }
   c.engine.per_target_estimates = c.publish_target_bias;
   try {

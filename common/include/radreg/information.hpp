@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 
 #include "radreg/observation.hpp"
+#include "radreg/types.hpp"
 
 namespace radreg::core {
 
@@ -57,6 +58,9 @@ struct Prior {
   Information information() const;  // P0^-1, P0^-1 beta0
   Eigen::MatrixXd covariance() const { return variance.asDiagonal(); }
 };
+
+// The same beta0 and sd for each of `sites` sites.
+Prior make_prior(const SiteBias& mean, const SiteBias& sd, int sites);
 
 // Solves (info + prior) for the estimate and its covariance. Throws if not positive definite.
 struct Estimate {

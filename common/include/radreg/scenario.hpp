@@ -67,6 +67,9 @@ Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& yaml_text, const std::string& name);
 class YamlField;
 Scenario parse_scenario_field(const YamlField& root);
+// {range_m, azimuth_rad, elevation_rad}: each positive (an sd), or within +-100 km / +-0.5 rad
+// (a bias). Shared by scenario files and the registrar's configuration.
+SiteBias parse_site_bias(const YamlField& field, bool positive);
 
 // The registrar configuration a scenario implies: its filter section, plus an epoch grid
 // centred on the sampling instants so that step k is epoch k.
