@@ -1,4 +1,5 @@
 # Shared by the integration tests: process control and checks. Source it; set BIN and DOMAIN.
+# RUN_MONITOR may name a command prefix for the monitor (e.g. "ip netns exec NS").
 set -euo pipefail
 pids=()
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -17,7 +18,7 @@ start() {  # start NAME CMD...: runs in the background, output to $WORK/NAME.log
 wait_status() {  # wait_status TIMEOUT_S PY_CONDITION
   local deadline=$(( $(date +%s) + $1 ))
   while [ "$(date +%s)" -lt "$deadline" ]; do
-    if "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --status --timeout 2 >"$WORK/status.json" 2>/dev/null &&
+    if ${RUN_MONITOR:-} "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --status --timeout 2 >"$WORK/status.json" 2>/dev/null &&
        python3 -c "import json,sys; s=json.load(open('$WORK/status.json')); sys.exit(0 if ($2) else 1)"; then
       return 0
     fi
@@ -31,7 +32,7 @@ compare_with_sim() {  # compare_with_sim SCENARIO RUN ESTIMATOR
   local scenario=$1 run=$2 estimator=$3
   "$BIN/radreg-sim" --scenario "$scenario" --runs $((run + 1)) --estimator "$estimator" --dump \
     --no-figures --threads 1 --out "$WORK/sim" >/dev/null 2>&1 || fail "radreg-sim failed"
-  "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" ||
+  ${RUN_MONITOR:-} "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" ||
     fail "no BiasEstimate"
   python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$run" <<'PY'
 import csv, json, sys

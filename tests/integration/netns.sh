@@ -38,25 +38,8 @@ a=$!
 ip netns exec "$site" "$BIN/radreg-site" --config "$TOP/deploy/config/site-b.yaml" --domain "$DOMAIN" --speed max --run 5 >"$WORK/b.log" 2>&1 || fail "site B: $(cat "$WORK/b.log")"
 wait $a || fail "site A: $(cat "$WORK/a.log")"
 # The monitor and status queries run in the registrar's namespace.
-BIN_MONITOR="$BIN"
-monitor() { ip netns exec "$reg" "$BIN_MONITOR/radreg-monitor" "$@"; }
-deadline=$(( $(date +%s) + 20 ))
-until monitor --domain "$DOMAIN" --once --json --status --timeout 2 >"$WORK/status.json" 2>/dev/null &&
-      python3 -c "import json,sys; s=json.load(open('$WORK/status.json')); sys.exit(0 if s['accepted'] == 800 and s['pairs'] == 400 else 1)"; do
-  [ "$(date +%s)" -lt "$deadline" ] || fail "not every plot arrived across the namespaces: $(cat "$WORK/status.json")"
-  sleep 0.5
-done
-"$BIN/radreg-sim" --scenario "$TOP/deploy/scenarios/zhang2013.yaml" --runs 6 --dump --no-figures --threads 1 --out "$WORK/sim" >/dev/null 2>&1
-monitor --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" || fail "no estimate"
-python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" <<'PY'
-import csv, json, sys
-bias = json.load(open(sys.argv[1]))
-rows = {(r["site"], r["component"]): float(r["value"]) for r in csv.DictReader(open(sys.argv[2]))
-        if r["run"] == "5" and r["estimate"] == "fused" and r["k"] == "100"}
-for s in bias["sites"]:
-    for c in ("range_m", "azimuth_rad", "elevation_rad"):
-        want = rows[(s["site_id"], c)]
-        assert abs(s[c] - want) <= 1e-9 * abs(want), (s["site_id"], c, s[c], want)
-print("across namespaces over UDP: estimate equals radreg-sim")
-PY
+RUN_MONITOR="ip netns exec $reg"
+wait_status 20 "s['accepted'] == 800 and s['pairs'] == 400" ||
+  fail "not every plot arrived across the namespaces"
+compare_with_sim "$TOP/deploy/scenarios/zhang2013.yaml" 5 relinearized
 echo "ok"
