@@ -34,7 +34,7 @@ void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
   std::size_t kept = 0;
   for (auto& [id, state] : with_pending_) {
     const bool is_new = state->filter.pairs_applied() == 0;
-    pair_target(id, *state, command, result);
+    pair_target(*state, command, result);
     if (is_new && state->filter.pairs_applied() > 0)
       result.new_targets.emplace_back(id, &state->filter);
     if (state->pairs_in_epoch > 0 && command.per_target_estimates) {
@@ -46,8 +46,7 @@ void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
   with_pending_.resize(kept);
 }
 
-void Shard::pair_target(TargetId /*id*/, TargetState& state, const EpochCommand& command,
-                        ShardEpochResult& result) {
+void Shard::pair_target(TargetState& state, const EpochCommand& command, ShardEpochResult& result) {
   state.pairs_in_epoch = 0;
   auto& pending = state.pending;
   std::vector<bool> used(pending.size(), false);
@@ -96,7 +95,6 @@ void Shard::pair_target(TargetId /*id*/, TargetState& state, const EpochCommand&
     }
     ++state.pairs_in_epoch;
     ++result.pairs;
-    state.last_pair_stamp_ns = pending[anchor].stamp_ns;
   }
   if (consumed > 0) {
     std::size_t w = 0;
@@ -110,12 +108,6 @@ void Shard::pair_target(TargetId /*id*/, TargetState& state, const EpochCommand&
 
 void Shard::resize_filters() {
   for (auto& [id, state] : targets_) state.filter.resize(*prior_);
-}
-
-const TargetFilter* Shard::filter(TargetId target) const {
-  auto it = targets_.find(target);
-  return it == targets_.end() || it->second.filter.pairs_applied() == 0 ? nullptr
-                                                                        : &it->second.filter;
 }
 
 }  // namespace radreg::core

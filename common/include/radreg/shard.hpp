@@ -27,7 +27,6 @@ struct TargetState {
   std::vector<PendingPlot> pending;  // sorted by (stamp, slot, sequence)
   TargetFilter filter;
   int pairs_in_epoch = 0;
-  std::int64_t last_pair_stamp_ns = 0;
 };
 
 struct TargetEstimate {
@@ -63,13 +62,11 @@ class Shard {
   // After a site registration: every filter grows to the prior's dimension.
   void resize_filters();
 
-  const TargetFilter* filter(TargetId target) const;
   std::size_t target_count() const { return targets_.size(); }
   std::size_t pending_plots() const { return pending_count_; }
 
  private:
-  void pair_target(TargetId id, TargetState& state, const EpochCommand& command,
-                   ShardEpochResult& result);
+  void pair_target(TargetState& state, const EpochCommand& command, ShardEpochResult& result);
 
   EstimatorKind kind_;
   const std::vector<std::unique_ptr<SiteModel>>* sites_;
