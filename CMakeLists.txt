@@ -9,6 +9,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(RADREG_WERROR "Treat warnings as errors" ON)
 option(RADREG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# OFF: the engine, radreg-sim and their tests only, without Fast DDS.
+option(RADREG_WITH_DDS "Build the Fast DDS services (radreg-site, -registrar, -monitor)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(RADREG_WERROR)
@@ -26,9 +28,8 @@ find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
-
-configure_file(common/include/radreg/version.hpp.in ${CMAKE_BINARY_DIR}/generated/radreg/version.hpp @ONLY)
 
 add_subdirectory(common)
 add_subdirectory(services)

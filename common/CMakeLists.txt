@@ -1,20 +1,9 @@
-add_library(radreg_engine
-  src/app.cpp
-  src/crlb.cpp
-  src/geodesy.cpp
-  src/information.cpp
-  src/monte_carlo.cpp
-  src/plot_check.cpp
-  src/publication_policy.cpp
-  src/registrar.cpp
-  src/scenario.cpp
-  src/shard.cpp
-  src/site_gate.cpp
-  src/site_model.cpp
-  src/target_filter.cpp
-  src/yaml_reader.cpp
-)
-target_include_directories(radreg_engine PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(radreg_engine PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt spdlog::spdlog CLI11::CLI11 Threads::Threads
-  ${GeographicLib_LIBRARIES})
+# Four libraries, each in the folder of its name, each depending only on those above it:
+#   core    the engine (Eigen, GeographicLib, a queue)
+#   config  YAML reading with located errors (yaml-cpp)
+#   sim     scenarios, Monte Carlo, CRLB, CSV formats
+#   app     what every executable shares: command line, logging, signals, exit codes
+add_subdirectory(core)
+add_subdirectory(config)
+add_subdirectory(sim)
+add_subdirectory(app)

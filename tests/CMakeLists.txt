@@ -12,13 +12,13 @@ add_executable(radreg-unit-tests
   unit/scenario_test.cpp
   unit/site_gate_test.cpp
 )
-target_link_libraries(radreg-unit-tests PRIVATE radreg_engine GTest::gtest_main)
+target_link_libraries(radreg-unit-tests PRIVATE radreg_sim GTest::gtest_main)
 target_compile_definitions(radreg-unit-tests PRIVATE
   RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(radreg-unit-tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(radreg-accuracy-tests accuracy/accuracy_test.cpp)
-target_link_libraries(radreg-accuracy-tests PRIVATE radreg_engine GTest::gtest_main)
+target_link_libraries(radreg-accuracy-tests PRIVATE radreg_sim GTest::gtest_main fmt::fmt)
 target_compile_definitions(radreg-accuracy-tests PRIVATE
   RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(radreg-accuracy-tests PROPERTIES LABELS accuracy TIMEOUT 900
@@ -34,7 +34,8 @@ set_tests_properties(sim.outputs PROPERTIES LABELS integration TIMEOUT 300)
 
 # The distributed service on loopback; every test on its own DDS domain.
 add_executable(radreg-test-publisher integration/bad_publisher.cpp)
-target_link_libraries(radreg-test-publisher PRIVATE radreg_dds nlohmann_json::nlohmann_json)
+target_link_libraries(radreg-test-publisher PRIVATE radreg_dds radreg_sim CLI11::CLI11 fmt::fmt
+  nlohmann_json::nlohmann_json)
 set(RADREG_IT ${CMAKE_CURRENT_SOURCE_DIR}/integration)
 set(RADREG_BIN ${CMAKE_BINARY_DIR}/bin)
 function(radreg_integration name script domain)

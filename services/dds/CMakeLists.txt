@@ -15,6 +15,7 @@ target_compile_options(radreg_types PRIVATE -w)
 target_include_directories(radreg_types SYSTEM PUBLIC ${RADREG_GEN})
 target_link_libraries(radreg_types PUBLIC fastrtps fastcdr)
 
+# The adapter: participant and QoS, the dds: config section, wire <-> engine conversions.
 add_library(radreg_dds STATIC
   convert.cpp
   dds_config.cpp
@@ -22,4 +23,4 @@ add_library(radreg_dds STATIC
   qos.cpp
 )
 target_include_directories(radreg_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(radreg_dds PUBLIC radreg_engine radreg_types)
+target_link_libraries(radreg_dds PUBLIC radreg_core radreg_config radreg_types PRIVATE spdlog::spdlog)

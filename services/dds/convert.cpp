@@ -87,7 +87,7 @@ radreg::BiasEstimate to_wire(const core::EpochEstimate& e, const std::string& es
   b.sites(site_biases(e.fused, e.sites));
   b.covariance(row_major(e.fused.covariance));
   b.targets_used(static_cast<std::uint32_t>(e.targets_used));
-  b.pairs_used(e.pairs_used);
+  b.pairs_used(e.co_observations_used);
   b.epoch_index(e.epoch_index);
   return b;
 }
@@ -99,7 +99,7 @@ radreg::TargetBias to_wire(const core::TargetEstimate& t, const std::vector<core
   b.stamp_ns(stamp_ns);
   b.sites(site_biases(t.estimate, sites));
   b.covariance(row_major(t.estimate.covariance));
-  b.pairs_used(static_cast<std::uint32_t>(t.pairs_used));
+  b.pairs_used(static_cast<std::uint32_t>(t.co_observations));
   return b;
 }
 

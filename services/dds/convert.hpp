@@ -2,8 +2,8 @@
 // Wire types (generated from idl/radreg.idl) <-> engine types.
 
 #include "radreg.h"
-#include "radreg/registrar.hpp"
-#include "radreg/types.hpp"
+#include "radreg/core/registrar.hpp"
+#include "radreg/core/types.hpp"
 
 namespace radreg::dds {
 

@@ -5,13 +5,13 @@
 
 namespace radreg::dds {
 
-std::string resolve_path(const core::YamlField& field) {
+std::string resolve_path(const config::YamlField& field) {
   const std::filesystem::path p(field.text());
   if (p.is_absolute()) return p.string();
   return (std::filesystem::path(field.file()).parent_path() / p).lexically_normal().string();
 }
 
-DdsSettings parse_dds_settings(const core::YamlField& root) {
+DdsSettings parse_dds_settings(const config::YamlField& root) {
   DdsSettings s;
   if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env != nullptr && *env) {
     s.qos_profiles = env;
@@ -19,8 +19,8 @@ DdsSettings parse_dds_settings(const core::YamlField& root) {
   if (const char* env = std::getenv("RADREG_DDS_TRANSPORT"); env != nullptr && *env) {
     const std::string t = env;
     if (t != "udp" && t != "shm+udp") {
-      throw core::ConfigError("RADREG_DDS_TRANSPORT: value \"" + t +
-                              "\" is not allowed; allowed: udp, shm+udp");
+      throw config::ConfigError("RADREG_DDS_TRANSPORT: value \"" + t +
+                                "\" is not allowed; allowed: udp, shm+udp");
     }
     s.udp_only = t == "udp";
   }

@@ -2,6 +2,8 @@
 // A DomainParticipant with one publisher and one subscriber, the radreg types registered, and
 // the QoS of qos.hpp unless an XML profile overrides it. Everything it created is deleted with it.
 
+#include <atomic>
+#include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>

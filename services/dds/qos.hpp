@@ -1,5 +1,5 @@
 #pragma once
-// The QoS of every radreg topic (DESIGN §2), set explicitly on both sides. A Fast DDS XML
+// The QoS of every radreg topic (docs/design.md §1), set explicitly on both sides. A Fast DDS XML
 // profiles file may override any of them: a profile named "<topic>.writer" or "<topic>.reader"
 // (e.g. "radreg/plots.writer") replaces the code default for that entity.
 

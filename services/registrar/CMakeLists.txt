@@ -1,2 +1,5 @@
-add_executable(radreg-registrar main.cpp registrar_config.cpp registrar_service.cpp)
-target_link_libraries(radreg-registrar PRIVATE radreg_dds)
+add_library(radreg_registrar_program STATIC registrar_config.cpp registrar_service.cpp)
+target_include_directories(radreg_registrar_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(radreg_registrar_program PUBLIC radreg_dds radreg_app)
+add_executable(radreg-registrar main.cpp)
+target_link_libraries(radreg-registrar PRIVATE radreg_registrar_program)

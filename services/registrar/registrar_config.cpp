@@ -2,16 +2,14 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
-
 #include "dds/dds_config.hpp"
-#include "radreg/scenario.hpp"
-#include "radreg/yaml_reader.hpp"
+#include "radreg/config/engine_reader.hpp"
+#include "radreg/config/yaml_field.hpp"
 
 namespace radreg::registrar {
 namespace {
 
-double seconds_in(const core::YamlField& f, double lo, double hi) {
+double seconds_in(const config::YamlField& f, double lo, double hi) {
   return f.number_in(lo, hi, fmt::format("{} to {} s", lo, hi));
 }
 
@@ -20,7 +18,7 @@ std::int64_t ns(double s) { return std::llround(s * 1e9); }
 }  // namespace
 
 RegistrarServiceConfig load_registrar_config(const std::string& path) {
-  const core::YamlField root = core::YamlField::load_file(path);
+  const config::YamlField root = config::YamlField::load_file(path);
   root.only_keys({"version", "dds", "registrar", "engine", "publish"});
   root["version"].integer_in(1, 1);
   RegistrarServiceConfig c;
@@ -40,29 +38,15 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
       c.plot_reader_depth = static_cast<int>(f->integer_in(1000, 10000000));
     }
   }
+  config::FieldMap where;
   if (auto e = root.optional("engine")) {
-    e->only_keys({"estimator", "workers", "epoch_s", "epoch_offset_s", "pairing_tolerance_s",
-                  "allowed_lateness_s", "site_timeout_s", "max_time_jump_s", "prior"});
-    auto& g = c.engine;
-    if (auto f = e->optional("estimator")) {
-      core::parse_estimator(f->one_of({"paper", "relinearized"}), g.estimator);
-    }
-    if (auto f = e->optional("workers")) g.workers = static_cast<int>(f->integer_in(0, 256));
-    if (auto f = e->optional("epoch_s")) g.epoch_ns = ns(seconds_in(*f, 1e-3, 3600));
-    if (auto f = e->optional("epoch_offset_s")) g.epoch_offset_ns = ns(seconds_in(*f, -3600, 3600));
-    if (auto f = e->optional("pairing_tolerance_s")) {
-      g.pairing_tolerance_ns = ns(seconds_in(*f, 0, 10));
-      if (g.pairing_tolerance_ns >= g.epoch_ns) f->fail("must be less than engine.epoch_s");
-    }
-    if (auto f = e->optional("allowed_lateness_s"))
-      g.allowed_lateness_ns = ns(seconds_in(*f, 0, 3600));
-    if (auto f = e->optional("site_timeout_s")) g.site_timeout_ns = ns(seconds_in(*f, 1e-3, 86400));
-    if (auto f = e->optional("max_time_jump_s")) g.max_time_jump_ns = ns(seconds_in(*f, 1e-3, 1e6));
-    if (auto p = e->optional("prior")) {
-      p->only_keys({"beta0", "sd"});
-      g.prior_mean = core::parse_site_bias((*p)["beta0"], false);
-      g.prior_sd = core::parse_site_bias((*p)["sd"], true);
-    }
+    using config::EngineKey;
+    config::read_engine_section(
+        *e,
+        {EngineKey::estimator, EngineKey::workers, EngineKey::epoch_s, EngineKey::epoch_offset_s,
+         EngineKey::pairing_tolerance_s, EngineKey::allowed_lateness_s, EngineKey::site_timeout_s,
+         EngineKey::max_time_jump_s, EngineKey::prior},
+        c.engine, where);
   }
   if (auto p = root.optional("publish")) {
     p->only_keys(
@@ -75,14 +59,10 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
     if (auto f = p->optional("target_bias")) c.publish_target_bias = f->boolean();
     if (auto f = p->optional("status_period_s")) c.status_period_s = seconds_in(*f, 1e-2, 3600);
     if (auto f = p->optional("converged_sd"))
-      c.publication.converged_sd = core::parse_site_bias(*f, true);
+      c.publication.converged_sd = config::read_site_bias(*f, core::BiasRole::sd);
   }
   c.engine.per_target_estimates = c.publish_target_bias;
-  try {
-    core::validate(c.engine);
-  } catch (const std::invalid_argument& e) {
-    root["engine"].fail(e.what());
-  }
+  where.raise_first(core::check(c.engine), root.optional("engine").value_or(root));
   return c;
 }
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "dds/participant.hpp"
-#include "radreg/publication_policy.hpp"
-#include "radreg/registrar.hpp"
+#include "radreg/core/publication_policy.hpp"
+#include "radreg/core/registrar.hpp"
 
 namespace radreg::registrar {
 
@@ -24,7 +24,7 @@ struct RegistrarServiceConfig {
   int plot_reader_depth = 100000;
 };
 
-// Throws core::ConfigError (file, key, line, value, what is allowed).
+// Throws config::ConfigError (file, key, line, value, what is allowed).
 RegistrarServiceConfig load_registrar_config(const std::string& path);
 
 }  // namespace radreg::registrar

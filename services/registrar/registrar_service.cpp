@@ -3,11 +3,14 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "dds/convert.hpp"
-#include "radreg/version.hpp"
+#include "radreg/app/version.hpp"
+#include "radreg/core/registrar_config.hpp"
 
 namespace radreg::registrar {
 
@@ -66,7 +69,12 @@ std::int64_t RegistrarService::now_ns() const {
       .count();
 }
 
-void RegistrarService::run(const std::atomic<bool>& stop) {
+void RegistrarService::stop() {
+  Program::stop();
+  wake_.enqueue(1);
+}
+
+int RegistrarService::run() {
   spdlog::info(
       "registrar {} on domain {}: estimator {}, {} workers, epoch {} s, expecting sites [{}]",
       config_.id, config_.dds.domain, core::to_string(config_.engine.estimator),
@@ -80,7 +88,7 @@ void RegistrarService::run(const std::atomic<bool>& stop) {
   const auto idle_flush = std::llround(config_.idle_flush_s * 1e9);
   publish_status();
   bool more = false;
-  while (!stop.load()) {
+  while (!stop_requested()) {
     // Sleep until a listener says there is data (or 20 ms), unless the last pass left some.
     if (!more)
       wake_.wait_dequeue_bulk_timed(wakes.begin(), wakes.size(), std::chrono::milliseconds(20));
@@ -89,7 +97,7 @@ void RegistrarService::run(const std::atomic<bool>& stop) {
     const std::int64_t now = now_ns();
     ready.clear();
     take_sites(now, ready);
-    more = take_plots(now, ready, last_plot_ns) > 0;
+    more = take_plots(now, ready, last_plot_ns);
     gate_.poll(now, ready);
     register_pending_sites(now);
     for (const core::Plot& p : ready) submit(p);
@@ -106,9 +114,11 @@ void RegistrarService::run(const std::atomic<bool>& stop) {
     }
   }
   publish_status();
-  spdlog::info("registrar {}: stopping; {} plots received, {} accepted, {} rejected, {} pairs",
-               config_.id, registrar_.counters().received, registrar_.counters().accepted,
-               registrar_.counters().rejected_total(), registrar_.counters().pairs);
+  spdlog::info(
+      "registrar {}: stopping; {} plots received, {} accepted, {} rejected, {} co-observations",
+      config_.id, registrar_.counters().received, registrar_.counters().accepted,
+      registrar_.counters().rejected_total(), registrar_.counters().co_observations);
+  return app::kOk;
 }
 
 void RegistrarService::take_sites(std::int64_t now, std::vector<core::Plot>& ready) {
@@ -135,10 +145,10 @@ void RegistrarService::take_sites(std::int64_t now, std::vector<core::Plot>& rea
   }
 }
 
-// Takes up to a batch of plots; returns non-zero when the reader may hold more. (A loaned
-// take() of 4096 at once measured slower here than take_next_sample: ratio 0.31-0.52 vs 0.68-0.71.)
-std::size_t RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& ready,
-                                         std::int64_t& last_plot_ns) {
+// (A loaned take() of 4096 at once measured slower here than take_next_sample: e2e ratio
+// 0.31-0.52 vs 0.68-0.71.)
+bool RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& ready,
+                                  std::int64_t& last_plot_ns) {
   constexpr std::size_t kBatch = 4096;
   radreg::Plot wire;
   fdds::SampleInfo info;
@@ -155,7 +165,7 @@ std::size_t RegistrarService::take_plots(std::int64_t now, std::vector<core::Plo
     }
     gate_.offer(plot, now, ready);
   }
-  return taken == kBatch ? 1 : 0;
+  return taken == kBatch;
 }
 
 void RegistrarService::register_pending_sites(std::int64_t now) {
@@ -214,7 +224,7 @@ void RegistrarService::log_rejection(const core::Plot& plot, core::RejectReason 
 }
 
 void RegistrarService::on_estimate(const core::EpochEstimate& e) {
-  if (policy_.on_estimate(e)) publish_bias(e);
+  if (policy_.should_publish(e)) publish_bias(e);
   if (config_.publish_target_bias) {
     for (const auto& t : e.targets) {
       radreg::TargetBias wire = dds::to_wire(t, e.sites, e.stamp_ns);
@@ -252,7 +262,7 @@ void RegistrarService::publish_status() {
     rejected.push_back(rc);
   }
   s.rejected(rejected);
-  s.pairs(c.pairs);
+  s.pairs(c.co_observations);  // the wire's name: co-observations of 2 or more sites
   s.unpaired_plots(c.unpaired_plots);
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_.active_targets()));
@@ -262,12 +272,17 @@ void RegistrarService::publish_status() {
   for (auto d : registrar_.queue_depths()) depths.push_back(d);
   s.worker_queue_depths(depths);
   s.bias_publications(publications_);
-  std::string health = "ok";
-  if (!registrar_.latest()) health = "waiting";
-  if (gate_.overflowed() > 0) health = "degraded: site gate overflowed";
-  if (invalid_sites_ > 0) health = "degraded: invalid SiteDescriptor received";
-  s.health(health);
+  s.health(health());
   status_writer_->write(&s);
+}
+
+// "waiting" (no estimate yet), "ok", or "degraded: " with every reason that holds.
+std::string RegistrarService::health() const {
+  std::vector<std::string> reasons;
+  if (gate_.overflowed() > 0) reasons.emplace_back("site gate overflowed");
+  if (invalid_sites_ > 0) reasons.emplace_back("invalid SiteDescriptor received");
+  if (!reasons.empty()) return fmt::format("degraded: {}", fmt::join(reasons, "; "));
+  return registrar_.latest() ? "ok" : "waiting";
 }
 
 }  // namespace radreg::registrar

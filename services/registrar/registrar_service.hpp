@@ -13,24 +13,28 @@
 
 #include "dds/participant.hpp"
 #include "radreg.h"
-#include "radreg/publication_policy.hpp"
-#include "radreg/registrar.hpp"
-#include "radreg/site_gate.hpp"
+#include "radreg/app/program.hpp"
+#include "radreg/core/publication_policy.hpp"
+#include "radreg/core/registrar.hpp"
+#include "radreg/core/site_gate.hpp"
 #include "registrar_config.hpp"
 
 namespace radreg::registrar {
 
-class RegistrarService {
+class RegistrarService : public app::Program {
  public:
+  // Creates the participant, readers and writers; throws dds::DdsError.
   explicit RegistrarService(const RegistrarServiceConfig& config);
-  ~RegistrarService();
-  // Runs until stop becomes true. Throws dds::DdsError on middleware failures.
-  void run(const std::atomic<bool>& stop);
+  ~RegistrarService() override;
+  // Runs until stop(); returns kOk. Throws dds::DdsError on middleware failures.
+  int run() override;
+  void stop() override;
 
  private:
   class WakeListener;
 
   void on_estimate(const core::EpochEstimate& e);
+  std::string health() const;
   void publish_bias(const core::EpochEstimate& e);
   void publish_status();
   void submit(const core::Plot& plot);
@@ -44,8 +48,8 @@ class RegistrarService {
   moodycamel::BlockingConcurrentQueue<int> wake_;
   std::unique_ptr<WakeListener> listener_;
   void take_sites(std::int64_t now, std::vector<core::Plot>& ready);
-  std::size_t take_plots(std::int64_t now, std::vector<core::Plot>& ready,
-                         std::int64_t& last_plot_ns);
+  // Takes up to one batch of plots; true when the reader may hold more.
+  bool take_plots(std::int64_t now, std::vector<core::Plot>& ready, std::int64_t& last_plot_ns);
   eprosima::fastdds::dds::DataReader* plots_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* sites_reader_ = nullptr;
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;

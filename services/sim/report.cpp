@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "radreg/sim/csv_formats.hpp"
+#include "radreg/sim/statistics.hpp"
+
 namespace radreg::sim {
 namespace {
 
@@ -38,15 +41,6 @@ Eigen::VectorXd nees_series(const EstimateStatistics& s, int steps) {
 
 }  // namespace
 
-std::pair<double, double> nees_band(int dim, int runs) {
-  const double nu = static_cast<double>(dim) * runs;
-  const auto quantile = [nu](double z) {
-    const double a = 2.0 / (9.0 * nu);
-    return nu * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
-  };
-  return {quantile(-1.959963984540054) / runs, quantile(1.959963984540054) / runs};
-}
-
 void write_summary_json(const std::filesystem::path& file, const RunInfo& info,
                         const MonteCarloResult& r) {
   nlohmann::json j;
@@ -61,7 +55,7 @@ void write_summary_json(const std::filesystem::path& file, const RunInfo& info,
     nlohmann::json per_site;
     for (std::size_t i = 0; i < r.sites.size(); ++i) {
       for (int c = 0; c < 3; ++c) {
-        per_site[r.sites[i]][component_name(c)] =
+        per_site[r.sites[i]][std::string(component_name(c))] =
             series(rmse_series(e, 3 * static_cast<int>(i) + c, r.steps));
       }
     }
@@ -70,7 +64,8 @@ void write_summary_json(const std::filesystem::path& file, const RunInfo& info,
   }
   for (std::size_t i = 0; i < r.sites.size(); ++i) {
     for (int c = 0; c < 3; ++c) {
-      crlb[r.sites[i]][component_name(c)] = series(r.crlb.col(3 * static_cast<int>(i) + c));
+      crlb[r.sites[i]][std::string(component_name(c))] =
+          series(r.crlb.col(3 * static_cast<int>(i) + c));
     }
   }
   j["rmse"] = rmse;

@@ -3,13 +3,11 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
-#include "radreg/monte_carlo.hpp"
+#include "radreg/sim/monte_carlo.hpp"
 
 namespace radreg::sim {
-using core::component_name;
-using core::EstimateStatistics;
-using core::MonteCarloResult;
 
 struct RunInfo {
   std::string scenario;
@@ -27,9 +25,5 @@ void write_rmse_csv(const std::filesystem::path& file, const RunInfo& info,
 std::vector<std::filesystem::path> draw_figures(const std::filesystem::path& dir,
                                                 const RunInfo& info,
                                                 const MonteCarloResult& result);
-
-// The two-sided 95 % band of the mean of `runs` NEES values of dimension `dim`
-// (Wilson-Hilferty approximation of the chi-square quantiles).
-std::pair<double, double> nees_band(int dim, int runs);
 
 }  // namespace radreg::sim

@@ -1,19 +1,16 @@
 #include "plot_source.hpp"
 
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <sstream>
-
-#include "radreg/yaml_reader.hpp"
+#include "radreg/config/yaml_field.hpp"
+#include "radreg/sim/csv_formats.hpp"
+#include "radreg/sim/plot_generator.hpp"
+#include "radreg/sim/scenario_file.hpp"
 
 namespace radreg::site {
 namespace {
 
 class ScenarioSource : public PlotSource {
  public:
-  ScenarioSource(core::Scenario scenario, std::uint64_t seed, int run, int site_index)
+  ScenarioSource(sim::Scenario scenario, std::uint64_t seed, int run, int site_index)
       : scenario_(std::move(scenario)), generator_(scenario_, seed, run, site_index) {}
   std::optional<std::vector<core::Plot>> next() override {
     while (k_ < scenario_.steps) {
@@ -27,8 +24,8 @@ class ScenarioSource : public PlotSource {
   }
 
  private:
-  core::Scenario scenario_;
-  core::PlotGenerator generator_;
+  sim::Scenario scenario_;
+  sim::PlotGenerator generator_;
   int k_ = 0;
 };
 
@@ -49,100 +46,33 @@ class ReplaySource : public PlotSource {
   std::size_t at_ = 0;
 };
 
-[[noreturn]] void csv_fail(const std::string& path, std::size_t line, const std::string& column,
-                           const std::string& value, const std::string& why) {
-  throw core::ConfigError(path + ":" + std::to_string(line) + ": column " + column + ": value \"" +
-                          value + "\" " + why);
-}
-
 }  // namespace
 
-std::vector<core::Plot> read_plots_csv(const std::string& path, const core::SiteId& site, int run) {
-  std::ifstream in(path);
-  if (!in) throw core::ConfigError(path + ": cannot open file: " + std::strerror(errno));
-  std::string line;
-  std::getline(in, line);
-  const std::string header = "run,site,target,k,stamp_ns,range_m,azimuth_rad,elevation_rad";
-  if (line != header) {
-    throw core::ConfigError(path + ":1: expected the header \"" + header + "\", got \"" + line +
-                            "\"");
-  }
-  const char* names[] = {"run",      "site",    "target",      "k",
-                         "stamp_ns", "range_m", "azimuth_rad", "elevation_rad"};
-  std::vector<core::Plot> plots;
-  std::size_t number = 1;
-  std::uint64_t sequence = 0;
-  std::int64_t last_stamp = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (cells.size() != 8) {
-      throw core::ConfigError(path + ":" + std::to_string(number) + ": expected 8 columns, got " +
-                              std::to_string(cells.size()));
-    }
-    auto integer = [&](int c) {
-      char* end = nullptr;
-      errno = 0;
-      const long long v = std::strtoll(cells[c].c_str(), &end, 10);
-      if (cells[c].empty() || *end != '\0' || errno == ERANGE) {
-        csv_fail(path, number, names[c], cells[c], "is not an integer");
-      }
-      return v;
-    };
-    auto real = [&](int c) {
-      char* end = nullptr;
-      const double v = std::strtod(cells[c].c_str(), &end);
-      if (cells[c].empty() || *end != '\0')
-        csv_fail(path, number, names[c], cells[c], "is not a number");
-      return v;
-    };
-    if (integer(0) != run || cells[1] != site) continue;
-    core::Plot p;
-    p.site_id = site;
-    p.target_id = static_cast<core::TargetId>(integer(2));
-    p.stamp_ns = integer(4);
-    if (!plots.empty() && p.stamp_ns < last_stamp) {
-      csv_fail(path, number, "stamp_ns", cells[4],
-               "is earlier than the previous row's of this site");
-    }
-    last_stamp = p.stamp_ns;
-    p.sequence = ++sequence;
-    // Values are passed on as they are: checking them is the registrar's job, and replaying
-    // bad plots is how that is tested.
-    p.range_m = real(5);
-    p.azimuth_rad = real(6);
-    p.elevation_rad = real(7);
-    plots.push_back(std::move(p));
-  }
-  return plots;
-}
-
-std::unique_ptr<PlotSource> make_source(const SiteConfig& c, core::SiteDescriptor& descriptor) {
-  std::optional<core::Scenario> scenario;
-  if (!c.scenario.empty()) scenario = core::load_scenario(c.scenario);
+SiteInput open_site_input(const SiteConfig& c) {
+  SiteInput input;
+  std::optional<sim::Scenario> scenario;
+  if (!c.scenario.empty()) scenario = sim::load_scenario(c.scenario);
   int site_index = -1;
   if (scenario) {
     site_index = scenario->site_index(c.id);
     if (site_index < 0) {
-      throw core::ConfigError(c.scenario + ": has no site \"" + c.id + "\" (the site's id)");
+      throw config::ConfigError(c.scenario + ": has no site \"" + c.id + "\" (the site's id)");
     }
-    descriptor = scenario->sites[static_cast<std::size_t>(site_index)].descriptor;
+    input.descriptor = scenario->sites[static_cast<std::size_t>(site_index)].descriptor;
   }
-  if (c.descriptor) descriptor = *c.descriptor;
+  if (c.descriptor) input.descriptor = *c.descriptor;
   if (c.source == SiteConfig::Source::scenario) {
     const std::uint64_t seed = c.seed.value_or(scenario->seed);
-    return std::make_unique<ScenarioSource>(std::move(*scenario), seed, c.run, site_index);
+    input.source = std::make_unique<ScenarioSource>(std::move(*scenario), seed, c.run, site_index);
+    return input;
   }
-  auto plots = read_plots_csv(c.csv, c.id, c.run);
+  auto plots = sim::read_plots_csv(c.csv, c.id, c.run);
   if (plots.empty()) {
-    throw core::ConfigError(c.csv + ": no rows for site \"" + c.id + "\" and run " +
-                            std::to_string(c.run));
+    throw config::ConfigError(c.csv + ": no rows for site \"" + c.id + "\" and run " +
+                              std::to_string(c.run));
   }
-  return std::make_unique<ReplaySource>(std::move(plots));
+  input.source = std::make_unique<ReplaySource>(std::move(plots));
+  return input;
 }
 
 }  // namespace radreg::site

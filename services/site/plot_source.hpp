@@ -4,10 +4,9 @@
 
 #include <memory>
 #include <optional>
-#include <string>
 #include <vector>
 
-#include "radreg/scenario.hpp"
+#include "radreg/core/types.hpp"
 #include "site_config.hpp"
 
 namespace radreg::site {
@@ -20,10 +19,12 @@ class PlotSource {
   virtual std::size_t size_hint() const = 0;
 };
 
-// Throws core::ConfigError for a bad scenario or CSV file (file, line, column, value).
-std::unique_ptr<PlotSource> make_source(const SiteConfig& config, core::SiteDescriptor& descriptor);
-
-// Reads the rows of one site and run of a plots.csv (exposed for tests).
-std::vector<core::Plot> read_plots_csv(const std::string& path, const core::SiteId& site, int run);
+// The site's descriptor (from the config, else from the scenario) and its plot source.
+// Throws config::ConfigError for a bad scenario or CSV file (file, line, column, value).
+struct SiteInput {
+  core::SiteDescriptor descriptor;
+  std::unique_ptr<PlotSource> source;
+};
+SiteInput open_site_input(const SiteConfig& config);
 
 }  // namespace radreg::site

@@ -4,7 +4,8 @@
 #include <stdexcept>
 
 #include "dds/dds_config.hpp"
-#include "radreg/yaml_reader.hpp"
+#include "radreg/config/engine_reader.hpp"
+#include "radreg/config/yaml_field.hpp"
 
 namespace radreg::site {
 
@@ -19,12 +20,12 @@ double parse_speed(const std::string& text) {
 }
 
 SiteConfig load_site_config(const std::string& path) {
-  const core::YamlField root = core::YamlField::load_file(path);
+  const config::YamlField root = config::YamlField::load_file(path);
   root.only_keys({"version", "dds", "site"});
   root["version"].integer_in(1, 1);
   SiteConfig c;
   c.dds = dds::parse_dds_settings(root);
-  const core::YamlField s = root["site"];
+  const config::YamlField s = root["site"];
   s.only_keys({"id", "source", "scenario", "run", "seed", "csv", "descriptor", "speed",
                "history_depth", "linger_s"});
   c.id = s["id"].text();
@@ -46,17 +47,8 @@ SiteConfig load_site_config(const std::string& path) {
     c.history_depth = static_cast<int>(f->integer_in(1, 10000000));
   if (auto f = s.optional("linger_s")) c.linger_s = f->number_in(0, 86400, "0 to 86400 s");
   if (auto d = s.optional("descriptor")) {
-    d->only_keys({"lat_deg", "lon_deg", "height_m", "sigma_range_m", "sigma_azimuth_deg",
-                  "sigma_elevation_deg"});
-    core::SiteDescriptor sd;
-    sd.site_id = c.id;
-    sd.lat_deg = (*d)["lat_deg"].number_in(-90, 90, "-90 to 90 degrees");
-    sd.lon_deg = (*d)["lon_deg"].number_in(-180, 180, "-180 to 180 degrees");
-    sd.height_m = (*d)["height_m"].number_in(-1e4, 1e5, "-10000 to 100000 m");
-    sd.sigma_range_m = (*d)["sigma_range_m"].positive();
-    sd.sigma_azimuth_rad = (*d)["sigma_azimuth_deg"].positive() * core::kDegToRad;
-    sd.sigma_elevation_rad = (*d)["sigma_elevation_deg"].positive() * core::kDegToRad;
-    c.descriptor = sd;
+    d->only_keys(config::site_descriptor_keys());
+    c.descriptor = config::read_site_descriptor(*d, c.id);
   }
   if (c.source == SiteConfig::Source::scenario && c.scenario.empty()) {
     s.fail("source: scenario needs the key 'scenario' (a scenario file)");

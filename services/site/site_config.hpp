@@ -5,7 +5,7 @@
 #include <string>
 
 #include "dds/participant.hpp"
-#include "radreg/types.hpp"
+#include "radreg/core/types.hpp"
 
 namespace radreg::site {
 
@@ -23,7 +23,7 @@ struct SiteConfig {
   double linger_s = 30.0;  // after the source ends: wait this long for delivery
 };
 
-// Throws core::ConfigError (file, key, line, value, what is allowed).
+// Throws config::ConfigError (file, key, line, value, what is allowed).
 SiteConfig load_site_config(const std::string& path);
 // "max" or a positive number; throws std::invalid_argument.
 double parse_speed(const std::string& text);

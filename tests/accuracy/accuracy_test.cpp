@@ -7,10 +7,16 @@
 #include <cmath>
 #include <thread>
 
-#include "radreg/monte_carlo.hpp"
+#include "radreg/sim/csv_formats.hpp"
+#include "radreg/sim/monte_carlo.hpp"
+#include "radreg/sim/scenario_file.hpp"
+#include "radreg/sim/statistics.hpp"
 
 namespace radreg::core {
 namespace {
+
+// The simulation side drives these tests.
+using namespace radreg::sim;  // NOLINT(google-build-using-namespace)
 
 std::string scenario_path(const char* name) {
   return std::string(RADREG_SOURCE_DIR) + "/deploy/scenarios/" + name;
@@ -45,6 +51,18 @@ void print_table(const MonteCarloResult& r, const char* estimator, int k) {
              3 * r.sites.size());
 }
 
+// The mean NEES over the runs inside the 95 % band of a mean over that many runs.
+void expect_nees_in_band(const MonteCarloResult& r, int k) {
+  const int dim = core::kBiasPerSite * static_cast<int>(r.sites.size());
+  const auto [lo, hi] = nees_band(dim, r.runs);
+  const double mean = r.fused().mean_nees(k);
+  fmt::print(
+      "mean NEES at k = {}: {:.3f}, 95 % band of a {}-run mean of dim {}: {:.3f} .. {:.3f}\n", k,
+      mean, r.runs, dim, lo, hi);
+  EXPECT_GE(mean, lo) << "k=" << k;
+  EXPECT_LE(mean, hi) << "k=" << k;
+}
+
 TEST(Accuracy, RelinearizedSitsOnTheCramerRaoBoundWithAConsistentCovariance) {
   const Scenario sc = load_scenario(scenario_path("zhang2013.yaml"));
   const MonteCarloResult r = run(sc, EstimatorKind::relinearized, 4000);
@@ -54,8 +72,7 @@ TEST(Accuracy, RelinearizedSitsOnTheCramerRaoBoundWithAConsistentCovariance) {
       EXPECT_LE(r.fused().rmse(k, col) / r.crlb(k - 1, col), 1.05)
           << "site " << r.sites[col / 3] << " " << component_name(col % 3) << " k=" << k;
     }
-    // 6 +- 0.22: the 95 % chi-square band of a 1000-run mean of a 6-dimensional NEES.
-    EXPECT_NEAR(r.fused().mean_nees(k), 6.0, 0.22) << "k=" << k;
+    expect_nees_in_band(r, k);
   }
 }
 
@@ -90,8 +107,7 @@ TEST(Accuracy, ThreeSitesRelinearizedOnTheBound) {
     // 2000 runs: the Monte Carlo noise on an RMSE is about 1.6 %.
     EXPECT_LE(r.fused().rmse(k, col) / r.crlb(k - 1, col), 1.06) << col;
   }
-  // 95 % band of a 2000-run mean of a 9-dimensional NEES is about 9 +- 0.19.
-  EXPECT_NEAR(r.fused().mean_nees(k), 9.0, 0.25);
+  expect_nees_in_band(r, k);
 }
 
 }  // namespace

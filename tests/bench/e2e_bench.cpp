@@ -27,7 +27,7 @@
 
 #include "dds/convert.hpp"
 #include "dds/participant.hpp"
-#include "radreg/scenario.hpp"
+#include "radreg/sim/scenario.hpp"
 
 extern char** environ;
 

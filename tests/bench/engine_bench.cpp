@@ -11,9 +11,9 @@
 #include <random>
 #include <vector>
 
-#include "radreg/observation.hpp"
-#include "radreg/registrar.hpp"
-#include "radreg/target_filter.hpp"
+#include "radreg/core/observation.hpp"
+#include "radreg/core/registrar.hpp"
+#include "radreg/core/target_filter.hpp"
 
 namespace radreg::core {
 namespace {
@@ -74,7 +74,7 @@ void pair_update(benchmark::State& state, int site_count) {
     filter.apply(obs);
     i = (i + 1) & 1023;
   }
-  benchmark::DoNotOptimize(filter.pairs_applied());
+  benchmark::DoNotOptimize(filter.co_observations_applied());
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 BENCHMARK_CAPTURE(pair_update, 2_sites, 2);

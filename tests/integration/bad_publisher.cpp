@@ -14,8 +14,9 @@
 
 #include "dds/convert.hpp"
 #include "dds/participant.hpp"
-#include "radreg/plot_check.hpp"
-#include "radreg/scenario.hpp"
+#include "radreg/core/plot_check.hpp"
+#include "radreg/sim/plot_generator.hpp"
+#include "radreg/sim/scenario_file.hpp"
 
 int main(int argc, char** argv) {
   namespace core = radreg::core;
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
   cli.add_option("--out", out_file, "JSON file of what was sent")->required();
   CLI11_PARSE(cli, argc, argv);
 
-  const core::Scenario sc = core::load_scenario(scenario_file);
+  const radreg::sim::Scenario sc = radreg::sim::load_scenario(scenario_file);
   rdds::Participant participant({domain, ""}, "radreg-test-publisher");
   auto* sites = participant.writer(participant.sites_topic(), rdds::sites_writer_qos());
   auto* plots = participant.writer(participant.plots_topic(), rdds::plots_writer_qos(100000));
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
     radreg::SiteDescriptor d = rdds::to_wire(s.descriptor);
     sites->write(&d);
   }
-  std::vector<core::PlotGenerator> gens;
+  std::vector<radreg::sim::PlotGenerator> gens;
   for (std::size_t i = 0; i < sc.sites.size(); ++i)
     gens.emplace_back(sc, sc.seed, run, static_cast<int>(i));
 

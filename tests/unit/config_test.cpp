@@ -5,12 +5,15 @@
 #include <fstream>
 #include <regex>
 
-#include "radreg/scenario.hpp"
-#include "radreg/yaml_reader.hpp"
+#include "radreg/config/yaml_field.hpp"
+#include "radreg/sim/scenario.hpp"
 #include "test_support.hpp"
 
 namespace radreg::core {
 namespace {
+
+// The simulation side drives these tests.
+using namespace radreg::sim;  // NOLINT(google-build-using-namespace)
 
 const char* kGood = R"(version: 1
 name: tiny
@@ -50,7 +53,7 @@ void expect_error(const std::string& text, std::initializer_list<std::string> pa
   try {
     parse_scenario(text, "bad.yaml");
     ADD_FAILURE() << "no error for:\n" << text;
-  } catch (const ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     const std::string what = e.what();
     for (const auto& part : parts) EXPECT_NE(what.find(part), std::string::npos) << what;
   }
@@ -85,7 +88,7 @@ TEST(ScenarioConfig, ErrorsNameFileKeyLineValueAndWhatIsAllowed) {
               "bias: {range_m: 100, azimuth_rad: 0.001, elevation_rad: 0.002}\n  - id: B"),
       {"bad.yaml:8:", "sites[0].sigma_range_m", "\"-4\"", "positive"});
   expect_error(replace(kGood, "lat_deg: 61", "lat_deg: 91"),
-               {"bad.yaml:13:", "sites[1].lat_deg", "\"91\"", "-90 to 90"});
+               {"bad.yaml:13:", "sites[1].lat_deg", "\"91\"", "[-90, 90]"});
   expect_error(replace(kGood, "frame: A", "frame: Q"),
                {"targets[0].trajectory.frame", "\"Q\"", "names no site"});
   expect_error(replace(kGood, "steps: 10", "stepz: 10"),
@@ -103,16 +106,34 @@ TEST(ScenarioConfig, ErrorsNameFileKeyLineValueAndWhatIsAllowed) {
                {"missing required key 'sampling'"});
   expect_error(std::string(kGood) + "filter: {estimator: ekf}\n",
                {"filter.estimator", "\"ekf\"", "paper, relinearized"});
-  expect_error(std::string(kGood) + "filter: {pairing_tolerance_s: 0.7}\n",
-               {"filter.pairing_tolerance_s", "half"});
+  expect_error(std::string(kGood) + "filter: {pairing_tolerance_s: 1.5}\n",
+               {"filter.pairing_tolerance_s", "\"1.5\"", "less than the epoch (1 s)"});
+  expect_error(std::string(kGood) + "filter: {workers: 300}\n",
+               {"filter.workers", "\"300\"", "[0, 256]"});
+  expect_error(std::string(kGood) +
+                   "filter: {prior: {beta0: {range_m: 0, azimuth_rad: 0, "
+                   "elevation_rad: 0}, sd: {range_m: 0, azimuth_rad: 1, "
+                   "elevation_rad: 1}}}\n",
+               {"filter.prior.sd.range_m", "\"0\"", "positive"});
   expect_error("version: 1\nsites: [\n", {"bad.yaml:", "not valid YAML"});
+}
+
+// Before: with no filter section the error named a missing 'filter' key, not the period.
+TEST(ScenarioConfig, AShortPeriodIsReportedAtThePeriodNotAtAMissingFilterSection) {
+  expect_error(replace(kGood, "period_s: 1", "period_s: 0.04"),
+               {"bad.yaml:", "sampling.period_s", "\"0.04\"", "pairing tolerance 0.05 s",
+                "less than the epoch (0.04 s)"});
+  // The same period with a tolerance that fits is fine.
+  EXPECT_NO_THROW(parse_scenario(
+      replace(kGood, "period_s: 1", "period_s: 0.04") + "filter: {pairing_tolerance_s: 0.01}\n",
+      "ok.yaml"));
 }
 
 TEST(ScenarioConfig, MissingFileIsNamed) {
   try {
     load_scenario("/nonexistent/dir/scenario.yaml");
     FAIL();
-  } catch (const ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/scenario.yaml"), std::string::npos);
   }
 }

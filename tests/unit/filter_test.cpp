@@ -1,4 +1,4 @@
-#include "radreg/target_filter.hpp"
+#include "radreg/core/target_filter.hpp"
 
 #include <gtest/gtest.h>
 
@@ -63,7 +63,7 @@ TEST_F(PaperSites, KalmanFilterEqualsTheInformationFormSum) {
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(a.bias[i], b.bias[i], 1e-6 * std::sqrt(b.covariance(i, i))) << "component " << i;
   }
-  EXPECT_EQ(kalman.pairs_applied(), 100);
+  EXPECT_EQ(kalman.co_observations_applied(), 100);
 }
 
 TEST_F(PaperSites, FusionWithThePriorOnceEqualsOneCentralFilter) {
@@ -131,13 +131,10 @@ TEST_F(PaperSites, ResizeKeepsEstimatesAndAddsThePriorForTheNewSite) {
 }
 
 TEST(Estimator, ParsesNames) {
-  EstimatorKind k{};
-  EXPECT_TRUE(parse_estimator("paper", k));
-  EXPECT_EQ(k, EstimatorKind::paper);
-  EXPECT_TRUE(parse_estimator("relinearized", k));
-  EXPECT_EQ(k, EstimatorKind::relinearized);
-  EXPECT_FALSE(parse_estimator("ekf", k));
-  EXPECT_EQ(to_string(EstimatorKind::paper), "paper");
+  EXPECT_EQ(parse_estimator("paper"), EstimatorKind::paper);
+  EXPECT_EQ(parse_estimator("relinearized"), EstimatorKind::relinearized);
+  EXPECT_FALSE(parse_estimator("ekf").has_value());
+  for (std::string_view name : kEstimatorNames) EXPECT_EQ(to_string(*parse_estimator(name)), name);
 }
 
 }  // namespace

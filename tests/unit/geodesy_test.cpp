@@ -1,4 +1,4 @@
-#include "radreg/geodesy.hpp"
+#include "radreg/core/geodesy.hpp"
 
 #include <gtest/gtest.h>
 #include <Eigen/LU>
@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "radreg/types.hpp"
+#include "radreg/core/types.hpp"
 
 namespace radreg::core {
 namespace {

@@ -1,4 +1,4 @@
-#include "radreg/observation.hpp"
+#include "radreg/core/observation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "radreg/information.hpp"
+#include "radreg/core/information.hpp"
 
 namespace radreg::core {
 namespace {

@@ -1,4 +1,4 @@
-#include "radreg/registrar.hpp"
+#include "radreg/core/registrar.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +11,9 @@
 
 namespace radreg::core {
 namespace {
+
+// The simulation side drives these tests.
+using namespace radreg::sim;  // NOLINT(google-build-using-namespace)
 
 struct Outcome {
   std::vector<EpochEstimate> epochs;
@@ -33,7 +36,7 @@ void expect_identical(const Outcome& a, const Outcome& b) {
     const auto& x = a.epochs[i];
     const auto& y = b.epochs[i];
     EXPECT_EQ(x.epoch_index, y.epoch_index);
-    EXPECT_EQ(x.pairs_used, y.pairs_used);
+    EXPECT_EQ(x.co_observations_used, y.co_observations_used);
     // Bit for bit: the same sums in the same order.
     EXPECT_TRUE(x.fused.bias == y.fused.bias) << "epoch " << x.epoch_index;
     EXPECT_TRUE(x.fused.covariance == y.fused.covariance) << "epoch " << x.epoch_index;
@@ -61,7 +64,7 @@ class RegistrarOnPaper : public ::testing::TestWithParam<EstimatorKind> {
 TEST_P(RegistrarOnPaper, SameResultForEveryWorkerCount) {
   const Outcome inline_run = feed(sc_, cfg_, plots_);
   ASSERT_EQ(inline_run.epochs.size(), static_cast<std::size_t>(sc_.steps));
-  EXPECT_EQ(inline_run.counters.pairs, 4u * sc_.steps);
+  EXPECT_EQ(inline_run.counters.co_observations, 4u * sc_.steps);
   for (int workers : {1, 2, 4}) {
     RegistrarConfig c = cfg_;
     c.workers = workers;
@@ -179,7 +182,7 @@ TEST_F(RegistrarBasics, PlotsFurtherApartThanTheToleranceAreNotPaired) {
   reg.submit(plot("A", 2, 1.10, 2));
   reg.submit(plot("B", 2, 1.20, 2));  // 100 ms apart: two unpaired plots
   reg.flush();
-  EXPECT_EQ(reg.counters().pairs, 1u);
+  EXPECT_EQ(reg.counters().co_observations, 1u);
   EXPECT_EQ(reg.counters().unpaired_plots, 2u);
 }
 
@@ -206,7 +209,7 @@ TEST_F(RegistrarBasics, ASilentSiteStopsHoldingTheWatermark) {
   // B fell silent at t = 1 s: after its timeout the epochs close on A's clock alone.
   EXPECT_GE(reg.counters().epochs_closed, 10u);
   ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0].pairs_in_epoch, 1u);
+  EXPECT_EQ(out[0].co_observations_in_epoch, 1u);
 }
 
 TEST_F(RegistrarBasics, RejectsInvalidSiteDescriptors) {
@@ -272,7 +275,7 @@ TEST(RegistrarThreeSites, GroupsOfThreeAreOneCoObservation) {
   for (const Plot& p : plots) ++seen[{p.target_id, p.stamp_ns}];
   std::uint64_t groups = 0;
   for (const auto& [key, n] : seen) groups += n >= 2 ? 1 : 0;
-  EXPECT_EQ(a.counters.pairs, groups);
+  EXPECT_EQ(a.counters.co_observations, groups);
   cfg.workers = 3;
   expect_identical(a, feed(sc, cfg, plots));
 }

@@ -1,15 +1,18 @@
-#include "radreg/scenario.hpp"
+#include "radreg/sim/scenario.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "radreg/crlb.hpp"
-#include "radreg/monte_carlo.hpp"
+#include "radreg/sim/crlb.hpp"
+#include "radreg/sim/monte_carlo.hpp"
 #include "test_support.hpp"
 
 namespace radreg::core {
 namespace {
+
+// The simulation side drives these tests.
+using namespace radreg::sim;  // NOLINT(google-build-using-namespace)
 
 TEST(Scenario, PaperTracksAreInSiteAsEnuFrame) {
   const Scenario sc = load_scenario(test::scenario_path("zhang2013.yaml"));

@@ -1,4 +1,4 @@
-#include "radreg/site_gate.hpp"
+#include "radreg/core/site_gate.hpp"
 
 #include <gtest/gtest.h>
 

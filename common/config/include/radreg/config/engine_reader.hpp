@@ -1,0 +1,57 @@
+#pragma once
+// Readers of what the scenario files and the service configs share: a site's descriptor, a
+// bias or its sd, and the engine's settings. They read values; the rules those values must
+// obey are the engine's (core::check), and each broken rule is reported at the key that was
+// written: file, line, key path, value, what is allowed.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "radreg/config/yaml_field.hpp"
+#include "radreg/core/registrar_config.hpp"
+
+namespace radreg::config {
+
+// Where each engine field was read from.
+class FieldMap {
+ public:
+  void bind(const std::string& field, const YamlField& where);
+  // Throws ConfigError for the first problem, at the first of its fields read from the file;
+  // if none was (all defaults), at `fallback`, naming the field. Nothing if problems is empty.
+  void raise_first(const std::vector<core::ConfigProblem>& problems,
+                   const YamlField& fallback) const;
+
+ private:
+  std::map<std::string, YamlField> where_;
+};
+
+// The keys of a site descriptor in a file (angles in degrees there, radians in the engine).
+const std::vector<std::string>& site_descriptor_keys();
+
+// Reads those keys of `f` (the caller decides what else `f` may hold) and checks the result.
+core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId& id);
+
+// {range_m, azimuth_rad, elevation_rad}, checked as a bias or as an sd.
+core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role);
+
+// The engine keys a file may set, as named in the files.
+enum class EngineKey {
+  estimator,
+  workers,
+  epoch_s,
+  epoch_offset_s,
+  pairing_tolerance_s,
+  allowed_lateness_s,
+  site_timeout_s,
+  max_time_jump_s,
+  prior,
+};
+
+// Reads the keys of `section` (only those in `allowed`) into `config` and records where each
+// came from in `map`. Does not check the result: the caller may still derive fields (a
+// scenario's epoch is its sampling period) before calling map.raise_first(core::check(config)).
+void read_engine_section(const YamlField& section, const std::vector<EngineKey>& allowed,
+                         core::RegistrarConfig& config, FieldMap& map);
+
+}  // namespace radreg::config

@@ -1,0 +1,152 @@
+#include "radreg/config/engine_reader.hpp"
+
+#include <algorithm>
+
+#include "radreg/core/estimator.hpp"
+#include "radreg/core/types.hpp"
+
+namespace radreg::config {
+namespace {
+
+const char* key_name(EngineKey k) {
+  switch (k) {
+    case EngineKey::estimator:
+      return "estimator";
+    case EngineKey::workers:
+      return "workers";
+    case EngineKey::epoch_s:
+      return "epoch_s";
+    case EngineKey::epoch_offset_s:
+      return "epoch_offset_s";
+    case EngineKey::pairing_tolerance_s:
+      return "pairing_tolerance_s";
+    case EngineKey::allowed_lateness_s:
+      return "allowed_lateness_s";
+    case EngineKey::site_timeout_s:
+      return "site_timeout_s";
+    case EngineKey::max_time_jump_s:
+      return "max_time_jump_s";
+    case EngineKey::prior:
+      return "prior";
+  }
+  return "?";
+}
+
+struct BiasReading {
+  core::SiteBias bias;
+  std::map<std::string, YamlField> where;  // "range_m" -> its key
+};
+
+BiasReading read_bias_values(const YamlField& f) {
+  f.only_keys({"range_m", "azimuth_rad", "elevation_rad"});
+  BiasReading r;
+  const YamlField range = f["range_m"], azimuth = f["azimuth_rad"], elevation = f["elevation_rad"];
+  r.bias = {range.number(), azimuth.number(), elevation.number()};
+  r.where.emplace("range_m", range);
+  r.where.emplace("azimuth_rad", azimuth);
+  r.where.emplace("elevation_rad", elevation);
+  return r;
+}
+
+}  // namespace
+
+void FieldMap::bind(const std::string& field, const YamlField& where) {
+  where_.insert_or_assign(field, where);
+}
+
+void FieldMap::raise_first(const std::vector<core::ConfigProblem>& problems,
+                           const YamlField& fallback) const {
+  if (problems.empty()) return;
+  const core::ConfigProblem& p = problems.front();
+  const std::string subject = p.subject.empty() ? p.fields.front() : p.subject;
+  for (std::size_t i = 0; i < p.fields.size(); ++i) {
+    auto it = where_.find(p.fields[i]);
+    if (it == where_.end()) continue;
+    if (i == 0) it->second.fail_value(p.why);
+    it->second.fail_value("gives a " + subject + " that " + p.why);
+  }
+  fallback.fail("the default " + subject + " " + p.why);
+}
+
+const std::vector<std::string>& site_descriptor_keys() {
+  static const std::vector<std::string> keys = {"lat_deg",           "lon_deg",
+                                                "height_m",          "sigma_range_m",
+                                                "sigma_azimuth_deg", "sigma_elevation_deg"};
+  return keys;
+}
+
+core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId& id) {
+  core::SiteDescriptor d;
+  d.site_id = id;
+  FieldMap map;
+  const auto read = [&](const char* key, const char* field, double scale) {
+    const YamlField v = f[key];
+    map.bind(field, v);
+    return v.number() * scale;
+  };
+  d.lat_deg = read("lat_deg", "lat_deg", 1.0);
+  d.lon_deg = read("lon_deg", "lon_deg", 1.0);
+  d.height_m = read("height_m", "height_m", 1.0);
+  d.sigma_range_m = read("sigma_range_m", "sigma_range_m", 1.0);
+  d.sigma_azimuth_rad = read("sigma_azimuth_deg", "sigma_azimuth_rad", core::kDegToRad);
+  d.sigma_elevation_rad = read("sigma_elevation_deg", "sigma_elevation_rad", core::kDegToRad);
+  map.raise_first(core::check(d), f);
+  return d;
+}
+
+core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role) {
+  const BiasReading r = read_bias_values(f);
+  FieldMap map;
+  for (const auto& [name, where] : r.where) map.bind(name, where);
+  map.raise_first(core::check(r.bias, role, ""), f);
+  return r.bias;
+}
+
+void read_engine_section(const YamlField& section, const std::vector<EngineKey>& allowed,
+                         core::RegistrarConfig& c, FieldMap& map) {
+  std::vector<std::string> names;
+  for (EngineKey k : allowed) names.emplace_back(key_name(k));
+  section.only_keys(names);
+  const auto has = [&](EngineKey k) {
+    return std::find(allowed.begin(), allowed.end(), k) != allowed.end();
+  };
+  const auto duration = [&](EngineKey key, const char* field, std::int64_t& out) {
+    if (!has(key)) return;
+    if (auto f = section.optional(key_name(key))) {
+      out = f->seconds_as_ns();
+      map.bind(field, *f);
+    }
+  };
+  if (has(EngineKey::estimator)) {
+    if (auto f = section.optional("estimator")) {
+      const std::vector<std::string> names_of(core::kEstimatorNames.begin(),
+                                              core::kEstimatorNames.end());
+      c.estimator = *core::parse_estimator(f->one_of(names_of));
+    }
+  }
+  if (has(EngineKey::workers)) {
+    if (auto f = section.optional("workers")) {
+      c.workers = static_cast<int>(f->integer_in(-1'000'000, 1'000'000));
+      map.bind("workers", *f);
+    }
+  }
+  duration(EngineKey::epoch_s, "epoch_ns", c.epoch_ns);
+  duration(EngineKey::epoch_offset_s, "epoch_offset_ns", c.epoch_offset_ns);
+  duration(EngineKey::pairing_tolerance_s, "pairing_tolerance_ns", c.pairing_tolerance_ns);
+  duration(EngineKey::allowed_lateness_s, "allowed_lateness_ns", c.allowed_lateness_ns);
+  duration(EngineKey::site_timeout_s, "site_timeout_ns", c.site_timeout_ns);
+  duration(EngineKey::max_time_jump_s, "max_time_jump_ns", c.max_time_jump_ns);
+  if (has(EngineKey::prior)) {
+    if (auto p = section.optional("prior")) {
+      p->only_keys({"beta0", "sd"});
+      const BiasReading mean = read_bias_values((*p)["beta0"]);
+      const BiasReading sd = read_bias_values((*p)["sd"]);
+      c.prior_mean = mean.bias;
+      c.prior_sd = sd.bias;
+      for (const auto& [name, where] : mean.where) map.bind("prior_mean." + name, where);
+      for (const auto& [name, where] : sd.where) map.bind("prior_sd." + name, where);
+    }
+  }
+}
+
+}  // namespace radreg::config

@@ -1,0 +1,71 @@
+#pragma once
+// Information form of the per-target filter. With beta constant (eq. 9) and no process noise the
+// Kalman filter is recursive weighted least squares: P^-1 = P0^-1 + sum G^T R^-1 G and
+// P^-1 beta = P0^-1 beta0 + sum G^T R^-1 d. Storing only the sums (no prior) makes fusion a sum.
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "radreg/core/observation.hpp"
+#include "radreg/core/types.hpp"
+
+namespace radreg::core {
+
+struct Information {
+  Eigen::MatrixXd matrix;  // sum G^T R^-1 G  (3N x 3N)
+  Eigen::VectorXd vector;  // sum G^T R^-1 d  (3N)
+
+  explicit Information(int dim = 0)
+      : matrix(Eigen::MatrixXd::Zero(dim, dim)), vector(Eigen::VectorXd::Zero(dim)) {}
+  int dim() const { return static_cast<int>(vector.size()); }
+  // Grows to dim, zero in the new rows and columns (a newly registered site).
+  void resize(int dim);
+  Information& operator+=(const Information& other);
+};
+
+// Adds one co-observation's G^T R^-1 G and G^T R^-1 d to the site blocks it touches.
+template <int K>
+void add_co_observation(const CoObservation<K>& obs, Information& info) {
+  constexpr int kRows = CoObservation<K>::kRows;
+  constexpr int kCols = CoObservation<K>::kCols;
+  Eigen::Matrix<double, kRows, kRows> weight;
+  if constexpr (K == 2) {
+    weight = obs.noise_cov.inverse();  // closed form for 3x3
+  } else {
+    weight = obs.noise_cov.ldlt().solve(
+        Eigen::Matrix<double, kRows, kRows>::Identity(obs.noise_cov.rows(), obs.noise_cov.cols()));
+  }
+  const Eigen::Matrix<double, kCols, kRows> gtw = obs.design.transpose() * weight;
+  const Eigen::Matrix<double, kCols, kCols> compact = gtw * obs.design;
+  const Eigen::Matrix<double, kCols, 1> compact_vector = gtw * obs.pseudo_measurement;
+  const int k = obs.site_count();
+  for (int a = 0; a < k; ++a) {
+    const int ra = 3 * obs.slots[a];
+    info.vector.template segment<3>(ra) += compact_vector.template segment<3>(3 * a);
+    for (int b = 0; b < k; ++b) {
+      info.matrix.template block<3, 3>(ra, 3 * obs.slots[b]) +=
+          compact.template block<3, 3>(3 * a, 3 * b);
+    }
+  }
+}
+
+// The Gaussian prior beta ~ N(beta0, P0) with P0 diagonal, in information form.
+struct Prior {
+  Eigen::VectorXd mean;             // beta0
+  Eigen::VectorXd variance;         // diag(P0)
+  Information information() const;  // P0^-1, P0^-1 beta0
+  Eigen::MatrixXd covariance() const { return variance.asDiagonal(); }
+};
+
+// The same beta0 and sd for each of `sites` sites.
+Prior make_prior(const SiteBias& mean, const SiteBias& sd, int sites);
+
+// Solves (info + prior) for the estimate and its covariance. Throws if not positive definite.
+struct Estimate {
+  Eigen::VectorXd bias;
+  Eigen::MatrixXd covariance;
+};
+Estimate solve_information(const Information& total);
+
+}  // namespace radreg::core

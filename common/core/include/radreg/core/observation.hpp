@@ -1,0 +1,101 @@
+#pragma once
+// The pair measurement of paper eq. 6-8, generalised to a target seen by k sites at one time:
+// k-1 differences against a reference site, with their joint covariance (docs/design.md §4).
+//
+// With every site's measurement m_s corrected by the linearisation bias b_s, eq. 7 gives
+//   X_s + T_s f(m_s - b_s) + A_s (beta_s - b_s + w_s),   A_s = T_s H_s(m_s - b_s),
+// for the target's ECEF position, so the difference of site j against the reference site 0 is
+//   d_j = A_0 (beta_0 + w_0) - A_j (beta_j + w_j)  with  d_j = Z'_j + A_0 b_0 - A_j b_j.
+// With b = 0 this is exactly eq. 8: Z' = H' beta + I' W, H' = [T_A H_A, -T_B H_B].
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <array>
+#include <span>
+#include <type_traits>
+#include <vector>
+
+#include "radreg/core/geodesy.hpp"
+#include "radreg/core/site_model.hpp"
+
+namespace radreg::core {
+
+struct SiteMeasurement {
+  const SiteModel* site = nullptr;
+  Eigen::Vector3d polar;     // measured (range_m, azimuth_rad, elevation_rad)
+  Eigen::Vector3d lin_bias;  // the bias the model is linearised at (zero for the paper)
+};
+
+// K sites known at compile time (K = 2 is the hot path), or Eigen::Dynamic.
+template <int K>
+struct CoObservation {
+  static constexpr int kRows = K == Eigen::Dynamic ? Eigen::Dynamic : 3 * (K - 1);
+  static constexpr int kCols = K == Eigen::Dynamic ? Eigen::Dynamic : 3 * K;
+  using Sites =
+      std::conditional_t<K == Eigen::Dynamic, std::vector<int>, std::array<int, (K > 0 ? K : 1)>>;
+
+  Sites slots{};                                       // beta slot of each site, reference first
+  Eigen::Matrix<double, kRows, kCols> design;          // H' on the involved sites' columns
+  Eigen::Matrix<double, kRows, kRows> noise_cov;       // R = H' Sigma H'^T
+  Eigen::Matrix<double, kRows, 1> pseudo_measurement;  // d, such that d = H' beta + noise
+
+  int site_count() const { return static_cast<int>(slots.size()); }
+};
+
+using PairObservation = CoObservation<2>;
+using GroupObservation = CoObservation<Eigen::Dynamic>;
+
+namespace detail {
+// Per site: ECEF position implied by the corrected measurement, and A_s = T_s H_s.
+struct SiteTerms {
+  Eigen::Vector3d position_ecef;
+  Eigen::Matrix3d a;
+  Eigen::Matrix3d noise_cov;  // A_s Sigma_s A_s^T
+};
+
+inline SiteTerms site_terms(const SiteMeasurement& m) {
+  Eigen::Vector3d enu;
+  Eigen::Matrix3d h;
+  polar_to_enu_with_jacobian(m.polar - m.lin_bias, enu, h);
+  SiteTerms t;
+  const Eigen::Matrix3d& rot = m.site->frame.rotation();
+  t.position_ecef = m.site->frame.origin_ecef() + rot * enu;
+  t.a.noalias() = rot * h;
+  t.noise_cov.noalias() = t.a * m.site->noise_variance.asDiagonal() * t.a.transpose();
+  return t;
+}
+}  // namespace detail
+
+// Builds the co-observation of one target by measurements.size() sites, the first being the
+// reference. For K fixed, measurements.size() must equal K.
+template <int K>
+void build_co_observation(std::span<const SiteMeasurement> measurements, CoObservation<K>& out) {
+  const int k = static_cast<int>(measurements.size());
+  if constexpr (K == Eigen::Dynamic) {
+    out.slots.resize(k);
+    out.design.setZero(3 * (k - 1), 3 * k);
+    out.noise_cov.resize(3 * (k - 1), 3 * (k - 1));
+    out.pseudo_measurement.resize(3 * (k - 1));
+  } else {
+    out.design.setZero();
+  }
+  const detail::SiteTerms ref = detail::site_terms(measurements[0]);
+  const Eigen::Vector3d ref_pseudo = ref.position_ecef - ref.a * measurements[0].lin_bias;
+  out.slots[0] = measurements[0].site->slot;
+  for (int j = 1; j < k; ++j) {
+    const detail::SiteTerms other = detail::site_terms(measurements[j]);
+    out.slots[j] = measurements[j].site->slot;
+    const int row = 3 * (j - 1);
+    out.design.template block<3, 3>(row, 0) = ref.a;
+    out.design.template block<3, 3>(row, 3 * j) = -other.a;
+    out.pseudo_measurement.template segment<3>(row) =
+        other.position_ecef - ref_pseudo - other.a * measurements[j].lin_bias;
+    for (int l = 1; l < k; ++l) {
+      // The reference site's noise is common to every difference: that is the correlation.
+      out.noise_cov.template block<3, 3>(row, 3 * (l - 1)) = ref.noise_cov;
+    }
+    out.noise_cov.template block<3, 3>(row, row) += other.noise_cov;
+  }
+}
+
+}  // namespace radreg::core

@@ -1,0 +1,92 @@
+#pragma once
+// The registration pipeline: plots in, fused bias estimates out. Both the DDS service and the
+// offline simulator drive this class, so the same plots give the same estimate.
+//
+// Event time (docs/design.md §2): plots are grouped into epochs by their stamps. An epoch is
+// closed once the watermark (the oldest "latest stamp" over the active sites, minus the allowed
+// lateness) has passed its end plus the pairing tolerance; its co-observations are then applied
+// and the fused estimate is updated. A plot for an epoch already closed is rejected as late. So
+// the estimate is a function of the plots, not of their arrival order or of thread timing.
+//
+// Threading: every member is called from one thread. With workers > 0 the per-target filters
+// live in that many shards, each owned by one worker thread; fusion sums per-target terms in
+// target-id order, so results are identical for every worker count.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "radreg/core/information.hpp"
+#include "radreg/core/plot_check.hpp"
+#include "radreg/core/registrar_config.hpp"
+#include "radreg/core/types.hpp"
+
+namespace radreg::core {
+
+// A co-observation is one target seen by 2 or more sites within the pairing tolerance: one
+// pair measurement of eq. 8 for 2 sites, k - 1 stacked differences for k sites.
+struct TargetEstimate {
+  TargetId target_id = 0;
+  Estimate estimate;
+  int co_observations = 0;  // applied to this target since start
+};
+
+struct EpochEstimate {
+  std::int64_t epoch_index = 0;
+  std::int64_t stamp_ns = 0;  // end of the epoch
+  std::vector<SiteId> sites;  // slot order: bias rows [3i, 3i+3) belong to sites[i]
+  Estimate fused;
+  std::size_t targets_used = 0;
+  std::uint64_t co_observations_used = 0;  // since start
+  std::uint64_t co_observations_in_epoch = 0;
+  std::vector<TargetEstimate> targets;  // targets with new co-observations in this epoch, by id
+};
+
+struct RegistrarCounters {
+  std::uint64_t received = 0;
+  std::uint64_t accepted = 0;
+  RejectCounts rejected{};
+  std::uint64_t co_observations = 0;
+  std::uint64_t unpaired_plots = 0;  // plots no other site saw within the tolerance
+  std::uint64_t epochs_closed = 0;
+  std::uint64_t rejected_total() const;
+};
+
+enum class SiteRegistration { added, unchanged, updated };
+
+class Registrar {
+ public:
+  using Sink = std::function<void(const EpochEstimate&)>;
+
+  // Throws std::invalid_argument naming every bad field of the config.
+  Registrar(const RegistrarConfig& config, Sink sink);
+  ~Registrar();
+  Registrar(const Registrar&) = delete;
+  Registrar& operator=(const Registrar&) = delete;
+
+  // Throws std::invalid_argument for an invalid descriptor (non-finite, sigma <= 0, ...).
+  SiteRegistration register_site(const SiteDescriptor& site);
+  // Validates and queues one plot; closes the epochs the watermark has passed (sink called).
+  // Returns why the plot was rejected, or nothing when it was accepted.
+  std::optional<RejectReason> submit(const Plot& plot);
+  // Closes every epoch still open: the end of a finite stream.
+  void flush();
+  // The site stops holding the watermark until its next accepted plot (it fell silent).
+  void mark_site_silent(const SiteId& id);
+
+  const RegistrarCounters& counters() const;
+  const std::optional<EpochEstimate>& latest() const;
+  std::vector<SiteId> site_ids() const;
+  std::size_t active_targets() const;  // targets with at least one co-observation
+  bool has_open_epochs() const;
+  // Per worker: plots submitted and not yet in the worker's shard (empty when inline).
+  std::vector<std::size_t> queue_depths() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace radreg::core

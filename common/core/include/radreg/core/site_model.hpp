@@ -1,0 +1,20 @@
+#pragma once
+// What the engine knows of one registered site: its frame, its noise and its slot in beta.
+
+#include <Eigen/Core>
+
+#include "radreg/core/geodesy.hpp"
+#include "radreg/core/types.hpp"
+
+namespace radreg::core {
+
+struct SiteModel {
+  SiteModel(const SiteDescriptor& d, int slot);
+
+  SiteDescriptor descriptor;
+  SiteFrame frame;
+  Eigen::Vector3d noise_variance;  // sigma_r^2, sigma_theta^2, sigma_eta^2: the Sigma_i of eq. 8
+  int slot = 0;                    // beta rows [3*slot, 3*slot+3)
+};
+
+}  // namespace radreg::core

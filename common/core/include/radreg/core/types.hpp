@@ -1,0 +1,48 @@
+#pragma once
+// Engine-wide value types. SI units and radians; the unit is part of every field name.
+
+#include <cstdint>
+#include <string>
+
+namespace radreg::core {
+
+using SiteId = std::string;
+// Cooperative target identity, e.g. a Mode S address.
+using TargetId = std::uint64_t;
+
+// One radar detection of one target: the measured polar coordinates in the site's ENU frame.
+// Azimuth is clockwise from north, elevation above the local tangent plane (docs/design.md §3).
+struct Plot {
+  SiteId site_id;
+  TargetId target_id = 0;
+  std::int64_t stamp_ns = 0;   // measurement time, ns since the UTC epoch
+  std::uint64_t sequence = 0;  // per-site, strictly increasing
+  double range_m = 0.0;
+  double azimuth_rad = 0.0;
+  double elevation_rad = 0.0;
+};
+
+// A radar site as it announces itself: where it stands and how noisy it is.
+struct SiteDescriptor {
+  SiteId site_id;
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double height_m = 0.0;  // above the WGS-84 ellipsoid
+  double sigma_range_m = 1.0;
+  double sigma_azimuth_rad = 1e-3;
+  double sigma_elevation_rad = 1e-3;
+};
+
+// The three systematic errors of one site: measured = true + bias + noise.
+struct SiteBias {
+  double range_m = 0.0;
+  double azimuth_rad = 0.0;
+  double elevation_rad = 0.0;
+};
+
+inline constexpr int kBiasPerSite = 3;
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kDegToRad = kPi / 180.0;
+inline constexpr double kMetresPerNauticalMile = 1852.0;
+
+}  // namespace radreg::core

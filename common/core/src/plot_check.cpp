@@ -1,0 +1,47 @@
+#include "radreg/core/plot_check.hpp"
+
+#include <cmath>
+
+#include "radreg/core/types.hpp"
+
+namespace radreg::core {
+
+std::string_view to_string(RejectReason reason) {
+  switch (reason) {
+    case RejectReason::not_finite:
+      return "not_finite";
+    case RejectReason::range_not_positive:
+      return "range_not_positive";
+    case RejectReason::azimuth_out_of_range:
+      return "azimuth_out_of_range";
+    case RejectReason::elevation_out_of_range:
+      return "elevation_out_of_range";
+    case RejectReason::unknown_site:
+      return "unknown_site";
+    case RejectReason::duplicate_sequence:
+      return "duplicate_sequence";
+    case RejectReason::stale_sequence:
+      return "stale_sequence";
+    case RejectReason::time_jump:
+      return "time_jump";
+    case RejectReason::late:
+      return "late";
+    case RejectReason::count_:
+      break;
+  }
+  return "unknown";
+}
+
+std::optional<RejectReason> check_plot_values(const Plot& plot) {
+  if (!std::isfinite(plot.range_m) || !std::isfinite(plot.azimuth_rad) ||
+      !std::isfinite(plot.elevation_rad) || plot.stamp_ns > kMaxStampNs ||
+      plot.stamp_ns < -kMaxStampNs) {
+    return RejectReason::not_finite;
+  }
+  if (plot.range_m <= 0.0) return RejectReason::range_not_positive;
+  if (std::abs(plot.azimuth_rad) > 2.0 * kPi) return RejectReason::azimuth_out_of_range;
+  if (std::abs(plot.elevation_rad) > 0.5 * kPi) return RejectReason::elevation_out_of_range;
+  return std::nullopt;
+}
+
+}  // namespace radreg::core

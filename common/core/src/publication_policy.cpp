@@ -1,0 +1,34 @@
+#include "radreg/core/publication_policy.hpp"
+
+#include <cmath>
+
+namespace radreg::core {
+
+bool PublicationPolicy::should_publish(const EpochEstimate& e) const {
+  if (!last_bias_ || last_bias_->size() != e.fused.bias.size()) return true;
+  for (int i = 0; i < e.fused.bias.size(); ++i) {
+    const double sd = std::sqrt(e.fused.covariance(i, i));
+    if (std::abs(e.fused.bias[i] - (*last_bias_)[i]) > settings_.change_fraction * sd) return true;
+  }
+  return false;
+}
+
+bool PublicationPolicy::due(std::int64_t now_ns) const {
+  return !last_published_ns_ || now_ns - *last_published_ns_ >= settings_.period_ns;
+}
+
+void PublicationPolicy::published(const EpochEstimate& e, std::int64_t now_ns) {
+  last_bias_ = e.fused.bias;
+  last_published_ns_ = now_ns;
+}
+
+bool PublicationPolicy::converged(const EpochEstimate& e) const {
+  const double limit[3] = {settings_.converged_sd.range_m, settings_.converged_sd.azimuth_rad,
+                           settings_.converged_sd.elevation_rad};
+  for (int i = 0; i < e.fused.bias.size(); ++i) {
+    if (std::sqrt(e.fused.covariance(i, i)) > limit[i % 3]) return false;
+  }
+  return e.fused.bias.size() > 0;
+}
+
+}  // namespace radreg::core

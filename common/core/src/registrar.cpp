@@ -1,0 +1,364 @@
+#include "radreg/core/registrar.hpp"
+
+#include <algorithm>
+#include <latch>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+#include "radreg/core/hash.hpp"
+#include "radreg/core/site_model.hpp"
+#include "shard.hpp"
+#include "worker_pool.hpp"
+
+namespace radreg::core {
+namespace {
+
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  std::int64_t q = a / b;
+  if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+  return q;
+}
+
+constexpr std::size_t kBatch = 256;
+
+}  // namespace
+
+std::uint64_t RegistrarCounters::rejected_total() const {
+  std::uint64_t n = 0;
+  for (auto c : rejected) n += c;
+  return n;
+}
+
+class Registrar::Impl {
+ public:
+  Impl(const RegistrarConfig& config, Sink sink);
+
+  SiteRegistration register_site(const SiteDescriptor& site);
+  std::optional<RejectReason> submit(const Plot& plot);
+  void flush();
+  void mark_site_silent(const SiteId& id);
+  std::vector<SiteId> site_ids() const;
+  std::vector<std::size_t> queue_depths() const;
+
+  RegistrarConfig config_;
+  Sink sink_;
+  RegistrarCounters counters_;
+  std::optional<EpochEstimate> latest_;
+  // Every target with a co-observation, sorted by id: the fixed order of the fusion sum.
+  std::vector<std::pair<TargetId, const TargetFilter*>> fusion_order_;
+  std::map<std::int64_t, std::uint64_t> open_epochs_;  // epoch -> plots queued in it
+
+ private:
+  struct SiteClock {
+    std::uint64_t last_sequence = 0;
+    bool has_sequence = false;
+    std::int64_t latest_stamp_ns = 0;
+    bool has_stamp = false;
+    bool silent = false;
+  };
+
+  std::int64_t epoch_of(std::int64_t stamp_ns) const;
+  std::int64_t epoch_end(std::int64_t epoch) const;
+  std::optional<std::int64_t> watermark() const;
+  void close_ready_epochs();
+  void close_epoch(std::int64_t epoch);
+  void rebuild_prior();
+  void wait_idle();
+  void send_outbox(std::size_t shard);
+  std::size_t shard_of(TargetId target) const;
+
+  std::vector<std::unique_ptr<SiteModel>> sites_;
+  std::unordered_map<SiteId, std::size_t> slot_by_id_;
+  std::vector<SiteClock> clocks_;
+  Prior prior_;
+  Information prior_information_;
+  std::vector<std::unique_ptr<Shard>> shards_;
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<ShardEpochResult> shard_results_;
+  // Plots waiting to go to each worker: sent in batches, since a queue operation per plot
+  // would cost more than the plot's own work.
+  std::vector<std::vector<std::pair<TargetId, PendingPlot>>> outbox_;
+  std::optional<std::int64_t> next_epoch_;  // lowest epoch not yet closed
+  std::optional<std::int64_t> newest_stamp_ns_;
+  std::optional<std::int64_t> first_stamp_ns_;
+  Eigen::VectorXd linearization_;
+};
+
+Registrar::Impl::Impl(const RegistrarConfig& config, Sink sink)
+    : config_(config), sink_(std::move(sink)) {
+  validate(config_);
+  rebuild_prior();
+  const int shard_count = std::max(1, config_.workers);
+  for (int i = 0; i < shard_count; ++i) {
+    shards_.push_back(std::make_unique<Shard>(config_.estimator, &sites_, &prior_));
+  }
+  shard_results_.resize(shards_.size());
+  outbox_.resize(shards_.size());
+  if (config_.workers > 0) pool_ = std::make_unique<WorkerPool>(shards_);
+}
+
+void Registrar::Impl::rebuild_prior() {
+  const int n = static_cast<int>(sites_.size()) * kBiasPerSite;
+  prior_ = make_prior(config_.prior_mean, config_.prior_sd, static_cast<int>(sites_.size()));
+  prior_information_ = prior_.information();
+  const int old = static_cast<int>(linearization_.size());
+  linearization_.conservativeResize(n);
+  if (n > old) linearization_.tail(n - old) = prior_.mean.tail(n - old);
+}
+
+SiteRegistration Registrar::Impl::register_site(const SiteDescriptor& d) {
+  validate(d);
+  wait_idle();
+  auto it = slot_by_id_.find(d.site_id);
+  if (it != slot_by_id_.end()) {
+    SiteModel& existing = *sites_[it->second];
+    const auto& e = existing.descriptor;
+    if (e.lat_deg == d.lat_deg && e.lon_deg == d.lon_deg && e.height_m == d.height_m &&
+        e.sigma_range_m == d.sigma_range_m && e.sigma_azimuth_rad == d.sigma_azimuth_rad &&
+        e.sigma_elevation_rad == d.sigma_elevation_rad) {
+      return SiteRegistration::unchanged;
+    }
+    existing = SiteModel(d, existing.slot);
+    return SiteRegistration::updated;
+  }
+  const int slot = static_cast<int>(sites_.size());
+  sites_.push_back(std::make_unique<SiteModel>(d, slot));
+  slot_by_id_.emplace(d.site_id, static_cast<std::size_t>(slot));
+  clocks_.emplace_back();
+  rebuild_prior();
+  for (auto& shard : shards_) shard->resize_filters();
+  return SiteRegistration::added;
+}
+
+std::int64_t Registrar::Impl::epoch_of(std::int64_t stamp_ns) const {
+  return floor_div(stamp_ns - config_.epoch_offset_ns, config_.epoch_ns);
+}
+
+std::int64_t Registrar::Impl::epoch_end(std::int64_t epoch) const {
+  return config_.epoch_offset_ns + (epoch + 1) * config_.epoch_ns;
+}
+
+std::size_t Registrar::Impl::shard_of(TargetId target) const {
+  return static_cast<std::size_t>(splitmix64(target) % shards_.size());
+}
+
+std::optional<RejectReason> Registrar::Impl::submit(const Plot& plot) {
+  ++counters_.received;
+  const auto reject = [this](RejectReason r) {
+    ++counters_.rejected[static_cast<std::size_t>(r)];
+    return std::optional<RejectReason>(r);
+  };
+  if (auto bad = check_plot_values(plot)) return reject(*bad);
+  auto it = slot_by_id_.find(plot.site_id);
+  if (it == slot_by_id_.end()) return reject(RejectReason::unknown_site);
+  SiteClock& clock = clocks_[it->second];
+  if (clock.has_sequence && plot.sequence <= clock.last_sequence) {
+    return reject(plot.sequence == clock.last_sequence ? RejectReason::duplicate_sequence
+                                                       : RejectReason::stale_sequence);
+  }
+  if (newest_stamp_ns_) {
+    // Both stamps lie within kMaxStampNs of zero (check_plot_values), so this cannot overflow.
+    const std::int64_t jump = plot.stamp_ns - *newest_stamp_ns_;
+    if (jump > config_.max_time_jump_ns || jump < -config_.max_time_jump_ns) {
+      return reject(RejectReason::time_jump);
+    }
+  }
+  const std::int64_t epoch = epoch_of(plot.stamp_ns);
+  if (next_epoch_ && epoch < *next_epoch_) return reject(RejectReason::late);
+
+  ++counters_.accepted;
+  clock.last_sequence = plot.sequence;
+  clock.has_sequence = true;
+  clock.silent = false;
+  if (!clock.has_stamp || plot.stamp_ns > clock.latest_stamp_ns) {
+    clock.latest_stamp_ns = plot.stamp_ns;
+    clock.has_stamp = true;
+  }
+  if (!newest_stamp_ns_ || plot.stamp_ns > *newest_stamp_ns_) newest_stamp_ns_ = plot.stamp_ns;
+  if (!first_stamp_ns_) first_stamp_ns_ = plot.stamp_ns;
+  ++open_epochs_[epoch];
+
+  PendingPlot pending{plot.stamp_ns, static_cast<int>(it->second), plot.sequence,
+                      Eigen::Vector3d(plot.range_m, plot.azimuth_rad, plot.elevation_rad)};
+  const std::size_t shard = shard_of(plot.target_id);
+  if (pool_) {
+    outbox_[shard].emplace_back(plot.target_id, pending);
+    if (outbox_[shard].size() >= kBatch) send_outbox(shard);
+  } else {
+    shards_[shard]->add_plot(plot.target_id, pending);
+  }
+  close_ready_epochs();
+  return std::nullopt;
+}
+
+std::optional<std::int64_t> Registrar::Impl::watermark() const {
+  if (!newest_stamp_ns_) return std::nullopt;
+  std::optional<std::int64_t> oldest;
+  for (const SiteClock& c : clocks_) {
+    // A registered site that has sent nothing yet holds the watermark at the first stamp seen,
+    // until its timeout: its first plots are not late merely for being its first.
+    const std::int64_t latest = c.has_stamp ? c.latest_stamp_ns : *first_stamp_ns_;
+    if (c.silent) continue;
+    if (config_.site_timeout_ns > 0 && latest < *newest_stamp_ns_ - config_.site_timeout_ns)
+      continue;
+    if (!oldest || latest < *oldest) oldest = latest;
+  }
+  if (!oldest) return std::nullopt;
+  return *oldest - config_.allowed_lateness_ns;
+}
+
+void Registrar::Impl::close_ready_epochs() {
+  const auto mark = watermark();
+  if (!mark) return;
+  const std::int64_t closable =
+      floor_div(*mark - config_.pairing_tolerance_ns - config_.epoch_offset_ns, config_.epoch_ns) -
+      1;
+  while (!open_epochs_.empty() && open_epochs_.begin()->first <= closable) {
+    const std::int64_t epoch = open_epochs_.begin()->first;
+    open_epochs_.erase(open_epochs_.begin());
+    close_epoch(epoch);
+  }
+  if (!next_epoch_ || closable + 1 > *next_epoch_) next_epoch_ = closable + 1;
+}
+
+void Registrar::Impl::flush() {
+  while (!open_epochs_.empty()) {
+    const std::int64_t epoch = open_epochs_.begin()->first;
+    open_epochs_.erase(open_epochs_.begin());
+    close_epoch(epoch);
+    next_epoch_ = epoch + 1;
+  }
+}
+
+void Registrar::Impl::send_outbox(std::size_t shard) {
+  if (outbox_[shard].empty()) return;
+  WorkerPool::Task task;
+  task.kind = WorkerPool::Task::Kind::plots;
+  task.plots.swap(outbox_[shard]);
+  outbox_[shard].reserve(kBatch);
+  pool_->push(shard, std::move(task));
+}
+
+void Registrar::Impl::mark_site_silent(const SiteId& id) {
+  auto it = slot_by_id_.find(id);
+  if (it == slot_by_id_.end() || clocks_[it->second].silent) return;
+  clocks_[it->second].silent = true;
+  close_ready_epochs();
+}
+
+void Registrar::Impl::wait_idle() {
+  if (!pool_) return;
+  for (std::size_t i = 0; i < outbox_.size(); ++i) send_outbox(i);
+  std::latch done(static_cast<std::ptrdiff_t>(pool_->size()));
+  for (std::size_t i = 0; i < pool_->size(); ++i) {
+    WorkerPool::Task task;
+    task.kind = WorkerPool::Task::Kind::barrier;
+    task.done = &done;
+    pool_->push(i, std::move(task));
+  }
+  done.wait();
+}
+
+void Registrar::Impl::close_epoch(std::int64_t epoch) {
+  EpochCommand command;
+  command.epoch_end_ns = epoch_end(epoch);
+  command.pairing_tolerance_ns = config_.pairing_tolerance_ns;
+  command.linearization =
+      config_.estimator == EstimatorKind::relinearized ? &linearization_ : nullptr;
+  command.per_target_estimates = config_.per_target_estimates;
+
+  if (pool_) {
+    std::latch done(static_cast<std::ptrdiff_t>(shards_.size()));
+    for (std::size_t i = 0; i < shards_.size(); ++i) {
+      send_outbox(i);
+      WorkerPool::Task task;
+      task.kind = WorkerPool::Task::Kind::close;
+      task.command = &command;
+      task.result = &shard_results_[i];
+      task.done = &done;
+      pool_->push(i, std::move(task));
+    }
+    done.wait();
+  } else {
+    shards_[0]->close_epoch(command, shard_results_[0]);
+  }
+
+  std::uint64_t co_observations = 0;
+  std::vector<TargetEstimate> updated;
+  const std::size_t known = fusion_order_.size();
+  for (std::size_t i = 0; i < shards_.size(); ++i) {
+    ShardEpochResult& r = shard_results_[i];
+    co_observations += r.co_observations;
+    counters_.unpaired_plots += r.unpaired_plots;
+    fusion_order_.insert(fusion_order_.end(), r.new_targets.begin(), r.new_targets.end());
+    for (auto& t : r.updated) updated.push_back(std::move(t));
+  }
+  if (fusion_order_.size() != known) {
+    const auto by_id = [](const auto& a, const auto& b) { return a.first < b.first; };
+    std::sort(fusion_order_.begin() + static_cast<std::ptrdiff_t>(known), fusion_order_.end(),
+              by_id);
+    std::inplace_merge(fusion_order_.begin(),
+                       fusion_order_.begin() + static_cast<std::ptrdiff_t>(known),
+                       fusion_order_.end(), by_id);
+  }
+  ++counters_.epochs_closed;
+  if (co_observations == 0) return;
+  counters_.co_observations += co_observations;
+
+  // Eq. 10-11 in target order. relinearized counts the prior once (docs/design.md §4); paper sums
+  // every target's P_i^-1, its prior included, as printed.
+  const int n = prior_.mean.size();
+  Information total =
+      config_.estimator == EstimatorKind::relinearized ? prior_information_ : Information(n);
+  for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(total);
+
+  EpochEstimate out;
+  out.epoch_index = epoch;
+  out.stamp_ns = command.epoch_end_ns;
+  out.sites = site_ids();
+  out.fused = solve_information(total);
+  out.targets_used = fusion_order_.size();
+  out.co_observations_used = counters_.co_observations;
+  out.co_observations_in_epoch = co_observations;
+  std::sort(updated.begin(), updated.end(), [](const TargetEstimate& a, const TargetEstimate& b) {
+    return a.target_id < b.target_id;
+  });
+  out.targets = std::move(updated);
+  if (config_.estimator == EstimatorKind::relinearized) linearization_ = out.fused.bias;
+  latest_ = out;
+  if (sink_) sink_(*latest_);
+}
+
+std::vector<SiteId> Registrar::Impl::site_ids() const {
+  std::vector<SiteId> ids;
+  ids.reserve(sites_.size());
+  for (const auto& s : sites_) ids.push_back(s->descriptor.site_id);
+  return ids;
+}
+
+std::vector<std::size_t> Registrar::Impl::queue_depths() const {
+  std::vector<std::size_t> d;
+  if (!pool_) return d;
+  for (std::size_t i = 0; i < pool_->size(); ++i) d.push_back(outbox_[i].size() + pool_->depth(i));
+  return d;
+}
+
+Registrar::Registrar(const RegistrarConfig& config, Sink sink)
+    : impl_(std::make_unique<Impl>(config, std::move(sink))) {}
+Registrar::~Registrar() = default;
+SiteRegistration Registrar::register_site(const SiteDescriptor& site) {
+  return impl_->register_site(site);
+}
+std::optional<RejectReason> Registrar::submit(const Plot& plot) { return impl_->submit(plot); }
+void Registrar::flush() { impl_->flush(); }
+void Registrar::mark_site_silent(const SiteId& id) { impl_->mark_site_silent(id); }
+const RegistrarCounters& Registrar::counters() const { return impl_->counters_; }
+const std::optional<EpochEstimate>& Registrar::latest() const { return impl_->latest_; }
+std::vector<SiteId> Registrar::site_ids() const { return impl_->site_ids(); }
+std::size_t Registrar::active_targets() const { return impl_->fusion_order_.size(); }
+bool Registrar::has_open_epochs() const { return !impl_->open_epochs_.empty(); }
+std::vector<std::size_t> Registrar::queue_depths() const { return impl_->queue_depths(); }
+
+}  // namespace radreg::core

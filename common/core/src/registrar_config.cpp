@@ -1,0 +1,122 @@
+#include "radreg/core/registrar_config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "radreg/core/plot_check.hpp"
+
+namespace radreg::core {
+namespace {
+
+std::string trimmed(double v) {
+  std::string s = std::to_string(v);
+  while (s.size() > 1 && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+// The limits of a duration field, in seconds as the files write them.
+void duration_in(std::vector<ConfigProblem>& out, const char* field, std::int64_t value_ns,
+                 double lo_s, double hi_s, const char* note = "") {
+  const double s = static_cast<double>(value_ns) * 1e-9;
+  if (s < lo_s || s > hi_s) {
+    out.push_back(
+        {{field},
+         "must be " + std::string(note) + "in [" + trimmed(lo_s) + ", " + trimmed(hi_s) + "] s"});
+  }
+}
+
+void join(std::vector<ConfigProblem>& out, std::vector<ConfigProblem> more) {
+  for (auto& p : more) out.push_back(std::move(p));
+}
+
+[[noreturn]] void throw_all(const std::vector<ConfigProblem>& problems) {
+  std::string what;
+  for (const auto& p : problems) {
+    if (!what.empty()) what += "; ";
+    what += p.fields.front() + ": " + p.why;
+  }
+  throw std::invalid_argument(what);
+}
+
+}  // namespace
+
+std::vector<ConfigProblem> check(const SiteBias& b, BiasRole role, const std::string& prefix) {
+  std::vector<ConfigProblem> out;
+  const struct {
+    const char* name;
+    double value;
+    double limit;
+    const char* unit;
+  } parts[] = {{"range_m", b.range_m, 1e5, "m"},
+               {"azimuth_rad", b.azimuth_rad, 0.5, "rad"},
+               {"elevation_rad", b.elevation_rad, 0.5, "rad"}};
+  for (const auto& p : parts) {
+    if (role == BiasRole::sd) {
+      if (!(std::isfinite(p.value) && p.value > 0.0))
+        out.push_back({{prefix + p.name}, "must be a positive number (an sd)"});
+    } else if (!(std::isfinite(p.value) && std::abs(p.value) <= p.limit)) {
+      out.push_back({{prefix + p.name},
+                     "must be in [-" + trimmed(p.limit) + ", " + trimmed(p.limit) + "] " + p.unit});
+    }
+  }
+  return out;
+}
+
+std::vector<ConfigProblem> check(const RegistrarConfig& c) {
+  std::vector<ConfigProblem> out;
+  if (c.workers < 0 || c.workers > 256)
+    out.push_back({{"workers"}, "must be in [0, 256] (0: on the calling thread)"});
+  duration_in(out, "epoch_ns", c.epoch_ns, 1e-3, 3600);
+  // Any offset whose epochs hold representable stamps: a scenario puts it at its first stamp.
+  duration_in(out, "epoch_offset_ns", c.epoch_offset_ns, -kMaxStampNs * 1e-9, kMaxStampNs * 1e-9);
+  // A plot pairs with plots up to the tolerance after it, and an epoch closes once the
+  // watermark passes its end plus the tolerance: both assume it is shorter than an epoch.
+  if (c.pairing_tolerance_ns < 0 || c.pairing_tolerance_ns >= c.epoch_ns) {
+    out.push_back({{"pairing_tolerance_ns", "epoch_ns"},
+                   "must be at least 0 and less than the epoch (" +
+                       trimmed(static_cast<double>(c.epoch_ns) * 1e-9) + " s)",
+                   "pairing tolerance " +
+                       trimmed(static_cast<double>(c.pairing_tolerance_ns) * 1e-9) + " s"});
+  }
+  duration_in(out, "allowed_lateness_ns", c.allowed_lateness_ns, 0, 3600);
+  duration_in(out, "site_timeout_ns", c.site_timeout_ns, 0, 86400, "0 (never) or ");
+  duration_in(out, "max_time_jump_ns", c.max_time_jump_ns, 1e-3, 1e6);
+  join(out, check(c.prior_mean, BiasRole::bias, "prior_mean."));
+  join(out, check(c.prior_sd, BiasRole::sd, "prior_sd."));
+  return out;
+}
+
+std::vector<ConfigProblem> check(const SiteDescriptor& d) {
+  std::vector<ConfigProblem> out;
+  if (d.site_id.empty()) out.push_back({{"site_id"}, "must not be empty"});
+  const auto in = [&](const char* field, double v, double lo, double hi, const char* unit) {
+    if (!(std::isfinite(v) && v >= lo && v <= hi)) {
+      out.push_back({{field}, "must be in [" + trimmed(lo) + ", " + trimmed(hi) + "] " + unit});
+    }
+  };
+  in("lat_deg", d.lat_deg, -90, 90, "degrees");
+  in("lon_deg", d.lon_deg, -180, 180, "degrees");
+  in("height_m", d.height_m, -1e4, 1e5, "m above the WGS-84 ellipsoid");
+  const std::pair<const char*, double> sigmas[] = {{"sigma_range_m", d.sigma_range_m},
+                                                   {"sigma_azimuth_rad", d.sigma_azimuth_rad},
+                                                   {"sigma_elevation_rad", d.sigma_elevation_rad}};
+  for (const auto& [field, v] : sigmas) {
+    if (!(std::isfinite(v) && v > 0.0))
+      out.push_back({{field}, "must be a positive number (a noise sd)"});
+  }
+  return out;
+}
+
+void validate(const RegistrarConfig& config) {
+  if (auto problems = check(config); !problems.empty()) throw_all(problems);
+}
+
+void validate(const SiteDescriptor& site) {
+  if (auto problems = check(site); !problems.empty()) {
+    for (auto& p : problems) p.fields.front() = "site " + site.site_id + ": " + p.fields.front();
+    throw_all(problems);
+  }
+}
+
+}  // namespace radreg::core

@@ -1,0 +1,112 @@
+#include "shard.hpp"
+
+#include <algorithm>
+
+namespace radreg::core {
+
+Shard::Shard(EstimatorKind kind, const std::vector<std::unique_ptr<SiteModel>>* sites,
+             const Prior* prior)
+    : kind_(kind), sites_(sites), prior_(prior) {}
+
+void Shard::add_plot(TargetId target, const PendingPlot& plot) {
+  auto it = targets_.find(target);
+  if (it == targets_.end()) {
+    it = targets_.try_emplace(target, kind_, *prior_).first;
+  }
+  auto& pending = it->second.pending;
+  if (pending.empty()) with_pending_.emplace_back(target, &it->second);
+  const auto later = [](const PendingPlot& a, const PendingPlot& b) {
+    if (a.stamp_ns != b.stamp_ns) return a.stamp_ns < b.stamp_ns;
+    if (a.slot != b.slot) return a.slot < b.slot;
+    return a.sequence < b.sequence;
+  };
+  // Plots mostly arrive in time order: inserting at the right place keeps the order a
+  // function of the plots, not of their arrival.
+  pending.insert(std::upper_bound(pending.begin(), pending.end(), plot, later), plot);
+}
+
+void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
+  result = ShardEpochResult{};
+  // Sorted so that filters are updated, and reported, in target order.
+  std::sort(with_pending_.begin(), with_pending_.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::size_t kept = 0;
+  for (auto& [id, state] : with_pending_) {
+    const bool is_new = state->filter.co_observations_applied() == 0;
+    apply_co_observations(*state, command, result);
+    if (is_new && state->filter.co_observations_applied() > 0)
+      result.new_targets.emplace_back(id, &state->filter);
+    if (state->co_observations_in_epoch > 0 && command.per_target_estimates) {
+      result.updated.push_back(
+          {id, state->filter.estimate(*prior_), state->filter.co_observations_applied()});
+    }
+    if (!state->pending.empty()) with_pending_[kept++] = {id, state};
+  }
+  with_pending_.resize(kept);
+}
+
+void Shard::apply_co_observations(TargetState& state, const EpochCommand& command,
+                                  ShardEpochResult& result) {
+  state.co_observations_in_epoch = 0;
+  auto& pending = state.pending;
+  std::vector<bool> used(pending.size(), false);
+  std::size_t consumed = 0;
+  const auto& sites = *sites_;
+  for (std::size_t anchor = 0; anchor < pending.size(); ++anchor) {
+    if (used[anchor]) continue;
+    if (pending[anchor].stamp_ns >= command.epoch_end_ns) break;
+    // The anchor and, from every other site, its earliest unused plot within the tolerance.
+    group_index_.clear();
+    group_index_.push_back(anchor);
+    const std::int64_t limit = pending[anchor].stamp_ns + command.pairing_tolerance_ns;
+    for (std::size_t j = anchor + 1; j < pending.size() && pending[j].stamp_ns <= limit; ++j) {
+      if (used[j]) continue;
+      const bool site_taken =
+          std::any_of(group_index_.begin(), group_index_.end(),
+                      [&](std::size_t g) { return pending[g].slot == pending[j].slot; });
+      if (!site_taken) group_index_.push_back(j);
+    }
+    for (std::size_t g : group_index_) used[g] = true;
+    consumed += group_index_.size();
+    if (group_index_.size() < 2) {
+      ++result.unpaired_plots;
+      continue;
+    }
+    // Reference = lowest slot, so that the same plots give the same model whatever arrived first.
+    std::sort(group_index_.begin(), group_index_.end(),
+              [&](std::size_t a, std::size_t b) { return pending[a].slot < pending[b].slot; });
+    group_.clear();
+    for (std::size_t g : group_index_) {
+      const PendingPlot& p = pending[g];
+      SiteMeasurement m;
+      m.site = sites[static_cast<std::size_t>(p.slot)].get();
+      m.polar = p.polar;
+      m.lin_bias = command.linearization != nullptr
+                       ? Eigen::Vector3d(command.linearization->segment<3>(3 * p.slot))
+                       : Eigen::Vector3d::Zero();
+      group_.push_back(m);
+    }
+    if (group_.size() == 2) {
+      build_co_observation<2>(group_, pair_observation_);
+      state.filter.apply(pair_observation_);
+    } else {
+      build_co_observation<Eigen::Dynamic>(group_, group_observation_);
+      state.filter.apply(group_observation_);
+    }
+    ++state.co_observations_in_epoch;
+    ++result.co_observations;
+  }
+  if (consumed > 0) {
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      if (!used[i]) pending[w++] = pending[i];
+    }
+    pending.resize(w);
+  }
+}
+
+void Shard::resize_filters() {
+  for (auto& [id, state] : targets_) state.filter.resize(*prior_);
+}
+
+}  // namespace radreg::core

@@ -1,0 +1,79 @@
+#pragma once
+// The targets one worker owns: their pending plots, the pairing of those plots into
+// co-observations, and their filters. A shard is touched by one thread at a time only.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "radreg/core/information.hpp"
+#include "radreg/core/registrar.hpp"
+#include "radreg/core/site_model.hpp"
+#include "radreg/core/target_filter.hpp"
+
+namespace radreg::core {
+
+struct PendingPlot {
+  std::int64_t stamp_ns = 0;
+  int slot = 0;
+  std::uint64_t sequence = 0;
+  Eigen::Vector3d polar = Eigen::Vector3d::Zero();
+};
+
+struct TargetState {
+  explicit TargetState(EstimatorKind kind, const Prior& prior) : filter(kind, prior) {}
+  std::vector<PendingPlot> pending;  // sorted by (stamp, slot, sequence)
+  TargetFilter filter;
+  int co_observations_in_epoch = 0;
+};
+
+// What closing one epoch did in one shard.
+struct ShardEpochResult {
+  std::uint64_t co_observations = 0;  // applied
+  std::uint64_t unpaired_plots = 0;   // plots no other site saw within the tolerance
+  // Targets whose first co-observation came in this epoch, by id; the filter lives as long as
+  // the shard.
+  std::vector<std::pair<TargetId, const TargetFilter*>> new_targets;
+  std::vector<TargetEstimate> updated;  // targets with new co-observations
+};
+
+struct EpochCommand {
+  std::int64_t epoch_end_ns = 0;  // plots stamped before this are anchors
+  std::int64_t pairing_tolerance_ns = 0;
+  const Eigen::VectorXd* linearization = nullptr;  // per-site bias for relinearized
+  bool per_target_estimates = false;
+};
+
+class Shard {
+ public:
+  Shard(EstimatorKind kind, const std::vector<std::unique_ptr<SiteModel>>* sites,
+        const Prior* prior);
+
+  void add_plot(TargetId target, const PendingPlot& plot);
+  void close_epoch(const EpochCommand& command, ShardEpochResult& result);
+  // After a site registration: every filter grows to the prior's dimension.
+  void resize_filters();
+
+ private:
+  // Groups the target's plots of the closing epoch into co-observations and applies them.
+  void apply_co_observations(TargetState& state, const EpochCommand& command,
+                             ShardEpochResult& result);
+
+  EstimatorKind kind_;
+  const std::vector<std::unique_ptr<SiteModel>>* sites_;
+  const Prior* prior_;
+  // Node-based: TargetState addresses stay valid, so with_pending_ and the registrar's fusion
+  // list can point at them.
+  std::unordered_map<TargetId, TargetState> targets_;
+  std::vector<std::pair<TargetId, TargetState*>> with_pending_;  // targets holding pending plots
+  // Scratch, kept to avoid allocation per epoch.
+  std::vector<SiteMeasurement> group_;
+  std::vector<std::size_t> group_index_;
+  GroupObservation group_observation_;
+  PairObservation pair_observation_;
+};
+
+}  // namespace radreg::core

@@ -1,0 +1,12 @@
+#include "radreg/core/site_model.hpp"
+
+namespace radreg::core {
+
+SiteModel::SiteModel(const SiteDescriptor& d, int slot_index)
+    : descriptor(d),
+      frame(Geodetic{d.lat_deg * kDegToRad, d.lon_deg * kDegToRad, d.height_m}),
+      noise_variance(d.sigma_range_m * d.sigma_range_m, d.sigma_azimuth_rad * d.sigma_azimuth_rad,
+                     d.sigma_elevation_rad * d.sigma_elevation_rad),
+      slot(slot_index) {}
+
+}  // namespace radreg::core

@@ -1,0 +1,65 @@
+#pragma once
+// Monte Carlo over a scenario: every run feeds its plots through a Registrar (the same engine as
+// the live service) and the errors of the fused and per-target estimates are accumulated per
+// step. Runs are spread over threads but summed in a fixed order, so the statistics do not
+// depend on the thread count.
+
+#include <Eigen/Core>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "radreg/core/estimator.hpp"
+#include "radreg/sim/scenario.hpp"
+
+namespace radreg::sim {
+
+struct MonteCarloOptions {
+  int runs = 100;
+  std::uint64_t seed = 1;
+  core::EstimatorKind estimator = core::EstimatorKind::relinearized;
+  int workers = 0;  // Registrar worker threads inside each run
+  int threads = 1;  // runs executed in parallel
+  bool dump = false;
+  // Called in run order with the plots.csv and estimates.csv rows (no header, csv_formats.hpp)
+  // of a block of runs.
+  std::function<void(const std::string& plots_csv, const std::string& estimates_csv)> dump_sink;
+  // Checked between runs: when it turns true the Monte Carlo stops and throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+  // Called from worker threads with the number of runs finished.
+  std::function<void(int finished, int total)> progress;
+};
+
+struct EstimateStatistics {
+  std::string name;                // "fused" or "target/<id>"
+  std::optional<TargetId> target;  // nothing for the fused estimate
+  Eigen::MatrixXd squared_error;   // steps x 3N: sum over runs of (estimate - truth)^2
+  Eigen::VectorXd nees_sum;        // steps
+  Eigen::VectorXd count;           // steps: runs that had this estimate at that step
+
+  double rmse(int k, int column) const;  // k = 1..steps
+  double mean_nees(int k) const;
+};
+
+struct MonteCarloResult {
+  std::vector<SiteId> sites;
+  int steps = 0;
+  int runs = 0;
+  std::vector<EstimateStatistics> estimates;  // fused first, then targets by id
+  Eigen::MatrixXd crlb;                       // steps x 3N, sqrt(diag(J^-1))
+  const EstimateStatistics& fused() const { return estimates.front(); }
+};
+
+// Thrown when options.cancel turned true; `runs_done` runs had been merged (and dumped) by then.
+struct Cancelled : std::runtime_error {
+  explicit Cancelled(int done) : std::runtime_error("cancelled"), runs_done(done) {}
+  int runs_done;
+};
+
+MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options);
+
+}  // namespace radreg::sim

@@ -1,0 +1,46 @@
+#pragma once
+// The noisy plots of a scenario: measured = true + bias + noise (docs/design.md §3), drawn
+// from a stream seeded by (seed, run, site) so that any process regenerates one site's plots of
+// one run.
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "radreg/core/geodesy.hpp"
+#include "radreg/sim/scenario.hpp"
+
+namespace radreg::sim {
+
+// Standard normal numbers from a generator and a transformation both fixed by this code (the
+// standard library's distributions may differ between builds), so every build draws the same
+// noise from the same seed.
+class NoiseSource {
+ public:
+  explicit NoiseSource(std::uint64_t seed) : engine_(seed) {}
+  double normal();
+
+ private:
+  std::mt19937_64 engine_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+// The plots of one site in one Monte Carlo run, step by step.
+class PlotGenerator {
+ public:
+  PlotGenerator(const Scenario& scenario, std::uint64_t seed, int run, int site_index);
+  // The site's plots at step k (k = 1..steps), in target order. Call with k increasing.
+  std::vector<core::Plot> step(int k);
+
+ private:
+  const Scenario& scenario_;
+  int site_index_;
+  core::SiteFrame frame_;
+  NoiseSource noise_;
+  std::uint64_t sequence_ = 0;
+};
+
+std::uint64_t run_seed(std::uint64_t seed, int run, int site_index);
+
+}  // namespace radreg::sim

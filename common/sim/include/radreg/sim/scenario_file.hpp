@@ -1,0 +1,17 @@
+#pragma once
+// Scenario files (YAML schema version 1; the keys are listed in the README). Every error
+// names the file, the line, the key path, the value and what is allowed.
+
+#include <string>
+
+#include "radreg/config/yaml_field.hpp"
+#include "radreg/sim/scenario.hpp"
+
+namespace radreg::sim {
+
+// Throw config::ConfigError.
+Scenario load_scenario(const std::string& path);
+Scenario parse_scenario(const std::string& yaml_text, const std::string& name);
+Scenario parse_scenario_field(const config::YamlField& root);
+
+}  // namespace radreg::sim

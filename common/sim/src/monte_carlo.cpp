@@ -1,0 +1,184 @@
+#include "radreg/sim/monte_carlo.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "radreg/core/registrar.hpp"
+#include "radreg/sim/crlb.hpp"
+#include "radreg/sim/csv_formats.hpp"
+#include "radreg/sim/plot_generator.hpp"
+#include "radreg/sim/statistics.hpp"
+
+namespace radreg::sim {
+namespace {
+
+using core::EpochEstimate;
+using core::Estimate;
+using core::Plot;
+using core::Registrar;
+using core::TargetEstimate;
+
+constexpr int kRunsPerBlock = 10;
+
+struct Block {
+  std::vector<EstimateStatistics> stats;
+  std::string plots_csv;
+  std::string estimates_csv;
+};
+
+std::vector<EstimateStatistics> empty_statistics(const Scenario& sc) {
+  const int n = 3 * static_cast<int>(sc.sites.size());
+  std::vector<EstimateStatistics> stats;
+  auto make = [&](std::string name, std::optional<TargetId> target) {
+    EstimateStatistics s;
+    s.name = std::move(name);
+    s.target = target;
+    s.squared_error = Eigen::MatrixXd::Zero(sc.steps, n);
+    s.nees_sum = Eigen::VectorXd::Zero(sc.steps);
+    s.count = Eigen::VectorXd::Zero(sc.steps);
+    stats.push_back(std::move(s));
+  };
+  make("fused", std::nullopt);
+  std::vector<TargetId> ids;
+  for (const auto& t : sc.targets) ids.push_back(t.id);
+  std::sort(ids.begin(), ids.end());
+  for (TargetId id : ids) make("target/" + std::to_string(id), id);
+  return stats;
+}
+
+void record(EstimateStatistics& s, int k, const Estimate& e, const Eigen::VectorXd& truth) {
+  const Eigen::VectorXd error = e.bias - truth;
+  s.squared_error.row(k - 1) += error.cwiseAbs2().transpose();
+  s.nees_sum[k - 1] += nees(error, e.covariance);
+  s.count[k - 1] += 1.0;
+}
+
+void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& block) {
+  core::RegistrarConfig cfg = registrar_config_for(sc);
+  cfg.estimator = opt.estimator;
+  cfg.workers = opt.workers;
+  cfg.per_target_estimates = true;
+  std::vector<EpochEstimate> epochs;
+  Registrar registrar(cfg, [&](const EpochEstimate& e) { epochs.push_back(e); });
+  std::vector<PlotGenerator> generators;
+  for (std::size_t i = 0; i < sc.sites.size(); ++i) {
+    registrar.register_site(sc.sites[i].descriptor);
+    generators.emplace_back(sc, opt.seed, run, static_cast<int>(i));
+  }
+  for (int k = 1; k <= sc.steps; ++k) {
+    for (auto& g : generators) {
+      for (const Plot& p : g.step(k)) {
+        if (opt.dump) append_plot_row(block.plots_csv, run, k, p);
+        registrar.submit(p);
+      }
+    }
+  }
+  registrar.flush();
+
+  const Eigen::VectorXd truth = sc.true_bias_vector();
+  const std::vector<SiteId> sites = registrar.site_ids();
+  std::map<TargetId, std::size_t> index;  // target -> position in block.stats
+  for (std::size_t i = 1; i < block.stats.size(); ++i) index[*block.stats[i].target] = i;
+  std::vector<std::optional<Estimate>> current(block.stats.size());
+  std::size_t next = 0;
+  for (int k = 1; k <= sc.steps; ++k) {
+    // The estimate at step k is the one of the last epoch closed at or before k.
+    while (next < epochs.size() && epochs[next].epoch_index <= k) {
+      current[0] = epochs[next].fused;
+      for (const TargetEstimate& t : epochs[next].targets)
+        current[index.at(t.target_id)] = t.estimate;
+      ++next;
+    }
+    for (std::size_t i = 0; i < current.size(); ++i) {
+      if (!current[i]) continue;
+      record(block.stats[i], k, *current[i], truth);
+      if (opt.dump)
+        append_estimate_rows(block.estimates_csv, run, k, block.stats[i].name, sites, *current[i]);
+    }
+  }
+}
+
+}  // namespace
+
+double EstimateStatistics::rmse(int k, int column) const {
+  const double n = count[k - 1];
+  return n > 0 ? std::sqrt(squared_error(k - 1, column) / n) : std::nan("");
+}
+
+double EstimateStatistics::mean_nees(int k) const {
+  const double n = count[k - 1];
+  return n > 0 ? nees_sum[k - 1] / n : std::nan("");
+}
+
+MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& opt) {
+  MonteCarloResult result;
+  for (const auto& s : sc.sites) result.sites.push_back(s.descriptor.site_id);
+  result.steps = sc.steps;
+  result.runs = opt.runs;
+  result.estimates = empty_statistics(sc);
+  result.crlb = crlb_sd(sc);
+
+  const int blocks = (opt.runs + kRunsPerBlock - 1) / kRunsPerBlock;
+  std::vector<std::optional<Block>> done(static_cast<std::size_t>(blocks));
+  std::mutex merge_mutex;
+  int next_merge = 0;
+  std::atomic<int> next_block{0};
+  std::atomic<int> finished{0};
+  std::exception_ptr failure;
+
+  auto worker = [&] {
+    try {
+      for (int b = next_block++; b < blocks; b = next_block++) {
+        Block block;
+        block.stats = empty_statistics(sc);
+        const int first = b * kRunsPerBlock;
+        const int last = std::min(opt.runs, first + kRunsPerBlock);
+        for (int run = first; run < last; ++run) {
+          if (opt.cancel != nullptr && opt.cancel->load()) throw Cancelled(0);
+          run_one(sc, opt, run, block);
+          const int f = ++finished;
+          if (opt.progress) opt.progress(f, opt.runs);
+        }
+        std::lock_guard lock(merge_mutex);
+        done[static_cast<std::size_t>(b)] = std::move(block);
+        // Merge in block order: the sums then do not depend on which thread ran what.
+        while (next_merge < blocks && done[static_cast<std::size_t>(next_merge)]) {
+          Block& ready = *done[static_cast<std::size_t>(next_merge)];
+          for (std::size_t i = 0; i < result.estimates.size(); ++i) {
+            result.estimates[i].squared_error += ready.stats[i].squared_error;
+            result.estimates[i].nees_sum += ready.stats[i].nees_sum;
+            result.estimates[i].count += ready.stats[i].count;
+          }
+          if (opt.dump && opt.dump_sink) opt.dump_sink(ready.plots_csv, ready.estimates_csv);
+          done[static_cast<std::size_t>(next_merge)].reset();
+          ++next_merge;
+        }
+      }
+    } catch (...) {
+      std::lock_guard lock(merge_mutex);
+      if (!failure) failure = std::current_exception();
+      next_block = blocks;
+    }
+  };
+  const int threads = std::max(1, std::min(opt.threads, blocks));
+  std::vector<std::jthread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  pool.clear();
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const Cancelled&) {
+      throw Cancelled(std::min(opt.runs, next_merge * kRunsPerBlock));
+    }
+  }
+  return result;
+}
+
+}  // namespace radreg::sim

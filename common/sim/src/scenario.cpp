@@ -1,0 +1,56 @@
+#include "radreg/sim/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace radreg::sim {
+
+std::int64_t Scenario::stamp_of_step(int k) const {
+  return start_stamp_ns + std::llround(static_cast<double>(k) * period_s * 1e9);
+}
+
+int Scenario::site_index(const SiteId& id) const {
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    if (sites[i].descriptor.site_id == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::optional<Eigen::Vector3d> Scenario::target_position(const ScenarioTarget& target,
+                                                         int k) const {
+  const double t = k * period_s;
+  const Trajectory& tr = target.trajectory;
+  if (tr.kind == Trajectory::Kind::linear) {
+    const SiteDescriptor& s = sites[static_cast<std::size_t>(tr.frame_site)].descriptor;
+    const core::SiteFrame frame(
+        core::Geodetic{s.lat_deg * core::kDegToRad, s.lon_deg * core::kDegToRad, s.height_m});
+    return frame.enu_to_ecef(tr.p0_m + tr.velocity_mps * t);
+  }
+  const auto& w = tr.waypoints;
+  if (t < w.front().t_s || t > w.back().t_s) return std::nullopt;
+  std::size_t i = 1;
+  while (i + 1 < w.size() && w[i].t_s < t) ++i;
+  const double u = (t - w[i - 1].t_s) / (w[i].t_s - w[i - 1].t_s);
+  const Eigen::Vector3d a = core::geodetic_to_ecef(w[i - 1].position);
+  const Eigen::Vector3d b = core::geodetic_to_ecef(w[i].position);
+  return a + u * (b - a);
+}
+
+Eigen::VectorXd Scenario::true_bias_vector() const {
+  Eigen::VectorXd b(3 * static_cast<int>(sites.size()));
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    const SiteBias& s = sites[i].true_bias;
+    b.segment<3>(3 * static_cast<int>(i)) << s.range_m, s.azimuth_rad, s.elevation_rad;
+  }
+  return b;
+}
+
+core::RegistrarConfig registrar_config_for(const Scenario& sc) {
+  core::RegistrarConfig c = sc.registrar;
+  c.epoch_ns = std::llround(sc.period_s * 1e9);
+  c.epoch_offset_ns = sc.start_stamp_ns - c.epoch_ns / 2;
+  c.site_timeout_ns = std::max<std::int64_t>(c.site_timeout_ns, 10 * c.epoch_ns);
+  return c;
+}
+
+}  // namespace radreg::sim

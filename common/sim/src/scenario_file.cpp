@@ -1,0 +1,128 @@
+#include "radreg/sim/scenario_file.hpp"
+
+#include <set>
+
+#include "radreg/config/engine_reader.hpp"
+
+namespace radreg::sim {
+namespace {
+
+using config::YamlField;
+
+// A scenario's own stamps stay well inside the engine's stamp range (core::kMaxStampNs) for
+// any sampling: 3e18 ns is the year 2065.
+constexpr long long kMaxStartStampNs = 3'000'000'000'000'000'000LL;
+
+Eigen::Vector3d vector3(const YamlField& f) {
+  const auto items = f.sequence();
+  if (items.size() != 3) f.fail("expected a sequence of 3 numbers [east, north, up]");
+  return {items[0].number(), items[1].number(), items[2].number()};
+}
+
+ScenarioSite parse_site(const YamlField& f) {
+  std::vector<std::string> keys = config::site_descriptor_keys();
+  keys.insert(keys.end(), {"id", "bias", "max_range_m"});
+  f.only_keys(keys);
+  ScenarioSite s;
+  s.descriptor = config::read_site_descriptor(f, f["id"].text());
+  s.true_bias = config::read_site_bias(f["bias"], core::BiasRole::bias);
+  if (auto r = f.optional("max_range_m")) s.max_range_m = r->positive();
+  return s;
+}
+
+Trajectory parse_trajectory(const YamlField& f, const Scenario& sc) {
+  const std::string type = f["type"].one_of({"linear", "waypoints"});
+  Trajectory t;
+  if (type == "linear") {
+    f.only_keys({"type", "frame", "p0_m", "velocity_mps"});
+    t.kind = Trajectory::Kind::linear;
+    const YamlField frame = f["frame"];
+    t.frame_site = sc.site_index(frame.text());
+    if (t.frame_site < 0) frame.fail_value("names no site of this scenario");
+    t.p0_m = vector3(f["p0_m"]);
+    t.velocity_mps = vector3(f["velocity_mps"]);
+    return t;
+  }
+  f.only_keys({"type", "points"});
+  t.kind = Trajectory::Kind::waypoints;
+  for (const YamlField& p : f["points"].sequence()) {
+    p.only_keys({"t_s", "lat_deg", "lon_deg", "height_m"});
+    Waypoint w;
+    const YamlField time = p["t_s"];
+    w.t_s = time.number();
+    if (!t.waypoints.empty() && w.t_s <= t.waypoints.back().t_s) {
+      time.fail_value("must be later than the previous waypoint's t_s");
+    }
+    w.position.lat_rad = p["lat_deg"].number_in(-90, 90, "-90 to 90 degrees") * core::kDegToRad;
+    w.position.lon_rad = p["lon_deg"].number_in(-180, 180, "-180 to 180 degrees") * core::kDegToRad;
+    w.position.height_m = p["height_m"].number_in(-1e4, 1e5, "-10000 to 100000 m");
+    t.waypoints.push_back(w);
+  }
+  if (t.waypoints.size() < 2) f["points"].fail("a waypoint trajectory needs at least 2 points");
+  return t;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  return parse_scenario_field(YamlField::load_file(path));
+}
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
+  return parse_scenario_field(YamlField::from_string(yaml_text, name));
+}
+
+Scenario parse_scenario_field(const YamlField& root) {
+  root.only_keys(
+      {"version", "name", "description", "sites", "targets", "sampling", "filter", "runs", "seed"});
+  root["version"].integer_in(1, 1);
+  Scenario sc;
+  sc.source = root.file();
+  sc.name = root.has("name") ? root["name"].text() : std::string("unnamed");
+  std::set<std::string> site_ids;
+  for (const YamlField& f : root["sites"].sequence()) {
+    ScenarioSite s = parse_site(f);
+    if (!site_ids.insert(s.descriptor.site_id).second) {
+      f["id"].fail("duplicate site id \"" + s.descriptor.site_id + "\"");
+    }
+    sc.sites.push_back(s);
+  }
+  if (sc.sites.size() < 2) root["sites"].fail("at least 2 sites are needed to register");
+  std::set<TargetId> target_ids;
+  for (const YamlField& f : root["targets"].sequence()) {
+    f.only_keys({"id", "trajectory"});
+    ScenarioTarget t;
+    const YamlField id = f["id"];
+    t.id = static_cast<TargetId>(id.integer_in(0, 0xFFFFFFFFLL));
+    if (!target_ids.insert(t.id).second) id.fail("duplicate target id " + std::to_string(t.id));
+    t.trajectory = parse_trajectory(f["trajectory"], sc);
+    sc.targets.push_back(std::move(t));
+  }
+  const YamlField sampling = root["sampling"];
+  sampling.only_keys({"period_s", "steps", "start_stamp_ns"});
+  const YamlField period = sampling["period_s"];
+  sc.period_s = period.number_in(1e-3, 3600.0, "0.001 to 3600 s");
+  sc.steps = static_cast<int>(sampling["steps"].integer_in(1, 1000000));
+  config::FieldMap where;
+  // The epoch is the sampling period, centred on the sampling instants (registrar_config_for).
+  where.bind("epoch_ns", period);
+  if (auto s = sampling.optional("start_stamp_ns")) {
+    sc.start_stamp_ns = s->integer_in(0, kMaxStartStampNs);
+    where.bind("epoch_offset_ns", *s);
+  }
+  if (auto f = root.optional("filter")) {
+    using config::EngineKey;
+    config::read_engine_section(*f,
+                                {EngineKey::estimator, EngineKey::prior,
+                                 EngineKey::pairing_tolerance_s, EngineKey::workers},
+                                sc.registrar, where);
+  }
+  where.raise_first(core::check(registrar_config_for(sc)), root);
+  if (auto r = root.optional("runs")) sc.runs = static_cast<int>(r->integer_in(1, 10000000));
+  if (auto s = root.optional("seed")) {
+    sc.seed = static_cast<std::uint64_t>(s->integer_in(0, 0x7FFFFFFFFFFFFFFFLL));
+  }
+  return sc;
+}
+
+}  // namespace radreg::sim

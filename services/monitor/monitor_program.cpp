@@ -1,0 +1,203 @@
+#include "monitor_program.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <mutex>
+#include <thread>
+
+#include "bias_json.hpp"
+#include "dds/dds_config.hpp"
+#include "radreg.h"
+#include "radreg/config/yaml_field.hpp"
+#include "radreg/sim/csv_formats.hpp"
+
+namespace radreg::monitor {
+
+using Clock = std::chrono::steady_clock;
+
+// The latest sample of a topic, filled from a DDS thread and read from the main one.
+template <typename T>
+class MonitorProgram::Latest : public dds::fdds::DataReaderListener {
+ public:
+  void on_data_available(dds::fdds::DataReader* reader) override {
+    T sample;
+    dds::fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::lock_guard lock(mutex_);
+      value_ = sample;
+      ++count_;
+    }
+  }
+  std::optional<T> get(std::uint64_t* count = nullptr) const {
+    std::lock_guard lock(mutex_);
+    if (count != nullptr) *count = count_;
+    return value_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::optional<T> value_;
+  std::uint64_t count_ = 0;
+};
+
+namespace {
+
+// The estimate against a scenario's true biases: what a demo ends with.
+std::string truth_table(const radreg::BiasEstimate& b, const sim::Scenario& truth) {
+  std::string out =
+      fmt::format("\nestimate (epoch {}, {} co-observations) vs the true bias of {}\n",
+                  b.epoch_index(), b.pairs_used(), truth.name);
+  out += fmt::format("{:<6} {:<14} {:>14} {:>12} {:>14} {:>10}\n", "site", "component", "estimate",
+                     "sd", "true", "error/sd");
+  for (const auto& site : b.sites()) {
+    const int i = truth.site_index(site.site_id());
+    if (i < 0) continue;
+    const auto& t = truth.sites[static_cast<std::size_t>(i)].true_bias;
+    const double est[] = {site.range_m(), site.azimuth_rad(), site.elevation_rad()};
+    const double sd[] = {site.sd_range_m(), site.sd_azimuth_rad(), site.sd_elevation_rad()};
+    const double tru[] = {t.range_m, t.azimuth_rad, t.elevation_rad};
+    for (int c = 0; c < core::kBiasPerSite; ++c) {
+      out += fmt::format("{:<6} {:<14} {:>14.6g} {:>12.4g} {:>14.6g} {:>+10.2f}\n", site.site_id(),
+                         sim::component_name(c), est[c], sd[c], tru[c], (est[c] - tru[c]) / sd[c]);
+    }
+  }
+  return out;
+}
+
+std::string bias_table(const radreg::BiasEstimate& b,
+                       const std::optional<radreg::RegistrarStatus>& s) {
+  std::string out =
+      fmt::format("radreg-monitor  registrar {}  estimator {}  epoch {}  publication {}\n",
+                  b.registrar_id(), b.estimator(), b.epoch_index(), b.publication());
+  out += fmt::format("targets used {}  co-observations used {}  converged {}\n\n", b.targets_used(),
+                     b.pairs_used(), b.converged() ? "yes" : "no");
+  out += fmt::format("{:<8} {:>12} {:>10} {:>14} {:>12} {:>14} {:>12}\n", "site", "range_m", "sd",
+                     "azimuth_rad", "sd", "elevation_rad", "sd");
+  for (const auto& site : b.sites()) {
+    out += fmt::format("{:<8} {:>12.2f} {:>10.2f} {:>14.6f} {:>12.6f} {:>14.6f} {:>12.6f}\n",
+                       site.site_id(), site.range_m(), site.sd_range_m(), site.azimuth_rad(),
+                       site.sd_azimuth_rad(), site.elevation_rad(), site.sd_elevation_rad());
+  }
+  if (s) {
+    std::uint64_t rejected = 0;
+    for (const auto& r : s->rejected()) rejected += r.count();
+    out += fmt::format(
+        "\nhealth {}  plots received {}  accepted {}  rejected {}  active targets {}  queue {}\n",
+        s->health(), s->received(), s->accepted(), rejected, s->active_targets(), s->queue_depth());
+  }
+  return out;
+}
+
+void print(const std::string& text) {
+  std::fputs(text.c_str(), stdout);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+void add_monitor_options(CLI::App& cli, MonitorOptions& o) {
+  cli.add_option("--config", o.config_file,
+                 "optional YAML with a dds: section (domain, qos_profiles)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--domain", o.domain, "DDS domain id, overrides the config")
+      ->check(CLI::Range(0, 232));
+  cli.add_flag("--once", o.once, "print the latest estimate and exit");
+  cli.add_flag("--json", o.json, "print as JSON (field names as in idl/radreg.idl)");
+  cli.add_option("--timeout", o.timeout_s,
+                 "with --once: seconds to wait for an estimate before failing")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
+  cli.add_flag("--status", o.status,
+               "with --once --json: print the latest RegistrarStatus instead of the estimate");
+  cli.add_option("--every", o.every_s, "live mode: redraw at most every this many seconds")
+      ->check(CLI::Range(0.0, 3600.0));
+  cli.add_option("--truth", o.truth_file,
+                 "a scenario file: also show the estimate against its true biases (live and "
+                 "--once, not with --json)")
+      ->check(CLI::ExistingFile);
+}
+
+dds::DdsSettings load_monitor_settings(const MonitorOptions& o) {
+  dds::DdsSettings settings = dds::parse_dds_settings(
+      o.config_file.empty() ? config::YamlField::from_string("{}", "<defaults>")
+                            : config::YamlField::load_file(o.config_file));
+  if (o.domain) settings.domain = *o.domain;
+  return settings;
+}
+
+MonitorProgram::MonitorProgram(MonitorOptions options, const dds::DdsSettings& settings,
+                               std::optional<sim::Scenario> truth)
+    : options_(std::move(options)),
+      settings_(settings),
+      truth_(std::move(truth)),
+      participant_(std::make_unique<dds::Participant>(settings, "radreg-monitor")),
+      bias_(std::make_unique<Latest<radreg::BiasEstimate>>()),
+      status_(std::make_unique<Latest<radreg::RegistrarStatus>>()) {
+  bias_reader_ =
+      participant_->reader(participant_->bias_topic(), dds::bias_reader_qos(1), bias_.get());
+  status_reader_ =
+      participant_->reader(participant_->status_topic(), dds::status_reader_qos(), status_.get());
+}
+
+MonitorProgram::~MonitorProgram() {
+  // Stop the listeners before what they fill goes away.
+  if (bias_reader_ != nullptr) bias_reader_->set_listener(nullptr);
+  if (status_reader_ != nullptr) status_reader_->set_listener(nullptr);
+  participant_.reset();
+}
+
+int MonitorProgram::run() {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(options_.timeout_s);
+  const bool tty = isatty(1) != 0;
+  std::uint64_t shown = 0;
+  auto last_draw = Clock::now() - std::chrono::hours(1);
+  while (!stop_requested()) {
+    std::uint64_t count = 0;
+    const auto latest = bias_->get(&count);
+    if (options_.once && options_.status) {
+      if (const auto s = status_->get()) {
+        print(to_json(*s).dump() + "\n");
+        return app::kOk;
+      }
+      if (Clock::now() >= deadline) {
+        spdlog::error("no RegistrarStatus on domain {} within {} s", settings_.domain,
+                      options_.timeout_s);
+        return app::kTimeout;
+      }
+    } else if (options_.once) {
+      if (latest) {
+        if (options_.json) {
+          print(to_json(*latest).dump() + "\n");
+        } else {
+          print(bias_table(*latest, status_->get()) +
+                (truth_ ? truth_table(*latest, *truth_) : std::string()));
+        }
+        return app::kOk;
+      }
+      if (Clock::now() >= deadline) {
+        spdlog::error("no BiasEstimate on domain {} within {} s", settings_.domain,
+                      options_.timeout_s);
+        return app::kTimeout;
+      }
+    } else if (latest && count != shown &&
+               Clock::now() - last_draw >= std::chrono::duration<double>(options_.every_s)) {
+      shown = count;
+      last_draw = Clock::now();
+      if (options_.json) {
+        print(to_json(*latest).dump() + "\n");
+      } else {
+        print((tty ? "\033[H\033[2J" : "") + bias_table(*latest, status_->get()) +
+              (truth_ ? truth_table(*latest, *truth_) : std::string()));
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return app::kOk;
+}
+
+}  // namespace radreg::monitor

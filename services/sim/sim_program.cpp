@@ -1,0 +1,176 @@
+#include "sim_program.hpp"
+
+#include <fmt/format.h>
+#include <fmt/os.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "radreg/core/estimator.hpp"
+#include "radreg/sim/csv_formats.hpp"
+#include "radreg/sim/statistics.hpp"
+#include "report.hpp"
+
+namespace radreg::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// A progress bar on stderr: redrawn in place on a terminal, one line per 10 % otherwise.
+class Progress {
+ public:
+  explicit Progress(int total) : total_(total), start_(Clock::now()), tty_(isatty(2) != 0) {}
+  void update(int done) {
+    std::lock_guard lock(mutex_);
+    const auto now = Clock::now();
+    const int decile = done * 10 / total_;
+    if (tty_) {
+      if (done != total_ && now - last_ < std::chrono::milliseconds(100)) return;
+    } else if (decile == last_decile_ && done != total_) {
+      return;
+    }
+    last_ = now;
+    last_decile_ = decile;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double eta = done > 0 ? elapsed * (total_ - done) / done : 0.0;
+    const int width = 30;
+    const int filled = done * width / total_;
+    std::fprintf(stderr, "%s[%s%s] %d/%d runs  %.1f s elapsed, %.1f s left%s", tty_ ? "\r" : "",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), done, total_,
+                 elapsed, eta, tty_ ? (done == total_ ? "\n" : "") : "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  int total_;
+  Clock::time_point start_;
+  Clock::time_point last_{};
+  int last_decile_ = -1;
+  bool tty_;
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+void add_sim_options(CLI::App& cli, SimOptions& o) {
+  o.threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  cli.add_option("--scenario,--config", o.scenario_file, "scenario YAML file (schema version 1)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cli.add_option("--runs", o.runs, "Monte Carlo runs (default: the scenario's runs)")
+      ->check(CLI::Range(1, 10000000));
+  cli.add_option("--seed", o.seed, "random seed (default: the scenario's seed)");
+  const std::vector<std::string> estimators(core::kEstimatorNames.begin(),
+                                            core::kEstimatorNames.end());
+  cli.add_option("--estimator", o.estimator,
+                 "paper or relinearized (default: the scenario's filter.estimator)")
+      ->check(CLI::IsMember(estimators));
+  cli.add_option("--threads", o.threads, "threads running Monte Carlo runs in parallel")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cli.add_option("--workers", o.workers,
+                 "worker threads of each run's Registrar (0 = inline; the result is the same "
+                 "for every value)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  cli.add_option("--out", o.out_dir, "output directory")->capture_default_str();
+  cli.add_flag("--dump", o.dump, "also write plots.csv and estimates.csv (every run and step)");
+  cli.add_flag("--no-figures", o.no_figures, "do not draw the PNG figures");
+}
+
+SimProgram::SimProgram(SimOptions options, Scenario scenario)
+    : options_(std::move(options)), scenario_(std::move(scenario)) {
+  monte_carlo_.runs = options_.runs.value_or(scenario_.runs);
+  monte_carlo_.seed = options_.seed.value_or(scenario_.seed);
+  monte_carlo_.estimator = scenario_.registrar.estimator;
+  if (!options_.estimator.empty())
+    monte_carlo_.estimator = *core::parse_estimator(options_.estimator);
+  monte_carlo_.threads = options_.threads;
+  monte_carlo_.workers = options_.workers;
+  monte_carlo_.dump = options_.dump;
+  monte_carlo_.cancel = &stop_flag();
+}
+
+int SimProgram::run() {
+  const RunInfo info{scenario_.name, std::string(core::to_string(monte_carlo_.estimator)),
+                     monte_carlo_.runs, monte_carlo_.seed};
+  const fs::path out(options_.out_dir);
+  fs::create_directories(out);
+  std::optional<fmt::ostream> plots_csv, estimates_csv;
+  MonteCarloOptions opt = monte_carlo_;
+  if (options_.dump) {
+    plots_csv.emplace(fmt::output_file((out / "plots.csv").string()));
+    estimates_csv.emplace(fmt::output_file((out / "estimates.csv").string()));
+    plots_csv->print("{}\n", kPlotsCsvHeader);
+    estimates_csv->print("{}\n", kEstimatesCsvHeader);
+    opt.dump_sink = [&](const std::string& plots, const std::string& estimates) {
+      plots_csv->print("{}", plots);
+      estimates_csv->print("{}", estimates);
+    };
+  }
+  spdlog::info(
+      "scenario {} ({}): {} sites, {} targets, {} steps; {} runs, seed {}, estimator {}, "
+      "{} threads",
+      scenario_.name, options_.scenario_file, scenario_.sites.size(), scenario_.targets.size(),
+      scenario_.steps, opt.runs, opt.seed, info.estimator, opt.threads);
+  Progress progress(opt.runs);
+  opt.progress = [&](int done, int /*total*/) { progress.update(done); };
+  const auto start = Clock::now();
+  MonteCarloResult result;
+  try {
+    result = run_monte_carlo(scenario_, opt);
+  } catch (const Cancelled& c) {
+    if (options_.dump) {
+      spdlog::warn(
+          "interrupted: plots.csv and estimates.csv in {} hold the first {} of {} runs; "
+          "no summary, rmse.csv or figures written",
+          out.string(), c.runs_done, opt.runs);
+    } else {
+      spdlog::warn("interrupted after {} of {} runs: no output written", c.runs_done, opt.runs);
+    }
+    return app::kInterrupted;
+  }
+  spdlog::info("{} runs in {:.2f} s", opt.runs,
+               std::chrono::duration<double>(Clock::now() - start).count());
+  write_summary_json(out / "summary.json", info, result);
+  write_rmse_csv(out / "rmse.csv", info, result);
+  if (!options_.no_figures) {
+    for (const auto& png : draw_figures(out, info, result)) spdlog::info("figure {}", png.string());
+  }
+  print_summary(result);
+  spdlog::info("wrote {}", out.string());
+  return app::kOk;
+}
+
+// The table a person reads first: the fused estimate at the last step against the bound.
+void SimProgram::print_summary(const MonteCarloResult& result) const {
+  const int k = result.steps;
+  fmt::print("fused estimate at k = {} ({}, {} runs)\n", k, core::to_string(monte_carlo_.estimator),
+             result.runs);
+  fmt::print("{:<6} {:<14} {:>14} {:>14} {:>10}\n", "site", "component", "RMSE", "CRLB",
+             "RMSE/CRLB");
+  for (std::size_t i = 0; i < result.sites.size(); ++i) {
+    for (int c = 0; c < core::kBiasPerSite; ++c) {
+      const int col = core::kBiasPerSite * static_cast<int>(i) + c;
+      const double rmse = result.fused().rmse(k, col);
+      const double bound = result.crlb(k - 1, col);
+      fmt::print("{:<6} {:<14} {:>14.6g} {:>14.6g} {:>10.3f}\n", result.sites[i], component_name(c),
+                 rmse, bound, rmse / bound);
+    }
+  }
+  const int dim = core::kBiasPerSite * static_cast<int>(result.sites.size());
+  const auto band = nees_band(dim, result.runs);
+  fmt::print("mean NEES at k = {}: {:.3f} (dim {}, 95 % band of the mean {:.3f} .. {:.3f})\n", k,
+             result.fused().mean_nees(k), dim, band.first, band.second);
+}
+
+}  // namespace radreg::sim

@@ -1,0 +1,44 @@
+#pragma once
+// radreg-sim: the offline twin of the registration service. Runs the Monte Carlo of a scenario
+// through the same Registrar as the live service and writes statistics and figures.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "radreg/app/program.hpp"
+#include "radreg/sim/monte_carlo.hpp"
+#include "radreg/sim/scenario.hpp"
+
+namespace radreg::sim {
+
+struct SimOptions {
+  std::string scenario_file;
+  std::optional<int> runs;
+  std::optional<std::uint64_t> seed;
+  std::string estimator;  // empty: the scenario's
+  int threads = 1;
+  int workers = 0;
+  std::string out_dir = "sim-out";
+  bool dump = false;
+  bool no_figures = false;
+};
+
+// Adds the options above to the command line.
+void add_sim_options(CLI::App& cli, SimOptions& options);
+
+class SimProgram : public app::Program {
+ public:
+  SimProgram(SimOptions options, Scenario scenario);
+  int run() override;
+
+ private:
+  void print_summary(const MonteCarloResult& result) const;
+
+  SimOptions options_;
+  Scenario scenario_;
+  MonteCarloOptions monte_carlo_;
+};
+
+}  // namespace radreg::sim

@@ -1,0 +1,107 @@
+#include "site_program.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <optional>
+#include <thread>
+
+#include "dds/convert.hpp"
+
+namespace radreg::site {
+namespace {
+using Clock = std::chrono::steady_clock;
+}  // namespace
+
+SiteProgram::SiteProgram(SiteConfig config, SiteInput input)
+    : config_(std::move(config)), input_(std::move(input)) {
+  participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-site " + config_.id);
+  sites_ = participant_->writer(participant_->sites_topic(), dds::sites_writer_qos());
+  plots_ = participant_->writer(participant_->plots_topic(),
+                                dds::plots_writer_qos(config_.history_depth));
+}
+
+template <typename TimePoint>
+bool SiteProgram::sleep_until(TimePoint when) const {
+  while (Clock::now() < when) {
+    if (stop_requested()) return false;
+    std::this_thread::sleep_for(
+        std::min<Clock::duration>(when - Clock::now(), std::chrono::milliseconds(50)));
+  }
+  return !stop_requested();
+}
+
+int SiteProgram::run() {
+  const core::SiteDescriptor& d = input_.descriptor;
+  radreg::SiteDescriptor wire_site = dds::to_wire(d);
+  if (!sites_->write(&wire_site)) throw dds::DdsError("cannot write the SiteDescriptor");
+  spdlog::info(
+      "site {} on domain {}: {:.5f} deg, {:.5f} deg, {:.1f} m; publishing up to {} plots at {}",
+      config_.id, config_.dds.domain, d.lat_deg, d.lon_deg, d.height_m, input_.source->size_hint(),
+      config_.speed > 0 ? fmt::format("{}x real time", config_.speed) : "max speed");
+
+  std::uint64_t written = 0, failed = 0;
+  std::optional<std::int64_t> first_stamp;
+  const Clock::time_point start = Clock::now();
+  Clock::time_point last_report = start;
+  while (auto group = input_.source->next()) {
+    const std::int64_t stamp = group->front().stamp_ns;
+    if (!first_stamp) first_stamp = stamp;
+    if (config_.speed > 0) {
+      const auto offset = std::chrono::nanoseconds(
+          static_cast<std::int64_t>(static_cast<double>(stamp - *first_stamp) / config_.speed));
+      if (!sleep_until(start + offset)) break;
+    } else if (stop_requested()) {
+      break;
+    }
+    for (const core::Plot& p : *group) {
+      radreg::Plot wire = dds::to_wire(p);
+      if (plots_->write(&wire)) {
+        ++written;
+      } else {
+        ++failed;
+      }
+    }
+    if (Clock::now() - last_report > std::chrono::seconds(5)) {
+      last_report = Clock::now();
+      spdlog::info("site {}: {} plots published", config_.id, written);
+    }
+  }
+  if (stop_requested()) {
+    spdlog::info("site {}: stopped after {} plots", config_.id, written);
+    return app::kOk;
+  }
+  spdlog::info(
+      "site {}: source ended, {} plots published ({} failed); waiting up to {} s for delivery",
+      config_.id, written, failed, config_.linger_s);
+  return deliver(written, failed);
+}
+
+// Deliver what was written: wait for a registrar, then for its acknowledgements.
+int SiteProgram::deliver(std::uint64_t written, std::uint64_t failed) {
+  if (!dds::wait_for_reader(plots_, config_.linger_s, &stop_flag()) ||
+      !dds::wait_for_reader(sites_, config_.linger_s, &stop_flag())) {
+    if (stop_requested()) return app::kOk;
+    spdlog::error("site {}: no registrar subscribed within {} s; {} plots undelivered", config_.id,
+                  config_.linger_s, written);
+    return app::kRuntimeError;
+  }
+  const auto deadline = Clock::now() + std::chrono::duration<double>(config_.linger_s);
+  // The descriptor too: a registrar that joined late has no use for plots of an unknown site.
+  for (auto* writer : {plots_, sites_}) {
+    while (writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 200'000'000)) !=
+           ReturnCode_t::RETCODE_OK) {
+      if (stop_requested()) return app::kOk;
+      if (Clock::now() > deadline) {
+        spdlog::error("site {}: {} not acknowledged within {} s", config_.id,
+                      writer == plots_ ? "plots" : "SiteDescriptor", config_.linger_s);
+        return app::kRuntimeError;
+      }
+    }
+  }
+  spdlog::info("site {}: all {} plots delivered", config_.id, written);
+  return failed == 0 ? app::kOk : app::kRuntimeError;
+}
+
+}  // namespace radreg::site

@@ -1,0 +1,34 @@
+#pragma once
+// radreg-site: runs beside a radar. Announces its SiteDescriptor on radreg/sites and publishes
+// its plots on radreg/plots, paced in (scaled) event time, then waits until a registrar has
+// acknowledged them.
+
+#include <memory>
+
+#include "dds/participant.hpp"
+#include "plot_source.hpp"
+#include "radreg/app/program.hpp"
+#include "site_config.hpp"
+
+namespace radreg::site {
+
+class SiteProgram : public app::Program {
+ public:
+  // Creates the participant and the writers; throws dds::DdsError.
+  SiteProgram(SiteConfig config, SiteInput input);
+  int run() override;
+
+ private:
+  // Sleeps until `when`, waking every 50 ms to notice stop(). False if stopped.
+  template <typename TimePoint>
+  bool sleep_until(TimePoint when) const;
+  int deliver(std::uint64_t written, std::uint64_t failed);
+
+  SiteConfig config_;
+  SiteInput input_;
+  std::unique_ptr<dds::Participant> participant_;
+  dds::fdds::DataWriter* sites_ = nullptr;
+  dds::fdds::DataWriter* plots_ = nullptr;
+};
+
+}  // namespace radreg::site
