@@ -4,18 +4,25 @@ include(GoogleTest)
 
 # One binary per label; every test carries its label so `ctest -L unit` etc. select a subset.
 add_executable(radreg-unit-tests
+  unit/csv_formats_test.cpp
   unit/config_test.cpp
+  unit/engine_config_test.cpp
   unit/filter_test.cpp
   unit/geodesy_test.cpp
   unit/observation_test.cpp
+  unit/publication_policy_test.cpp
   unit/registrar_test.cpp
   unit/scenario_test.cpp
   unit/site_gate_test.cpp
 )
 target_link_libraries(radreg-unit-tests PRIVATE radreg_sim GTest::gtest_main)
-target_compile_definitions(radreg-unit-tests PRIVATE
-  RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(radreg-unit-tests PRIVATE RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(radreg-unit-tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The layers stay layers: what each library's sources may include.
+add_test(NAME layers.includes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_layers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.includes PROPERTIES LABELS unit)
 
 add_executable(radreg-accuracy-tests accuracy/accuracy_test.cpp)
 target_link_libraries(radreg-accuracy-tests PRIVATE radreg_sim GTest::gtest_main fmt::fmt)
@@ -32,26 +39,49 @@ add_test(NAME sim.outputs
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/zhang2013.yaml ${CMAKE_CURRENT_BINARY_DIR}/sim-check)
 set_tests_properties(sim.outputs PROPERTIES LABELS integration TIMEOUT 300)
 
-# The distributed service on loopback; every test on its own DDS domain.
+if(NOT RADREG_WITH_DDS)
+  return()
+endif()
+
+# The services' config readers (they link the DDS adapter for its dds: section).
+add_executable(radreg-service-unit-tests unit/service_config_test.cpp)
+target_link_libraries(radreg-service-unit-tests PRIVATE radreg_registrar_program
+  radreg_site_program GTest::gtest_main)
+target_compile_definitions(radreg-service-unit-tests PRIVATE
+  RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(radreg-service-unit-tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The distributed service on loopback. Each test claims a DDS domain that no other test run on
+# this machine holds (tests/integration/lib.sh), so runs from two clones never talk.
 add_executable(radreg-test-publisher integration/bad_publisher.cpp)
 target_link_libraries(radreg-test-publisher PRIVATE radreg_dds radreg_sim CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json)
 set(RADREG_IT ${CMAKE_CURRENT_SOURCE_DIR}/integration)
 set(RADREG_BIN ${CMAKE_BINARY_DIR}/bin)
-function(radreg_integration name script domain)
+function(radreg_integration name script)
   add_test(NAME integration.${name}
     COMMAND ${RADREG_IT}/${script} ${RADREG_BIN} ${PROJECT_SOURCE_DIR}
-            ${CMAKE_CURRENT_BINARY_DIR}/it-${name} ${domain} ${ARGN})
+            ${CMAKE_CURRENT_BINARY_DIR}/it-${name} ${ARGN})
   set_tests_properties(integration.${name} PROPERTIES LABELS integration TIMEOUT 180)
 endfunction()
-radreg_integration(equivalence.relinearized equivalence.sh 61 relinearized)
-radreg_integration(equivalence.paper equivalence.sh 62 paper)
-radreg_integration(equivalence.qos_profiles equivalence.sh 66 relinearized
+radreg_integration(equivalence.relinearized equivalence.sh relinearized)
+radreg_integration(equivalence.paper equivalence.sh paper)
+radreg_integration(equivalence.qos_profiles equivalence.sh relinearized
   ${PROJECT_SOURCE_DIR}/deploy/qos/radreg-qos.xml)
-radreg_integration(start_orders start_orders.sh 63)
-radreg_integration(bad_input bad_input.sh 64)
-radreg_integration(signals_and_config signals_and_config.sh 65)
-radreg_integration(csv_replay csv_replay.sh 68)
-radreg_integration(three_sites three_sites.sh 69)
-radreg_integration(netns netns.sh 67)
+radreg_integration(start_orders start_orders.sh)
+radreg_integration(bad_input bad_input.sh)
+radreg_integration(csv_replay csv_replay.sh)
+radreg_integration(three_sites three_sites.sh)
+radreg_integration(netns netns.sh)
 set_tests_properties(integration.netns PROPERTIES SKIP_RETURN_CODE 77)
+foreach(program registrar site site-lingering monitor sim sim-dump)
+  foreach(signal INT TERM)
+    radreg_integration(signal.${program}.${signal} signals.sh ${program} ${signal})
+  endforeach()
+endforeach()
+foreach(case registrar-epoch registrar-tolerance registrar-workers registrar-qos site-speed
+             site-descriptor site-speed-flag monitor-key usage)
+  radreg_integration(config.${case} config_errors.sh ${case})
+endforeach()
+
+add_subdirectory(bench/e2e)

@@ -24,17 +24,19 @@ registrar:
 
 engine:
   estimator: relinearized    # relinearized (default) or paper (the method exactly as printed)
-  workers: 1                 # engine worker threads; 0 = on the engine thread. The estimate is
-                             # the same for every value.
+  workers: 0                 # engine worker threads; 0 = on the engine thread. The estimate is
+                             # the same for every value; for two-site co-observations on a few
+                             # cores, 0 is the fastest (README, "Measured").
   epoch_s: 1                 # event-time window; its co-observations are applied together
   epoch_offset_s: -0.5       # (example) epoch e covers [offset + e*epoch, offset + (e+1)*epoch):
                              # -0.5 centres the epochs on whole seconds, as radreg-sim does for
                              # a 1 s scenario. Default 0.
   pairing_tolerance_s: 0.1   # (example) plots of one target from different sites this close in
-                             # time are one co-observation. Default 0.05. Must be < epoch_s.
+                             # time are one co-observation (of 2 or more sites). Default 0.05.
+                             # Must be < epoch_s.
   allowed_lateness_s: 0      # how far behind the slowest active site a plot may be
   site_timeout_s: 30         # a site from which no plot arrived for this long (wall clock)
-                             # stops holding epochs open, until its next plot
+                             # stops holding epochs open, until its next plot; 0 = never
   max_time_jump_s: 3600      # a plot this far from the newest stamp is rejected (time_jump)
   prior:                     # beta ~ N(beta0, diag(sd^2)) for every site
     beta0: {range_m: 0, azimuth_rad: 0, elevation_rad: 0}

@@ -20,8 +20,8 @@ site:
   # seed: 7                  # default: the scenario's seed
   # csv: plots.csv           # with source: csv (rows of this site and run are replayed)
   # descriptor:              # with source: csv and no scenario: where the site is
-  #   {lat_deg: 68.92, lon_deg: -137.25, height_m: 50.93, sigma_range_m: 400,
-  #    sigma_azimuth_deg: 0.1, sigma_elevation_deg: 0.1}
+  #   {lat_deg: 58.45, lon_deg: 11.35, height_m: 120, sigma_range_m: 200,
+  #    sigma_azimuth_deg: 0.08, sigma_elevation_deg: 0.1}
   speed: 1                   # times real time, or max (--speed overrides)
   history_depth: 100000      # plots kept for a registrar that joins or reconnects late:
                              # depth >= plot rate x the longest registrar absence to bridge

@@ -1,7 +1,7 @@
 # A three-radar network of our own design, to exercise N-site registration: three 3D radars
 # 140-190 km apart over the Skagerrak, six aircraft at cruise and climb, each site with its own
 # bias. A target seen by three sites at one time gives two correlated differences against a
-# reference site (DESIGN §4); site C's 120 km range limit makes some targets two-site only.
+# reference site (docs/design.md §4); site C's 120 km range limit makes some targets two-site only.
 version: 1
 name: three-site
 description: three radars, six targets, linear and geodetic-waypoint trajectories

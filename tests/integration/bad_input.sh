@@ -2,11 +2,10 @@
 # Bad plots among good ones (NaN, inf, negative range, angles out of range, an unknown site,
 # duplicate and stale sequences, a jump in time): the estimate equals the clean run's and the
 # status counts match what was sent, reason by reason.
-BIN=$1 TOP=$2 WORK=$3 DOMAIN=$4
-source "$(dirname "$0")/lib.sh"
+BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
-sed 's/unknown_site_wait_s: 5 /unknown_site_wait_s: 1 /' "$TOP/deploy/config/registrar.yaml" >"$WORK/registrar.yaml"
-start registrar "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN"
+source "$(dirname "$0")/lib.sh"
+start registrar "$BIN/radreg-registrar" --config "$TOP/tests/fixtures/registrar-relinearized.yaml" --domain "$DOMAIN"
 "$BIN/radreg-test-publisher" --domain "$DOMAIN" --scenario "$TOP/deploy/scenarios/zhang2013.yaml" \
   --run 4 --every 37 --out "$WORK/sent.json" || fail "publisher failed"
 cat "$WORK/sent.json"

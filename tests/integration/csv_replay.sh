@@ -1,27 +1,46 @@
 #!/usr/bin/env bash
-# radreg-site replaying radreg-sim's plots.csv (source: csv, descriptor from the config):
-# the registrar's estimate equals radreg-sim's for that run.
-BIN=$1 TOP=$2 WORK=$3 DOMAIN=$4
-source "$(dirname "$0")/lib.sh"
+# radreg-site replaying radreg-sim's plots.csv (source: csv) with CRLF line endings: the
+# registrar's estimate equals radreg-sim's for that run.
+BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
+source "$(dirname "$0")/lib.sh"
 "$BIN/radreg-sim" --scenario "$TOP/deploy/scenarios/zhang2013.yaml" --runs 4 --dump --no-figures \
   --threads 1 --out "$WORK/sim" >/dev/null 2>&1 || fail "radreg-sim failed"
-write_site() {  # write_site ID LAT LON HEIGHT
+# The replay file as Python's csv module writes it (CRLF line endings), as a user re-exporting
+# plots with a script or a spreadsheet would hand it over.
+python3 - "$WORK/sim/plots.csv" "$WORK/plots-crlf.csv" <<'PY'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1], newline="")))
+with open(sys.argv[2], "w", newline="") as f:
+    csv.writer(f).writerows(rows)
+PY
+grep -q $'\r$' "$WORK/plots-crlf.csv" || fail "the replay file has no CRLF line endings"
+# Site A takes its descriptor from the scenario, site B from the config: its values are read
+# from the scenario file (the paper's site B), not repeated here.
+descriptor_b=$(python3 - "$TOP/deploy/scenarios/zhang2013.yaml" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+block = text.split("- id: B", 1)[1].split("\n  - id:", 1)[0]
+get = lambda k: re.search(rf"^\s*{k}:\s*([-0-9.e]+)", block, re.M).group(1)
+keys = ["lat_deg", "lon_deg", "height_m", "sigma_range_m", "sigma_azimuth_deg", "sigma_elevation_deg"]
+print("{" + ", ".join(f"{k}: {get(k)}" for k in keys) + "}")
+PY
+)
+write_site() {  # write_site ID DESCRIPTION_LINE
   cat >"$WORK/site-$1.yaml" <<YAML
 version: 1
 site:
   id: $1
   source: csv
-  csv: sim/plots.csv
+  csv: plots-crlf.csv
   run: 3
-  descriptor: {lat_deg: $2, lon_deg: $3, height_m: $4, sigma_range_m: 400,
-               sigma_azimuth_deg: 0.1, sigma_elevation_deg: 0.1}
+  $2
   speed: max
 YAML
 }
-write_site A 68.92 -137.25 50.93
-write_site B 70.17 -124.72 218.9064
-start registrar "$BIN/radreg-registrar" --config "$TOP/deploy/config/registrar.yaml" --domain "$DOMAIN"
+write_site A "scenario: $TOP/deploy/scenarios/zhang2013.yaml"
+write_site B "descriptor: $descriptor_b"
+start registrar "$BIN/radreg-registrar" --config "$TOP/tests/fixtures/registrar-relinearized.yaml" --domain "$DOMAIN"
 "$BIN/radreg-site" --config "$WORK/site-A.yaml" --domain "$DOMAIN" >"$WORK/a.log" 2>&1 &
 a=$!
 "$BIN/radreg-site" --config "$WORK/site-B.yaml" --domain "$DOMAIN" >"$WORK/b.log" 2>&1 || fail "site B: $(cat "$WORK/b.log")"
@@ -32,7 +51,7 @@ compare_with_sim "$TOP/deploy/scenarios/zhang2013.yaml" 3 relinearized
 # A replay file with a bad row is a config error naming the file, the line and the column.
 head -5 "$WORK/sim/plots.csv" >"$WORK/bad.csv"
 echo "3,A,1,5,notastamp,1,2,0.1" >>"$WORK/bad.csv"
-sed 's|csv: sim/plots.csv|csv: bad.csv|; s|run: 3|run: 3|' "$WORK/site-A.yaml" >"$WORK/site-bad.yaml"
+sed 's|csv: plots-crlf.csv|csv: bad.csv|' "$WORK/site-A.yaml" >"$WORK/site-bad.yaml"
 code=0
 "$BIN/radreg-site" --config "$WORK/site-bad.yaml" --domain "$DOMAIN" >"$WORK/bad.log" 2>&1 || code=$?
 [ $code -eq 3 ] || fail "bad CSV gave exit $code: $(cat "$WORK/bad.log")"

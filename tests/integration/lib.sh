@@ -1,4 +1,5 @@
-# Shared by the integration tests: process control and checks. Source it; set BIN and DOMAIN.
+# Shared by the integration tests: process control and checks. Source it with BIN, TOP and WORK
+# set; it claims a DDS domain of its own in DOMAIN (see claim_domain).
 # RUN_MONITOR may name a command prefix for the monitor (e.g. "ip netns exec NS").
 set -euo pipefail
 pids=()
@@ -8,6 +9,29 @@ cleanup() {
   for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
 }
 trap cleanup EXIT
+
+# Every test run on this machine (any clone, any build, ctest -j) takes a domain nobody else
+# holds: an flock on one file per domain, held by this shell (and inherited by what it starts)
+# until it exits. Two runs on one fixed domain would talk to each other.
+claim_domain() {
+  local dir=${TMPDIR:-/tmp}/radreg-test-domains d lock start
+  mkdir -p "$dir"
+  start=$(( 100 + RANDOM % 133 ))
+  for i in $(seq 0 132); do
+    d=$(( 100 + (start - 100 + i) % 133 ))
+    lock="$dir/$d.lock"
+    exec {domain_fd}>>"$lock"
+    if flock -n "$domain_fd"; then
+      DOMAIN=$d
+      return 0
+    fi
+    exec {domain_fd}>&-
+  done
+  echo "FAIL: no free DDS domain in 100..232 (all locked under $dir)" >&2
+  exit 1
+}
+claim_domain
+echo "DDS domain $DOMAIN" >&2
 start() {  # start NAME CMD...: runs in the background, output to $WORK/NAME.log
   local name=$1; shift
   "$@" >"$WORK/$name.log" 2>&1 &

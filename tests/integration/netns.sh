@@ -2,9 +2,9 @@
 # The docker-compose topology without Docker: the registrar and the monitor in one network
 # namespace, the two sites in another, joined by a veth pair (198.51.100.0/24), UDP only, as
 # between containers. The estimate equals radreg-sim's and every plot arrives.
-BIN=$1 TOP=$2 WORK=$3 DOMAIN=$4
-source "$(dirname "$0")/lib.sh"
+BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
+source "$(dirname "$0")/lib.sh"
 if [ "$(id -u)" -ne 0 ] || ! command -v ip >/dev/null; then
   echo "SKIP: network namespaces need root and iproute2"
   exit 77

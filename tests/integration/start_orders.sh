@@ -2,15 +2,15 @@
 # Sites first: they publish everything before a registrar exists; the registrar, started
 # later, still gets every plot from the sites' transient-local history. Then a monitor that
 # joins late gets the last estimate from the bias topic's history, every time in 20 tries.
-BIN=$1 TOP=$2 WORK=$3 DOMAIN=$4
-source "$(dirname "$0")/lib.sh"
+BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
+source "$(dirname "$0")/lib.sh"
 start a "$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed max --run 1
 start b "$BIN/radreg-site" --config "$TOP/deploy/config/site-b.yaml" --domain "$DOMAIN" --speed max --run 1
 sleep 3
 grep -q "source ended, 400 plots published" "$WORK/a.log" || fail "site A did not publish first: $(cat "$WORK/a.log")"
 grep -q "source ended, 400 plots published" "$WORK/b.log" || fail "site B did not publish first"
-start registrar "$BIN/radreg-registrar" --config "$TOP/deploy/config/registrar.yaml" --domain "$DOMAIN"
+start registrar "$BIN/radreg-registrar" --config "$TOP/tests/fixtures/registrar-relinearized.yaml" --domain "$DOMAIN"
 wait "$pid_a" || fail "site A: $(cat "$WORK/a.log")"
 wait "$pid_b" || fail "site B: $(cat "$WORK/b.log")"
 wait_status 20 "s['received'] == 800 and s['accepted'] == 800 and s['pairs'] == 400" ||

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The 3-site example configs: registrar + sites A, B, C on the three-site scenario; every plot
 # accepted and the estimate equals radreg-sim's (co-observations of 2 and 3 sites).
-BIN=$1 TOP=$2 WORK=$3 DOMAIN=$4
-source "$(dirname "$0")/lib.sh"
+BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
+source "$(dirname "$0")/lib.sh"
 cfg=$TOP/deploy/config
 start registrar "$BIN/radreg-registrar" --config "$cfg/three-site-registrar.yaml" --domain "$DOMAIN"
 site_pids=()

@@ -6,21 +6,25 @@
 #include <random>
 #include <vector>
 
+#include "radreg/sim/monte_carlo.hpp"
+#include "radreg/sim/statistics.hpp"
+#include "test_support.hpp"
+
 namespace radreg::core {
 namespace {
 
-// Two sites of the paper and random noisy pair observations of a few targets.
+// The two sites of the paper (deploy/scenarios/zhang2013.yaml), its prior, and random noisy
+// pair observations of a few targets with the paper's bias.
 class PaperSites : public ::testing::Test {
  protected:
   void SetUp() override {
-    SiteDescriptor a{"A", 68.92, -137.25, 50.93, 400, 0.1 * kDegToRad, 0.1 * kDegToRad};
-    SiteDescriptor b{"B", 70.17, -124.72, 218.9, 400, 0.1 * kDegToRad, 0.1 * kDegToRad};
-    sites_.push_back(std::make_unique<SiteModel>(a, 0));
-    sites_.push_back(std::make_unique<SiteModel>(b, 1));
-    prior_.mean = Eigen::VectorXd::Zero(6);
-    prior_.variance.resize(6);
-    prior_.variance << 2000. * 2000, 0.02 * 0.02, 0.03 * 0.03, 2000. * 2000, 0.02 * 0.02,
-        0.03 * 0.03;
+    const sim::Scenario& paper = test::paper_scenario();
+    for (int i = 0; i < 2; ++i)
+      sites_.push_back(
+          std::make_unique<SiteModel>(paper.sites[static_cast<std::size_t>(i)].descriptor, i));
+    prior_ = make_prior(paper.registrar.prior_mean, paper.registrar.prior_sd, 2);
+    const SiteBias& b = paper.sites[0].true_bias;
+    bias_ = Eigen::Vector3d(b.range_m, b.azimuth_rad, b.elevation_rad);
   }
 
   PairObservation observe(int target, int k) {
@@ -30,7 +34,7 @@ class PaperSites : public ::testing::Test {
     SiteMeasurement m[2];
     for (int i = 0; i < 2; ++i) {
       Eigen::Vector3d p = enu_to_polar(sites_[i]->frame.ecef_to_enu(ecef));
-      p += Eigen::Vector3d(1842, 0.0087, 0.0175);
+      p += bias_;
       for (int c = 0; c < 3; ++c) p[c] += std::sqrt(sites_[i]->noise_variance[c]) * normal_(rng_);
       m[i] = {sites_[i].get(), p, Eigen::Vector3d::Zero()};
     }
@@ -41,6 +45,7 @@ class PaperSites : public ::testing::Test {
 
   std::vector<std::unique_ptr<SiteModel>> sites_;
   Prior prior_;
+  Eigen::Vector3d bias_;
   std::mt19937_64 rng_{42};
   std::normal_distribution<double> normal_;
 };
@@ -97,20 +102,24 @@ TEST_F(PaperSites, FusionWithThePriorOnceEqualsOneCentralFilter) {
   EXPECT_LT((p.bias - c.bias).norm() / c.bias.norm(), 1e-6);
 }
 
-TEST_F(PaperSites, PaperFusionIsOverconfidentByCountingThePriorMTimes) {
-  const int targets = 4;
-  std::vector<TargetFilter> paper(targets, TargetFilter(EstimatorKind::paper, prior_));
-  for (int t = 0; t < targets; ++t) paper[t].apply(observe(t, 1));
-  Information printed(6);
-  for (const auto& f : paper) f.add_fusion_terms(printed);
-  Information once = prior_.information();
-  for (const auto& f : paper) {
-    // Each target's P_i^-1 minus its prior is its measurement information.
-    Information own(6);
-    f.add_fusion_terms(own);
-    once.matrix += own.matrix - prior_.information().matrix;
-  }
-  EXPECT_GT((printed.matrix - once.matrix).trace(), 0.0);
+// The paper's fusion (eq. 10-11 as printed) sums every target's P_i^-1, each holding the
+// prior, and linearises at the biased measurements: its covariance claims more than it knows.
+// Over a Monte Carlo its NEES lies far above the dimension of beta (measured 25.5 vs 6 with
+// 4000 runs), while the relinearized estimator's is inside the band of the mean.
+TEST(PaperFusion, ItsCovarianceIsOverconfidentWhereRelinearizedIsHonest) {
+  const sim::Scenario& paper = test::paper_scenario();
+  sim::MonteCarloOptions opt;
+  opt.runs = 200;
+  opt.seed = paper.seed;
+  opt.threads = 2;
+  opt.estimator = EstimatorKind::paper;
+  const double paper_nees = sim::run_monte_carlo(paper, opt).fused().mean_nees(paper.steps);
+  opt.estimator = EstimatorKind::relinearized;
+  const double relinearized_nees = sim::run_monte_carlo(paper, opt).fused().mean_nees(paper.steps);
+  const auto [lo, hi] = sim::nees_band(6, opt.runs);
+  EXPECT_GT(paper_nees, 2.0 * hi) << "paper NEES " << paper_nees;
+  EXPECT_GE(relinearized_nees, lo);
+  EXPECT_LE(relinearized_nees, hi);
 }
 
 TEST_F(PaperSites, ResizeKeepsEstimatesAndAddsThePriorForTheNewSite) {

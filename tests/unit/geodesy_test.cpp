@@ -14,9 +14,10 @@ namespace {
 struct Place {
   double lat_deg, lon_deg, height_m;
 };
-const Place kPlaces[] = {{68.92, -137.25, 50.93}, {70.17, -124.72, 218.9}, {0.0, 0.0, 0.0},
-                         {-33.9, 151.2, 40.0},    {89.9, 10.0, 1000.0},    {-60.0, -179.9, -20.0},
-                         {45.0, 90.0, 8000.0}};
+// Arctic (as the paper's sites), equator, southern hemisphere, near a pole, the antimeridian,
+// high up.
+const Place kPlaces[] = {{69.5, -131.0, 120.0}, {0.0, 0.0, 0.0},        {-33.9, 151.2, 40.0},
+                         {89.9, 10.0, 1000.0},  {-60.0, -179.9, -20.0}, {45.0, 90.0, 8000.0}};
 
 TEST(Geodesy, EnuToEcefMatchesGeographicLibLocalCartesianWithinOneMillimetre) {
   const Eigen::Vector3d offsets[] = {

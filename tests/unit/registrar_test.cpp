@@ -212,6 +212,33 @@ TEST_F(RegistrarBasics, ASilentSiteStopsHoldingTheWatermark) {
   EXPECT_EQ(out[0].co_observations_in_epoch, 1u);
 }
 
+// Before: the stamp was subtracted from the newest one as int64 before the time-jump check
+// (signed overflow on a hostile stamp), and not_finite, which claims the stamp, ignored it: a
+// first plot stamped INT64_MIN was accepted and every later plot became a time jump.
+TEST_F(RegistrarBasics, AStampBeyondTheEnginesRangeIsNotFiniteAndOverflowsNothing) {
+  Registrar reg(cfg_, nullptr);
+  for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
+  Plot p = plot("A", 1, 1.0, 1);
+  p.stamp_ns = std::numeric_limits<std::int64_t>::min();
+  EXPECT_EQ(reg.submit(p), RejectReason::not_finite);
+  p.stamp_ns = std::numeric_limits<std::int64_t>::max();
+  EXPECT_EQ(reg.submit(p), RejectReason::not_finite);
+  p.stamp_ns = kMaxStampNs + 1;
+  EXPECT_EQ(reg.submit(p), RejectReason::not_finite);
+  EXPECT_EQ(reg.submit(plot("A", 1, 1.0, 1)), std::nullopt);
+  // At the ends of the range: far from the newest stamp, and the difference still fits.
+  Plot far = plot("A", 1, 1.0, 2);
+  far.stamp_ns = kMaxStampNs;
+  EXPECT_EQ(reg.submit(far), RejectReason::time_jump);
+  far.stamp_ns = -kMaxStampNs;
+  EXPECT_EQ(reg.submit(far), RejectReason::time_jump);
+  EXPECT_EQ(reg.submit(plot("B", 1, 1.0, 1)), std::nullopt);
+  reg.flush();
+  EXPECT_EQ(reg.counters().rejected[static_cast<std::size_t>(RejectReason::not_finite)], 3u);
+  EXPECT_EQ(reg.counters().rejected[static_cast<std::size_t>(RejectReason::time_jump)], 2u);
+  EXPECT_EQ(reg.counters().co_observations, 1u);
+}
+
 TEST_F(RegistrarBasics, RejectsInvalidSiteDescriptors) {
   Registrar reg(cfg_, nullptr);
   SiteDescriptor d = sc_.sites[0].descriptor;

@@ -15,8 +15,10 @@ namespace {
 using namespace radreg::sim;  // NOLINT(google-build-using-namespace)
 
 TEST(Scenario, PaperTracksAreInSiteAsEnuFrame) {
-  const Scenario sc = load_scenario(test::scenario_path("zhang2013.yaml"));
-  const SiteFrame a(Geodetic{68.92 * kDegToRad, -137.25 * kDegToRad, 50.93});
+  const Scenario& sc = test::paper_scenario();
+  const SiteDescriptor& site_a = sc.sites[0].descriptor;
+  const SiteFrame a(
+      Geodetic{site_a.lat_deg * kDegToRad, site_a.lon_deg * kDegToRad, site_a.height_m});
   // Track 1 at k = 10: (10000, 200*10 - 15000, 10*10 + 3500).
   const Eigen::Vector3d enu = a.ecef_to_enu(*sc.target_position(sc.targets[0], 10));
   EXPECT_LT((enu - Eigen::Vector3d(10000, -13000, 3600)).norm(), 1e-6);
@@ -35,7 +37,9 @@ TEST(Scenario, PlotsAreTruthPlusBiasPlusNoiseAndReproducible) {
     EXPECT_EQ(p1[i].sequence, i + 1);
   }
   // The mean error over many steps is the bias.
-  const SiteFrame b(Geodetic{70.17 * kDegToRad, -124.72 * kDegToRad, 218.9064});
+  const SiteDescriptor& site_b = sc.sites[1].descriptor;
+  const SiteFrame b(
+      Geodetic{site_b.lat_deg * kDegToRad, site_b.lon_deg * kDegToRad, site_b.height_m});
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   const int steps = 100;
   PlotGenerator g(sc, 1, 0, 1);
@@ -46,9 +50,10 @@ TEST(Scenario, PlotsAreTruthPlusBiasPlusNoiseAndReproducible) {
     sum += Eigen::Vector3d(plots[0].range_m, plots[0].azimuth_rad, plots[0].elevation_rad) - truth;
   }
   const Eigen::Vector3d mean = sum / steps;
-  EXPECT_NEAR(mean[0], 1842.0, 4 * 400.0 / std::sqrt(steps));
-  EXPECT_NEAR(mean[1], 0.0087, 4 * 0.1 * kDegToRad / std::sqrt(steps));
-  EXPECT_NEAR(mean[2], 0.0175, 4 * 0.1 * kDegToRad / std::sqrt(steps));
+  const SiteBias& bias = sc.sites[1].true_bias;
+  EXPECT_NEAR(mean[0], bias.range_m, 4 * site_b.sigma_range_m / std::sqrt(steps));
+  EXPECT_NEAR(mean[1], bias.azimuth_rad, 4 * site_b.sigma_azimuth_rad / std::sqrt(steps));
+  EXPECT_NEAR(mean[2], bias.elevation_rad, 4 * site_b.sigma_elevation_rad / std::sqrt(steps));
 }
 
 TEST(Scenario, NoiseIsStandardNormal) {

@@ -21,13 +21,14 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <thread>
 #include <vector>
 
 #include "dds/convert.hpp"
 #include "dds/participant.hpp"
-#include "radreg/sim/scenario.hpp"
+#include "radreg/sim/scenario_file.hpp"
 
 extern char** environ;
 
@@ -56,6 +57,8 @@ double percentile(std::vector<double> v, double p) {
 
 struct Options {
   int domain = 90;
+  std::optional<int> service_domain;  // default: domain + 1
+  std::string scenario = RADREG_SOURCE_DIR "/deploy/scenarios/zhang2013.yaml";
   int plots = 20000;
   double rate = 10000;
   double latency_s = 3.0;
@@ -131,16 +134,17 @@ struct Geometry {
   std::vector<std::array<Eigen::Vector3d, 2>> polar;  // per target, per site
 };
 
-Geometry paper_geometry(int targets) {
+// The first two sites of the scenario (the paper's A and B) and random targets around A.
+Geometry paper_geometry(const std::string& scenario_file, int targets) {
+  const radreg::sim::Scenario sc = radreg::sim::load_scenario(scenario_file);
   Geometry g;
-  g.sites.push_back(
-      {"A", 68.92, -137.25, 50.93, 400, 0.1 * core::kDegToRad, 0.1 * core::kDegToRad});
-  g.sites.push_back(
-      {"B", 70.17, -124.72, 218.9, 400, 0.1 * core::kDegToRad, 0.1 * core::kDegToRad});
-  const core::SiteFrame a(
-      core::Geodetic{68.92 * core::kDegToRad, -137.25 * core::kDegToRad, 50.93});
-  const core::SiteFrame b(
-      core::Geodetic{70.17 * core::kDegToRad, -124.72 * core::kDegToRad, 218.9});
+  g.sites = {sc.sites.at(0).descriptor, sc.sites.at(1).descriptor};
+  const auto frame = [](const core::SiteDescriptor& d) {
+    return core::SiteFrame(
+        core::Geodetic{d.lat_deg * core::kDegToRad, d.lon_deg * core::kDegToRad, d.height_m});
+  };
+  const core::SiteFrame a = frame(g.sites[0]);
+  const core::SiteFrame b = frame(g.sites[1]);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> e(-60000, 60000), u(2000, 11000);
   for (int t = 0; t < targets; ++t) {
@@ -206,7 +210,7 @@ int run_e2e(const Options& o) {
   }
 
   // (b) the service.
-  const int domain = o.domain + 1;
+  const int domain = o.service_domain.value_or(o.domain + 1);
   const fs::path config = work / "registrar.yaml";
   std::ofstream(config) << fmt::format(R"(version: 1
 dds: {{domain: {}, shm_segment_mb: {}, shm_port_queue: {}}}
@@ -236,7 +240,7 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
         participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
     auto* bias = participant.reader(participant.bias_topic(), rdds::bias_reader_qos(10000));
     auto* status = participant.reader(participant.status_topic(), rdds::status_reader_qos());
-    const Geometry g = paper_geometry(100);
+    const Geometry g = paper_geometry(o.scenario, 100);
     for (const auto& s : g.sites) {
       radreg::SiteDescriptor d = rdds::to_wire(s);
       sites->write(&d);
@@ -356,7 +360,10 @@ int main(int argc, char** argv) {
   Options o;
   auto* e2e =
       cli.add_subcommand("e2e", "raw Fast DDS vs site -> registrar, throughput and latency");
-  e2e->add_option("--domain", o.domain, "DDS domain of the raw test (the service uses domain + 1)")
+  e2e->add_option("--domain", o.domain, "DDS domain of the raw test")->capture_default_str();
+  e2e->add_option("--service-domain", o.service_domain,
+                  "DDS domain of the service test (default: --domain + 1)");
+  e2e->add_option("--scenario", o.scenario, "scenario whose first two sites the sites play")
       ->capture_default_str();
   e2e->add_option("--plots", o.plots, "plots in each throughput test")->capture_default_str();
   e2e->add_option("--rate", o.rate, "plots/s in the latency tests")->capture_default_str();

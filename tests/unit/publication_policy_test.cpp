@@ -1,0 +1,75 @@
+#include "radreg/core/publication_policy.hpp"
+
+#include <gtest/gtest.h>
+
+namespace radreg::core {
+namespace {
+
+// One site: bias (range, az, el) with the given sds.
+EpochEstimate estimate(double range_m, double sd_range_m, double sd_angle_rad = 0.001) {
+  EpochEstimate e;
+  e.sites = {"A"};
+  e.fused.bias = Eigen::Vector3d(range_m, 0.001, 0.002);
+  e.fused.covariance = Eigen::Vector3d(sd_range_m * sd_range_m, sd_angle_rad * sd_angle_rad,
+                                       sd_angle_rad * sd_angle_rad)
+                           .asDiagonal();
+  return e;
+}
+
+TEST(PublicationPolicy, TheFirstEstimateIsPublished) {
+  const PublicationPolicy policy(PublicationSettings{});
+  EXPECT_TRUE(policy.should_publish(estimate(100, 10)));
+  EXPECT_TRUE(policy.due(0));
+}
+
+TEST(PublicationPolicy, AMoveOfMoreThanTheFractionOfTheSdIsPublishedAtOnce) {
+  PublicationSettings s;
+  s.change_fraction = 0.25;
+  PublicationPolicy policy(s);
+  policy.published(estimate(100, 10), 0);
+  EXPECT_FALSE(policy.should_publish(estimate(102, 10)));  // 0.2 sd
+  EXPECT_TRUE(policy.should_publish(estimate(103, 10)));   // 0.3 sd
+  EXPECT_TRUE(policy.should_publish(estimate(97, 10)));    // either direction
+  // should_publish() records nothing: the reference stays the last publication.
+  EXPECT_FALSE(policy.should_publish(estimate(102, 10)));
+  policy.published(estimate(103, 10), 5);
+  EXPECT_FALSE(policy.should_publish(estimate(104, 10)));
+}
+
+TEST(PublicationPolicy, ZeroFractionPublishesEveryChangeAndANewSiteAlways) {
+  PublicationSettings s;
+  s.change_fraction = 0.0;
+  PublicationPolicy policy(s);
+  policy.published(estimate(100, 10), 0);
+  EXPECT_TRUE(policy.should_publish(estimate(100.001, 10)));
+  EpochEstimate two = estimate(100, 10);
+  two.sites.push_back("B");
+  two.fused.bias = Eigen::VectorXd::Zero(6);
+  two.fused.covariance = Eigen::MatrixXd::Identity(6, 6);
+  EXPECT_TRUE(policy.should_publish(two));  // the bias vector grew
+}
+
+TEST(PublicationPolicy, ThePeriodIsMeasuredFromTheLastPublication) {
+  PublicationSettings s;
+  s.period_ns = 1'000;
+  PublicationPolicy policy(s);
+  policy.published(estimate(100, 10), 5'000);
+  EXPECT_FALSE(policy.due(5'999));
+  EXPECT_TRUE(policy.due(6'000));
+}
+
+TEST(PublicationPolicy, ConvergedWhenEverySdIsAtOrBelowItsLimit) {
+  PublicationSettings s;
+  s.converged_sd = {100.0, 0.002, 0.002};
+  const PublicationPolicy policy(s);
+  EXPECT_TRUE(policy.converged(estimate(5, 100, 0.002)));
+  EXPECT_FALSE(policy.converged(estimate(5, 100.1, 0.002)));
+  EXPECT_FALSE(policy.converged(estimate(5, 50, 0.0021)));
+  EpochEstimate none;
+  none.fused.bias.resize(0);
+  none.fused.covariance.resize(0, 0);
+  EXPECT_FALSE(policy.converged(none));  // no site: nothing converged
+}
+
+}  // namespace
+}  // namespace radreg::core

@@ -1,0 +1,127 @@
+// The registrar's and the site's configuration files: the shipped examples load with the values
+// they document, and mistakes are named by file, line, key path and value.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "radreg/config/yaml_field.hpp"
+#include "registrar_config.hpp"
+#include "site_config.hpp"
+
+namespace radreg {
+namespace {
+
+std::string source(const std::string& relative) {
+  return std::string(RADREG_SOURCE_DIR) + "/" + relative;
+}
+
+class ConfigFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("radreg-service-config-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  template <typename Load>
+  std::string error_of(Load load, const std::string& path) const {
+    try {
+      load(path);
+    } catch (const config::ConfigError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no error for " << path;
+    return "";
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ConfigFiles, ShippedRegistrarConfigHoldsWhatItDocuments) {
+  const auto c = registrar::load_registrar_config(source("deploy/config/registrar.yaml"));
+  // Its header says the values shown are the defaults unless marked "(example)".
+  const registrar::RegistrarServiceConfig defaults;
+  const core::RegistrarConfig engine_defaults;
+  EXPECT_EQ(c.engine.workers, engine_defaults.workers);
+  EXPECT_EQ(c.engine.estimator, engine_defaults.estimator);
+  EXPECT_EQ(c.engine.epoch_ns, engine_defaults.epoch_ns);
+  EXPECT_EQ(c.engine.allowed_lateness_ns, engine_defaults.allowed_lateness_ns);
+  EXPECT_EQ(c.engine.site_timeout_ns, engine_defaults.site_timeout_ns);
+  EXPECT_EQ(c.engine.max_time_jump_ns, engine_defaults.max_time_jump_ns);
+  EXPECT_EQ(c.startup_wait_s, defaults.startup_wait_s);
+  EXPECT_EQ(c.idle_flush_s, defaults.idle_flush_s);
+  EXPECT_EQ(c.publication.change_fraction, defaults.publication.change_fraction);
+  EXPECT_EQ(c.publication.period_ns, defaults.publication.period_ns);
+  EXPECT_DOUBLE_EQ(c.engine.prior_sd.range_m, engine_defaults.prior_sd.range_m);
+  // The examples.
+  EXPECT_EQ(c.expected_sites, (std::vector<core::SiteId>{"A", "B"}));
+  EXPECT_EQ(c.engine.pairing_tolerance_ns, 100'000'000);
+  EXPECT_EQ(c.engine.epoch_offset_ns, -500'000'000);
+  const auto three = registrar::load_registrar_config(source("deploy/config/three-site-registrar.yaml"));
+  EXPECT_EQ(three.expected_sites, (std::vector<core::SiteId>{"A", "B", "C"}));
+}
+
+TEST_F(ConfigFiles, RegistrarMistakesAreNamedAtTheirKey) {
+  const auto load = [](const std::string& p) { registrar::load_registrar_config(p); };
+  EXPECT_NE(error_of(load, write("r1.yaml", "version: 1\nengine:\n  epoch_s: 0.5\n  "
+                                            "pairing_tolerance_s: 0.6\n"))
+                .find("r1.yaml:4: engine.pairing_tolerance_s: value \"0.6\""),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("r2.yaml", "version: 1\nregistrar:\n  startup_wait_s: -1\n"))
+                .find("r2.yaml:3: registrar.startup_wait_s: value \"-1\" is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("r3.yaml", "version: 1\npublish:\n  converged_sd: {range_m: 1, "
+                                            "azimuth_rad: 0, elevation_rad: 1}\n"))
+                .find("r3.yaml:3: publish.converged_sd.azimuth_rad: value \"0\" must be a "
+                      "positive number"),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("r4.yaml", "version: 1\nengin: {}\n"))
+                .find("r4.yaml:2: engin: unknown key 'engin'"),
+            std::string::npos);
+  EXPECT_NE(error_of(load, (dir_ / "none.yaml").string()).find("none.yaml: cannot open file"),
+            std::string::npos);
+}
+
+TEST_F(ConfigFiles, ShippedSiteConfigsLoad) {
+  for (const char* name : {"site-a.yaml", "site-b.yaml", "three-site-a.yaml", "three-site-b.yaml",
+                           "three-site-c.yaml"}) {
+    const auto c = site::load_site_config(source(std::string("deploy/config/") + name));
+    EXPECT_EQ(c.source, site::SiteConfig::Source::scenario) << name;
+    EXPECT_TRUE(std::filesystem::is_regular_file(c.scenario)) << name << ": " << c.scenario;
+    EXPECT_EQ(c.speed, 1.0) << name;
+  }
+}
+
+TEST_F(ConfigFiles, SiteMistakesAreNamedAtTheirKey) {
+  const auto load = [](const std::string& p) { site::load_site_config(p); };
+  EXPECT_NE(error_of(load, write("s1.yaml", "version: 1\nsite:\n  id: A\n  source: csv\n"))
+                .find("s1.yaml:3: site: source: csv needs the key 'csv'"),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("s2.yaml", "version: 1\nsite:\n  id: A\n  source: csv\n  csv: "
+                                            "p.csv\n  descriptor: {lat_deg: 95, lon_deg: 0, "
+                                            "height_m: 0, sigma_range_m: 1,\n    "
+                                            "sigma_azimuth_deg: 1, sigma_elevation_deg: 1}\n"))
+                .find("s2.yaml:6: site.descriptor.lat_deg: value \"95\" must be in [-90, 90]"),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("s3.yaml", "version: 1\nsite:\n  id: A\n  source: radar\n"))
+                .find("s3.yaml:4: site.source: value \"radar\" is not allowed"),
+            std::string::npos);
+}
+
+TEST(SiteSpeed, MaxOrAPositiveNumber) {
+  EXPECT_EQ(site::parse_speed("max"), 0.0);
+  EXPECT_EQ(site::parse_speed("3.5"), 3.5);
+  EXPECT_THROW(site::parse_speed("0"), std::invalid_argument);
+  EXPECT_THROW(site::parse_speed("fast"), std::invalid_argument);
+  EXPECT_THROW(site::parse_speed(""), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace radreg
