@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # THE test command: installs what is missing, builds, runs every ctest label, then the unit
-# tests again under ASan+UBSan. Non-zero on any failure.
+# tests again under ASan+UBSan, then the engine alone (RADREG_WITH_DDS=OFF). Non-zero on any
+# failure.
 #   tests/run.sh            everything
 #   LABELS=unit tests/run.sh   only the labels given (a ctest -L regex), still with the asan pass
 set -euo pipefail
@@ -28,9 +29,16 @@ fi
 
 step "configure + build: asan (ASan + UBSan)"
 cmake --preset asan >/dev/null
-cmake --build --preset asan -j "$jobs" --target radreg-unit-tests
+cmake --build --preset asan -j "$jobs" --target radreg-unit-tests radreg-service-unit-tests
 
 step "tests: asan, label unit"
 ctest --preset asan
+
+step "configure + build: nodds (the engine, radreg-sim and their tests without Fast DDS)"
+cmake --preset nodds >/dev/null
+cmake --build --preset nodds -j "$jobs" --target radreg-unit-tests radreg-sim
+
+step "tests: nodds, label unit"
+ctest --preset nodds
 
 step "all tests passed"

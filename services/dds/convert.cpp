@@ -1,6 +1,8 @@
 #include "dds/convert.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <utility>
 
 namespace radreg::dds {
 namespace {

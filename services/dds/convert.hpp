@@ -1,6 +1,10 @@
 #pragma once
 // Wire types (generated from idl/radreg.idl) <-> engine types.
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include "radreg.h"
 #include "radreg/core/registrar.hpp"
 #include "radreg/core/types.hpp"

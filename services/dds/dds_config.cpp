@@ -1,7 +1,9 @@
 #include "dds/dds_config.hpp"
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 namespace radreg::dds {
 

@@ -9,8 +9,11 @@
 
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <filesystem>
+#include <memory>
 #include <thread>
+#include <vector>
 
 #include "radregPubSubTypes.h"
 

@@ -1,5 +1,7 @@
 #include "dds/qos.hpp"
 
+#include <algorithm>
+
 namespace radreg::dds {
 namespace {
 

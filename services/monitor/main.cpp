@@ -1,5 +1,10 @@
 // radreg-monitor: shows the fused radar biases like a C2 display (see monitor_program.hpp).
 
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
 #include "monitor_program.hpp"
 #include "radreg/app/program.hpp"
 #include "radreg/sim/scenario_file.hpp"

@@ -5,9 +5,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
+#include <exception>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <mutex>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "bias_json.hpp"
 #include "dds/dds_config.hpp"

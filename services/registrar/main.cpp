@@ -1,5 +1,6 @@
 // radreg-registrar: the central service (see registrar_service.hpp).
 
+#include <memory>
 #include <optional>
 #include <string>
 

@@ -1,5 +1,9 @@
 #include "registrar_config.hpp"
 
+#include <cmath>
+#include <cstdint>
+#include <optional>
+
 #include <fmt/format.h>
 
 #include "dds/dds_config.hpp"

@@ -1,5 +1,9 @@
 // radreg-sim: Monte Carlo of a scenario through the radreg engine (see sim_program.hpp).
 
+#include <memory>
+#include <string>
+#include <utility>
+
 #include "radreg/app/program.hpp"
 #include "radreg/sim/scenario_file.hpp"
 #include "sim_program.hpp"

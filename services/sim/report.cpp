@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <utility>
 
 #include "radreg/sim/csv_formats.hpp"
 #include "radreg/sim/statistics.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 // What radreg-sim writes: summary.json, rmse.csv and the figures.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>

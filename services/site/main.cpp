@@ -1,8 +1,10 @@
 // radreg-site: announces a radar site and publishes its plots on DDS (see site_program.hpp).
 
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "radreg/app/program.hpp"
 #include "site_program.hpp"

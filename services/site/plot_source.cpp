@@ -1,5 +1,9 @@
 #include "plot_source.hpp"
 
+#include <cstdint>
+#include <string>
+#include <utility>
+
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/csv_formats.hpp"
 #include "radreg/sim/plot_generator.hpp"

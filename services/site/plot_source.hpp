@@ -2,6 +2,7 @@
 // Where a site's plots come from: one Monte Carlo run of a scenario, or a CSV replay of
 // radreg-sim's plots.csv. Either way, plots come in groups of one stamp, in time order.
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <vector>

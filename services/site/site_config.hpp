@@ -1,6 +1,7 @@
 #pragma once
 // radreg-site's configuration file (see deploy/config/site-a.yaml for every key).
 
+#include <cstdint>
 #include <optional>
 #include <string>
 

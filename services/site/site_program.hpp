@@ -3,6 +3,7 @@
 // its plots on radreg/plots, paced in (scaled) event time, then waits until a registrar has
 // acknowledged them.
 
+#include <cstdint>
 #include <memory>
 
 #include "dds/participant.hpp"

@@ -1,6 +1,10 @@
 #include "radreg/config/engine_reader.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <utility>
 
 #include "radreg/core/estimator.hpp"
 #include "radreg/core/types.hpp"

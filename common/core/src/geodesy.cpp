@@ -2,6 +2,7 @@
 
 #include <GeographicLib/Geocentric.hpp>
 #include <cmath>
+#include <utility>
 
 #include "radreg/core/types.hpp"
 

@@ -3,6 +3,7 @@
 // co-observations, and their filters. A shard is touched by one thread at a time only.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <unordered_map>

@@ -1,6 +1,7 @@
 #include "radreg/core/site_gate.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace radreg::core {
 

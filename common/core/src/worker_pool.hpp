@@ -5,6 +5,7 @@
 #include <concurrentqueue/blockingconcurrentqueue.h>
 
 #include <atomic>
+#include <cstddef>
 #include <latch>
 #include <memory>
 #include <thread>

@@ -1,7 +1,10 @@
 #include "radreg/sim/crlb.hpp"
 
 #include <Eigen/Cholesky>
+#include <cstddef>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "radreg/core/information.hpp"

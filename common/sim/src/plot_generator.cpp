@@ -1,6 +1,8 @@
 #include "radreg/sim/plot_generator.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <optional>
 
 #include "radreg/core/hash.hpp"
 

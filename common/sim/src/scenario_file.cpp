@@ -1,6 +1,10 @@
 #include "radreg/sim/scenario_file.hpp"
 
+#include <cstdint>
+#include <optional>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include "radreg/config/engine_reader.hpp"
 

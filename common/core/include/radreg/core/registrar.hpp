@@ -12,10 +12,12 @@
 // live in that many shards, each owned by one worker thread; fusion sums per-target terms in
 // target-id order, so results are identical for every worker count.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "radreg/core/information.hpp"

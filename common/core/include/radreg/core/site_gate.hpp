@@ -10,6 +10,7 @@
 //    as unknown_site, counted).
 // Times are wall-clock ns supplied by the caller, so the gate is testable without a clock.
 
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <set>
