@@ -23,4 +23,5 @@ add_library(radreg_dds STATIC
   qos.cpp
 )
 target_include_directories(radreg_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(radreg_dds PUBLIC radreg_core radreg_config radreg_types PRIVATE spdlog::spdlog)
+target_link_libraries(radreg_dds PUBLIC radreg_core radreg_config radreg_types CLI11::CLI11
+  PRIVATE spdlog::spdlog)

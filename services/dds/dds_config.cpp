@@ -7,10 +7,9 @@
 
 namespace radreg::dds {
 
-std::string resolve_path(const config::YamlField& field) {
-  const std::filesystem::path p(field.text());
-  if (p.is_absolute()) return p.string();
-  return (std::filesystem::path(field.file()).parent_path() / p).lexically_normal().string();
+void add_domain_option(CLI::App& cli, std::optional<int>& domain) {
+  cli.add_option("--domain", domain, "DDS domain id, overrides dds.domain")
+      ->check(CLI::Range(0, kMaxDomain));
 }
 
 DdsSettings parse_dds_settings(const config::YamlField& root) {
@@ -30,7 +29,7 @@ DdsSettings parse_dds_settings(const config::YamlField& root) {
   if (!dds) return s;
   dds->only_keys({"domain", "qos_profiles", "transport", "shm_segment_mb", "shm_port_queue"});
   if (auto t = dds->optional("transport")) s.udp_only = t->one_of({"shm+udp", "udp"}) == "udp";
-  if (auto d = dds->optional("domain")) s.domain = static_cast<int>(d->integer_in(0, 232));
+  if (auto d = dds->optional("domain")) s.domain = static_cast<int>(d->integer_in(0, kMaxDomain));
   if (auto f = dds->optional("shm_segment_mb")) {
     s.shm_segment_bytes = static_cast<std::uint32_t>(f->integer_in(0, 1024)) * 1024U * 1024U;
   }
@@ -38,7 +37,7 @@ DdsSettings parse_dds_settings(const config::YamlField& root) {
     s.shm_port_queue = static_cast<std::uint32_t>(f->integer_in(16, 1'000'000));
   }
   if (auto q = dds->optional("qos_profiles")) {
-    s.qos_profiles = resolve_path(*q);
+    s.qos_profiles = q->path_relative_to_file();
     if (!std::filesystem::is_regular_file(s.qos_profiles)) {
       q->fail("file \"" + s.qos_profiles + "\" does not exist");
     }

@@ -1,6 +1,8 @@
 #pragma once
 // The `dds:` section every service config shares, and path resolution relative to the file.
 
+#include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "dds/participant.hpp"
@@ -13,7 +15,10 @@ namespace radreg::dds {
 // RADREG_DDS_TRANSPORT in the environment apply unless the file sets the key.
 DdsSettings parse_dds_settings(const config::YamlField& root);
 
-// A path from a config file, relative to that file's directory unless absolute.
-std::string resolve_path(const config::YamlField& field);
+// Domain ids Fast DDS can map to UDP ports (7400 + 250 * domain + ...).
+inline constexpr int kMaxDomain = 232;
+
+// --domain N, overriding the config's dds.domain.
+void add_domain_option(CLI::App& cli, std::optional<int>& domain);
 
 }  // namespace radreg::dds

@@ -108,8 +108,7 @@ void add_monitor_options(CLI::App& cli, MonitorOptions& o) {
   cli.add_option("--config", o.config_file,
                  "optional YAML with a dds: section (domain, qos_profiles)")
       ->check(CLI::ExistingFile);
-  cli.add_option("--domain", o.domain, "DDS domain id, overrides the config")
-      ->check(CLI::Range(0, 232));
+  dds::add_domain_option(cli, o.domain);
   cli.add_flag("--once", o.once, "print the latest estimate and exit");
   cli.add_flag("--json", o.json, "print as JSON (field names as in idl/radreg.idl)");
   cli.add_option("--timeout", o.timeout_s,

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "dds/dds_config.hpp"
 #include "radreg/app/program.hpp"
 #include "registrar_config.hpp"
 #include "registrar_service.hpp"
@@ -21,8 +22,7 @@ int main(int argc, char** argv) {
                  "registrar configuration YAML (see deploy/config/registrar.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
-  cli.add_option("--domain", domain, "DDS domain id, overrides dds.domain")
-      ->check(CLI::Range(0, 232));
+  radreg::dds::add_domain_option(cli, domain);
   cli.add_option("--workers", workers, "engine worker threads, overrides engine.workers")
       ->check(CLI::Range(0, 256));
   app::CommonOptions common;

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "dds/dds_config.hpp"
 #include "radreg/app/program.hpp"
 #include "site_program.hpp"
 
@@ -22,8 +23,7 @@ int main(int argc, char** argv) {
   cli.add_option("--config", config_file, "site configuration YAML (see deploy/config/site-a.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
-  cli.add_option("--domain", domain, "DDS domain id, overrides dds.domain")
-      ->check(CLI::Range(0, 232));
+  radreg::dds::add_domain_option(cli, domain);
   cli.add_option("--speed", speed, "times real time, or \"max\"; overrides site.speed");
   cli.add_option("--run", run, "Monte Carlo run to publish; overrides site.run")
       ->check(CLI::Range(0, 10000000));

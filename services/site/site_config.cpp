@@ -31,11 +31,11 @@ SiteConfig load_site_config(const std::string& path) {
   c.id = s["id"].text();
   const std::string source = s["source"].one_of({"scenario", "csv"});
   c.source = source == "csv" ? SiteConfig::Source::csv : SiteConfig::Source::scenario;
-  if (auto f = s.optional("scenario")) c.scenario = dds::resolve_path(*f);
+  if (auto f = s.optional("scenario")) c.scenario = f->path_relative_to_file();
   if (auto f = s.optional("run")) c.run = static_cast<int>(f->integer_in(0, 10000000));
   if (auto f = s.optional("seed"))
     c.seed = static_cast<std::uint64_t>(f->integer_in(0, 0x7FFFFFFFFFFFFFFFLL));
-  if (auto f = s.optional("csv")) c.csv = dds::resolve_path(*f);
+  if (auto f = s.optional("csv")) c.csv = f->path_relative_to_file();
   if (auto f = s.optional("speed")) {
     try {
       c.speed = parse_speed(f->text());

@@ -36,8 +36,9 @@ class PlotsCsv : public ::testing::Test {
       read_plots_csv(path, "A", 0);
       ADD_FAILURE() << "no error for " << path;
     } catch (const config::ConfigError& e) {
-      for (const auto& part : parts) EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
-          << e.what() << "\n  lacks: " << part;
+      for (const auto& part : parts)
+        EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
+            << e.what() << "\n  lacks: " << part;
     }
   }
 
@@ -98,7 +99,8 @@ TEST_F(PlotsCsv, AHeaderThatDiffersInvisiblyIsShownWithItsInvisibleCharacters) {
 
 TEST_F(PlotsCsv, BadRowsNameFileLineColumnAndValue) {
   const std::string h = std::string(kPlotsCsvHeader) + "\n";
-  expect_error(write("a.csv", h + "0,A,1,1,1000,5000,0.5\n"), {"a.csv:2: expected 8 columns, got 7"});
+  expect_error(write("a.csv", h + "0,A,1,1,1000,5000,0.5\n"),
+               {"a.csv:2: expected 8 columns, got 7"});
   expect_error(write("b.csv", h + "0,A,1,1,10x0,5000,0.5,0.1\n"),
                {"b.csv:2: column stamp_ns: value \"10x0\" is not an integer"});
   expect_error(write("c.csv", h + "0,A,1,1,1000,far,0.5,0.1\r\n"),

@@ -28,9 +28,9 @@ TEST(EngineRules, DefaultsPassAndEveryRuleNamesItsField) {
   c.prior_sd.azimuth_rad = 0;
   c.prior_mean.range_m = std::nan("");
   const auto problems = core::check(c);
-  for (const char* field : {"workers", "epoch_ns", "pairing_tolerance_ns", "allowed_lateness_ns",
-                            "site_timeout_ns", "max_time_jump_ns", "prior_sd.azimuth_rad",
-                            "prior_mean.range_m"}) {
+  for (const char* field :
+       {"workers", "epoch_ns", "pairing_tolerance_ns", "allowed_lateness_ns", "site_timeout_ns",
+        "max_time_jump_ns", "prior_sd.azimuth_rad", "prior_mean.range_m"}) {
     EXPECT_TRUE(names(problems, field)) << field;
   }
   EXPECT_THROW(core::validate(c), std::invalid_argument);
@@ -65,10 +65,14 @@ TEST(EngineRules, SiteDescriptorRules) {
   }
 }
 
-const std::vector<EngineKey> kAll = {EngineKey::estimator,          EngineKey::workers,
-                                     EngineKey::epoch_s,            EngineKey::epoch_offset_s,
-                                     EngineKey::pairing_tolerance_s, EngineKey::allowed_lateness_s,
-                                     EngineKey::site_timeout_s,     EngineKey::max_time_jump_s,
+const std::vector<EngineKey> kAll = {EngineKey::estimator,
+                                     EngineKey::workers,
+                                     EngineKey::epoch_s,
+                                     EngineKey::epoch_offset_s,
+                                     EngineKey::pairing_tolerance_s,
+                                     EngineKey::allowed_lateness_s,
+                                     EngineKey::site_timeout_s,
+                                     EngineKey::max_time_jump_s,
                                      EngineKey::prior};
 
 // Reads `text` as an engine section and checks it as a config reader does.
@@ -129,8 +133,9 @@ TEST(EngineSection, ABrokenRuleIsReportedAtItsKeyWithLineAndValue) {
                     "positive number"),
             std::string::npos)
       << sd;
-  EXPECT_NE(error_of("engine:\n  estimator: ekf\n").find("\"ekf\" is not allowed; allowed: paper, "
-                                                          "relinearized"),
+  EXPECT_NE(error_of("engine:\n  estimator: ekf\n")
+                .find("\"ekf\" is not allowed; allowed: paper, "
+                      "relinearized"),
             std::string::npos);
   EXPECT_NE(error_of("engine:\n  epoch_s: 1e12\n").find("beyond +-4e9 s"), std::string::npos);
 }
@@ -166,8 +171,9 @@ TEST(SiteDescriptorReader, ReadsDegreesAndReportsAtTheKey) {
     read_site_descriptor(bad, "X");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "d.yaml:2: lon_deg: value \"181\" must be in [-180, 180] "
-                                     "degrees");
+    EXPECT_EQ(std::string(e.what()),
+              "d.yaml:2: lon_deg: value \"181\" must be in [-180, 180] "
+              "degrees");
   }
 }
 

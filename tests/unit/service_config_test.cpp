@@ -64,21 +64,24 @@ TEST_F(ConfigFiles, ShippedRegistrarConfigHoldsWhatItDocuments) {
   EXPECT_EQ(c.expected_sites, (std::vector<core::SiteId>{"A", "B"}));
   EXPECT_EQ(c.engine.pairing_tolerance_ns, 100'000'000);
   EXPECT_EQ(c.engine.epoch_offset_ns, -500'000'000);
-  const auto three = registrar::load_registrar_config(source("deploy/config/three-site-registrar.yaml"));
+  const auto three =
+      registrar::load_registrar_config(source("deploy/config/three-site-registrar.yaml"));
   EXPECT_EQ(three.expected_sites, (std::vector<core::SiteId>{"A", "B", "C"}));
 }
 
 TEST_F(ConfigFiles, RegistrarMistakesAreNamedAtTheirKey) {
   const auto load = [](const std::string& p) { registrar::load_registrar_config(p); };
-  EXPECT_NE(error_of(load, write("r1.yaml", "version: 1\nengine:\n  epoch_s: 0.5\n  "
-                                            "pairing_tolerance_s: 0.6\n"))
+  EXPECT_NE(error_of(load, write("r1.yaml",
+                                 "version: 1\nengine:\n  epoch_s: 0.5\n  "
+                                 "pairing_tolerance_s: 0.6\n"))
                 .find("r1.yaml:4: engine.pairing_tolerance_s: value \"0.6\""),
             std::string::npos);
   EXPECT_NE(error_of(load, write("r2.yaml", "version: 1\nregistrar:\n  startup_wait_s: -1\n"))
                 .find("r2.yaml:3: registrar.startup_wait_s: value \"-1\" is out of range"),
             std::string::npos);
-  EXPECT_NE(error_of(load, write("r3.yaml", "version: 1\npublish:\n  converged_sd: {range_m: 1, "
-                                            "azimuth_rad: 0, elevation_rad: 1}\n"))
+  EXPECT_NE(error_of(load, write("r3.yaml",
+                                 "version: 1\npublish:\n  converged_sd: {range_m: 1, "
+                                 "azimuth_rad: 0, elevation_rad: 1}\n"))
                 .find("r3.yaml:3: publish.converged_sd.azimuth_rad: value \"0\" must be a "
                       "positive number"),
             std::string::npos);
@@ -104,10 +107,11 @@ TEST_F(ConfigFiles, SiteMistakesAreNamedAtTheirKey) {
   EXPECT_NE(error_of(load, write("s1.yaml", "version: 1\nsite:\n  id: A\n  source: csv\n"))
                 .find("s1.yaml:3: site: source: csv needs the key 'csv'"),
             std::string::npos);
-  EXPECT_NE(error_of(load, write("s2.yaml", "version: 1\nsite:\n  id: A\n  source: csv\n  csv: "
-                                            "p.csv\n  descriptor: {lat_deg: 95, lon_deg: 0, "
-                                            "height_m: 0, sigma_range_m: 1,\n    "
-                                            "sigma_azimuth_deg: 1, sigma_elevation_deg: 1}\n"))
+  EXPECT_NE(error_of(load, write("s2.yaml",
+                                 "version: 1\nsite:\n  id: A\n  source: csv\n  csv: "
+                                 "p.csv\n  descriptor: {lat_deg: 95, lon_deg: 0, "
+                                 "height_m: 0, sigma_range_m: 1,\n    "
+                                 "sigma_azimuth_deg: 1, sigma_elevation_deg: 1}\n"))
                 .find("s2.yaml:6: site.descriptor.lat_deg: value \"95\" must be in [-90, 90]"),
             std::string::npos);
   EXPECT_NE(error_of(load, write("s3.yaml", "version: 1\nsite:\n  id: A\n  source: radar\n"))

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -138,6 +139,12 @@ std::string YamlField::text() const {
   if (!node_.IsScalar() || node_.Scalar().empty())
     fail("expected a non-empty string, got " + raw());
   return node_.Scalar();
+}
+
+std::string YamlField::path_relative_to_file() const {
+  const std::filesystem::path p(text());
+  if (p.is_absolute()) return p.string();
+  return (std::filesystem::path(file_).parent_path() / p).lexically_normal().string();
 }
 
 std::string YamlField::one_of(const std::vector<std::string>& allowed) const {

@@ -39,6 +39,8 @@ class YamlField {
   // rules of the thing configured (core::check) to say.
   std::int64_t seconds_as_ns() const;
   std::string text() const;
+  // text() as a path: relative to the directory of the file it was read from, unless absolute.
+  std::string path_relative_to_file() const;
   std::string one_of(const std::vector<std::string>& allowed) const;
   bool boolean() const;
 
