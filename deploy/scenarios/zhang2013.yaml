@@ -8,7 +8,8 @@
 # period 1 s). Track 3 is kept as printed although its height, -10 k - 3500 m, lies below A's
 # horizon plane. Site B is about 490 km from A, so every target lies below B's horizon plane
 # too (B measures negative elevations); the paper's model ignores the earth's shadow, and so do
-# we: both sites "see" every target at every step.
+# we: both sites "see" every target at every step (min_elevation_deg: -90; the default is the
+# horizon plane).
 version: 1
 name: zhang2013
 description: two 3D radars, four targets, 100 Monte Carlo runs of 100 s
@@ -22,6 +23,7 @@ sites:
     sigma_azimuth_deg: 0.1
     sigma_elevation_deg: 0.1
     bias: {range_m: 1842, azimuth_rad: 0.0087, elevation_rad: 0.0175}
+    min_elevation_deg: -90   # as the paper: no earth shadow
   - id: B
     lat_deg: 70.17
     lon_deg: -124.72
@@ -30,6 +32,7 @@ sites:
     sigma_azimuth_deg: 0.1
     sigma_elevation_deg: 0.1
     bias: {range_m: 1842, azimuth_rad: 0.0087, elevation_rad: 0.0175}
+    min_elevation_deg: -90   # as the paper: no earth shadow
 
 targets:
   - id: 1

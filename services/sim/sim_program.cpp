@@ -124,6 +124,13 @@ int SimProgram::run() {
       "{} threads",
       scenario_.name, options_.scenario_file, scenario_.sites.size(), scenario_.targets.size(),
       scenario_.steps, opt.runs, opt.seed, info.estimator, opt.threads);
+  if (!scenario_.synchronous()) {
+    spdlog::warn(
+        "scenario {} has asynchronous scans, jitter, missed detections, drift or "
+        "outliers: the CRLB reported is the bound of synchronous plots at every step "
+        "and is not yet the bound of this scenario",
+        scenario_.name);
+  }
   Progress progress(opt.runs);
   opt.progress = [&](int done, int /*total*/) { progress.update(done); };
   const auto start = Clock::now();

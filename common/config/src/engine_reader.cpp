@@ -41,8 +41,8 @@ struct BiasReading {
   std::map<std::string, YamlField> where;  // "range_m" -> its key
 };
 
-BiasReading read_bias_values(const YamlField& f) {
-  f.only_keys({"range_m", "azimuth_rad", "elevation_rad"});
+BiasReading read_bias_values(const YamlField& f, bool only_these = true) {
+  if (only_these) f.only_keys({"range_m", "azimuth_rad", "elevation_rad"});
   BiasReading r;
   const YamlField range = f["range_m"], azimuth = f["azimuth_rad"], elevation = f["elevation_rad"];
   r.bias = {range.number(), azimuth.number(), elevation.number()};
@@ -100,6 +100,14 @@ core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId
 
 core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role) {
   const BiasReading r = read_bias_values(f);
+  FieldMap map;
+  for (const auto& [name, where] : r.where) map.bind(name, where);
+  map.raise_first(core::check(r.bias, role, ""), f);
+  return r.bias;
+}
+
+core::SiteBias read_site_bias_fields(const YamlField& f, core::BiasRole role) {
+  const BiasReading r = read_bias_values(f, false);
   FieldMap map;
   for (const auto& [name, where] : r.where) map.bind(name, where);
   map.raise_first(core::check(r.bias, role, ""), f);

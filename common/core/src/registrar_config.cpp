@@ -56,6 +56,10 @@ std::vector<ConfigProblem> check(const SiteBias& b, BiasRole role, const std::st
     if (role == BiasRole::sd) {
       if (!(std::isfinite(p.value) && p.value > 0.0))
         out.push_back({{prefix + p.name}, "must be a positive number (an sd)"});
+    } else if (role == BiasRole::rate) {
+      if (!(std::isfinite(p.value) && p.value >= 0.0 && p.value <= p.limit))
+        out.push_back({{prefix + p.name},
+                       "must be in [0, " + trimmed(p.limit) + "] " + p.unit + " per sqrt(s)"});
     } else if (!(std::isfinite(p.value) && std::abs(p.value) <= p.limit)) {
       out.push_back({{prefix + p.name},
                      "must be in [-" + trimmed(p.limit) + ", " + trimmed(p.limit) + "] " + p.unit});

@@ -40,7 +40,7 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
       group.clear();
       for (std::size_t i = 0; i < sites.size(); ++i) {
         const Eigen::Vector3d truth = core::enu_to_polar(sites[i]->frame.ecef_to_enu(*position));
-        if (sc.sites[i].max_range_m && truth[0] > *sc.sites[i].max_range_m) continue;
+        if (!sc.visible(static_cast<int>(i), truth)) continue;
         group.push_back({sites[i].get(), truth, Eigen::Vector3d::Zero()});
       }
       if (group.size() < 2) continue;

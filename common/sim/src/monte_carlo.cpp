@@ -82,7 +82,14 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
   }
   registrar.flush();
 
-  const Eigen::VectorXd truth = sc.true_bias_vector();
+  // The truth at step k: every site's bias at t = k * period (it moves with drift and steps).
+  Eigen::VectorXd truth = sc.true_bias_vector();
+  const auto truth_at = [&](int k) {
+    for (std::size_t i = 0; i < generators.size(); ++i) {
+      const SiteBias b = generators[i].true_bias_at(k * sc.period_s);
+      truth.segment<3>(3 * static_cast<int>(i)) << b.range_m, b.azimuth_rad, b.elevation_rad;
+    }
+  };
   const std::vector<SiteId> sites = registrar.site_ids();
   std::map<TargetId, std::size_t> index;  // target -> position in block.stats
   for (std::size_t i = 1; i < block.stats.size(); ++i) index[*block.stats[i].target] = i;
@@ -96,6 +103,7 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
         current[index.at(t.target_id)] = t.estimate;
       ++next;
     }
+    if (!sc.synchronous()) truth_at(k);
     for (std::size_t i = 0; i < current.size(); ++i) {
       if (!current[i]) continue;
       record(block.stats[i], k, *current[i], truth);

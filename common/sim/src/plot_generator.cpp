@@ -1,5 +1,6 @@
 #include "radreg/sim/plot_generator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <optional>
@@ -27,6 +28,8 @@ double NoiseSource::normal() {
   }
 }
 
+double NoiseSource::uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+
 std::uint64_t run_seed(std::uint64_t seed, int run, int site_index) {
   using core::splitmix64;
   return splitmix64(splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(run)) ^
@@ -38,34 +41,100 @@ core::SiteFrame frame_of(const SiteDescriptor& d) {
   return core::SiteFrame(
       core::Geodetic{d.lat_deg * core::kDegToRad, d.lon_deg * core::kDegToRad, d.height_m});
 }
+
+// Distinct streams of one (seed, run, site).
+constexpr std::uint64_t kEventsStream = 0x6576656e74735f31ULL;
+constexpr std::uint64_t kWalkStream = 0x77616c6b5f5f5f31ULL;
+
+std::int64_t to_ns(double s) { return std::llround(s * 1e9); }
 }  // namespace
 
 PlotGenerator::PlotGenerator(const Scenario& scenario, std::uint64_t seed, int run, int site_index)
     : scenario_(scenario),
       site_index_(site_index),
       frame_(frame_of(scenario.sites[static_cast<std::size_t>(site_index)].descriptor)),
-      noise_(run_seed(seed, run, site_index)) {}
+      noise_(run_seed(seed, run, site_index)),
+      events_(run_seed(seed, run, site_index) ^ kEventsStream) {
+  const ScenarioSite& site = scenario_.sites[static_cast<std::size_t>(site_index_)];
+  if (site.drifts()) {
+    NoiseSource walk(run_seed(seed, run, site_index) ^ kWalkStream);
+    const Eigen::Vector3d sd =
+        Eigen::Vector3d(site.bias_drift_sd.range_m, site.bias_drift_sd.azimuth_rad,
+                        site.bias_drift_sd.elevation_rad) *
+        std::sqrt(scenario_.period_s);
+    walk_.assign(static_cast<std::size_t>(scenario_.steps) + 1, Eigen::Vector3d::Zero());
+    for (std::size_t j = 1; j < walk_.size(); ++j) {
+      walk_[j] = walk_[j - 1] +
+                 Eigen::Vector3d(walk.normal(), walk.normal(), walk.normal()).cwiseProduct(sd);
+    }
+  }
+}
+
+SiteBias PlotGenerator::true_bias_at(double t_s) const {
+  const ScenarioSite& site = scenario_.sites[static_cast<std::size_t>(site_index_)];
+  SiteBias b = site.true_bias;
+  for (const BiasStep& step : site.bias_steps) {
+    if (step.t_s > t_s) break;
+    b.range_m += step.change.range_m;
+    b.azimuth_rad += step.change.azimuth_rad;
+    b.elevation_rad += step.change.elevation_rad;
+  }
+  if (!walk_.empty()) {
+    // The walk is constant between sampling instants: its value at the last one at or before t.
+    const auto j = static_cast<std::size_t>(std::clamp(std::floor(t_s / scenario_.period_s), 0.0,
+                                                       static_cast<double>(walk_.size() - 1)));
+    b.range_m += walk_[j][0];
+    b.azimuth_rad += walk_[j][1];
+    b.elevation_rad += walk_[j][2];
+  }
+  return b;
+}
 
 std::vector<core::Plot> PlotGenerator::step(int k) {
   const ScenarioSite& site = scenario_.sites[static_cast<std::size_t>(site_index_)];
   const SiteDescriptor& d = site.descriptor;
+  const Outliers& outliers = scenario_.outliers;
+  const double scan_period = site.scan_period(scenario_.period_s);
+  const std::int64_t step_end_ns = to_ns(k * scenario_.period_s);
   std::vector<core::Plot> plots;
-  for (const ScenarioTarget& target : scenario_.targets) {
-    const auto position = scenario_.target_position(target, k);
-    if (!position) continue;
-    const Eigen::Vector3d truth = core::enu_to_polar(frame_.ecef_to_enu(*position));
-    if (site.max_range_m && truth[0] > *site.max_range_m) continue;
-    core::Plot p;
-    p.site_id = d.site_id;
-    p.target_id = target.id;
-    p.stamp_ns = scenario_.stamp_of_step(k);
-    p.sequence = ++sequence_;
-    p.range_m = truth[0] + site.true_bias.range_m + d.sigma_range_m * noise_.normal();
-    p.azimuth_rad = core::wrap_two_pi(truth[1] + site.true_bias.azimuth_rad +
-                                      d.sigma_azimuth_rad * noise_.normal());
-    p.elevation_rad =
-        truth[2] + site.true_bias.elevation_rad + d.sigma_elevation_rad * noise_.normal();
-    plots.push_back(p);
+  for (;; ++next_scan_) {
+    const double nominal_s = site.time_offset_s + next_scan_ * scan_period;
+    if (to_ns(nominal_s) > step_end_ns) break;
+    if (nominal_s <= 0.0) continue;  // a negative offset: scans before the start
+    for (const ScenarioTarget& target : scenario_.targets) {
+      const double t_s =
+          site.time_jitter_s > 0.0 ? nominal_s + site.time_jitter_s * events_.normal() : nominal_s;
+      const auto position = scenario_.target_position_at(target, t_s);
+      if (!position) continue;
+      const Eigen::Vector3d truth = core::enu_to_polar(frame_.ecef_to_enu(*position));
+      if (!scenario_.visible(site_index_, truth)) continue;
+      if (site.detection_probability < 1.0 && events_.uniform() >= site.detection_probability) {
+        continue;
+      }
+      const SiteBias bias = true_bias_at(t_s);
+      core::Plot p;
+      p.site_id = d.site_id;
+      p.target_id = target.id;
+      p.stamp_ns = scenario_.start_stamp_ns + to_ns(t_s);
+      p.sequence = ++sequence_;
+      p.range_m = truth[0] + bias.range_m + d.sigma_range_m * noise_.normal();
+      p.azimuth_rad =
+          core::wrap_two_pi(truth[1] + bias.azimuth_rad + d.sigma_azimuth_rad * noise_.normal());
+      p.elevation_rad = truth[2] + bias.elevation_rad + d.sigma_elevation_rad * noise_.normal();
+      if (outliers.fraction > 0.0 && events_.uniform() < outliers.fraction) {
+        if (scenario_.targets.size() > 1 && events_.uniform() < outliers.swap_fraction) {
+          // Another target's id: a mis-association (a Mode S code read wrong).
+          const auto other = static_cast<std::size_t>(
+              events_.uniform() * static_cast<double>(scenario_.targets.size() - 1));
+          std::size_t index = other;
+          if (&scenario_.targets[index] == &target) index = scenario_.targets.size() - 1;
+          p.target_id = scenario_.targets[index].id;
+        } else {
+          p.range_m += events_.uniform() < 0.5 ? -outliers.range_error_m : outliers.range_error_m;
+        }
+      }
+      plots.push_back(p);
+    }
   }
   return plots;
 }

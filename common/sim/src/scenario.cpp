@@ -19,7 +19,27 @@ int Scenario::site_index(const SiteId& id) const {
 
 std::optional<Eigen::Vector3d> Scenario::target_position(const ScenarioTarget& target,
                                                          int k) const {
-  const double t = k * period_s;
+  return target_position_at(target, k * period_s);
+}
+
+bool Scenario::visible(int site, const Eigen::Vector3d& polar) const {
+  const ScenarioSite& s = sites[static_cast<std::size_t>(site)];
+  if (s.max_range_m && polar[0] > *s.max_range_m) return false;
+  return polar[2] >= s.min_elevation_rad;
+}
+
+bool Scenario::synchronous() const {
+  for (const ScenarioSite& s : sites) {
+    if (s.scan_period(period_s) != period_s || s.time_offset_s != 0.0 || s.time_jitter_s > 0.0 ||
+        s.detection_probability < 1.0 || s.drifts() || !s.bias_steps.empty()) {
+      return false;
+    }
+  }
+  return outliers.fraction == 0.0;
+}
+
+std::optional<Eigen::Vector3d> Scenario::target_position_at(const ScenarioTarget& target,
+                                                            double t) const {
   const Trajectory& tr = target.trajectory;
   if (tr.kind == Trajectory::Kind::linear) {
     const SiteDescriptor& s = sites[static_cast<std::size_t>(tr.frame_site)].descriptor;

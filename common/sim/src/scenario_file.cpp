@@ -25,13 +25,47 @@ Eigen::Vector3d vector3(const YamlField& f) {
 
 ScenarioSite parse_site(const YamlField& f) {
   std::vector<std::string> keys = config::site_descriptor_keys();
-  keys.insert(keys.end(), {"id", "bias", "max_range_m"});
+  keys.insert(keys.end(),
+              {"id", "bias", "max_range_m", "min_elevation_deg", "scan_period_s", "time_offset_s",
+               "time_jitter_s", "detection_probability", "bias_drift", "bias_steps"});
   f.only_keys(keys);
   ScenarioSite s;
   s.descriptor = config::read_site_descriptor(f, f["id"].text());
   s.true_bias = config::read_site_bias(f["bias"], core::BiasRole::bias);
   if (auto r = f.optional("max_range_m")) s.max_range_m = r->positive();
+  if (auto e = f.optional("min_elevation_deg"))
+    s.min_elevation_rad = e->number_in(-90, 90, "-90 to 90 degrees") * core::kDegToRad;
+  if (auto p = f.optional("scan_period_s"))
+    s.scan_period_s = p->number_in(1e-3, 3600, "0.001 to 3600 s");
+  if (auto o = f.optional("time_offset_s"))
+    s.time_offset_s = o->number_in(-3600, 3600, "-3600 to 3600 s");
+  if (auto j = f.optional("time_jitter_s")) s.time_jitter_s = j->number_in(0, 60, "0 to 60 s");
+  if (auto p = f.optional("detection_probability"))
+    s.detection_probability = p->number_in(1e-6, 1, "more than 0, at most 1");
+  if (auto d = f.optional("bias_drift"))
+    s.bias_drift_sd = config::read_site_bias(*d, core::BiasRole::rate);
+  if (auto steps = f.optional("bias_steps")) {
+    for (const YamlField& st : steps->sequence()) {
+      st.only_keys({"t_s", "range_m", "azimuth_rad", "elevation_rad"});
+      BiasStep step;
+      const YamlField t = st["t_s"];
+      step.t_s = t.number_in(0, 1e7, "0 to 1e7 s");
+      if (!s.bias_steps.empty() && step.t_s < s.bias_steps.back().t_s)
+        t.fail_value("must not be earlier than the previous step's t_s");
+      step.change = config::read_site_bias_fields(st, core::BiasRole::bias);
+      s.bias_steps.push_back(step);
+    }
+  }
   return s;
+}
+
+Outliers parse_outliers(const YamlField& f) {
+  f.only_keys({"fraction", "range_error_m", "swap_fraction"});
+  Outliers o;
+  o.fraction = f["fraction"].number_in(0, 1, "0 to 1");
+  if (auto r = f.optional("range_error_m")) o.range_error_m = r->number_in(0, 1e6, "0 to 1e6 m");
+  if (auto w = f.optional("swap_fraction")) o.swap_fraction = w->number_in(0, 1, "0 to 1");
+  return o;
 }
 
 Trajectory parse_trajectory(const YamlField& f, const Scenario& sc) {
@@ -77,8 +111,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
 }
 
 Scenario parse_scenario_field(const YamlField& root) {
-  root.only_keys(
-      {"version", "name", "description", "sites", "targets", "sampling", "filter", "runs", "seed"});
+  root.only_keys({"version", "name", "description", "sites", "targets", "sampling", "filter",
+                  "outliers", "runs", "seed"});
   root["version"].integer_in(1, 1);
   Scenario sc;
   sc.source = root.file();
@@ -122,6 +156,7 @@ Scenario parse_scenario_field(const YamlField& root) {
                                 sc.registrar, where);
   }
   where.raise_first(core::check(registrar_config_for(sc)), root);
+  if (auto o = root.optional("outliers")) sc.outliers = parse_outliers(*o);
   if (auto r = root.optional("runs")) sc.runs = static_cast<int>(r->integer_in(1, 10000000));
   if (auto s = root.optional("seed")) {
     sc.seed = static_cast<std::uint64_t>(s->integer_in(0, 0x7FFFFFFFFFFFFFFFLL));

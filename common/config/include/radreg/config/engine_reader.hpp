@@ -32,8 +32,10 @@ const std::vector<std::string>& site_descriptor_keys();
 // Reads those keys of `f` (the caller decides what else `f` may hold) and checks the result.
 core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId& id);
 
-// {range_m, azimuth_rad, elevation_rad}, checked as a bias or as an sd.
+// {range_m, azimuth_rad, elevation_rad}, checked as a bias, an sd or a rate.
 core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role);
+// The same three keys of a mapping that holds others too (the caller checks its keys).
+core::SiteBias read_site_bias_fields(const YamlField& f, core::BiasRole role);
 
 // The engine keys a file may set, as named in the files.
 enum class EngineKey {

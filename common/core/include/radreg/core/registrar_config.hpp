@@ -44,8 +44,9 @@ struct ConfigProblem {
 std::vector<ConfigProblem> check(const RegistrarConfig& config);
 std::vector<ConfigProblem> check(const SiteDescriptor& site);
 // A bias is a systematic error (|range| <= 100 km, |angle| <= 0.5 rad); an sd of one is
-// positive. Fields are prefix + "range_m" etc.
-enum class BiasRole { bias, sd };
+// positive; a rate (a random walk's sd per sqrt(s)) is zero or positive. Fields are
+// prefix + "range_m" etc.
+enum class BiasRole { bias, sd, rate };
 std::vector<ConfigProblem> check(const SiteBias& bias, BiasRole role, const std::string& prefix);
 
 // Throw std::invalid_argument listing every problem ("field: why; ...").

@@ -7,6 +7,8 @@
 #include <random>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "radreg/core/geodesy.hpp"
 #include "radreg/sim/scenario.hpp"
 
@@ -19,6 +21,7 @@ class NoiseSource {
  public:
   explicit NoiseSource(std::uint64_t seed) : engine_(seed) {}
   double normal();
+  double uniform();  // in [0, 1), 53 bits
 
  private:
   std::mt19937_64 engine_;
@@ -26,18 +29,27 @@ class NoiseSource {
   bool has_spare_ = false;
 };
 
-// The plots of one site in one Monte Carlo run, step by step.
+// The plots of one site in one Monte Carlo run, step by step. Three streams, each seeded by
+// (seed, run, site): the measurement noise, the site's events (jitter, missed detections,
+// corrupted plots) and its bias random walk, so that switching one on leaves the others' draws
+// as they were (a scenario without events gives the same plots as before they existed).
 class PlotGenerator {
  public:
   PlotGenerator(const Scenario& scenario, std::uint64_t seed, int run, int site_index);
-  // The site's plots at step k (k = 1..steps), in target order. Call with k increasing.
+  // The site's plots of the scans whose nominal time falls in step k, ((k-1), k] * period
+  // (k = 1..steps), in scan and target order. Call with k increasing.
   std::vector<core::Plot> step(int k);
+  // The site's true bias at time t: the initial bias, the steps up to t and the random walk.
+  SiteBias true_bias_at(double t_s) const;
 
  private:
   const Scenario& scenario_;
   int site_index_;
   core::SiteFrame frame_;
   NoiseSource noise_;
+  NoiseSource events_;
+  std::vector<Eigen::Vector3d> walk_;  // random walk at j * period, j = 0..steps (if drifting)
+  int next_scan_ = 1;
   std::uint64_t sequence_ = 0;
 };
 

@@ -21,10 +21,44 @@ using core::SiteDescriptor;
 using core::SiteId;
 using core::TargetId;
 
+// A change of a site's bias at a time (maintenance, a re-alignment): added from t_s on.
+struct BiasStep {
+  double t_s = 0.0;
+  SiteBias change;
+};
+
 struct ScenarioSite {
   SiteDescriptor descriptor;
-  SiteBias true_bias;
+  SiteBias true_bias;                 // at t = 0
   std::optional<double> max_range_m;  // beyond it the site does not see the target
+  // Below it the target is hidden: by default the local horizon plane (0). The paper's
+  // scenario sets -90 degrees: its model ignores the earth's shadow.
+  double min_elevation_rad = 0.0;
+  // Scans at time_offset_s + n * scan_period_s (n = 1, 2, ...) up to the scenario's end.
+  std::optional<double> scan_period_s;  // default: sampling.period_s
+  double time_offset_s = 0.0;
+  // Each plot's sampling instant is its scan's plus N(0, jitter^2); its stamp is that instant
+  // (the radar knows when it looked).
+  double time_jitter_s = 0.0;
+  double detection_probability = 1.0;
+  SiteBias bias_drift_sd{0.0, 0.0, 0.0};  // random walk, sd per sqrt(s), per component
+  std::vector<BiasStep> bias_steps;       // in time order
+
+  double scan_period(double sampling_period_s) const {
+    return scan_period_s.value_or(sampling_period_s);
+  }
+  bool drifts() const {
+    return bias_drift_sd.range_m > 0 || bias_drift_sd.azimuth_rad > 0 ||
+           bias_drift_sd.elevation_rad > 0;
+  }
+};
+
+// Corrupted plots: each plot with probability `fraction`; of those, `swap_fraction` carry
+// another target's id (a mis-association), the others a range error of +-range_error_m.
+struct Outliers {
+  double fraction = 0.0;
+  double range_error_m = 0.0;
+  double swap_fraction = 0.0;
 };
 
 struct Waypoint {
@@ -56,14 +90,23 @@ struct Scenario {
   int steps = 100;
   std::int64_t start_stamp_ns = 0;
   core::RegistrarConfig registrar;  // estimator, prior, pairing tolerance, workers
+  Outliers outliers;
   int runs = 100;
   std::uint64_t seed = 1;
 
   std::int64_t stamp_of_step(int k) const;
+  double duration_s() const { return steps * period_s; }
   int site_index(const SiteId& id) const;  // -1 if unknown
-  // True ECEF position of a target at step k, or nothing when it is not flying then.
+  // True ECEF position of a target at step k (t = k * period) or at time t, or nothing when it
+  // is not flying then.
   std::optional<Eigen::Vector3d> target_position(const ScenarioTarget& target, int k) const;
-  Eigen::VectorXd true_bias_vector() const;  // 3 per site, in site order
+  std::optional<Eigen::Vector3d> target_position_at(const ScenarioTarget& target, double t_s) const;
+  // Whether site i sees a target at `polar` (range, azimuth, elevation in its frame).
+  bool visible(int site, const Eigen::Vector3d& polar) const;
+  Eigen::VectorXd true_bias_vector() const;  // 3 per site at t = 0, in site order
+  // True when every site scans on the sampling grid, without jitter, misses, drift or steps,
+  // and no plot is corrupted: the paper's setting.
+  bool synchronous() const;
 };
 
 // The registrar configuration a scenario implies: its filter section, plus an epoch grid
