@@ -3,6 +3,7 @@
 # no YAML, no command line, no logging, no middleware.
 add_library(radreg_core STATIC
   src/geodesy.cpp
+  src/chi_square.cpp
   src/information.cpp
   src/plot_check.cpp
   src/publication_policy.cpp

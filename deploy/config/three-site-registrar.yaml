@@ -38,6 +38,11 @@ engine:
   site_timeout_s: 30         # a site from which no plot arrived for this long (wall clock)
                              # stops holding epochs open, until its next plot; 0 = never
   max_time_jump_s: 3600      # a plot this far from the newest stamp is rejected (time_jump)
+  gate:                      # chi-square gate on co-observations (relinearized only)
+    enabled: true            # refuse a co-observation whose normalised innovation at the
+    probability: 0.999       # fused estimate is beyond this chi-square quantile (corrupted or
+                             # mis-associated plots); counted as "gated" in radreg/status
+    after_co_observations: 30   # ...once every site involved has this many co-observations
   prior:                     # beta ~ N(beta0, diag(sd^2)) for every site
     beta0: {range_m: 0, azimuth_rad: 0, elevation_rad: 0}
     sd: {range_m: 2000, azimuth_rad: 0.02, elevation_rad: 0.03}

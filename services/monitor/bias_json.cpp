@@ -38,6 +38,7 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"rejected", rejected},
           {"pairs", s.pairs()},
           {"unpaired_plots", s.unpaired_plots()},
+          {"gated", s.gated()},
           {"epochs_closed", s.epochs_closed()},
           {"active_targets", s.active_targets()},
           {"sites", s.sites()},

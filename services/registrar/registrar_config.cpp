@@ -49,7 +49,7 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
         *e,
         {EngineKey::estimator, EngineKey::workers, EngineKey::epoch_s, EngineKey::epoch_offset_s,
          EngineKey::pairing_tolerance_s, EngineKey::allowed_lateness_s, EngineKey::site_timeout_s,
-         EngineKey::max_time_jump_s, EngineKey::prior},
+         EngineKey::max_time_jump_s, EngineKey::prior, EngineKey::gate},
         c.engine, where);
   }
   if (auto p = root.optional("publish")) {

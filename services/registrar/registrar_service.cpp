@@ -269,6 +269,7 @@ void RegistrarService::publish_status() {
   s.rejected(rejected);
   s.pairs(c.co_observations);  // the wire's name: co-observations of 2 or more sites
   s.unpaired_plots(c.unpaired_plots);
+  s.gated(c.gated);
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_.active_targets()));
   s.sites(static_cast<std::uint32_t>(registrar_.site_ids().size()));

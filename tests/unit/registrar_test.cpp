@@ -295,6 +295,7 @@ TEST_F(RegistrarBasics, ASiteRegisteredLaterGrowsTheBiasVector) {
 TEST(RegistrarThreeSites, GroupsOfThreeAreOneCoObservation) {
   const Scenario sc = load_scenario(test::scenario_path("three-site.yaml"));
   RegistrarConfig cfg = registrar_config_for(sc);
+  cfg.gate.enabled = false;  // every group counts
   const auto plots = test::run_plots(sc, 0);
   const Outcome a = feed(sc, cfg, plots);
   // Every target at every step is one co-observation, whether 2 or 3 sites saw it.

@@ -32,6 +32,8 @@ const char* key_name(EngineKey k) {
       return "max_time_jump_s";
     case EngineKey::prior:
       return "prior";
+    case EngineKey::gate:
+      return "gate";
   }
   return "?";
 }
@@ -148,6 +150,21 @@ void read_engine_section(const YamlField& section, const std::vector<EngineKey>&
   duration(EngineKey::allowed_lateness_s, "allowed_lateness_ns", c.allowed_lateness_ns);
   duration(EngineKey::site_timeout_s, "site_timeout_ns", c.site_timeout_ns);
   duration(EngineKey::max_time_jump_s, "max_time_jump_ns", c.max_time_jump_ns);
+  if (has(EngineKey::gate)) {
+    if (auto g = section.optional("gate")) {
+      g->only_keys({"enabled", "probability", "after_co_observations"});
+      if (auto f = g->optional("enabled")) c.gate.enabled = f->boolean();
+      if (auto f = g->optional("probability")) {
+        c.gate.probability = f->number();
+        map.bind("gate.probability", *f);
+      }
+      if (auto f = g->optional("after_co_observations")) {
+        c.gate.after_co_observations =
+            static_cast<int>(f->integer_in(-1'000'000'000, 1'000'000'000));
+        map.bind("gate.after_co_observations", *f);
+      }
+    }
+  }
   if (has(EngineKey::prior)) {
     if (auto p = section.optional("prior")) {
       p->only_keys({"beta0", "sd"});

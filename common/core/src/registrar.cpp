@@ -7,6 +7,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "radreg/core/chi_square.hpp"
 #include "radreg/core/hash.hpp"
 #include "radreg/core/site_model.hpp"
 #include "shard.hpp"
@@ -84,6 +85,11 @@ class Registrar::Impl {
   std::optional<std::int64_t> newest_stamp_ns_;
   std::optional<std::int64_t> first_stamp_ns_;
   Eigen::VectorXd linearization_;
+  // The gate's: the covariance of linearization_, every site's co-observations so far (by
+  // slot), and the threshold by the rows of a co-observation.
+  Eigen::MatrixXd linearization_covariance_;
+  std::vector<std::uint64_t> site_co_observations_;
+  std::vector<double> gate_threshold_by_rows_;
 };
 
 Registrar::Impl::Impl(const RegistrarConfig& config, Sink sink)
@@ -106,6 +112,20 @@ void Registrar::Impl::rebuild_prior() {
   const int old = static_cast<int>(linearization_.size());
   linearization_.conservativeResize(n);
   if (n > old) linearization_.tail(n - old) = prior_.mean.tail(n - old);
+  // A new site knows only its prior, uncorrelated with the others.
+  linearization_covariance_.conservativeResize(n, n);
+  if (n > old) {
+    linearization_covariance_.rightCols(n - old).setZero();
+    linearization_covariance_.bottomRows(n - old).setZero();
+    linearization_covariance_.bottomRightCorner(n - old, n - old) =
+        prior_.variance.tail(n - old).asDiagonal();
+  }
+  site_co_observations_.resize(sites_.size(), 0);
+  gate_threshold_by_rows_.assign(static_cast<std::size_t>(n) + 1, 0.0);
+  for (int rows = 1; rows <= n; ++rows) {
+    gate_threshold_by_rows_[static_cast<std::size_t>(rows)] =
+        chi_square_quantile(rows, config_.gate.probability);
+  }
 }
 
 SiteRegistration Registrar::Impl::register_site(const SiteDescriptor& d) {
@@ -268,6 +288,12 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   command.linearization =
       config_.estimator == EstimatorKind::relinearized ? &linearization_ : nullptr;
   command.per_target_estimates = config_.per_target_estimates;
+  if (config_.estimator == EstimatorKind::relinearized && config_.gate.enabled) {
+    command.gate = &config_.gate;
+    command.linearization_covariance = &linearization_covariance_;
+    command.site_co_observations = &site_co_observations_;
+    command.gate_threshold_by_rows = &gate_threshold_by_rows_;
+  }
 
   if (pool_) {
     std::latch done(static_cast<std::ptrdiff_t>(shards_.size()));
@@ -291,6 +317,9 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   for (std::size_t i = 0; i < shards_.size(); ++i) {
     ShardEpochResult& r = shard_results_[i];
     co_observations += r.co_observations;
+    counters_.gated += r.gated;
+    for (std::size_t slot = 0; slot < r.site_co_observations.size(); ++slot)
+      site_co_observations_[slot] += r.site_co_observations[slot];
     counters_.unpaired_plots += r.unpaired_plots;
     fusion_order_.insert(fusion_order_.end(), r.new_targets.begin(), r.new_targets.end());
     for (auto& t : r.updated) updated.push_back(std::move(t));
@@ -326,7 +355,10 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
     return a.target_id < b.target_id;
   });
   out.targets = std::move(updated);
-  if (config_.estimator == EstimatorKind::relinearized) linearization_ = out.fused.bias;
+  if (config_.estimator == EstimatorKind::relinearized) {
+    linearization_ = out.fused.bias;
+    linearization_covariance_ = out.fused.covariance;
+  }
   latest_ = out;
   if (sink_) sink_(*latest_);
 }

@@ -87,6 +87,10 @@ std::vector<ConfigProblem> check(const RegistrarConfig& c) {
   duration_in(out, "allowed_lateness_ns", c.allowed_lateness_ns, 0, 3600);
   duration_in(out, "site_timeout_ns", c.site_timeout_ns, 0, 86400, "0 (never) or ");
   duration_in(out, "max_time_jump_ns", c.max_time_jump_ns, 1e-3, 1e6);
+  if (!(c.gate.probability > 0.5 && c.gate.probability < 1.0))
+    out.push_back({{"gate.probability"}, "must be more than 0.5 and less than 1"});
+  if (c.gate.after_co_observations < 0 || c.gate.after_co_observations > 1'000'000)
+    out.push_back({{"gate.after_co_observations"}, "must be in [0, 1000000]"});
   join(out, check(c.prior_mean, BiasRole::bias, "prior_mean."));
   join(out, check(c.prior_sd, BiasRole::sd, "prior_sd."));
   return out;

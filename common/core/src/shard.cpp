@@ -27,6 +27,7 @@ void Shard::add_plot(TargetId target, const PendingPlot& plot) {
 
 void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
   result = ShardEpochResult{};
+  result.site_co_observations.assign(sites_->size(), 0);
   // Sorted so that filters are updated, and reported, in target order.
   std::sort(with_pending_.begin(), with_pending_.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -43,6 +44,21 @@ void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
     if (!state->pending.empty()) with_pending_[kept++] = {id, state};
   }
   with_pending_.resize(kept);
+}
+
+template <int K>
+bool Shard::gated(const CoObservation<K>& obs, const EpochCommand& command) const {
+  if (command.gate == nullptr) return false;
+  for (int a = 0; a < obs.site_count(); ++a) {
+    const auto slot = static_cast<std::size_t>(obs.slots[a]);
+    if ((*command.site_co_observations)[slot] <
+        static_cast<std::uint64_t>(command.gate->after_co_observations)) {
+      return false;  // not yet informative about this site
+    }
+  }
+  const double nis =
+      normalized_innovation(obs, *command.linearization, *command.linearization_covariance);
+  return nis > (*command.gate_threshold_by_rows)[obs.pseudo_measurement.size()];
 }
 
 void Shard::apply_co_observations(TargetState& state, const EpochCommand& command,
@@ -86,13 +102,22 @@ void Shard::apply_co_observations(TargetState& state, const EpochCommand& comman
                        : Eigen::Vector3d::Zero();
       group_.push_back(m);
     }
+    bool refused = false;
     if (group_.size() == 2) {
       build_co_observation<2>(group_, pair_observation_);
-      state.filter.apply(pair_observation_);
+      refused = gated(pair_observation_, command);
+      if (!refused) state.filter.apply(pair_observation_);
     } else {
       build_co_observation<Eigen::Dynamic>(group_, group_observation_);
-      state.filter.apply(group_observation_);
+      refused = gated(group_observation_, command);
+      if (!refused) state.filter.apply(group_observation_);
     }
+    if (refused) {
+      ++result.gated;
+      continue;
+    }
+    for (const SiteMeasurement& m : group_)
+      ++result.site_co_observations[static_cast<std::size_t>(m.site->slot)];
     ++state.co_observations_in_epoch;
     ++result.co_observations;
   }

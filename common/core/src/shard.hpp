@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "radreg/core/gate.hpp"
 #include "radreg/core/information.hpp"
 #include "radreg/core/registrar.hpp"
 #include "radreg/core/site_model.hpp"
@@ -34,11 +35,13 @@ struct TargetState {
 // What closing one epoch did in one shard.
 struct ShardEpochResult {
   std::uint64_t co_observations = 0;  // applied
+  std::uint64_t gated = 0;            // formed, and refused by the gate
   std::uint64_t unpaired_plots = 0;   // plots no other site saw within the tolerance
   // Targets whose first co-observation came in this epoch, by id; the filter lives as long as
   // the shard.
   std::vector<std::pair<TargetId, const TargetFilter*>> new_targets;
-  std::vector<TargetEstimate> updated;  // targets with new co-observations
+  std::vector<TargetEstimate> updated;              // targets with new co-observations
+  std::vector<std::uint64_t> site_co_observations;  // per slot: applied in this epoch
 };
 
 struct EpochCommand {
@@ -46,6 +49,12 @@ struct EpochCommand {
   std::int64_t pairing_tolerance_ns = 0;
   const Eigen::VectorXd* linearization = nullptr;  // per-site bias for relinearized
   bool per_target_estimates = false;
+  // The gate, when on: the covariance of the linearisation point, every site's co-observations
+  // so far, and the threshold by the number of rows of a co-observation.
+  const GateSettings* gate = nullptr;
+  const Eigen::MatrixXd* linearization_covariance = nullptr;
+  const std::vector<std::uint64_t>* site_co_observations = nullptr;
+  const std::vector<double>* gate_threshold_by_rows = nullptr;
 };
 
 class Shard {
@@ -59,6 +68,9 @@ class Shard {
   void resize_filters();
 
  private:
+  // True when the gate refuses the co-observation (counted in result).
+  template <int K>
+  bool gated(const CoObservation<K>& obs, const EpochCommand& command) const;
   // Groups the target's plots of the closing epoch into co-observations and applies them.
   void apply_co_observations(TargetState& state, const EpochCommand& command,
                              ShardEpochResult& result);

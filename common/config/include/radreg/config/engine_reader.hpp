@@ -48,6 +48,7 @@ enum class EngineKey {
   site_timeout_s,
   max_time_jump_s,
   prior,
+  gate,
 };
 
 // Reads the keys of `section` (only those in `allowed`) into `config` and records where each

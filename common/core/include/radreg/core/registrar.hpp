@@ -51,6 +51,7 @@ struct RegistrarCounters {
   std::uint64_t accepted = 0;
   RejectCounts rejected{};
   std::uint64_t co_observations = 0;
+  std::uint64_t gated = 0;           // co-observations the gate refused
   std::uint64_t unpaired_plots = 0;  // plots no other site saw within the tolerance
   std::uint64_t epochs_closed = 0;
   std::uint64_t rejected_total() const;

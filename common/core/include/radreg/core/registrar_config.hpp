@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "radreg/core/estimator.hpp"
+#include "radreg/core/gate.hpp"
 #include "radreg/core/types.hpp"
 
 namespace radreg::core {
@@ -28,6 +29,9 @@ struct RegistrarConfig {
   SiteBias prior_mean{};                  // beta0, the same for every site
   SiteBias prior_sd{2000.0, 0.02, 0.03};  // sqrt(diag(P0)) per site
   bool per_target_estimates = true;
+  // The chi-square gate; it applies to the relinearized estimator (the paper's estimator is
+  // the method as printed, nothing added).
+  GateSettings gate;
 };
 
 // One broken rule. `fields` names the members involved (as spelled in the struct, with a

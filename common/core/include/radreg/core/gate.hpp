@@ -1,0 +1,47 @@
+#pragma once
+// The chi-square gate on co-observations (docs/design.md §4): a co-observation whose
+// normalised innovation at the current fused estimate is beyond the gate's quantile is not
+// applied (a corrupted plot, a mis-associated target id), and is counted as gated.
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "radreg/core/observation.hpp"
+
+namespace radreg::core {
+
+struct GateSettings {
+  bool enabled = true;
+  double probability = 0.999;  // of a good co-observation passing
+  // The gate acts once every site of the co-observation has this many co-observations applied,
+  // so that a wrong prior cannot gate the truth away before the data have spoken.
+  int after_co_observations = 30;
+};
+
+// nu^T S^-1 nu with nu = d - G b and S = R + G P G^T, the innovation of the co-observation
+// against the estimate (b, P) it was linearised at; chi-square with d's dimension when both
+// are right.
+template <int K>
+double normalized_innovation(const CoObservation<K>& obs, const Eigen::VectorXd& b,
+                             const Eigen::MatrixXd& p) {
+  constexpr int kRows = CoObservation<K>::kRows;
+  const int k = obs.site_count();
+  Eigen::Matrix<double, kRows, 1> innovation = obs.pseudo_measurement;
+  Eigen::Matrix<double, kRows, kRows> s = obs.noise_cov;
+  for (int a = 0; a < k; ++a) {
+    const auto ga = obs.design.template middleCols<3>(3 * a);
+    innovation.noalias() -= ga * b.segment<3>(3 * obs.slots[a]);
+    for (int c = 0; c < k; ++c) {
+      s.noalias() += ga * p.block<3, 3>(3 * obs.slots[a], 3 * obs.slots[c]) *
+                     obs.design.template middleCols<3>(3 * c).transpose();
+    }
+  }
+  if constexpr (K == 2) {
+    return innovation.dot(s.inverse() * innovation);
+  } else {
+    return innovation.dot(s.ldlt().solve(innovation));
+  }
+}
+
+}  // namespace radreg::core

@@ -1,0 +1,108 @@
+// The chi-square gate: it refuses corrupted co-observations once the estimate is informative,
+// counts them, and changes nothing when it refuses nothing.
+
+#include "radreg/core/gate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "radreg/core/chi_square.hpp"
+#include "radreg/core/registrar.hpp"
+#include "test_support.hpp"
+
+namespace radreg::core {
+namespace {
+
+TEST(ChiSquare, QuantilesAreCloseToTheExactValues) {
+  EXPECT_NEAR(normal_quantile(0.975), 1.959963984540054, 1e-8);
+  EXPECT_NEAR(normal_quantile(0.001), -3.090232306167814, 1e-8);
+  EXPECT_NEAR(chi_square_quantile(3, 0.999), 16.266, 0.02 * 16.266);
+  EXPECT_NEAR(chi_square_quantile(6, 0.95), 12.592, 0.01 * 12.592);
+  EXPECT_NEAR(chi_square_quantile(24000, 0.975), 24431.0, 2.0);
+}
+
+struct Outcome {
+  EpochEstimate last;
+  RegistrarCounters counters;
+};
+
+Outcome feed(RegistrarConfig cfg, const std::vector<Plot>& plots) {
+  const sim::Scenario& sc = test::paper_scenario();
+  Registrar reg(cfg, nullptr);
+  for (const auto& s : sc.sites) reg.register_site(s.descriptor);
+  for (const Plot& p : plots) reg.submit(p);
+  reg.flush();
+  return {*reg.latest(), reg.counters()};
+}
+
+class GateOnPaper : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cfg_ = sim::registrar_config_for(test::paper_scenario());
+    plots_ = test::run_plots(test::paper_scenario(), 0);
+  }
+  // Site B's plots of target 2 at the given steps get a gross range error.
+  std::vector<Plot> corrupted(std::initializer_list<int> steps, double error_m) const {
+    std::vector<Plot> out = plots_;
+    for (Plot& p : out) {
+      for (int k : steps) {
+        if (p.site_id == "B" && p.target_id == 2 && p.stamp_ns == k * 1'000'000'000LL)
+          p.range_m += error_m;
+      }
+    }
+    return out;
+  }
+  double error_in_sd(const EpochEstimate& e, int i) const {
+    const Eigen::VectorXd truth = test::paper_scenario().true_bias_vector();
+    return (e.fused.bias[i] - truth[i]) / std::sqrt(e.fused.covariance(i, i));
+  }
+  RegistrarConfig cfg_;
+  std::vector<Plot> plots_;
+};
+
+TEST_F(GateOnPaper, AGateThatRefusesNothingChangesNothingBitForBit) {
+  RegistrarConfig off = cfg_;
+  off.gate.enabled = false;
+  RegistrarConfig wide = cfg_;
+  wide.gate.probability = 1.0 - 1e-15;
+  wide.gate.after_co_observations = 0;
+  const Outcome a = feed(off, plots_), b = feed(wide, plots_);
+  EXPECT_EQ(b.counters.gated, 0u);
+  EXPECT_TRUE(a.last.fused.bias == b.last.fused.bias);
+  EXPECT_TRUE(a.last.fused.covariance == b.last.fused.covariance);
+}
+
+TEST_F(GateOnPaper, GrossErrorsAreRefusedAndCounted) {
+  const auto dirty = corrupted({40, 50, 60, 70, 80}, 8000.0);
+  const Outcome gated = feed(cfg_, dirty);
+  const Outcome clean = feed(cfg_, plots_);
+  RegistrarConfig off = cfg_;
+  off.gate.enabled = false;
+  const Outcome ungated = feed(off, dirty);
+  EXPECT_GE(gated.counters.gated, clean.counters.gated + 5);
+  EXPECT_LE(gated.counters.gated, clean.counters.gated + 6);
+  EXPECT_EQ(gated.counters.co_observations + gated.counters.gated,
+            clean.counters.co_observations + clean.counters.gated);
+  // Site B's range bias: the gated estimate stays with the clean one; the ungated is pulled off.
+  EXPECT_LT(std::abs(error_in_sd(gated.last, 3) - error_in_sd(clean.last, 3)), 0.2);
+  EXPECT_GT(std::abs(error_in_sd(ungated.last, 3) - error_in_sd(clean.last, 3)), 1.0);
+}
+
+TEST_F(GateOnPaper, TheGateWaitsUntilEverySiteIsInformative) {
+  // At step 2 each site has 4 co-observations: fewer than after_co_observations (30).
+  const Outcome early = feed(cfg_, corrupted({2}, 8000.0));
+  const Outcome clean = feed(cfg_, plots_);
+  EXPECT_EQ(early.counters.gated, clean.counters.gated);
+  RegistrarConfig eager = cfg_;
+  eager.gate.after_co_observations = 0;
+  EXPECT_GT(feed(eager, corrupted({2}, 8000.0)).counters.gated, feed(eager, plots_).counters.gated);
+}
+
+TEST_F(GateOnPaper, ThePapersEstimatorIsNeverGated) {
+  cfg_.estimator = EstimatorKind::paper;
+  EXPECT_EQ(feed(cfg_, corrupted({40, 50}, 8000.0)).counters.gated, 0u);
+}
+
+}  // namespace
+}  // namespace radreg::core
