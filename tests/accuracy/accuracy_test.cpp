@@ -110,5 +110,30 @@ TEST(Accuracy, ThreeSitesRelinearizedOnTheBound) {
   expect_nees_in_band(r, k);
 }
 
+// 1 % of the plots corrupted (deploy/scenarios/outliers.yaml): with the gate (the default) the
+// fused estimate stays on the bound of the clean plots, half-way and at the end, with an
+// honest covariance; without it, it does not (reported, not asserted).
+TEST(Accuracy, OutliersAreGatedAndTheEstimateStaysOnTheBound) {
+  Scenario sc = load_scenario(scenario_path("outliers.yaml"));
+  ASSERT_TRUE(sc.registrar.gate.enabled);
+  const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
+  for (int k : {sc.steps / 2, sc.steps}) {
+    print_table(r, "relinearized, gate on (outliers)", k);
+    for (int col = 0; col < 6; ++col) {
+      EXPECT_LE(r.fused().rmse(k, col) / r.crlb(k - 1, col), 1.10)
+          << "site " << r.sites[col / 3] << " " << component_name(col % 3) << " k=" << k;
+    }
+    expect_nees_in_band(r, k);
+  }
+  sc.registrar.gate.enabled = false;
+  const MonteCarloResult off = run(sc, EstimatorKind::relinearized, sc.runs);
+  print_table(off, "relinearized, gate off (outliers)", sc.steps);
+  double worst = 0;
+  for (int col = 0; col < 6; ++col)
+    worst = std::max(worst, off.fused().rmse(sc.steps, col) / off.crlb(sc.steps - 1, col));
+  fmt::print("gate off: worst RMSE/CRLB at k = {}: {:.2f}\n", sc.steps, worst);
+  EXPECT_GT(worst, 1.10) << "without the gate the outliers should show";
+}
+
 }  // namespace
 }  // namespace radreg::core

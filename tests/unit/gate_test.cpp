@@ -89,14 +89,21 @@ TEST_F(GateOnPaper, GrossErrorsAreRefusedAndCounted) {
   EXPECT_GT(std::abs(error_in_sd(ungated.last, 3) - error_in_sd(clean.last, 3)), 1.0);
 }
 
-TEST_F(GateOnPaper, TheGateWaitsUntilEverySiteIsInformative) {
-  // At step 2 each site has 4 co-observations: fewer than after_co_observations (30).
-  const Outcome early = feed(cfg_, corrupted({2}, 8000.0));
+// At step 2 each site has 4 co-observations, fewer than after_co_observations (30): the gate
+// cannot tell an outlier from the prior's uncertainty yet, so the co-observation is applied,
+// provisionally; once the gate acts it is formed again at the estimate of then, tested, and
+// taken back.
+TEST_F(GateOnPaper, EarlyCoObservationsAreTestedAgainOnceTheGateActs) {
   const Outcome clean = feed(cfg_, plots_);
-  EXPECT_EQ(early.counters.gated, clean.counters.gated);
-  RegistrarConfig eager = cfg_;
-  eager.gate.after_co_observations = 0;
-  EXPECT_GT(feed(eager, corrupted({2}, 8000.0)).counters.gated, feed(eager, plots_).counters.gated);
+  const Outcome early = feed(cfg_, corrupted({2}, 8000.0));
+  EXPECT_EQ(early.counters.gated, clean.counters.gated + 1);
+  EXPECT_EQ(early.counters.co_observations + 1, clean.counters.co_observations);
+  EXPECT_LT(std::abs(error_in_sd(early.last, 3) - error_in_sd(clean.last, 3)), 0.2);
+  RegistrarConfig off = cfg_;
+  off.gate.enabled = false;
+  EXPECT_GT(std::abs(error_in_sd(feed(off, corrupted({2}, 8000.0)).last, 3) -
+                     error_in_sd(feed(off, plots_).last, 3)),
+            0.5);
 }
 
 TEST_F(GateOnPaper, ThePapersEstimatorIsNeverGated) {

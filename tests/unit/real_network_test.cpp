@@ -62,6 +62,7 @@ TEST(RealNetwork, TheDefaultsSpelledOutGiveTheSamePlots) {
       "    detection_probability: 1\n    bias_drift: {range_m: 0, azimuth_rad: 0, "
       "elevation_rad: 0}\n",
       "", "outliers: {fraction: 0}\n");
+  EXPECT_FALSE(spelled.biases_move());
   EXPECT_TRUE(spelled.synchronous());
   for (int site : {0, 1}) expect_same_plots(all_plots(plain, site), all_plots(spelled, site));
 }

@@ -312,14 +312,18 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   }
 
   std::uint64_t co_observations = 0;
+  std::uint64_t revoked = 0;
   std::vector<TargetEstimate> updated;
   const std::size_t known = fusion_order_.size();
   for (std::size_t i = 0; i < shards_.size(); ++i) {
     ShardEpochResult& r = shard_results_[i];
     co_observations += r.co_observations;
     counters_.gated += r.gated;
-    for (std::size_t slot = 0; slot < r.site_co_observations.size(); ++slot)
-      site_co_observations_[slot] += r.site_co_observations[slot];
+    revoked += r.revoked;
+    for (std::size_t slot = 0; slot < r.site_co_observations.size(); ++slot) {
+      site_co_observations_[slot] = static_cast<std::uint64_t>(
+          static_cast<std::int64_t>(site_co_observations_[slot]) + r.site_co_observations[slot]);
+    }
     counters_.unpaired_plots += r.unpaired_plots;
     fusion_order_.insert(fusion_order_.end(), r.new_targets.begin(), r.new_targets.end());
     for (auto& t : r.updated) updated.push_back(std::move(t));
@@ -333,7 +337,9 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
                        fusion_order_.end(), by_id);
   }
   ++counters_.epochs_closed;
-  if (co_observations == 0) return;
+  // Taken back: they were counted as applied in the epochs that applied them.
+  counters_.co_observations -= revoked;
+  if (co_observations == 0 && revoked == 0) return;
   counters_.co_observations += co_observations;
 
   // Eq. 10-11 in target order. relinearized counts the prior once (docs/design.md §4); paper sums

@@ -25,15 +25,59 @@ void Shard::add_plot(TargetId target, const PendingPlot& plot) {
   pending.insert(std::upper_bound(pending.begin(), pending.end(), plot, later), plot);
 }
 
+void Shard::review_provisional(const EpochCommand& command, ShardEpochResult& result) {
+  if (command.gate == nullptr || with_provisional_.empty()) return;
+  std::sort(with_provisional_.begin(), with_provisional_.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  const auto& sites = *sites_;
+  std::size_t kept = 0;
+  for (auto& [id, state] : with_provisional_) {
+    auto& list = state->provisional;
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      ProvisionalCoObservation& p = list[i];
+      if (!gate_active(p.applied, command)) {
+        if (w != i) list[w] = std::move(p);
+        ++w;
+        continue;
+      }
+      // Linearised at an estimate the prior still dominated: take it back, form it again at
+      // the current estimate, and let the gate decide as for a new one.
+      state->filter.revoke(p.applied);
+      group_.clear();
+      for (const auto& [slot, polar] : p.plots) {
+        group_.push_back({sites[static_cast<std::size_t>(slot)].get(), polar,
+                          Eigen::Vector3d(command.linearization->segment<3>(3 * slot))});
+      }
+      build_co_observation<Eigen::Dynamic>(group_, group_observation_);
+      const double nis = normalized_innovation(group_observation_, *command.linearization,
+                                               *command.linearization_covariance);
+      if (nis > (*command.gate_threshold_by_rows)[group_observation_.pseudo_measurement.size()]) {
+        ++result.revoked;
+        ++result.gated;
+        for (int slot : p.applied.slots)
+          --result.site_co_observations[static_cast<std::size_t>(slot)];
+      } else {
+        state->filter.apply(group_observation_);
+      }
+    }
+    list.resize(w);
+    if (!list.empty()) with_provisional_[kept++] = {id, state};
+  }
+  with_provisional_.resize(kept);
+}
+
 void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
   result = ShardEpochResult{};
   result.site_co_observations.assign(sites_->size(), 0);
+  review_provisional(command, result);
   // Sorted so that filters are updated, and reported, in target order.
   std::sort(with_pending_.begin(), with_pending_.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::size_t kept = 0;
   for (auto& [id, state] : with_pending_) {
     const bool is_new = state->filter.co_observations_applied() == 0;
+    id_of_current_ = id;
     apply_co_observations(*state, command, result);
     if (is_new && state->filter.co_observations_applied() > 0)
       result.new_targets.emplace_back(id, &state->filter);
@@ -47,7 +91,7 @@ void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
 }
 
 template <int K>
-bool Shard::gated(const CoObservation<K>& obs, const EpochCommand& command) const {
+bool Shard::gate_active(const CoObservation<K>& obs, const EpochCommand& command) const {
   if (command.gate == nullptr) return false;
   for (int a = 0; a < obs.site_count(); ++a) {
     const auto slot = static_cast<std::size_t>(obs.slots[a]);
@@ -56,6 +100,12 @@ bool Shard::gated(const CoObservation<K>& obs, const EpochCommand& command) cons
       return false;  // not yet informative about this site
     }
   }
+  return true;
+}
+
+template <int K>
+bool Shard::gated(const CoObservation<K>& obs, const EpochCommand& command) const {
+  if (!gate_active(obs, command)) return false;
   const double nis =
       normalized_innovation(obs, *command.linearization, *command.linearization_covariance);
   return nis > (*command.gate_threshold_by_rows)[obs.pseudo_measurement.size()];
@@ -115,6 +165,24 @@ void Shard::apply_co_observations(TargetState& state, const EpochCommand& comman
     if (refused) {
       ++result.gated;
       continue;
+    }
+    if (command.gate != nullptr) {
+      const bool active = group_.size() == 2 ? gate_active(pair_observation_, command)
+                                             : gate_active(group_observation_, command);
+      if (!active) {
+        if (state.provisional.empty()) with_provisional_.emplace_back(id_of_current_, &state);
+        ProvisionalCoObservation p;
+        if (group_.size() == 2) {
+          p.applied.slots.assign(pair_observation_.slots.begin(), pair_observation_.slots.end());
+          p.applied.design = pair_observation_.design;
+          p.applied.noise_cov = pair_observation_.noise_cov;
+          p.applied.pseudo_measurement = pair_observation_.pseudo_measurement;
+        } else {
+          p.applied = group_observation_;
+        }
+        for (const SiteMeasurement& m : group_) p.plots.emplace_back(m.site->slot, m.polar);
+        state.provisional.push_back(std::move(p));
+      }
     }
     for (const SiteMeasurement& m : group_)
       ++result.site_co_observations[static_cast<std::size_t>(m.site->slot)];

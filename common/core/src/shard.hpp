@@ -25,23 +25,33 @@ struct PendingPlot {
   Eigen::Vector3d polar = Eigen::Vector3d::Zero();
 };
 
+// A co-observation applied before the gate could act on its sites, and its plots, to form it
+// again at a later estimate.
+struct ProvisionalCoObservation {
+  GroupObservation applied;
+  std::vector<std::pair<int, Eigen::Vector3d>> plots;  // slot, measured polar; reference first
+};
+
 struct TargetState {
   explicit TargetState(EstimatorKind kind, const Prior& prior) : filter(kind, prior) {}
   std::vector<PendingPlot> pending;  // sorted by (stamp, slot, sequence)
   TargetFilter filter;
   int co_observations_in_epoch = 0;
+  // Applied before the gate could act on their sites: tested again once it can.
+  std::vector<ProvisionalCoObservation> provisional;
 };
 
 // What closing one epoch did in one shard.
 struct ShardEpochResult {
   std::uint64_t co_observations = 0;  // applied
   std::uint64_t gated = 0;            // formed, and refused by the gate
+  std::uint64_t revoked = 0;          // provisional ones taken back (also counted in gated)
   std::uint64_t unpaired_plots = 0;   // plots no other site saw within the tolerance
   // Targets whose first co-observation came in this epoch, by id; the filter lives as long as
   // the shard.
   std::vector<std::pair<TargetId, const TargetFilter*>> new_targets;
-  std::vector<TargetEstimate> updated;              // targets with new co-observations
-  std::vector<std::uint64_t> site_co_observations;  // per slot: applied in this epoch
+  std::vector<TargetEstimate> updated;             // targets with new co-observations
+  std::vector<std::int64_t> site_co_observations;  // per slot: applied minus taken back
 };
 
 struct EpochCommand {
@@ -68,9 +78,14 @@ class Shard {
   void resize_filters();
 
  private:
-  // True when the gate refuses the co-observation (counted in result).
+  // Whether the gate acts on every site of the co-observation.
+  template <int K>
+  bool gate_active(const CoObservation<K>& obs, const EpochCommand& command) const;
+  // True when the gate refuses the co-observation.
   template <int K>
   bool gated(const CoObservation<K>& obs, const EpochCommand& command) const;
+  // Tests the provisional co-observations whose sites the gate now acts on.
+  void review_provisional(const EpochCommand& command, ShardEpochResult& result);
   // Groups the target's plots of the closing epoch into co-observations and applies them.
   void apply_co_observations(TargetState& state, const EpochCommand& command,
                              ShardEpochResult& result);
@@ -82,6 +97,8 @@ class Shard {
   // list can point at them.
   std::unordered_map<TargetId, TargetState> targets_;
   std::vector<std::pair<TargetId, TargetState*>> with_pending_;  // targets holding pending plots
+  std::vector<std::pair<TargetId, TargetState*>> with_provisional_;
+  TargetId id_of_current_ = 0;  // the target apply_co_observations works on
   // Scratch, kept to avoid allocation per epoch.
   std::vector<SiteMeasurement> group_;
   std::vector<std::size_t> group_index_;

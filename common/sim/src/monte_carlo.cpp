@@ -103,7 +103,7 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
         current[index.at(t.target_id)] = t.estimate;
       ++next;
     }
-    if (!sc.synchronous()) truth_at(k);
+    if (sc.biases_move()) truth_at(k);
     for (std::size_t i = 0; i < current.size(); ++i) {
       if (!current[i]) continue;
       record(block.stats[i], k, *current[i], truth);

@@ -31,11 +31,18 @@ bool Scenario::visible(int site, const Eigen::Vector3d& polar) const {
 bool Scenario::synchronous() const {
   for (const ScenarioSite& s : sites) {
     if (s.scan_period(period_s) != period_s || s.time_offset_s != 0.0 || s.time_jitter_s > 0.0 ||
-        s.detection_probability < 1.0 || s.drifts() || !s.bias_steps.empty()) {
+        s.detection_probability < 1.0) {
       return false;
     }
   }
-  return outliers.fraction == 0.0;
+  return !biases_move();
+}
+
+bool Scenario::biases_move() const {
+  for (const ScenarioSite& s : sites) {
+    if (s.drifts() || !s.bias_steps.empty()) return true;
+  }
+  return false;
 }
 
 std::optional<Eigen::Vector3d> Scenario::target_position_at(const ScenarioTarget& target,

@@ -24,9 +24,10 @@ struct Information {
   Information& operator+=(const Information& other);
 };
 
-// Adds one co-observation's G^T R^-1 G and G^T R^-1 d to the site blocks it touches.
+// Adds one co-observation's G^T R^-1 G and G^T R^-1 d to the site blocks it touches, times
+// `sign` (-1 takes back what was added).
 template <int K>
-void add_co_observation(const CoObservation<K>& obs, Information& info) {
+void add_co_observation(const CoObservation<K>& obs, Information& info, double sign = 1.0) {
   constexpr int kRows = CoObservation<K>::kRows;
   constexpr int kCols = CoObservation<K>::kCols;
   Eigen::Matrix<double, kRows, kRows> weight;
@@ -42,10 +43,10 @@ void add_co_observation(const CoObservation<K>& obs, Information& info) {
   const int k = obs.site_count();
   for (int a = 0; a < k; ++a) {
     const int ra = 3 * obs.slots[a];
-    info.vector.template segment<3>(ra) += compact_vector.template segment<3>(3 * a);
+    info.vector.template segment<3>(ra) += sign * compact_vector.template segment<3>(3 * a);
     for (int b = 0; b < k; ++b) {
       info.matrix.template block<3, 3>(ra, 3 * obs.slots[b]) +=
-          compact.template block<3, 3>(3 * a, 3 * b);
+          sign * compact.template block<3, 3>(3 * a, 3 * b);
     }
   }
 }

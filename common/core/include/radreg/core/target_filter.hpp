@@ -20,6 +20,9 @@ class TargetFilter {
 
   template <int K>
   void apply(const CoObservation<K>& obs);
+  // Takes back a co-observation applied before (relinearized only: its information is a sum).
+  template <int K>
+  void revoke(const CoObservation<K>& obs);
 
   // Adds this target's eq. 10-11 terms (information matrix and vector) to total.
   void add_fusion_terms(Information& total) const;
@@ -51,6 +54,13 @@ void TargetFilter::apply(const CoObservation<K>& obs) {
   } else {
     kalman_update(obs);
   }
+}
+
+template <int K>
+void TargetFilter::revoke(const CoObservation<K>& obs) {
+  if (kind_ != EstimatorKind::relinearized) return;
+  --co_observations_applied_;
+  add_co_observation(obs, information_, -1.0);
 }
 
 // Eq. 9 with the measurement of eq. 8: K = P H'^T (H' P H'^T + R)^-1, beta += K (Z' - H' beta),

@@ -104,9 +104,11 @@ struct Scenario {
   // Whether site i sees a target at `polar` (range, azimuth, elevation in its frame).
   bool visible(int site, const Eigen::Vector3d& polar) const;
   Eigen::VectorXd true_bias_vector() const;  // 3 per site at t = 0, in site order
-  // True when every site scans on the sampling grid, without jitter, misses, drift or steps,
-  // and no plot is corrupted: the paper's setting.
+  // True when every site scans on the sampling grid, without jitter or missed detections, and
+  // no bias moves: the setting of the paper, where crlb_sd() is this scenario's bound.
+  // Corrupted plots (outliers) leave it true: the bound is then that of the clean plots.
   bool synchronous() const;
+  bool biases_move() const;  // some site drifts or steps
 };
 
 // The registrar configuration a scenario implies: its filter section, plus an epoch grid
