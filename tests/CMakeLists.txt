@@ -40,6 +40,10 @@ add_test(NAME sim.outputs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/check_sim_outputs.sh $<TARGET_FILE:radreg-sim>
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/zhang2013.yaml ${CMAKE_CURRENT_BINARY_DIR}/sim-check)
 set_tests_properties(sim.outputs PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME sim.replay
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/check_replay.sh $<TARGET_FILE:radreg-sim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sim-replay)
+set_tests_properties(sim.replay PROPERTIES LABELS integration TIMEOUT 300)
 
 if(NOT RADREG_WITH_DDS)
   return()

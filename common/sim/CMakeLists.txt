@@ -5,6 +5,7 @@ add_library(radreg_sim STATIC
   src/csv_formats.cpp
   src/monte_carlo.cpp
   src/plot_generator.cpp
+  src/replay.cpp
   src/scenario.cpp
   src/scenario_file.cpp
   src/statistics.cpp

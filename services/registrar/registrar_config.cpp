@@ -44,13 +44,7 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
   }
   config::FieldMap where;
   if (auto e = root.optional("engine")) {
-    using config::EngineKey;
-    config::read_engine_section(
-        *e,
-        {EngineKey::estimator, EngineKey::workers, EngineKey::epoch_s, EngineKey::epoch_offset_s,
-         EngineKey::pairing_tolerance_s, EngineKey::allowed_lateness_s, EngineKey::site_timeout_s,
-         EngineKey::max_time_jump_s, EngineKey::prior, EngineKey::gate},
-        c.engine, where);
+    config::read_engine_section(*e, config::all_engine_keys(), c.engine, where);
   }
   if (auto p = root.optional("publish")) {
     p->only_keys(

@@ -1,4 +1,4 @@
-add_library(radreg_sim_program STATIC report.cpp sim_program.cpp)
+add_library(radreg_sim_program STATIC replay_program.cpp report.cpp sim_program.cpp)
 target_include_directories(radreg_sim_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radreg_sim_program PUBLIC radreg_sim radreg_app
   PRIVATE nlohmann_json::nlohmann_json)

@@ -6,19 +6,30 @@
 
 #include "radreg/app/program.hpp"
 #include "radreg/sim/scenario_file.hpp"
+#include "replay_program.hpp"
 #include "sim_program.hpp"
 
 int main(int argc, char** argv) {
   namespace sim = radreg::sim;
   CLI::App cli{
       "radreg-sim: Monte Carlo of a radar-network bias registration scenario, run through "
-      "the radreg engine. Writes summary.json, rmse.csv and PNG figures to --out."};
+      "the radreg engine. Writes summary.json, rmse.csv and PNG figures to --out. With --replay, "
+      "re-processes recorded plots instead."};
   sim::SimOptions options;
   sim::add_sim_options(cli, options);
   radreg::app::CommonOptions common;
   radreg::app::add_common_options(cli, common);
-  return radreg::app::run_main(cli, argc, argv, common, [&] {
-    sim::Scenario scenario = sim::load_scenario(options.scenario_file);
-    return std::make_unique<sim::SimProgram>(options, std::move(scenario));
-  });
+  return radreg::app::run_main(
+      cli, argc, argv, common, [&]() -> std::unique_ptr<radreg::app::Program> {
+        if (!options.replay_plots.empty()) {
+          if (options.replay_sites.empty()) throw radreg::app::UsageError("--replay needs --sites");
+          return std::make_unique<sim::ReplayProgram>(
+              sim::ReplayFiles{options.replay_plots, options.replay_sites, options.registrar_config,
+                               options.out_dir, options.threads});
+        }
+        if (options.scenario_file.empty())
+          throw radreg::app::UsageError("--scenario (a Monte Carlo) or --replay is required");
+        sim::Scenario scenario = sim::load_scenario(options.scenario_file);
+        return std::make_unique<sim::SimProgram>(options, std::move(scenario));
+      });
 }

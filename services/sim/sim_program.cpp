@@ -65,9 +65,24 @@ class Progress {
 
 void add_sim_options(CLI::App& cli, SimOptions& o) {
   o.threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  cli.add_option("--scenario,--config", o.scenario_file, "scenario YAML file (schema version 1)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  auto* scenario = cli.add_option("--scenario,--config", o.scenario_file,
+                                  "scenario YAML file (schema version 1): run its Monte Carlo")
+                       ->check(CLI::ExistingFile);
+  auto* replay = cli.add_option("--replay", o.replay_plots,
+                                "instead: replay every run of a recorded plots.csv (columns as "
+                                "--dump writes them; rows in any order)")
+                     ->check(CLI::ExistingFile)
+                     ->excludes(scenario);
+  cli.add_option("--sites", o.replay_sites,
+                 "with --replay: YAML of the sites (version: 1, sites: as in a scenario; bias "
+                 "optional, and with it RMSE and NEES in summary.json)")
+      ->check(CLI::ExistingFile)
+      ->needs(replay);
+  cli.add_option("--registrar-config", o.registrar_config,
+                 "with --replay: a radreg-registrar config whose engine: section to use "
+                 "(default: the engine's defaults)")
+      ->check(CLI::ExistingFile)
+      ->needs(replay);
   cli.add_option("--runs", o.runs, "Monte Carlo runs (default: the scenario's runs)")
       ->check(CLI::Range(1, 10000000));
   cli.add_option("--seed", o.seed, "random seed (default: the scenario's seed)");

@@ -23,6 +23,10 @@ struct SimOptions {
   std::string out_dir = "sim-out";
   bool dump = false;
   bool no_figures = false;
+  // Replay instead of a Monte Carlo (replay_program.hpp).
+  std::string replay_plots;
+  std::string replay_sites;
+  std::string registrar_config;
 };
 
 // Adds the options above to the command line.

@@ -178,4 +178,29 @@ void read_engine_section(const YamlField& section, const std::vector<EngineKey>&
   }
 }
 
+const std::vector<EngineKey>& all_engine_keys() {
+  static const std::vector<EngineKey> keys = {EngineKey::estimator,
+                                              EngineKey::workers,
+                                              EngineKey::epoch_s,
+                                              EngineKey::epoch_offset_s,
+                                              EngineKey::pairing_tolerance_s,
+                                              EngineKey::allowed_lateness_s,
+                                              EngineKey::site_timeout_s,
+                                              EngineKey::max_time_jump_s,
+                                              EngineKey::prior,
+                                              EngineKey::gate};
+  return keys;
+}
+
+core::RegistrarConfig load_engine_config(const std::string& path) {
+  const YamlField root = YamlField::load_file(path);
+  root.only_keys({"version", "dds", "registrar", "engine", "publish"});
+  root["version"].integer_in(1, 1);
+  core::RegistrarConfig c;
+  FieldMap where;
+  if (auto e = root.optional("engine")) read_engine_section(*e, all_engine_keys(), c, where);
+  where.raise_first(core::check(c), root.optional("engine").value_or(root));
+  return c;
+}
+
 }  // namespace radreg::config

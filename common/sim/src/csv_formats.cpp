@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <utility>
 
 #include "radreg/config/yaml_field.hpp"
@@ -85,7 +87,11 @@ void append_estimate_rows(std::string& out, int run, int k, std::string_view est
   }
 }
 
-std::vector<core::Plot> read_plots_csv(const std::string& path, const core::SiteId& site, int run) {
+namespace {
+
+// A plots.csv, row by row: calls row(run, plot) with the plot's sequence left 0.
+template <typename Row>
+void for_each_plot_row(const std::string& path, Row&& row) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open file: " + std::strerror(errno));
   std::string line;
@@ -96,10 +102,7 @@ std::vector<core::Plot> read_plots_csv(const std::string& path, const core::Site
     throw ConfigError(path + ":1: expected the header \"" + std::string(kPlotsCsvHeader) +
                       "\", got \"" + visible(line) + "\"");
   }
-  std::vector<core::Plot> plots;
   std::size_t number = 1;
-  std::uint64_t sequence = 0;
-  std::int64_t last_stamp = 0;
   while (std::getline(in, line)) {
     ++number;
     strip_line_end(line);
@@ -126,27 +129,53 @@ std::vector<core::Plot> read_plots_csv(const std::string& path, const core::Site
         cell_fail(path, number, kPlotColumns[c], cells[c], "is not a number");
       return v;
     };
-    if (integer(0) != run || cells[1] != site) continue;
+    const long long run = integer(0);
+    if (run < 0 || run > 2'000'000'000) cell_fail(path, number, "run", cells[0], "is not a run");
+    if (cells[1].empty()) cell_fail(path, number, "site", cells[1], "is empty");
     core::Plot p;
-    p.site_id = site;
+    p.site_id = cells[1];
     const long long target = integer(2);
     if (target < 0) cell_fail(path, number, "target", cells[2], "is negative; ids are unsigned");
     p.target_id = static_cast<core::TargetId>(target);
     p.stamp_ns = integer(4);
-    if (!plots.empty() && p.stamp_ns < last_stamp) {
-      cell_fail(path, number, "stamp_ns", cells[4],
-                "is earlier than the previous row's of this site");
-    }
-    last_stamp = p.stamp_ns;
-    p.sequence = ++sequence;
     // Values are passed on as they are: checking them is the registrar's job, and replaying
     // bad plots is how that is tested.
     p.range_m = real(5);
     p.azimuth_rad = real(6);
     p.elevation_rad = real(7);
-    plots.push_back(std::move(p));
+    row(static_cast<int>(run), std::move(p), number, cells[4]);
   }
+}
+
+}  // namespace
+
+std::vector<core::Plot> read_plots_csv(const std::string& path, const core::SiteId& site, int run) {
+  std::vector<core::Plot> plots;
+  std::uint64_t sequence = 0;
+  for_each_plot_row(path, [&](int r, core::Plot p, std::size_t number, const std::string& stamp) {
+    if (r != run || p.site_id != site) return;
+    if (!plots.empty() && p.stamp_ns < plots.back().stamp_ns) {
+      cell_fail(path, number, "stamp_ns", stamp, "is earlier than the previous row's of this site");
+    }
+    p.sequence = ++sequence;
+    plots.push_back(std::move(p));
+  });
   return plots;
+}
+
+std::map<int, std::vector<core::Plot>> read_all_plots_csv(const std::string& path) {
+  std::map<int, std::vector<core::Plot>> runs;
+  for_each_plot_row(path, [&](int r, core::Plot p, std::size_t, const std::string&) {
+    runs[r].push_back(std::move(p));
+  });
+  for (auto& [run, plots] : runs) {
+    std::stable_sort(plots.begin(), plots.end(), [](const core::Plot& a, const core::Plot& b) {
+      return a.stamp_ns < b.stamp_ns;
+    });
+    std::map<core::SiteId, std::uint64_t> sequence;
+    for (core::Plot& p : plots) p.sequence = ++sequence[p.site_id];
+  }
+  return runs;
 }
 
 }  // namespace radreg::sim

@@ -23,7 +23,7 @@ Eigen::Vector3d vector3(const YamlField& f) {
   return {items[0].number(), items[1].number(), items[2].number()};
 }
 
-ScenarioSite parse_site(const YamlField& f) {
+ScenarioSite parse_site(const YamlField& f, bool bias_required) {
   std::vector<std::string> keys = config::site_descriptor_keys();
   keys.insert(keys.end(),
               {"id", "bias", "max_range_m", "min_elevation_deg", "scan_period_s", "time_offset_s",
@@ -31,7 +31,8 @@ ScenarioSite parse_site(const YamlField& f) {
   f.only_keys(keys);
   ScenarioSite s;
   s.descriptor = config::read_site_descriptor(f, f["id"].text());
-  s.true_bias = config::read_site_bias(f["bias"], core::BiasRole::bias);
+  if (bias_required || f.has("bias"))
+    s.true_bias = config::read_site_bias(f["bias"], core::BiasRole::bias);
   if (auto r = f.optional("max_range_m")) s.max_range_m = r->positive();
   if (auto e = f.optional("min_elevation_deg"))
     s.min_elevation_rad = e->number_in(-90, 90, "-90 to 90 degrees") * core::kDegToRad;
@@ -102,6 +103,10 @@ Trajectory parse_trajectory(const YamlField& f, const Scenario& sc) {
 
 }  // namespace
 
+ScenarioSite parse_scenario_site(const YamlField& f, bool bias_required) {
+  return parse_site(f, bias_required);
+}
+
 Scenario load_scenario(const std::string& path) {
   return parse_scenario_field(YamlField::load_file(path));
 }
@@ -119,7 +124,7 @@ Scenario parse_scenario_field(const YamlField& root) {
   sc.name = root.has("name") ? root["name"].text() : std::string("unnamed");
   std::set<std::string> site_ids;
   for (const YamlField& f : root["sites"].sequence()) {
-    ScenarioSite s = parse_site(f);
+    ScenarioSite s = parse_site(f, true);
     if (!site_ids.insert(s.descriptor.site_id).second) {
       f["id"].fail("duplicate site id \"" + s.descriptor.site_id + "\"");
     }

@@ -57,4 +57,11 @@ enum class EngineKey {
 void read_engine_section(const YamlField& section, const std::vector<EngineKey>& allowed,
                          core::RegistrarConfig& config, FieldMap& map);
 
+// Every engine key.
+const std::vector<EngineKey>& all_engine_keys();
+
+// The engine settings of a radreg-registrar config file (its engine: section, checked; the
+// other sections are the service's and are not read here). Throws ConfigError.
+core::RegistrarConfig load_engine_config(const std::string& path);
+
 }  // namespace radreg::config

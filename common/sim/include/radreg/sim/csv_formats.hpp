@@ -5,6 +5,7 @@
 //  - estimates.csv: run, k, estimate, site, component, value, sd.
 // Numbers are written with 17 significant digits, so a replay reads back the same doubles.
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,6 +32,10 @@ void append_estimate_rows(std::string& out, int run, int k, std::string_view est
 // LF and CRLF line endings are accepted, and a UTF-8 byte order mark. Throws
 // config::ConfigError naming the file, the line, the column and the value.
 std::vector<core::Plot> read_plots_csv(const std::string& path, const core::SiteId& site, int run);
+
+// Every row of a plots.csv, by run, rows in any order: each run's plots sorted by stamp (ties
+// in file order) with sequence numbers 1, 2, ... per site in that order. Same errors.
+std::map<int, std::vector<core::Plot>> read_all_plots_csv(const std::string& path);
 
 // The text with what a person cannot see made visible: "\r", "\t", "\xEF" ...
 std::string visible(std::string_view text);

@@ -13,5 +13,8 @@ namespace radreg::sim {
 Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& yaml_text, const std::string& name);
 Scenario parse_scenario_field(const config::YamlField& root);
+// One entry of a scenario's sites: (the key `bias` may be left out when !bias_required; the
+// site's true_bias is then zero).
+ScenarioSite parse_scenario_site(const config::YamlField& f, bool bias_required);
 
 }  // namespace radreg::sim

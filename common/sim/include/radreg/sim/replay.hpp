@@ -1,0 +1,58 @@
+#pragma once
+// Re-processing recorded plots: every run of a plots.csv through a fresh Registrar, as a user
+// re-processes a recorded day of radar data (radreg-sim --replay). The same engine as the live
+// service and the Monte Carlo.
+
+#include <Eigen/Core>
+#include <atomic>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "radreg/core/registrar.hpp"
+
+namespace radreg::sim {
+
+// The sites of a replay (SITES.yaml: version 1, sites: in the scenario's site schema, `bias`
+// optional). With every site's bias given, the replay's statistics compare with it.
+struct ReplaySites {
+  std::vector<core::SiteDescriptor> sites;
+  std::optional<Eigen::VectorXd> truth;  // 3 per site, when every site has a bias
+};
+// Throws config::ConfigError (file, line, key path, value).
+ReplaySites load_replay_sites(const std::string& path);
+
+struct RunReplay {
+  int run = 0;
+  std::size_t plots = 0;
+  core::RegistrarCounters counters;
+  std::vector<core::EpochEstimate> epochs;  // every fused estimate, in epoch order
+};
+
+struct ReplayOptions {
+  int threads = 1;
+  const std::atomic<bool>* cancel = nullptr;  // checked between runs
+  std::function<void(int finished, int total)> progress;
+};
+
+// Runs are independent; their results come back in run order whatever the thread count.
+// Throws Cancelled (monte_carlo.hpp) when cancel turned true.
+std::vector<RunReplay> replay_runs(const ReplaySites& sites,
+                                   const std::map<int, std::vector<core::Plot>>& runs,
+                                   const core::RegistrarConfig& engine,
+                                   const ReplayOptions& options);
+
+// Per epoch index present in any run: RMSE per bias component and mean NEES over the runs that
+// have an estimate at or before it (the latest one), against `truth`.
+struct ReplayStatistics {
+  std::vector<std::int64_t> epochs;
+  Eigen::MatrixXd rmse;       // epochs x 3N
+  Eigen::VectorXd mean_nees;  // epochs
+  Eigen::VectorXd runs;       // epochs: runs counted
+};
+ReplayStatistics replay_statistics(const std::vector<RunReplay>& runs,
+                                   const Eigen::VectorXd& truth);
+
+}  // namespace radreg::sim
