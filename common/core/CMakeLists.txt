@@ -5,6 +5,7 @@ add_library(radreg_core STATIC
   src/geodesy.cpp
   src/chi_square.cpp
   src/information.cpp
+  src/observability.cpp
   src/plot_check.cpp
   src/publication_policy.cpp
   src/registrar.cpp

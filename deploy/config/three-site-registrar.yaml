@@ -53,7 +53,9 @@ publish:
                              # fraction of its sd since the last publication (0: every epoch)
   target_bias: true          # per-target estimates on radreg/target_bias
   status_period_s: 1         # radreg/status period
-  converged_sd:              # converged = every site's sd at or below these
+  min_information_ratio: 10  # converged needs every site observable: the data inform its
+                             # least informed direction 10 times more than its prior does
+  converged_sd:              # ...and every site's sd at or below these
     range_m: 100
     azimuth_rad: 0.002
     elevation_rad: 0.002

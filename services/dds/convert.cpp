@@ -7,8 +7,9 @@
 namespace radreg::dds {
 namespace {
 
-std::vector<radreg::SiteBias> site_biases(const core::Estimate& e,
-                                          const std::vector<core::SiteId>& sites) {
+std::vector<radreg::SiteBias> site_biases(
+    const core::Estimate& e, const std::vector<core::SiteId>& sites,
+    const std::vector<core::SiteObservability>& observability = {}) {
   std::vector<radreg::SiteBias> out;
   for (std::size_t i = 0; i < sites.size(); ++i) {
     const int r = 3 * static_cast<int>(i);
@@ -20,6 +21,11 @@ std::vector<radreg::SiteBias> site_biases(const core::Estimate& e,
     b.sd_range_m(std::sqrt(e.covariance(r, r)));
     b.sd_azimuth_rad(std::sqrt(e.covariance(r + 1, r + 1)));
     b.sd_elevation_rad(std::sqrt(e.covariance(r + 2, r + 2)));
+    if (i < observability.size()) {
+      const core::SiteObservability& o = observability[i];
+      b.information_ratio(o.information_ratio);
+      b.weakest_direction({o.weakest_direction[0], o.weakest_direction[1], o.weakest_direction[2]});
+    }
     out.push_back(std::move(b));
   }
   return out;
@@ -86,7 +92,7 @@ radreg::BiasEstimate to_wire(const core::EpochEstimate& e, const std::string& es
   radreg::BiasEstimate b;
   b.stamp_ns(e.stamp_ns);
   b.estimator(estimator);
-  b.sites(site_biases(e.fused, e.sites));
+  b.sites(site_biases(e.fused, e.sites, e.observability));
   b.covariance(row_major(e.fused.covariance));
   b.targets_used(static_cast<std::uint32_t>(e.targets_used));
   b.pairs_used(e.co_observations_used);

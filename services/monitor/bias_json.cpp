@@ -11,7 +11,9 @@ nlohmann::json to_json(const radreg::BiasEstimate& b) {
                      {"elevation_rad", s.elevation_rad()},
                      {"sd_range_m", s.sd_range_m()},
                      {"sd_azimuth_rad", s.sd_azimuth_rad()},
-                     {"sd_elevation_rad", s.sd_elevation_rad()}});
+                     {"sd_elevation_rad", s.sd_elevation_rad()},
+                     {"information_ratio", s.information_ratio()},
+                     {"weakest_direction", s.weakest_direction()}});
   }
   return {{"stamp_ns", b.stamp_ns()},
           {"estimator", b.estimator()},

@@ -80,12 +80,14 @@ std::string bias_table(const radreg::BiasEstimate& b,
                   b.registrar_id(), b.estimator(), b.epoch_index(), b.publication());
   out += fmt::format("targets used {}  co-observations used {}  converged {}\n\n", b.targets_used(),
                      b.pairs_used(), b.converged() ? "yes" : "no");
-  out += fmt::format("{:<8} {:>12} {:>10} {:>14} {:>12} {:>14} {:>12}\n", "site", "range_m", "sd",
-                     "azimuth_rad", "sd", "elevation_rad", "sd");
+  out += fmt::format("{:<8} {:>12} {:>10} {:>14} {:>12} {:>14} {:>12} {:>10}\n", "site", "range_m",
+                     "sd", "azimuth_rad", "sd", "elevation_rad", "sd", "info/prior");
   for (const auto& site : b.sites()) {
-    out += fmt::format("{:<8} {:>12.2f} {:>10.2f} {:>14.6f} {:>12.6f} {:>14.6f} {:>12.6f}\n",
-                       site.site_id(), site.range_m(), site.sd_range_m(), site.azimuth_rad(),
-                       site.sd_azimuth_rad(), site.elevation_rad(), site.sd_elevation_rad());
+    out +=
+        fmt::format("{:<8} {:>12.2f} {:>10.2f} {:>14.6f} {:>12.6f} {:>14.6f} {:>12.6f} {:>10.3g}\n",
+                    site.site_id(), site.range_m(), site.sd_range_m(), site.azimuth_rad(),
+                    site.sd_azimuth_rad(), site.elevation_rad(), site.sd_elevation_rad(),
+                    site.information_ratio());
   }
   if (s) {
     std::uint64_t rejected = 0;

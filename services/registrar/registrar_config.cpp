@@ -47,8 +47,8 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
     config::read_engine_section(*e, config::all_engine_keys(), c.engine, where);
   }
   if (auto p = root.optional("publish")) {
-    p->only_keys(
-        {"bias_period_s", "change_fraction", "target_bias", "status_period_s", "converged_sd"});
+    p->only_keys({"bias_period_s", "change_fraction", "target_bias", "status_period_s",
+                  "converged_sd", "min_information_ratio"});
     if (auto f = p->optional("bias_period_s"))
       c.publication.period_ns = ns(seconds_in(*f, 1e-3, 3600));
     if (auto f = p->optional("change_fraction")) {
@@ -56,6 +56,10 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
     }
     if (auto f = p->optional("target_bias")) c.publish_target_bias = f->boolean();
     if (auto f = p->optional("status_period_s")) c.status_period_s = seconds_in(*f, 1e-2, 3600);
+    if (auto f = p->optional("min_information_ratio")) {
+      c.publication.min_information_ratio =
+          f->number_in(0, 1e9, "0 to 1e9 (data information over prior information)");
+    }
     if (auto f = p->optional("converged_sd"))
       c.publication.converged_sd = config::read_site_bias(*f, core::BiasRole::sd);
   }

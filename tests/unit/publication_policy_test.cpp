@@ -13,6 +13,8 @@ EpochEstimate estimate(double range_m, double sd_range_m, double sd_angle_rad = 
   e.fused.covariance = Eigen::Vector3d(sd_range_m * sd_range_m, sd_angle_rad * sd_angle_rad,
                                        sd_angle_rad * sd_angle_rad)
                            .asDiagonal();
+  e.observability.resize(1);
+  e.observability[0].information_ratio = 50.0;
   return e;
 }
 
@@ -69,6 +71,18 @@ TEST(PublicationPolicy, ConvergedWhenEverySdIsAtOrBelowItsLimit) {
   none.fused.bias.resize(0);
   none.fused.covariance.resize(0, 0);
   EXPECT_FALSE(policy.converged(none));  // no site: nothing converged
+}
+
+TEST(PublicationPolicy, ConvergedOnlyWhenEverySiteIsObservable) {
+  PublicationSettings s;
+  s.min_information_ratio = 10.0;
+  const PublicationPolicy policy(s);
+  EpochEstimate e = estimate(5, 50, 0.001);
+  EXPECT_TRUE(policy.converged(e));
+  e.observability[0].information_ratio = 9.9;  // small sds, but a direction the data barely see
+  EXPECT_FALSE(policy.converged(e));
+  e.observability.clear();
+  EXPECT_FALSE(policy.converged(e));
 }
 
 }  // namespace

@@ -287,9 +287,37 @@ TEST_F(RegistrarBasics, ASiteRegisteredLaterGrowsTheBiasVector) {
   reg.flush();
   EXPECT_EQ(out.back().fused.bias.size(), 9);
   EXPECT_EQ(out.back().sites, (std::vector<SiteId>{"A", "B", "C"}));
-  // C has no plots: its bias stays at the prior.
+  // C has no plots: its bias stays at the prior, and the data say nothing about it.
   EXPECT_DOUBLE_EQ(out.back().fused.covariance(6, 6),
                    cfg_.prior_sd.range_m * cfg_.prior_sd.range_m);
+  ASSERT_EQ(out.back().observability.size(), 3u);
+  EXPECT_NEAR(out.back().observability[2].information_ratio, 0.0, 1e-6);
+  EXPECT_GT(out.back().observability[0].information_ratio, 1.0);
+}
+
+// The paper's sites after 100 s: the data know every direction of each site's bias far better
+// than the prior (measured ratios 405 for A, 1430 for B); after the first epoch (4 pairs) A,
+// whose targets are close, is barely known in its weakest direction (0.44).
+TEST_F(RegistrarBasics, ObservabilityGrowsWithTheData) {
+  std::vector<EpochEstimate> out;
+  Registrar reg(cfg_, [&](const EpochEstimate& e) { out.push_back(e); });
+  for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
+  for (const Plot& p : test::run_plots(sc_, 0)) reg.submit(p);
+  reg.flush();
+  ASSERT_EQ(out.size(), 100u);
+  EXPECT_LT(out.front().observability[0].information_ratio, 1.0);
+  for (int site = 0; site < 2; ++site) {
+    const SiteObservability& first = out.front().observability[static_cast<std::size_t>(site)];
+    const SiteObservability& last = out.back().observability[static_cast<std::size_t>(site)];
+    EXPECT_GT(last.information_ratio, 10.0 * first.information_ratio) << site;
+    EXPECT_GT(last.information_ratio, 10.0) << site;
+    EXPECT_NEAR(last.weakest_direction.norm(), 1.0, 1e-12);
+    // The ratio is the data's information over the prior's: 1 / P_ss = (1 + ratio) / P0 along
+    // a principal direction; in range alone it bounds what the sd says.
+    const double sd0 = cfg_.prior_sd.range_m;
+    const double sd = std::sqrt(out.back().fused.covariance(3 * site, 3 * site));
+    EXPECT_LE(last.information_ratio, sd0 * sd0 / (sd * sd) - 1.0 + 1e-6);
+  }
 }
 
 TEST(RegistrarThreeSites, GroupsOfThreeAreOneCoObservation) {

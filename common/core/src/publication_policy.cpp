@@ -28,6 +28,11 @@ bool PublicationPolicy::converged(const EpochEstimate& e) const {
   for (int i = 0; i < e.fused.bias.size(); ++i) {
     if (std::sqrt(e.fused.covariance(i, i)) > limit[i % 3]) return false;
   }
+  if (e.observability.size() * kBiasPerSite != static_cast<std::size_t>(e.fused.bias.size()))
+    return false;
+  for (const SiteObservability& o : e.observability) {
+    if (o.information_ratio < settings_.min_information_ratio) return false;
+  }
   return e.fused.bias.size() > 0;
 }
 

@@ -354,6 +354,7 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   out.stamp_ns = command.epoch_end_ns;
   out.sites = site_ids();
   out.fused = solve_information(total);
+  out.observability = site_observability(out.fused, prior_);
   out.targets_used = fusion_order_.size();
   out.co_observations_used = counters_.co_observations;
   out.co_observations_in_epoch = co_observations;

@@ -1,7 +1,8 @@
 #pragma once
 // When the registrar publishes the fused bias: at a fixed period, and at once whenever some
 // site's estimate moved by more than `change_fraction` of its standard deviation since the last
-// publication. And what "converged" means: every site's sd at or below the limits.
+// publication. And what "converged" means: every site's sd at or below the limits, and every
+// site observable.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -15,6 +16,9 @@ struct PublicationSettings {
   std::int64_t period_ns = 1'000'000'000;  // republish the latest at least this often
   double change_fraction = 0.25;           // 0: publish every epoch
   SiteBias converged_sd{100.0, 0.002, 0.002};
+  // ...and every site observable: the data inform its weakest direction this many times more
+  // than its prior does (SiteObservability::information_ratio).
+  double min_information_ratio = 10.0;
 };
 
 class PublicationPolicy {

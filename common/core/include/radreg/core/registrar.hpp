@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "radreg/core/information.hpp"
+#include "radreg/core/observability.hpp"
 #include "radreg/core/plot_check.hpp"
 #include "radreg/core/registrar_config.hpp"
 #include "radreg/core/types.hpp"
@@ -44,6 +45,7 @@ struct EpochEstimate {
   std::uint64_t co_observations_used = 0;  // since start
   std::uint64_t co_observations_in_epoch = 0;
   std::vector<TargetEstimate> targets;  // targets with new co-observations in this epoch, by id
+  std::vector<SiteObservability> observability;  // per site, in slot order
 };
 
 struct RegistrarCounters {

@@ -1,0 +1,27 @@
+#pragma once
+// How well the data determine each site's bias (docs/design.md §4): the information the
+// co-observations added about the site, beyond its prior, in the directions of the prior's
+// sds. A site whose weakest direction the data barely inform is not observable yet (for
+// example two sites and targets all on one line of sight), however small its sd looks.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "radreg/core/information.hpp"
+
+namespace radreg::core {
+
+struct SiteObservability {
+  // The smallest eigenvalue of D (P_ss^-1 - P0_s^-1) D with D = diag(prior sds): the data's
+  // information about the site relative to the prior's, in its least informed direction
+  // (0: the data say nothing there; 10: the data know it 10 times better than the prior).
+  double information_ratio = 0.0;
+  // That direction, a unit vector in (range_m, azimuth_rad, elevation_rad) scaled by the
+  // prior sds.
+  Eigen::Vector3d weakest_direction = Eigen::Vector3d::Zero();
+};
+
+// Per site, from the fused covariance (marginal blocks P_ss) and the prior.
+std::vector<SiteObservability> site_observability(const Estimate& fused, const Prior& prior);
+
+}  // namespace radreg::core
