@@ -41,6 +41,7 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"pairs", s.pairs()},
           {"unpaired_plots", s.unpaired_plots()},
           {"gated", s.gated()},
+          {"excluded_targets", s.excluded_targets()},
           {"epochs_closed", s.epochs_closed()},
           {"active_targets", s.active_targets()},
           {"sites", s.sites()},

@@ -229,6 +229,12 @@ void RegistrarService::log_rejection(const core::Plot& plot, core::RejectReason 
 }
 
 void RegistrarService::on_estimate(const core::EpochEstimate& e) {
+  for (const core::TargetId t : e.excluded_targets) {
+    spdlog::warn(
+        "target {} excluded from the fusion at epoch {}: its innovations are not those of "
+        "one target (a wrong or shared identity?)",
+        t, e.epoch_index);
+  }
   if (policy_.should_publish(e)) publish_bias(e);
   if (config_.publish_target_bias) {
     for (const auto& t : e.targets) {
@@ -270,6 +276,7 @@ void RegistrarService::publish_status() {
   s.pairs(c.co_observations);  // the wire's name: co-observations of 2 or more sites
   s.unpaired_plots(c.unpaired_plots);
   s.gated(c.gated);
+  s.excluded_targets(c.excluded_targets);
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_.active_targets()));
   s.sites(static_cast<std::uint32_t>(registrar_.site_ids().size()));

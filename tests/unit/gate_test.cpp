@@ -106,6 +106,49 @@ TEST_F(GateOnPaper, EarlyCoObservationsAreTestedAgainOnceTheGateActs) {
             0.5);
 }
 
+// Target 2's plots at site B belong to another aircraft 1.5 or 2 km further out in range (a
+// shared or misread identity): each co-observation passes the gate, their sum does not.
+// Measured: 1000 m is too subtle for a 40-co-observation window (kept, with its pull), 3000 m is
+// refused co-observation by co-observation by the gate itself (the target stays, unused).
+class WrongIdentity : public GateOnPaper, public ::testing::WithParamInterface<double> {};
+
+TEST_P(WrongIdentity, ATargetWhoseInnovationsStayInconsistentIsExcluded) {
+  const double offset_m = GetParam();
+  std::vector<Plot> wrong = plots_;
+  for (Plot& p : wrong) {
+    if (p.site_id == "B" && p.target_id == 2) p.range_m += offset_m;
+  }
+  std::vector<EpochEstimate> epochs;
+  Registrar reg(cfg_, [&](const EpochEstimate& e) { epochs.push_back(e); });
+  for (const auto& s : test::paper_scenario().sites) reg.register_site(s.descriptor);
+  for (const Plot& p : wrong) reg.submit(p);
+  reg.flush();
+  EXPECT_EQ(reg.counters().excluded_targets, 1u);
+  std::vector<TargetId> excluded;
+  for (const auto& e : epochs)
+    excluded.insert(excluded.end(), e.excluded_targets.begin(), e.excluded_targets.end());
+  EXPECT_EQ(excluded, (std::vector<TargetId>{2}));
+  EXPECT_EQ(reg.active_targets(), 3u);
+  EXPECT_EQ(epochs.back().targets_used, 3u);
+  // Without target 2 the estimate is what the three others say; with the test off, target 2
+  // pulls site B's range bias away.
+  std::vector<Plot> without;
+  for (const Plot& p : plots_) {
+    if (p.target_id != 2) without.push_back(p);
+  }
+  const Outcome three = feed(cfg_, without);
+  EXPECT_LT(std::abs(error_in_sd(epochs.back(), 3) - error_in_sd(three.last, 3)), 0.5);
+  RegistrarConfig off = cfg_;
+  off.gate.consistency_window = 0;
+  const Outcome kept = feed(off, wrong);
+  EXPECT_EQ(kept.counters.excluded_targets, 0u);
+  EXPECT_GT(std::abs(error_in_sd(kept.last, 3) - error_in_sd(three.last, 3)), 1.0);
+  // Clean plots: nobody is excluded.
+  EXPECT_EQ(feed(cfg_, plots_).counters.excluded_targets, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Offsets, WrongIdentity, ::testing::Values(1500.0, 2000.0));
+
 TEST_F(GateOnPaper, ThePapersEstimatorIsNeverGated) {
   cfg_.estimator = EstimatorKind::paper;
   EXPECT_EQ(feed(cfg_, corrupted({40, 50}, 8000.0)).counters.gated, 0u);

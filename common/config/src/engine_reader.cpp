@@ -152,7 +152,16 @@ void read_engine_section(const YamlField& section, const std::vector<EngineKey>&
   duration(EngineKey::max_time_jump_s, "max_time_jump_ns", c.max_time_jump_ns);
   if (has(EngineKey::gate)) {
     if (auto g = section.optional("gate")) {
-      g->only_keys({"enabled", "probability", "after_co_observations"});
+      g->only_keys({"enabled", "probability", "after_co_observations", "consistency_window",
+                    "consistency_probability"});
+      if (auto f = g->optional("consistency_window")) {
+        c.gate.consistency_window = static_cast<int>(f->integer_in(-1'000'000'000, 1'000'000'000));
+        map.bind("gate.consistency_window", *f);
+      }
+      if (auto f = g->optional("consistency_probability")) {
+        c.gate.consistency_probability = f->number();
+        map.bind("gate.consistency_probability", *f);
+      }
       if (auto f = g->optional("enabled")) c.gate.enabled = f->boolean();
       if (auto f = g->optional("probability")) {
         c.gate.probability = f->number();

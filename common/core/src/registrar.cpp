@@ -293,6 +293,7 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
     command.linearization_covariance = &linearization_covariance_;
     command.site_co_observations = &site_co_observations_;
     command.gate_threshold_by_rows = &gate_threshold_by_rows_;
+    command.consistency_generation = counters_.excluded_targets;
   }
 
   if (pool_) {
@@ -313,6 +314,7 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
 
   std::uint64_t co_observations = 0;
   std::uint64_t revoked = 0;
+  std::vector<TargetId> excluded;
   std::vector<TargetEstimate> updated;
   const std::size_t known = fusion_order_.size();
   for (std::size_t i = 0; i < shards_.size(); ++i) {
@@ -320,6 +322,8 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
     co_observations += r.co_observations;
     counters_.gated += r.gated;
     revoked += r.revoked;
+    counters_.excluded_targets += r.excluded.size();
+    excluded.insert(excluded.end(), r.excluded.begin(), r.excluded.end());
     for (std::size_t slot = 0; slot < r.site_co_observations.size(); ++slot) {
       site_co_observations_[slot] = static_cast<std::uint64_t>(
           static_cast<std::int64_t>(site_co_observations_[slot]) + r.site_co_observations[slot]);
@@ -339,7 +343,7 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   ++counters_.epochs_closed;
   // Taken back: they were counted as applied in the epochs that applied them.
   counters_.co_observations -= revoked;
-  if (co_observations == 0 && revoked == 0) return;
+  if (co_observations == 0 && revoked == 0 && excluded.empty()) return;
   counters_.co_observations += co_observations;
 
   // Eq. 10-11 in target order. relinearized counts the prior once (docs/design.md §4); paper sums
@@ -355,7 +359,11 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   out.sites = site_ids();
   out.fused = solve_information(total);
   out.observability = site_observability(out.fused, prior_);
-  out.targets_used = fusion_order_.size();
+  out.targets_used = static_cast<std::size_t>(
+      std::count_if(fusion_order_.begin(), fusion_order_.end(),
+                    [](const auto& entry) { return !entry.second->excluded(); }));
+  std::sort(excluded.begin(), excluded.end());
+  out.excluded_targets = std::move(excluded);
   out.co_observations_used = counters_.co_observations;
   out.co_observations_in_epoch = co_observations;
   std::sort(updated.begin(), updated.end(), [](const TargetEstimate& a, const TargetEstimate& b) {
@@ -396,7 +404,11 @@ void Registrar::mark_site_silent(const SiteId& id) { impl_->mark_site_silent(id)
 const RegistrarCounters& Registrar::counters() const { return impl_->counters_; }
 const std::optional<EpochEstimate>& Registrar::latest() const { return impl_->latest_; }
 std::vector<SiteId> Registrar::site_ids() const { return impl_->site_ids(); }
-std::size_t Registrar::active_targets() const { return impl_->fusion_order_.size(); }
+std::size_t Registrar::active_targets() const {
+  return static_cast<std::size_t>(
+      std::count_if(impl_->fusion_order_.begin(), impl_->fusion_order_.end(),
+                    [](const auto& entry) { return !entry.second->excluded(); }));
+}
 bool Registrar::has_open_epochs() const { return !impl_->open_epochs_.empty(); }
 std::vector<std::size_t> Registrar::queue_depths() const { return impl_->queue_depths(); }
 

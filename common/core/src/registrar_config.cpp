@@ -91,6 +91,10 @@ std::vector<ConfigProblem> check(const RegistrarConfig& c) {
     out.push_back({{"gate.probability"}, "must be more than 0.5 and less than 1"});
   if (c.gate.after_co_observations < 0 || c.gate.after_co_observations > 1'000'000)
     out.push_back({{"gate.after_co_observations"}, "must be in [0, 1000000]"});
+  if (c.gate.consistency_window < 0 || c.gate.consistency_window > 100'000)
+    out.push_back({{"gate.consistency_window"}, "must be in [0, 100000] (0: no test)"});
+  if (!(c.gate.consistency_probability > 0.5 && c.gate.consistency_probability < 1.0))
+    out.push_back({{"gate.consistency_probability"}, "must be more than 0.5 and less than 1"});
   join(out, check(c.prior_mean, BiasRole::bias, "prior_mean."));
   join(out, check(c.prior_sd, BiasRole::sd, "prior_sd."));
   return out;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "radreg/core/chi_square.hpp"
+
 namespace radreg::core {
 
 Shard::Shard(EstimatorKind kind, const std::vector<std::unique_ptr<SiteModel>>* sites,
@@ -104,11 +106,32 @@ bool Shard::gate_active(const CoObservation<K>& obs, const EpochCommand& command
 }
 
 template <int K>
-bool Shard::gated(const CoObservation<K>& obs, const EpochCommand& command) const {
-  if (!gate_active(obs, command)) return false;
-  const double nis =
-      normalized_innovation(obs, *command.linearization, *command.linearization_covariance);
-  return nis > (*command.gate_threshold_by_rows)[obs.pseudo_measurement.size()];
+double Shard::gate_nis(const CoObservation<K>& obs, const EpochCommand& command) const {
+  if (!gate_active(obs, command)) return -1.0;
+  return normalized_innovation(obs, *command.linearization, *command.linearization_covariance);
+}
+
+bool Shard::inconsistent(TargetState& state, double nis, int rows,
+                         const EpochCommand& command) const {
+  const int window = command.gate->consistency_window;
+  if (window <= 0) return false;
+  if (state.consistency_epoch != command.consistency_generation) {
+    state.consistency.clear();
+    state.consistency_nis = 0.0;
+    state.consistency_dof = 0;
+    state.consistency_epoch = command.consistency_generation;
+  }
+  state.consistency.emplace_back(nis, rows);
+  state.consistency_nis += nis;
+  state.consistency_dof += rows;
+  if (static_cast<int>(state.consistency.size()) > window) {
+    state.consistency_nis -= state.consistency.front().first;
+    state.consistency_dof -= state.consistency.front().second;
+    state.consistency.pop_front();
+  }
+  if (static_cast<int>(state.consistency.size()) < window) return false;
+  return state.consistency_nis >
+         chi_square_quantile(state.consistency_dof, command.gate->consistency_probability);
 }
 
 void Shard::apply_co_observations(TargetState& state, const EpochCommand& command,
@@ -152,19 +175,35 @@ void Shard::apply_co_observations(TargetState& state, const EpochCommand& comman
                        : Eigen::Vector3d::Zero();
       group_.push_back(m);
     }
-    bool refused = false;
+    double nis = -1.0;
+    int rows = 0;
     if (group_.size() == 2) {
       build_co_observation<2>(group_, pair_observation_);
-      refused = gated(pair_observation_, command);
-      if (!refused) state.filter.apply(pair_observation_);
+      nis = gate_nis(pair_observation_, command);
+      rows = static_cast<int>(pair_observation_.pseudo_measurement.size());
     } else {
       build_co_observation<Eigen::Dynamic>(group_, group_observation_);
-      refused = gated(group_observation_, command);
-      if (!refused) state.filter.apply(group_observation_);
+      nis = gate_nis(group_observation_, command);
+      rows = static_cast<int>(group_observation_.pseudo_measurement.size());
     }
-    if (refused) {
+    if (state.filter.excluded()) {
+      ++result.gated;  // an excluded target's co-observations count as refused
+      continue;
+    }
+    if (nis >= 0.0 && nis > (*command.gate_threshold_by_rows)[static_cast<std::size_t>(rows)]) {
+      ++result.gated;  // a single outlier: refused, and no evidence against the target itself
+      continue;
+    }
+    if (nis >= 0.0 && inconsistent(state, nis, rows, command)) {
+      state.filter.exclude();
+      result.excluded.push_back(id_of_current_);
       ++result.gated;
       continue;
+    }
+    if (group_.size() == 2) {
+      state.filter.apply(pair_observation_);
+    } else {
+      state.filter.apply(group_observation_);
     }
     if (command.gate != nullptr) {
       const bool active = group_.size() == 2 ? gate_active(pair_observation_, command)

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <unordered_map>
 #include <utility>
@@ -39,6 +40,11 @@ struct TargetState {
   int co_observations_in_epoch = 0;
   // Applied before the gate could act on their sites: tested again once it can.
   std::vector<ProvisionalCoObservation> provisional;
+  // The consistency test's window: the last gated innovations (NIS, its dimension).
+  std::deque<std::pair<double, int>> consistency;
+  double consistency_nis = 0.0;
+  int consistency_dof = 0;
+  std::uint64_t consistency_epoch = 0;  // the generation the window belongs to
 };
 
 // What closing one epoch did in one shard.
@@ -46,6 +52,7 @@ struct ShardEpochResult {
   std::uint64_t co_observations = 0;  // applied
   std::uint64_t gated = 0;            // formed, and refused by the gate
   std::uint64_t revoked = 0;          // provisional ones taken back (also counted in gated)
+  std::vector<TargetId> excluded;     // targets that failed the consistency test in this epoch
   std::uint64_t unpaired_plots = 0;   // plots no other site saw within the tolerance
   // Targets whose first co-observation came in this epoch, by id; the filter lives as long as
   // the shard.
@@ -65,6 +72,9 @@ struct EpochCommand {
   const Eigen::MatrixXd* linearization_covariance = nullptr;
   const std::vector<std::uint64_t>* site_co_observations = nullptr;
   const std::vector<double>* gate_threshold_by_rows = nullptr;
+  // Counts the exclusions so far: when it changes every consistency window restarts, as their
+  // innovations were measured against an estimate the excluded target had pulled.
+  std::uint64_t consistency_generation = 0;
 };
 
 class Shard {
@@ -81,9 +91,11 @@ class Shard {
   // Whether the gate acts on every site of the co-observation.
   template <int K>
   bool gate_active(const CoObservation<K>& obs, const EpochCommand& command) const;
-  // True when the gate refuses the co-observation.
+  // The co-observation's normalised innovation when the gate acts on it, else -1.
   template <int K>
-  bool gated(const CoObservation<K>& obs, const EpochCommand& command) const;
+  double gate_nis(const CoObservation<K>& obs, const EpochCommand& command) const;
+  // Adds a gated innovation to the target's consistency window; true when the target fails.
+  bool inconsistent(TargetState& state, double nis, int rows, const EpochCommand& command) const;
   // Tests the provisional co-observations whose sites the gate now acts on.
   void review_provisional(const EpochCommand& command, ShardEpochResult& result);
   // Groups the target's plots of the closing epoch into co-observations and applies them.

@@ -14,6 +14,7 @@ TargetFilter::TargetFilter(EstimatorKind kind, const Prior& prior) : kind_(kind)
 }
 
 void TargetFilter::add_fusion_terms(Information& total) const {
+  if (excluded_) return;
   if (kind_ == EstimatorKind::relinearized) {
     total += information_;
     return;

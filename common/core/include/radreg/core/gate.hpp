@@ -20,6 +20,12 @@ struct GateSettings {
   // The gate acts once every site of the co-observation has this many co-observations applied,
   // so that a wrong prior cannot gate the truth away before the data have spoken.
   int after_co_observations = 30;
+  // A target whose last `consistency_window` gated innovations sum beyond the chi-square
+  // quantile of `consistency_probability` (for their summed dimension) carries a wrong
+  // identity or a wrong association: it is excluded from the fusion for good and reported.
+  // Each co-observation may pass the gate and the sum still tell. 0: no such test.
+  int consistency_window = 40;
+  double consistency_probability = 1.0 - 1e-6;
 };
 
 // nu^T S^-1 nu with nu = d - G b and S = R + G P G^T, the innovation of the co-observation

@@ -46,6 +46,7 @@ struct EpochEstimate {
   std::uint64_t co_observations_in_epoch = 0;
   std::vector<TargetEstimate> targets;  // targets with new co-observations in this epoch, by id
   std::vector<SiteObservability> observability;  // per site, in slot order
+  std::vector<TargetId> excluded_targets;        // failed their consistency test in this epoch
 };
 
 struct RegistrarCounters {
@@ -53,8 +54,9 @@ struct RegistrarCounters {
   std::uint64_t accepted = 0;
   RejectCounts rejected{};
   std::uint64_t co_observations = 0;
-  std::uint64_t gated = 0;           // co-observations the gate refused
-  std::uint64_t unpaired_plots = 0;  // plots no other site saw within the tolerance
+  std::uint64_t gated = 0;             // co-observations the gate refused
+  std::uint64_t excluded_targets = 0;  // targets the consistency test excluded from the fusion
+  std::uint64_t unpaired_plots = 0;    // plots no other site saw within the tolerance
   std::uint64_t epochs_closed = 0;
   std::uint64_t rejected_total() const;
 };
@@ -84,7 +86,7 @@ class Registrar {
   const RegistrarCounters& counters() const;
   const std::optional<EpochEstimate>& latest() const;
   std::vector<SiteId> site_ids() const;
-  std::size_t active_targets() const;  // targets with at least one co-observation
+  std::size_t active_targets() const;  // targets with a co-observation, not excluded
   bool has_open_epochs() const;
   // Per worker: plots submitted and not yet in the worker's shard (empty when inline).
   std::vector<std::size_t> queue_depths() const;

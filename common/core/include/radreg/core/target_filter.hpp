@@ -24,8 +24,12 @@ class TargetFilter {
   template <int K>
   void revoke(const CoObservation<K>& obs);
 
-  // Adds this target's eq. 10-11 terms (information matrix and vector) to total.
+  // Adds this target's eq. 10-11 terms (information matrix and vector) to total; nothing once
+  // excluded.
   void add_fusion_terms(Information& total) const;
+  // The target failed its consistency test (a wrong identity): it no longer counts.
+  void exclude() { excluded_ = true; }
+  bool excluded() const { return excluded_; }
   // This target's own estimate (with the prior).
   Estimate estimate(const Prior& prior) const;
   // A site was registered: beta grows by 3 with the prior on the new rows.
@@ -38,6 +42,7 @@ class TargetFilter {
   void kalman_update(const CoObservation<K>& obs);
 
   EstimatorKind kind_;
+  bool excluded_ = false;
   int co_observations_applied_ = 0;
   // relinearized
   Information information_;
