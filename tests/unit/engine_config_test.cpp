@@ -65,22 +65,12 @@ TEST(EngineRules, SiteDescriptorRules) {
   }
 }
 
-const std::vector<EngineKey> kAll = {EngineKey::estimator,
-                                     EngineKey::workers,
-                                     EngineKey::epoch_s,
-                                     EngineKey::epoch_offset_s,
-                                     EngineKey::pairing_tolerance_s,
-                                     EngineKey::allowed_lateness_s,
-                                     EngineKey::site_timeout_s,
-                                     EngineKey::max_time_jump_s,
-                                     EngineKey::prior};
-
 // Reads `text` as an engine section and checks it as a config reader does.
 core::RegistrarConfig read(const std::string& text) {
   const YamlField root = YamlField::from_string(text, "engine.yaml");
   core::RegistrarConfig c;
   FieldMap where;
-  read_engine_section(root["engine"], kAll, c, where);
+  read_engine_section(root["engine"], all_engine_keys(), c, where);
   where.raise_first(core::check(c), root["engine"]);
   return c;
 }

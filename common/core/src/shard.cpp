@@ -206,9 +206,7 @@ void Shard::apply_co_observations(TargetState& state, const EpochCommand& comman
       state.filter.apply(group_observation_);
     }
     if (command.gate != nullptr) {
-      const bool active = group_.size() == 2 ? gate_active(pair_observation_, command)
-                                             : gate_active(group_observation_, command);
-      if (!active) {
+      if (nis < 0.0) {  // the gate did not act on it: provisional
         if (state.provisional.empty()) with_provisional_.emplace_back(id_of_current_, &state);
         ProvisionalCoObservation p;
         if (group_.size() == 2) {

@@ -53,30 +53,4 @@ double normalized_innovation(const CoObservation<K>& obs, const Eigen::VectorXd&
   }
 }
 
-// r^T C^-1 r with r = d - G b and C = R - G P G^T: the residual of a co-observation that is
-// already part of the estimate (b, P); chi-square with d's dimension, as the innovation
-// before it was applied (leave-one-out). 0 when C is not positive definite.
-template <int K>
-double normalized_residual(const CoObservation<K>& obs, const Eigen::VectorXd& b,
-                           const Eigen::MatrixXd& p) {
-  constexpr int kRows = CoObservation<K>::kRows;
-  const int k = obs.site_count();
-  Eigen::Matrix<double, kRows, 1> residual = obs.pseudo_measurement;
-  Eigen::Matrix<double, kRows, kRows> c = obs.noise_cov;
-  for (int a = 0; a < k; ++a) {
-    const auto ga = obs.design.template middleCols<3>(3 * a);
-    residual.noalias() -= ga * b.segment<3>(3 * obs.slots[a]);
-    for (int j = 0; j < k; ++j) {
-      c.noalias() -= ga * p.block<3, 3>(3 * obs.slots[a], 3 * obs.slots[j]) *
-                     obs.design.template middleCols<3>(3 * j).transpose();
-    }
-  }
-  const Eigen::LDLT<Eigen::Matrix<double, kRows, kRows>> ldlt(c);
-  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() ||
-      (ldlt.vectorD().array() <= 0.0).any()) {
-    return 0.0;
-  }
-  return residual.dot(ldlt.solve(residual));
-}
-
 }  // namespace radreg::core
