@@ -43,7 +43,7 @@ engine:
     probability: 0.999       # fused estimate is beyond this chi-square quantile (corrupted or
                              # mis-associated plots); counted as "gated" in radreg/status
     after_co_observations: 30   # ...once every site involved has this many co-observations
-    consistency_window: 40   # a target whose last 40 gated innovations together fail the
+    consistency_window: 40   # a target whose last 40 innovations that passed the gate fail the
     consistency_probability: 0.999999   # chi-square test at this level is excluded from the
                              # fusion (a wrong identity); 0 = no such test
   prior:                     # beta ~ N(beta0, diag(sd^2)) for every site
