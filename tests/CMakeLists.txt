@@ -8,6 +8,7 @@ add_executable(radreg-unit-tests
   unit/config_test.cpp
   unit/engine_config_test.cpp
   unit/filter_test.cpp
+  unit/alignment_test.cpp
   unit/gate_test.cpp
   unit/geodesy_test.cpp
   unit/observation_test.cpp

@@ -10,6 +10,7 @@ add_library(radreg_core STATIC
   src/publication_policy.cpp
   src/registrar.cpp
   src/registrar_config.cpp
+  src/aligned_unit.cpp
   src/shard.cpp
   src/site_gate.cpp
   src/site_model.cpp

@@ -1,6 +1,7 @@
 # The simulation side: scenarios and their plots, the Monte Carlo through the engine, the
 # Cramér-Rao bound, consistency statistics and the CSV formats radreg writes and replays.
 add_library(radreg_sim STATIC
+  src/aligned_bound.cpp
   src/crlb.cpp
   src/csv_formats.cpp
   src/monte_carlo.cpp

@@ -73,7 +73,8 @@ core::SiteDescriptor to_core(const radreg::SiteDescriptor& s) {
           s.height_m(),
           s.sigma_range_m(),
           s.sigma_azimuth_rad(),
-          s.sigma_elevation_rad()};
+          s.sigma_elevation_rad(),
+          s.scan_period_s()};
 }
 
 radreg::SiteDescriptor to_wire(const core::SiteDescriptor& c) {
@@ -85,6 +86,7 @@ radreg::SiteDescriptor to_wire(const core::SiteDescriptor& c) {
   s.sigma_range_m(c.sigma_range_m);
   s.sigma_azimuth_rad(c.sigma_azimuth_rad);
   s.sigma_elevation_rad(c.sigma_elevation_rad);
+  s.scan_period_s(c.scan_period_s);
   return s;
 }
 

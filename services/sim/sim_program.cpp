@@ -139,11 +139,17 @@ int SimProgram::run() {
       "{} threads",
       scenario_.name, options_.scenario_file, scenario_.sites.size(), scenario_.targets.size(),
       scenario_.steps, opt.runs, opt.seed, info.estimator, opt.threads);
-  if (!scenario_.synchronous()) {
+  if (!scenario_.scans_synchronous()) {
+    spdlog::info(
+        "scenario {} has asynchronous scans: the bound reported is that of asynchronous plots "
+        "(each target's positions at its knot site's plot times as the nuisance, the mean of "
+        "every run's bound; docs/design.md §5.2)",
+        scenario_.name);
+  }
+  if (scenario_.biases_move()) {
     spdlog::warn(
-        "scenario {} has asynchronous scans, jitter, missed detections, drift or "
-        "outliers: the CRLB reported is the bound of synchronous plots at every step "
-        "and is not yet the bound of this scenario",
+        "scenario {} has drifting or stepping biases: the bound reported is that of constant "
+        "biases and is not the bound of this scenario",
         scenario_.name);
   }
   Progress progress(opt.runs);

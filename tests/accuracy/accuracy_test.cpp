@@ -63,6 +63,20 @@ void expect_nees_in_band(const MonteCarloResult& r, int k) {
   EXPECT_LE(mean, hi) << "k=" << k;
 }
 
+// Fused RMSE / bound <= limit for every site and component half-way and at the end, and the
+// mean NEES in its band there.
+void expect_on_the_bound(const MonteCarloResult& r, const char* what, int steps, double limit) {
+  for (int k : {steps / 2, steps}) {
+    print_table(r, what, k);
+    for (int col = 0; col < static_cast<int>(r.crlb.cols()); ++col) {
+      EXPECT_LE(r.fused().rmse(k, col) / r.crlb(k - 1, col), limit)
+          << what << ": site " << r.sites[static_cast<std::size_t>(col / 3)] << " "
+          << component_name(col % 3) << " k=" << k;
+    }
+    expect_nees_in_band(r, k);
+  }
+}
+
 TEST(Accuracy, RelinearizedSitsOnTheCramerRaoBoundWithAConsistentCovariance) {
   const Scenario sc = load_scenario(scenario_path("zhang2013.yaml"));
   const MonteCarloResult r = run(sc, EstimatorKind::relinearized, 4000);
@@ -117,14 +131,7 @@ TEST(Accuracy, OutliersAreGatedAndTheEstimateStaysOnTheBound) {
   Scenario sc = load_scenario(scenario_path("outliers.yaml"));
   ASSERT_TRUE(sc.registrar.gate.enabled);
   const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
-  for (int k : {sc.steps / 2, sc.steps}) {
-    print_table(r, "relinearized, gate on (outliers)", k);
-    for (int col = 0; col < 6; ++col) {
-      EXPECT_LE(r.fused().rmse(k, col) / r.crlb(k - 1, col), 1.10)
-          << "site " << r.sites[col / 3] << " " << component_name(col % 3) << " k=" << k;
-    }
-    expect_nees_in_band(r, k);
-  }
+  expect_on_the_bound(r, "relinearized, gate on (outliers)", sc.steps, 1.10);
   sc.registrar.gate.enabled = false;
   const MonteCarloResult off = run(sc, EstimatorKind::relinearized, sc.runs);
   print_table(off, "relinearized, gate off (outliers)", sc.steps);
@@ -133,6 +140,35 @@ TEST(Accuracy, OutliersAreGatedAndTheEstimateStaysOnTheBound) {
     worst = std::max(worst, off.fused().rmse(sc.steps, col) / off.crlb(sc.steps - 1, col));
   fmt::print("gate off: worst RMSE/CRLB at k = {}: {:.2f}\n", sc.steps, worst);
   EXPECT_GT(worst, 1.10) << "without the gate the outliers should show";
+}
+
+// Site B 0.4 s after site A (deploy/scenarios/async-2site.yaml): aligned, on the bound of
+// asynchronous plots (aligned_bound.hpp) with an honest covariance; paired as if simultaneous
+// (alignment off, tolerance 0.45 s) the estimate is biased (reported, and asserted to show).
+TEST(Accuracy, AsynchronousSitesAreAlignedOnTheBound) {
+  Scenario sc = load_scenario(scenario_path("async-2site.yaml"));
+  ASSERT_TRUE(sc.registrar.alignment.enabled);
+  ASSERT_TRUE(sc.registrar.gate.enabled);
+  // 2000 runs: the Monte Carlo noise on an RMSE is then about 1.6 %.
+  const MonteCarloResult r = run(sc, EstimatorKind::relinearized, 2000);
+  expect_on_the_bound(r, "relinearized, aligned (async-2site)", sc.steps, 1.10);
+  sc.registrar.alignment.enabled = false;
+  sc.registrar.pairing_tolerance_ns = 450'000'000;
+  const MonteCarloResult naive = run(sc, EstimatorKind::relinearized, 1000);
+  print_table(naive, "relinearized, paired within 0.45 s (async-2site)", sc.steps);
+  double worst = 0;
+  for (int col = 0; col < 6; ++col)
+    worst = std::max(worst, naive.fused().rmse(sc.steps, col) / r.crlb(sc.steps - 1, col));
+  fmt::print("paired as if simultaneous: worst RMSE / bound at k = {}: {:.2f}\n", sc.steps, worst);
+  EXPECT_GT(worst, 1.5) << "pairing plots 0.4 s apart as simultaneous should show";
+}
+
+// The paper's sites scanning every 4 s and 10 s (deploy/scenarios/scan-rates.yaml): no two plots
+// are simultaneous; aligned to the 4 s site, on the bound.
+TEST(Accuracy, DifferentScanRatesAreAlignedOnTheBound) {
+  const Scenario sc = load_scenario(scenario_path("scan-rates.yaml"));
+  const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
+  expect_on_the_bound(r, "relinearized, aligned (scan-rates)", sc.steps, 1.10);
 }
 
 }  // namespace

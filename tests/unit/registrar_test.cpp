@@ -173,8 +173,9 @@ class RegistrarBasics : public ::testing::Test {
   RegistrarConfig cfg_;
 };
 
-TEST_F(RegistrarBasics, PlotsFurtherApartThanTheToleranceAreNotPaired) {
+TEST_F(RegistrarBasics, WithoutAlignmentPlotsFurtherApartThanTheToleranceAreNotPaired) {
   cfg_.pairing_tolerance_ns = 50'000'000;
+  cfg_.alignment.enabled = false;
   Registrar reg(cfg_, nullptr);
   for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
   reg.submit(plot("A", 1, 1.00, 1));

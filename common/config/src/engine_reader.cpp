@@ -34,6 +34,8 @@ const char* key_name(EngineKey k) {
       return "prior";
     case EngineKey::gate:
       return "gate";
+    case EngineKey::alignment:
+      return "alignment";
   }
   return "?";
 }
@@ -77,7 +79,8 @@ void FieldMap::raise_first(const std::vector<core::ConfigProblem>& problems,
 const std::vector<std::string>& site_descriptor_keys() {
   static const std::vector<std::string> keys = {"lat_deg",           "lon_deg",
                                                 "height_m",          "sigma_range_m",
-                                                "sigma_azimuth_deg", "sigma_elevation_deg"};
+                                                "sigma_azimuth_deg", "sigma_elevation_deg",
+                                                "scan_period_s"};
   return keys;
 }
 
@@ -96,6 +99,10 @@ core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId
   d.sigma_range_m = read("sigma_range_m", "sigma_range_m", 1.0);
   d.sigma_azimuth_rad = read("sigma_azimuth_deg", "sigma_azimuth_rad", core::kDegToRad);
   d.sigma_elevation_rad = read("sigma_elevation_deg", "sigma_elevation_rad", core::kDegToRad);
+  if (auto p = f.optional("scan_period_s")) {
+    d.scan_period_s = p->number();
+    map.bind("scan_period_s", *p);
+  }
   map.raise_first(core::check(d), f);
   return d;
 }
@@ -174,6 +181,20 @@ void read_engine_section(const YamlField& section, const std::vector<EngineKey>&
       }
     }
   }
+  if (has(EngineKey::alignment)) {
+    if (auto a = section.optional("alignment")) {
+      a->only_keys({"enabled", "max_gap_s", "manoeuvre_accel_mps2"});
+      if (auto f = a->optional("enabled")) c.alignment.enabled = f->boolean();
+      if (auto f = a->optional("max_gap_s")) {
+        c.alignment.max_gap_ns = f->seconds_as_ns();
+        map.bind("alignment.max_gap_ns", *f);
+      }
+      if (auto f = a->optional("manoeuvre_accel_mps2")) {
+        c.alignment.manoeuvre_accel_mps2 = f->number();
+        map.bind("alignment.manoeuvre_accel_mps2", *f);
+      }
+    }
+  }
   if (has(EngineKey::prior)) {
     if (auto p = section.optional("prior")) {
       p->only_keys({"beta0", "sd"});
@@ -197,7 +218,8 @@ const std::vector<EngineKey>& all_engine_keys() {
                                               EngineKey::site_timeout_s,
                                               EngineKey::max_time_jump_s,
                                               EngineKey::prior,
-                                              EngineKey::gate};
+                                              EngineKey::gate,
+                                              EngineKey::alignment};
   return keys;
 }
 

@@ -137,7 +137,7 @@ SiteRegistration Registrar::Impl::register_site(const SiteDescriptor& d) {
     const auto& e = existing.descriptor;
     if (e.lat_deg == d.lat_deg && e.lon_deg == d.lon_deg && e.height_m == d.height_m &&
         e.sigma_range_m == d.sigma_range_m && e.sigma_azimuth_rad == d.sigma_azimuth_rad &&
-        e.sigma_elevation_rad == d.sigma_elevation_rad) {
+        e.sigma_elevation_rad == d.sigma_elevation_rad && e.scan_period_s == d.scan_period_s) {
       return SiteRegistration::unchanged;
     }
     existing = SiteModel(d, existing.slot);
@@ -285,6 +285,11 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   EpochCommand command;
   command.epoch_end_ns = epoch_end(epoch);
   command.pairing_tolerance_ns = config_.pairing_tolerance_ns;
+  if (config_.alignment.enabled) {
+    command.alignment = &config_.alignment;
+    command.manoeuvre_variance =
+        config_.alignment.manoeuvre_accel_mps2 * config_.alignment.manoeuvre_accel_mps2;
+  }
   command.linearization =
       config_.estimator == EstimatorKind::relinearized ? &linearization_ : nullptr;
   command.per_target_estimates = config_.per_target_estimates;

@@ -95,6 +95,10 @@ std::vector<ConfigProblem> check(const RegistrarConfig& c) {
     out.push_back({{"gate.consistency_window"}, "must be in [0, 100000] (0: no test)"});
   if (!(c.gate.consistency_probability > 0.5 && c.gate.consistency_probability < 1.0))
     out.push_back({{"gate.consistency_probability"}, "must be more than 0.5 and less than 1"});
+  duration_in(out, "alignment.max_gap_ns", c.alignment.max_gap_ns, 1e-3, 3600);
+  if (!(std::isfinite(c.alignment.manoeuvre_accel_mps2) &&
+        c.alignment.manoeuvre_accel_mps2 >= 0.0 && c.alignment.manoeuvre_accel_mps2 <= 100.0))
+    out.push_back({{"alignment.manoeuvre_accel_mps2"}, "must be in [0, 100] m/s^2"});
   join(out, check(c.prior_mean, BiasRole::bias, "prior_mean."));
   join(out, check(c.prior_sd, BiasRole::sd, "prior_sd."));
   return out;
@@ -118,6 +122,7 @@ std::vector<ConfigProblem> check(const SiteDescriptor& d) {
     if (!(std::isfinite(v) && v > 0.0))
       out.push_back({{field}, "must be a positive number (a noise sd)"});
   }
+  in("scan_period_s", d.scan_period_s, 0, 3600, "s (0: not declared)");
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "shard.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "radreg/core/chi_square.hpp"
 
@@ -36,6 +37,16 @@ void Shard::review_provisional(const EpochCommand& command, ShardEpochResult& re
   for (auto& [id, state] : with_provisional_) {
     auto& list = state->provisional;
     std::size_t w = 0;
+    // Aligned units formed again, old -> new (null: refused): a unit whitened against one of
+    // them is whitened against what replaced it, so that no old linearisation lingers.
+    reformed_.clear();
+    const auto replacement =
+        [&](const WhitenedUnit* old) -> std::optional<std::shared_ptr<const WhitenedUnit>> {
+      for (const auto& [from, to] : reformed_) {
+        if (from == old) return to;
+      }
+      return std::nullopt;
+    };
     for (std::size_t i = 0; i < list.size(); ++i) {
       ProvisionalCoObservation& p = list[i];
       if (!gate_active(p.applied, command)) {
@@ -46,21 +57,49 @@ void Shard::review_provisional(const EpochCommand& command, ShardEpochResult& re
       // Linearised at an estimate the prior still dominated: take it back, form it again at
       // the current estimate, and let the gate decide as for a new one.
       state->filter.revoke(p.applied);
-      group_.clear();
-      for (const auto& [slot, polar] : p.plots) {
-        group_.push_back({sites[static_cast<std::size_t>(slot)].get(), polar,
-                          Eigen::Vector3d(command.linearization->segment<3>(3 * slot))});
+      std::shared_ptr<WhitenedUnit> whitened;
+      if (p.aligned) {
+        UnitRecipe again = *p.aligned;
+        if (again.previous) {
+          if (auto r = replacement(again.previous.get())) {
+            again.previous = *r;
+            if (!again.previous) again.shared_knot = -1;
+          }
+        }
+        for (SiteMeasurement& m : again.plots) m.lin_bias = lin_bias(m.site->slot, command);
+        whitened = std::make_shared<WhitenedUnit>();
+        form_unit(again, command.manoeuvre_variance, group_observation_, whitened.get());
+      } else {
+        group_.clear();
+        for (const auto& [slot, polar] : p.plots) {
+          group_.push_back(
+              {sites[static_cast<std::size_t>(slot)].get(), polar, lin_bias(slot, command)});
+        }
+        build_co_observation<Eigen::Dynamic>(group_, group_observation_);
       }
-      build_co_observation<Eigen::Dynamic>(group_, group_observation_);
       const double nis = normalized_innovation(group_observation_, *command.linearization,
                                                *command.linearization_covariance);
-      if (nis > (*command.gate_threshold_by_rows)[group_observation_.pseudo_measurement.size()]) {
+      const bool refused =
+          nis >
+          gate_threshold(static_cast<int>(group_observation_.pseudo_measurement.size()), command);
+      if (refused) {
         ++result.revoked;
         ++result.gated;
-        for (int slot : p.applied.slots)
+        for (int slot : p.counted_slots)
           --result.site_co_observations[static_cast<std::size_t>(slot)];
       } else {
         state->filter.apply(group_observation_);
+      }
+      if (p.whitened) {
+        reformed_.emplace_back(p.whitened.get(),
+                               refused ? nullptr : std::shared_ptr<const WhitenedUnit>(whitened));
+      }
+    }
+    AlignmentChain& chain = state->chain;
+    if (chain.tail == AlignmentChain::Tail::whitened) {
+      if (auto r = replacement(chain.whitened.get())) {
+        chain.whitened = *r;
+        if (!chain.whitened) chain.tail = AlignmentChain::Tail::none;
       }
     }
     list.resize(w);
@@ -134,11 +173,116 @@ bool Shard::inconsistent(TargetState& state, double nis, int rows,
          chi_square_quantile(state.consistency_dof, command.gate->consistency_probability);
 }
 
+double Shard::gate_threshold(int rows, const EpochCommand& command) const {
+  const auto& table = *command.gate_threshold_by_rows;
+  if (static_cast<std::size_t>(rows) < table.size()) return table[static_cast<std::size_t>(rows)];
+  return chi_square_quantile(rows, command.gate->probability);
+}
+
+Eigen::Vector3d Shard::lin_bias(int slot, const EpochCommand& command) const {
+  return command.linearization != nullptr
+             ? Eigen::Vector3d(command.linearization->segment<3>(3 * slot))
+             : Eigen::Vector3d::Zero();
+}
+
+bool Shard::admit(TargetState& state, double nis, int rows, const EpochCommand& command,
+                  ShardEpochResult& result) {
+  if (state.filter.excluded()) {
+    ++result.gated;  // an excluded target's co-observations count as refused
+    return false;
+  }
+  if (nis >= 0.0 && nis > gate_threshold(rows, command)) {
+    ++result.gated;  // a single outlier: refused, and no evidence against the target itself
+    return false;
+  }
+  if (nis >= 0.0 && inconsistent(state, nis, rows, command)) {
+    state.filter.exclude();
+    result.excluded.push_back(id_of_current_);
+    ++result.gated;
+    return false;
+  }
+  return true;
+}
+
+bool Shard::offer_group(TargetState& state, const EpochCommand& command, ShardEpochResult& result) {
+  double nis = -1.0;
+  int rows = 0;
+  if (group_.size() == 2) {
+    build_co_observation<2>(group_, pair_observation_);
+    nis = gate_nis(pair_observation_, command);
+    rows = static_cast<int>(pair_observation_.pseudo_measurement.size());
+  } else {
+    build_co_observation<Eigen::Dynamic>(group_, group_observation_);
+    nis = gate_nis(group_observation_, command);
+    rows = static_cast<int>(group_observation_.pseudo_measurement.size());
+  }
+  if (!admit(state, nis, rows, command, result)) return false;
+  if (group_.size() == 2) {
+    state.filter.apply(pair_observation_);
+  } else {
+    state.filter.apply(group_observation_);
+  }
+  if (command.gate != nullptr && nis < 0.0) {  // the gate did not act on it: provisional
+    if (state.provisional.empty()) with_provisional_.emplace_back(id_of_current_, &state);
+    ProvisionalCoObservation p;
+    if (group_.size() == 2) {
+      p.applied.slots.assign(pair_observation_.slots.begin(), pair_observation_.slots.end());
+      p.applied.design = pair_observation_.design;
+      p.applied.noise_cov = pair_observation_.noise_cov;
+      p.applied.pseudo_measurement = pair_observation_.pseudo_measurement;
+    } else {
+      p.applied = group_observation_;
+    }
+    for (const SiteMeasurement& m : group_) {
+      p.plots.emplace_back(m.site->slot, m.polar);
+      p.counted_slots.push_back(m.site->slot);
+    }
+    state.provisional.push_back(std::move(p));
+  }
+  for (const SiteMeasurement& m : group_)
+    ++result.site_co_observations[static_cast<std::size_t>(m.site->slot)];
+  ++state.co_observations_in_epoch;
+  ++result.co_observations;
+  return true;
+}
+
+bool Shard::offer_unit(TargetState& state, const UnitRecipe& recipe, const EpochCommand& command,
+                       ShardEpochResult& result, const std::shared_ptr<WhitenedUnit>& whitened) {
+  form_unit(recipe, command.manoeuvre_variance, group_observation_, whitened.get());
+  const double nis = gate_nis(group_observation_, command);
+  const int rows = static_cast<int>(group_observation_.pseudo_measurement.size());
+  if (!admit(state, nis, rows, command, result)) return false;
+  state.filter.apply(group_observation_);
+  std::vector<int> counted;
+  for (const SiteMeasurement& m : recipe.plots) {
+    if (std::find(counted.begin(), counted.end(), m.site->slot) == counted.end())
+      counted.push_back(m.site->slot);
+  }
+  if (command.gate != nullptr && nis < 0.0) {
+    if (state.provisional.empty()) with_provisional_.emplace_back(id_of_current_, &state);
+    ProvisionalCoObservation p;
+    p.applied = group_observation_;
+    p.aligned = std::make_shared<const UnitRecipe>(recipe);
+    p.whitened = whitened;
+    p.counted_slots = counted;
+    state.provisional.push_back(std::move(p));
+  }
+  for (int slot : counted) ++result.site_co_observations[static_cast<std::size_t>(slot)];
+  ++state.co_observations_in_epoch;
+  ++result.co_observations;
+  return true;
+}
+
 void Shard::apply_co_observations(TargetState& state, const EpochCommand& command,
                                   ShardEpochResult& result) {
   state.co_observations_in_epoch = 0;
+  if (command.alignment != nullptr) {
+    apply_aligned(state, command, result);
+    return;
+  }
   auto& pending = state.pending;
-  std::vector<bool> used(pending.size(), false);
+  std::vector<bool>& used = used_;
+  used.assign(pending.size(), false);
   std::size_t consumed = 0;
   const auto& sites = *sites_;
   for (std::size_t anchor = 0; anchor < pending.size(); ++anchor) {
@@ -167,64 +311,10 @@ void Shard::apply_co_observations(TargetState& state, const EpochCommand& comman
     group_.clear();
     for (std::size_t g : group_index_) {
       const PendingPlot& p = pending[g];
-      SiteMeasurement m;
-      m.site = sites[static_cast<std::size_t>(p.slot)].get();
-      m.polar = p.polar;
-      m.lin_bias = command.linearization != nullptr
-                       ? Eigen::Vector3d(command.linearization->segment<3>(3 * p.slot))
-                       : Eigen::Vector3d::Zero();
-      group_.push_back(m);
+      group_.push_back(
+          {sites[static_cast<std::size_t>(p.slot)].get(), p.polar, lin_bias(p.slot, command)});
     }
-    double nis = -1.0;
-    int rows = 0;
-    if (group_.size() == 2) {
-      build_co_observation<2>(group_, pair_observation_);
-      nis = gate_nis(pair_observation_, command);
-      rows = static_cast<int>(pair_observation_.pseudo_measurement.size());
-    } else {
-      build_co_observation<Eigen::Dynamic>(group_, group_observation_);
-      nis = gate_nis(group_observation_, command);
-      rows = static_cast<int>(group_observation_.pseudo_measurement.size());
-    }
-    if (state.filter.excluded()) {
-      ++result.gated;  // an excluded target's co-observations count as refused
-      continue;
-    }
-    if (nis >= 0.0 && nis > (*command.gate_threshold_by_rows)[static_cast<std::size_t>(rows)]) {
-      ++result.gated;  // a single outlier: refused, and no evidence against the target itself
-      continue;
-    }
-    if (nis >= 0.0 && inconsistent(state, nis, rows, command)) {
-      state.filter.exclude();
-      result.excluded.push_back(id_of_current_);
-      ++result.gated;
-      continue;
-    }
-    if (group_.size() == 2) {
-      state.filter.apply(pair_observation_);
-    } else {
-      state.filter.apply(group_observation_);
-    }
-    if (command.gate != nullptr) {
-      if (nis < 0.0) {  // the gate did not act on it: provisional
-        if (state.provisional.empty()) with_provisional_.emplace_back(id_of_current_, &state);
-        ProvisionalCoObservation p;
-        if (group_.size() == 2) {
-          p.applied.slots.assign(pair_observation_.slots.begin(), pair_observation_.slots.end());
-          p.applied.design = pair_observation_.design;
-          p.applied.noise_cov = pair_observation_.noise_cov;
-          p.applied.pseudo_measurement = pair_observation_.pseudo_measurement;
-        } else {
-          p.applied = group_observation_;
-        }
-        for (const SiteMeasurement& m : group_) p.plots.emplace_back(m.site->slot, m.polar);
-        state.provisional.push_back(std::move(p));
-      }
-    }
-    for (const SiteMeasurement& m : group_)
-      ++result.site_co_observations[static_cast<std::size_t>(m.site->slot)];
-    ++state.co_observations_in_epoch;
-    ++result.co_observations;
+    offer_group(state, command, result);
   }
   if (consumed > 0) {
     std::size_t w = 0;
@@ -233,6 +323,236 @@ void Shard::apply_co_observations(TargetState& state, const EpochCommand& comman
     }
     pending.resize(w);
   }
+}
+
+void Shard::apply_aligned(TargetState& state, const EpochCommand& command,
+                          ShardEpochResult& result) {
+  auto& pending = state.pending;
+  AlignmentChain& chain = state.chain;
+  const auto& sites = *sites_;
+  const std::int64_t end = command.epoch_end_ns;
+  const std::int64_t max_gap = command.alignment->max_gap_ns;
+  // Plots stamped before the epoch's end are all here (the watermark passed it); later ones
+  // may still be arriving, so nothing depends on them yet.
+  const std::size_t ready = static_cast<std::size_t>(
+      std::partition_point(pending.begin(), pending.end(),
+                           [&](const PendingPlot& p) { return p.stamp_ns < end; }) -
+      pending.begin());
+  used_.assign(pending.size(), false);
+  const auto drop = [&](std::size_t i) {
+    used_[i] = true;
+    ++result.unpaired_plots;
+  };
+  const auto compact = [&] {
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      if (!used_[i]) pending[w++] = pending[i];
+    }
+    pending.resize(w);
+  };
+
+  if (chain.knot_slot < 0) {
+    // The knot site: the fastest scanning of the sites that saw the target (ties, and sites
+    // that declare no period, by slot), so that every other site's plot falls between two
+    // knot plots close in time and the unit waits at most one of its scans.
+    int best = -1;
+    double best_period = 0.0;
+    bool several = false;
+    for (std::size_t i = 0; i < ready; ++i) {
+      const int slot = pending[i].slot;
+      if (best >= 0 && slot != pending[0].slot) several = true;
+      const double period = knot_preference_of(sites[static_cast<std::size_t>(slot)]->descriptor);
+      if (best < 0 || period < best_period || (period == best_period && slot < best)) {
+        best = slot;
+        best_period = period;
+      }
+    }
+    if (!several) {
+      // One site alone: its plots wait, as long as a knot gap, for another site to see it.
+      for (std::size_t i = 0; i < ready; ++i) {
+        if (pending[i].stamp_ns < end - max_gap) drop(i);
+      }
+      compact();
+      return;
+    }
+    chain.knot_slot = best;
+  }
+
+  for (std::size_t a = 0; a < ready;) {
+    std::size_t b = a + 1;
+    while (b < ready && pending[b].stamp_ns == pending[a].stamp_ns) ++b;
+    std::size_t knot = b;
+    for (std::size_t i = a; i < b; ++i) {
+      if (pending[i].slot == chain.knot_slot) {
+        knot = i;
+        break;
+      }
+    }
+    if (knot != b) {
+      close_unit(state, a, b, knot, command, result);
+    } else {
+      // Simultaneous plots of other sites without the knot site: a co-observation as without
+      // alignment (a synchronous network stays exactly as it was).
+      group_index_.clear();
+      for (std::size_t i = a; i < b; ++i) {
+        const bool site_taken =
+            std::any_of(group_index_.begin(), group_index_.end(),
+                        [&](std::size_t g) { return pending[g].slot == pending[i].slot; });
+        if (!site_taken) group_index_.push_back(i);
+      }
+      if (group_index_.size() >= 2) {
+        std::sort(group_index_.begin(), group_index_.end(),
+                  [&](std::size_t x, std::size_t y) { return pending[x].slot < pending[y].slot; });
+        group_.clear();
+        for (std::size_t g : group_index_) {
+          used_[g] = true;
+          const PendingPlot& p = pending[g];
+          group_.push_back(
+              {sites[static_cast<std::size_t>(p.slot)].get(), p.polar, lin_bias(p.slot, command)});
+        }
+        offer_group(state, command, result);
+      }
+    }
+    a = b;
+  }
+  if (chain.has_knot && end - chain.last_knot.stamp_ns > max_gap) {
+    // The knot site lost the target: what waits for its next plot never gets a bracket.
+    for (std::size_t i = 0; i < ready; ++i) {
+      if (!used_[i]) drop(i);
+    }
+    chain.reset();
+  }
+  compact();
+}
+
+void Shard::close_unit(TargetState& state, std::size_t run_begin, std::size_t run_end,
+                       std::size_t knot, const EpochCommand& command, ShardEpochResult& result) {
+  auto& pending = state.pending;
+  AlignmentChain& chain = state.chain;
+  const auto& sites = *sites_;
+  const PendingPlot right = pending[knot];
+  const auto site_of = [&](const PendingPlot& p) {
+    return sites[static_cast<std::size_t>(p.slot)].get();
+  };
+
+  // The plots since the last knot: interpolated between it and this one, when not too far.
+  group_index_.clear();
+  const bool bracketed =
+      chain.has_knot && right.stamp_ns - chain.last_knot.stamp_ns <= command.alignment->max_gap_ns;
+  for (std::size_t i = 0; i < run_begin; ++i) {
+    if (used_[i]) continue;
+    if (bracketed && pending[i].stamp_ns > chain.last_knot.stamp_ns) {
+      group_index_.push_back(i);
+    } else {
+      used_[i] = true;  // before the chain's first knot, or across a gap
+      ++result.unpaired_plots;
+    }
+  }
+  if (!bracketed) chain.tail = AlignmentChain::Tail::none;
+  const std::size_t interpolated = group_index_.size();
+  // The simultaneous plots, one per site other than the knot site.
+  for (std::size_t i = run_begin; i < run_end; ++i) {
+    if (i == knot) continue;
+    const bool site_taken =
+        pending[i].slot == chain.knot_slot ||
+        std::any_of(group_index_.begin() + static_cast<std::ptrdiff_t>(interpolated),
+                    group_index_.end(),
+                    [&](std::size_t g) { return pending[g].slot == pending[i].slot; });
+    if (site_taken) {
+      used_[i] = true;
+      ++result.unpaired_plots;
+    } else {
+      group_index_.push_back(i);
+    }
+  }
+  for (std::size_t i = run_begin; i < run_end; ++i) used_[i] = true;
+  for (std::size_t g : group_index_) used_[g] = true;
+
+  if (interpolated == 0) {
+    chain.tail = AlignmentChain::Tail::none;
+    if (!group_index_.empty()) {
+      // Only simultaneous plots: the co-observation without alignment, bit for bit.
+      group_index_.push_back(knot);
+      std::sort(group_index_.begin(), group_index_.end(),
+                [&](std::size_t x, std::size_t y) { return pending[x].slot < pending[y].slot; });
+      group_.clear();
+      int closing = 0;
+      for (std::size_t g : group_index_) {
+        if (g == knot) closing = static_cast<int>(group_.size());
+        group_.push_back(
+            {site_of(pending[g]), pending[g].polar, lin_bias(pending[g].slot, command)});
+      }
+      if (offer_group(state, command, result)) {
+        // Kept as a recipe: whitened only if the next unit interpolates against this knot.
+        UnitRecipe& r = chain.plain;
+        r.clear();
+        r.plots.assign(group_.begin(), group_.end());
+        for (int j = 1; j < static_cast<int>(group_.size()); ++j) {
+          UnitRow row;
+          row.own = j;
+          row.ref_count = 1;
+          row.ref[0] = 0;
+          row.coefficient[0] = 1.0;
+          r.rows.push_back(row);
+        }
+        r.closing_knot = closing;
+        chain.tail = AlignmentChain::Tail::plain;
+      }
+    }
+  } else {
+    UnitRecipe& r = unit_;
+    r.clear();
+    const PendingPlot& left = chain.last_knot;
+    // The shared knot at the linearisation the previous unit had it at: its implied position,
+    // linearisation error included, is then one quantity in both units, which the whitening
+    // conditions on; at the current estimate instead, that estimate (which the knot's noise
+    // has moved) would bias the pair.
+    r.plots.push_back({site_of(left), left.polar, chain.last_knot_lin});
+    r.plots.push_back({site_of(right), right.polar, lin_bias(right.slot, command)});
+    const double span_s = static_cast<double>(right.stamp_ns - left.stamp_ns) * 1e-9;
+    for (std::size_t n = 0; n < group_index_.size(); ++n) {
+      const PendingPlot& p = pending[group_index_[n]];
+      r.plots.push_back({site_of(p), p.polar, lin_bias(p.slot, command)});
+      UnitRow row;
+      row.own = static_cast<int>(r.plots.size()) - 1;
+      if (n < interpolated) {
+        const double after_s = static_cast<double>(p.stamp_ns - left.stamp_ns) * 1e-9;
+        const double before_s = static_cast<double>(right.stamp_ns - p.stamp_ns) * 1e-9;
+        const double w = after_s / span_s;
+        row.ref_count = 2;
+        row.ref = {0, 1};
+        row.coefficient = {1.0 - w, w};
+        row.lever_s2 = 0.5 * after_s * before_s;
+      } else {
+        row.ref_count = 1;
+        row.ref[0] = 1;
+        row.coefficient[0] = 1.0;
+      }
+      r.rows.push_back(row);
+    }
+    r.closing_knot = 1;
+    if (chain.tail == AlignmentChain::Tail::plain) {
+      auto w = std::make_shared<WhitenedUnit>();
+      form_unit(chain.plain, 0.0, group_observation_, w.get());
+      chain.whitened = std::move(w);
+      chain.tail = AlignmentChain::Tail::whitened;
+    }
+    if (chain.tail == AlignmentChain::Tail::whitened) {
+      r.previous = chain.whitened;
+      r.shared_knot = 0;
+    }
+    auto next = std::make_shared<WhitenedUnit>();
+    if (offer_unit(state, r, command, result, next)) {
+      chain.whitened = std::move(next);
+      chain.tail = AlignmentChain::Tail::whitened;
+    } else {
+      chain.whitened.reset();
+      chain.tail = AlignmentChain::Tail::none;
+    }
+  }
+  chain.last_knot = right;
+  chain.last_knot_lin = lin_bias(right.slot, command);
+  chain.has_knot = true;
 }
 
 void Shard::resize_filters() {

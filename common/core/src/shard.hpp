@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "aligned_unit.hpp"
+#include "radreg/core/alignment.hpp"
 #include "radreg/core/gate.hpp"
 #include "radreg/core/information.hpp"
 #include "radreg/core/registrar.hpp"
@@ -31,12 +33,36 @@ struct PendingPlot {
 struct ProvisionalCoObservation {
   GroupObservation applied;
   std::vector<std::pair<int, Eigen::Vector3d>> plots;  // slot, measured polar; reference first
+  std::shared_ptr<const UnitRecipe> aligned;           // set for an aligned unit: its recipe
+  std::shared_ptr<const WhitenedUnit> whitened;        // and what its successor was whitened on
+  std::vector<int> counted_slots;                      // the sites it counted for
+};
+
+// A target's chain of aligned co-observations (alignment.hpp): its knot site, the last knot
+// plot, and the last unit applied, which the next one is whitened against.
+struct AlignmentChain {
+  enum class Tail { none, plain, whitened };
+  int knot_slot = -1;  // -1: not chosen yet
+  bool has_knot = false;
+  PendingPlot last_knot;
+  Eigen::Vector3d last_knot_lin = Eigen::Vector3d::Zero();  // the bias it was linearised at
+  Tail tail = Tail::none;
+  UnitRecipe plain;  // Tail::plain: the unit, whitened only if the next one shares its knot
+  std::shared_ptr<const WhitenedUnit> whitened;  // Tail::whitened
+
+  void reset() {
+    knot_slot = -1;
+    has_knot = false;
+    tail = Tail::none;
+    whitened.reset();
+  }
 };
 
 struct TargetState {
   explicit TargetState(EstimatorKind kind, const Prior& prior) : filter(kind, prior) {}
   std::vector<PendingPlot> pending;  // sorted by (stamp, slot, sequence)
   TargetFilter filter;
+  AlignmentChain chain;
   int co_observations_in_epoch = 0;
   // Applied before the gate could act on their sites: tested again once it can.
   std::vector<ProvisionalCoObservation> provisional;
@@ -64,6 +90,8 @@ struct ShardEpochResult {
 struct EpochCommand {
   std::int64_t epoch_end_ns = 0;  // plots stamped before this are anchors
   std::int64_t pairing_tolerance_ns = 0;
+  const AlignmentSettings* alignment = nullptr;    // null: pairing within the tolerance
+  double manoeuvre_variance = 0.0;                 // (m/s^2)^2, per axis
   const Eigen::VectorXd* linearization = nullptr;  // per-site bias for relinearized
   bool per_target_estimates = false;
   // The gate, when on: the covariance of the linearisation point, every site's co-observations
@@ -71,7 +99,7 @@ struct EpochCommand {
   const GateSettings* gate = nullptr;
   const Eigen::MatrixXd* linearization_covariance = nullptr;
   const std::vector<std::uint64_t>* site_co_observations = nullptr;
-  const std::vector<double>* gate_threshold_by_rows = nullptr;
+  const std::vector<double>* gate_threshold_by_rows = nullptr;  // longer ones computed
   // Counts the exclusions so far: when it changes every consistency window restarts, as their
   // innovations were measured against an estimate the excluded target had pulled.
   std::uint64_t consistency_generation = 0;
@@ -101,6 +129,23 @@ class Shard {
   // Groups the target's plots of the closing epoch into co-observations and applies them.
   void apply_co_observations(TargetState& state, const EpochCommand& command,
                              ShardEpochResult& result);
+  // The same with time alignment: plots tied to the knot site's plots.
+  void apply_aligned(TargetState& state, const EpochCommand& command, ShardEpochResult& result);
+  // Forms the unit closed by the knot plot pending[knot], with the plots simultaneous with it
+  // in [run_begin, run_end) and those since the last knot.
+  void close_unit(TargetState& state, std::size_t run_begin, std::size_t run_end, std::size_t knot,
+                  const EpochCommand& command, ShardEpochResult& result);
+  // Whether a co-observation with this normalised innovation (-1: gate not acting) and rows
+  // may be applied; counts what is refused and runs the consistency test.
+  bool admit(TargetState& state, double nis, int rows, const EpochCommand& command,
+             ShardEpochResult& result);
+  // Builds the co-observation of group_ (reference first) and applies it if admitted.
+  bool offer_group(TargetState& state, const EpochCommand& command, ShardEpochResult& result);
+  // Forms the aligned unit and applies it if admitted; `whitened` gets what the next unit needs.
+  bool offer_unit(TargetState& state, const UnitRecipe& recipe, const EpochCommand& command,
+                  ShardEpochResult& result, const std::shared_ptr<WhitenedUnit>& whitened);
+  double gate_threshold(int rows, const EpochCommand& command) const;
+  Eigen::Vector3d lin_bias(int slot, const EpochCommand& command) const;
 
   EstimatorKind kind_;
   const std::vector<std::unique_ptr<SiteModel>>* sites_;
@@ -114,6 +159,9 @@ class Shard {
   // Scratch, kept to avoid allocation per epoch.
   std::vector<SiteMeasurement> group_;
   std::vector<std::size_t> group_index_;
+  std::vector<bool> used_;
+  std::vector<std::pair<const WhitenedUnit*, std::shared_ptr<const WhitenedUnit>>> reformed_;
+  UnitRecipe unit_;
   GroupObservation group_observation_;
   PairObservation pair_observation_;
 };

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "radreg/core/registrar.hpp"
+#include "radreg/sim/aligned_bound.hpp"
 #include "radreg/sim/crlb.hpp"
 #include "radreg/sim/csv_formats.hpp"
 #include "radreg/sim/plot_generator.hpp"
@@ -29,6 +30,7 @@ constexpr int kRunsPerBlock = 10;
 
 struct Block {
   std::vector<EstimateStatistics> stats;
+  Eigen::MatrixXd bound_variance_sum;  // asynchronous scans: the sum of every run's bound
   std::string plots_csv;
   std::string estimates_csv;
 };
@@ -72,15 +74,19 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
     registrar.register_site(sc.sites[i].descriptor);
     generators.emplace_back(sc, opt.seed, run, static_cast<int>(i));
   }
+  const bool aligned_bound = !sc.scans_synchronous();
+  std::vector<Plot> plots;
   for (int k = 1; k <= sc.steps; ++k) {
     for (auto& g : generators) {
       for (const Plot& p : g.step(k)) {
         if (opt.dump) append_plot_row(block.plots_csv, run, k, p);
+        if (aligned_bound) plots.push_back(p);
         registrar.submit(p);
       }
     }
   }
   registrar.flush();
+  if (aligned_bound) block.bound_variance_sum += aligned_bound_variance(sc, plots);
 
   // The truth at step k: every site's bias at t = k * period (it moves with drift and steps).
   Eigen::VectorXd truth = sc.true_bias_vector();
@@ -131,7 +137,10 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
   result.steps = sc.steps;
   result.runs = opt.runs;
   result.estimates = empty_statistics(sc);
-  result.crlb = crlb_sd(sc);
+  const bool aligned_bound = !sc.scans_synchronous();
+  if (!aligned_bound) result.crlb = crlb_sd(sc);
+  Eigen::MatrixXd bound_variance_sum =
+      Eigen::MatrixXd::Zero(sc.steps, 3 * static_cast<int>(sc.sites.size()));
 
   const int blocks = (opt.runs + kRunsPerBlock - 1) / kRunsPerBlock;
   std::vector<std::optional<Block>> done(static_cast<std::size_t>(blocks));
@@ -146,6 +155,8 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
       for (int b = next_block++; b < blocks; b = next_block++) {
         Block block;
         block.stats = empty_statistics(sc);
+        block.bound_variance_sum =
+            Eigen::MatrixXd::Zero(sc.steps, 3 * static_cast<int>(sc.sites.size()));
         const int first = b * kRunsPerBlock;
         const int last = std::min(opt.runs, first + kRunsPerBlock);
         for (int run = first; run < last; ++run) {
@@ -164,6 +175,7 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
             result.estimates[i].nees_sum += ready.stats[i].nees_sum;
             result.estimates[i].count += ready.stats[i].count;
           }
+          bound_variance_sum += ready.bound_variance_sum;
           if (opt.dump && opt.dump_sink) opt.dump_sink(ready.plots_csv, ready.estimates_csv);
           done[static_cast<std::size_t>(next_merge)].reset();
           ++next_merge;
@@ -187,6 +199,9 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
       throw Cancelled(std::min(opt.runs, next_merge * kRunsPerBlock));
     }
   }
+  // The bound of the mean squared error over runs whose plot times differ: the mean of the
+  // runs' bound variances.
+  if (aligned_bound) result.crlb = (bound_variance_sum / opt.runs).cwiseSqrt();
   return result;
 }
 

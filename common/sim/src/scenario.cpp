@@ -28,15 +28,17 @@ bool Scenario::visible(int site, const Eigen::Vector3d& polar) const {
   return polar[2] >= s.min_elevation_rad;
 }
 
-bool Scenario::synchronous() const {
+bool Scenario::scans_synchronous() const {
   for (const ScenarioSite& s : sites) {
     if (s.scan_period(period_s) != period_s || s.time_offset_s != 0.0 || s.time_jitter_s > 0.0 ||
         s.detection_probability < 1.0) {
       return false;
     }
   }
-  return !biases_move();
+  return true;
 }
+
+bool Scenario::synchronous() const { return scans_synchronous() && !biases_move(); }
 
 bool Scenario::biases_move() const {
   for (const ScenarioSite& s : sites) {

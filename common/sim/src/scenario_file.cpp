@@ -25,9 +25,8 @@ Eigen::Vector3d vector3(const YamlField& f) {
 
 ScenarioSite parse_site(const YamlField& f, bool bias_required) {
   std::vector<std::string> keys = config::site_descriptor_keys();
-  keys.insert(keys.end(),
-              {"id", "bias", "max_range_m", "min_elevation_deg", "scan_period_s", "time_offset_s",
-               "time_jitter_s", "detection_probability", "bias_drift", "bias_steps"});
+  keys.insert(keys.end(), {"id", "bias", "max_range_m", "min_elevation_deg", "time_offset_s",
+                           "time_jitter_s", "detection_probability", "bias_drift", "bias_steps"});
   f.only_keys(keys);
   ScenarioSite s;
   s.descriptor = config::read_site_descriptor(f, f["id"].text());
@@ -36,8 +35,11 @@ ScenarioSite parse_site(const YamlField& f, bool bias_required) {
   if (auto r = f.optional("max_range_m")) s.max_range_m = r->positive();
   if (auto e = f.optional("min_elevation_deg"))
     s.min_elevation_rad = e->number_in(-90, 90, "-90 to 90 degrees") * core::kDegToRad;
-  if (auto p = f.optional("scan_period_s"))
-    s.scan_period_s = p->number_in(1e-3, 3600, "0.001 to 3600 s");
+  if (auto p = f.optional("scan_period_s")) {
+    if (!(s.descriptor.scan_period_s >= 1e-3))
+      p->fail_value("must be 0.001 to 3600 s (a site of a scenario scans)");
+    s.scan_period_s = s.descriptor.scan_period_s;
+  }
   if (auto o = f.optional("time_offset_s"))
     s.time_offset_s = o->number_in(-3600, 3600, "-3600 to 3600 s");
   if (auto j = f.optional("time_jitter_s")) s.time_jitter_s = j->number_in(0, 60, "0 to 60 s");
@@ -146,6 +148,8 @@ Scenario parse_scenario_field(const YamlField& root) {
   const YamlField period = sampling["period_s"];
   sc.period_s = period.number_in(1e-3, 3600.0, "0.001 to 3600 s");
   sc.steps = static_cast<int>(sampling["steps"].integer_in(1, 1000000));
+  // Every site declares the period it scans at: the engine aligns to the fastest.
+  for (ScenarioSite& s : sc.sites) s.descriptor.scan_period_s = s.scan_period(sc.period_s);
   config::FieldMap where;
   // The epoch is the sampling period, centred on the sampling instants (registrar_config_for).
   where.bind("epoch_ns", period);
@@ -155,10 +159,11 @@ Scenario parse_scenario_field(const YamlField& root) {
   }
   if (auto f = root.optional("filter")) {
     using config::EngineKey;
-    config::read_engine_section(*f,
-                                {EngineKey::estimator, EngineKey::prior,
-                                 EngineKey::pairing_tolerance_s, EngineKey::workers},
-                                sc.registrar, where);
+    config::read_engine_section(
+        *f,
+        {EngineKey::estimator, EngineKey::prior, EngineKey::pairing_tolerance_s, EngineKey::workers,
+         EngineKey::gate, EngineKey::alignment},
+        sc.registrar, where);
   }
   where.raise_first(core::check(registrar_config_for(sc)), root);
   if (auto o = root.optional("outliers")) sc.outliers = parse_outliers(*o);

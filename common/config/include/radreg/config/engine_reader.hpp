@@ -49,6 +49,7 @@ enum class EngineKey {
   max_time_jump_s,
   prior,
   gate,
+  alignment,
 };
 
 // Reads the keys of `section` (only those in `allowed`) into `config` and records where each

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "radreg/core/alignment.hpp"
 #include "radreg/core/estimator.hpp"
 #include "radreg/core/gate.hpp"
 #include "radreg/core/types.hpp"
@@ -32,6 +33,8 @@ struct RegistrarConfig {
   // The chi-square gate; it applies to the relinearized estimator (the paper's estimator is
   // the method as printed, nothing added).
   GateSettings gate;
+  // How plots taken at different times are combined (alignment.hpp).
+  AlignmentSettings alignment;
 };
 
 // One broken rule. `fields` names the members involved (as spelled in the struct, with a

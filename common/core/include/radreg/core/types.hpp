@@ -31,6 +31,9 @@ struct SiteDescriptor {
   double sigma_range_m = 1.0;
   double sigma_azimuth_rad = 1e-3;
   double sigma_elevation_rad = 1e-3;
+  // The radar's scan (rotation) period; 0: not declared. The fastest scanning site that sees
+  // a target is the one the other sites' plots are aligned to (alignment.hpp).
+  double scan_period_s = 0.0;
 };
 
 // The three systematic errors of one site: measured = true + bias + noise.

@@ -108,6 +108,9 @@ struct Scenario {
   // no bias moves: the setting of the paper, where crlb_sd() is this scenario's bound.
   // Corrupted plots (outliers) leave it true: the bound is then that of the clean plots.
   bool synchronous() const;
+  // Every site scans on the sampling grid, without jitter or missed detections: else the
+  // bound is aligned_bound_variance()'s, per run.
+  bool scans_synchronous() const;
   bool biases_move() const;  // some site drifts or steps
 };
 

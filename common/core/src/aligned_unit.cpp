@@ -1,0 +1,127 @@
+#include "aligned_unit.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cstddef>
+#include <stdexcept>
+
+namespace radreg::core {
+
+void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObservation& out,
+               WhitenedUnit* whitened) {
+  const int plot_count = static_cast<int>(recipe.plots.size());
+  const int row_blocks = static_cast<int>(recipe.rows.size());
+  const int rows = 3 * row_blocks;
+
+  // Columns: the slots of the plots, then those only the previous unit involves.
+  std::vector<int>& slots = out.slots;
+  slots.clear();
+  const auto column_of = [&](int slot) {
+    auto it = std::find(slots.begin(), slots.end(), slot);
+    if (it == slots.end()) {
+      slots.push_back(slot);
+      return static_cast<int>(slots.size()) - 1;
+    }
+    return static_cast<int>(it - slots.begin());
+  };
+  std::vector<detail::SiteTerms> terms;
+  terms.reserve(recipe.plots.size());
+  std::vector<int> column(recipe.plots.size());
+  for (int p = 0; p < plot_count; ++p) {
+    terms.push_back(detail::site_terms(recipe.plots[static_cast<std::size_t>(p)]));
+    column[static_cast<std::size_t>(p)] =
+        column_of(recipe.plots[static_cast<std::size_t>(p)].site->slot);
+  }
+  if (recipe.previous && recipe.shared_knot >= 0) {
+    // The shared knot's noise as the previous unit had it: the joint covariance of the two
+    // units must be one covariance, or R - C C^T can lose definiteness where the knot's noise
+    // dominates (a distant knot site, a near one interpolated).
+    terms[static_cast<std::size_t>(recipe.shared_knot)].noise_cov = recipe.previous->knot_noise;
+  }
+  std::vector<int> previous_column;
+  if (recipe.previous) {
+    for (int s : recipe.previous->slots) previous_column.push_back(column_of(s));
+  }
+  const int cols = 3 * static_cast<int>(slots.size());
+
+  // W(r, p): the coefficient of plot p's noise in row block r.
+  Eigen::MatrixXd weight = Eigen::MatrixXd::Zero(row_blocks, plot_count);
+  Eigen::MatrixXd design = Eigen::MatrixXd::Zero(rows, cols);
+  Eigen::VectorXd pseudo(rows);
+  Eigen::VectorXd lever(row_blocks);
+  for (int r = 0; r < row_blocks; ++r) {
+    const UnitRow& row = recipe.rows[static_cast<std::size_t>(r)];
+    const auto own = static_cast<std::size_t>(row.own);
+    const SiteMeasurement& m = recipe.plots[own];
+    pseudo.segment<3>(3 * r) = terms[own].position_ecef - terms[own].a * m.lin_bias;
+    design.block<3, 3>(3 * r, 3 * column[own]) -= terms[own].a;
+    weight(r, row.own) -= 1.0;
+    for (int i = 0; i < row.ref_count; ++i) {
+      const auto q = static_cast<std::size_t>(row.ref[static_cast<std::size_t>(i)]);
+      const double c = row.coefficient[static_cast<std::size_t>(i)];
+      pseudo.segment<3>(3 * r) -=
+          c * (terms[q].position_ecef - terms[q].a * recipe.plots[q].lin_bias);
+      design.block<3, 3>(3 * r, 3 * column[q]) += c * terms[q].a;
+      weight(r, static_cast<int>(q)) += c;
+    }
+    lever[r] = row.lever_s2;
+  }
+  Eigen::MatrixXd noise = Eigen::MatrixXd::Zero(rows, rows);
+  for (int r = 0; r < row_blocks; ++r) {
+    for (int s = r; s < row_blocks; ++s) {
+      Eigen::Matrix3d block = Eigen::Matrix3d::Zero();
+      for (int p = 0; p < plot_count; ++p) {
+        const double w = weight(r, p) * weight(s, p);
+        if (w != 0.0) block += w * terms[static_cast<std::size_t>(p)].noise_cov;
+      }
+      block.diagonal().array() += manoeuvre_variance * lever[r] * lever[s];
+      noise.block<3, 3>(3 * r, 3 * s) = block;
+      if (s != r) noise.block<3, 3>(3 * s, 3 * r) = block.transpose();
+    }
+  }
+
+  if (recipe.previous && recipe.shared_knot >= 0) {
+    // Cov(v, v_prev) through the shared knot plot, then C = Cov(v, v_prev) L_prev^-T.
+    const WhitenedUnit& prev = *recipe.previous;
+    const int prev_rows = static_cast<int>(prev.pseudo.size());
+    const Eigen::Matrix3d& shared = terms[static_cast<std::size_t>(recipe.shared_knot)].noise_cov;
+    Eigen::MatrixXd cross(rows, prev_rows);
+    for (int r = 0; r < row_blocks; ++r) {
+      for (int s = 0; s < prev_rows / 3; ++s) {
+        cross.block<3, 3>(3 * r, 3 * s) =
+            (weight(r, recipe.shared_knot) * prev.knot_weight[s]) * shared;
+      }
+    }
+    const Eigen::MatrixXd c =
+        prev.factor.triangularView<Eigen::Lower>().solve(cross.transpose()).transpose();
+    noise.noalias() -= c * c.transpose();
+    pseudo.noalias() -= c * prev.pseudo;
+    for (std::size_t i = 0; i < previous_column.size(); ++i) {
+      design.middleCols<3>(3 * previous_column[i]).noalias() -=
+          c * prev.design.middleCols<3>(3 * static_cast<int>(i));
+    }
+  }
+
+  const Eigen::LLT<Eigen::MatrixXd> llt(noise);
+  if (llt.info() != Eigen::Success) {
+    throw std::runtime_error("aligned co-observation: noise covariance not positive definite");
+  }
+  const auto lower = llt.matrixL();
+  out.design = lower.solve(design);
+  out.pseudo_measurement = lower.solve(pseudo);
+  out.noise_cov.setIdentity(rows, rows);
+  if (whitened != nullptr) {
+    whitened->slots = slots;
+    whitened->design = out.design;
+    whitened->pseudo = out.pseudo_measurement;
+    whitened->factor = llt.matrixL();
+    whitened->knot_weight = recipe.closing_knot >= 0
+                                ? Eigen::VectorXd(weight.col(recipe.closing_knot))
+                                : Eigen::VectorXd::Zero(row_blocks);
+    whitened->knot_noise = recipe.closing_knot >= 0
+                               ? terms[static_cast<std::size_t>(recipe.closing_knot)].noise_cov
+                               : Eigen::Matrix3d::Zero();
+  }
+}
+
+}  // namespace radreg::core

@@ -1,0 +1,204 @@
+#include "radreg/sim/aligned_bound.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cstddef>
+#include <map>
+#include <optional>
+
+#include "radreg/core/geodesy.hpp"
+#include "radreg/core/information.hpp"
+
+namespace radreg::sim {
+namespace {
+
+struct BoundPlot {
+  std::int64_t stamp_ns;
+  int slot;
+  Eigen::Matrix3d position_jacobian;  // d polar / d ECEF position at the truth
+  Eigen::Matrix3d weight;             // Sigma^-1
+};
+
+// Eliminates the 3 parameters at `at` from the information matrix (Schur complement).
+Eigen::MatrixXd eliminate(const Eigen::MatrixXd& m, int at) {
+  const int n = static_cast<int>(m.rows());
+  std::vector<int> keep;
+  for (int i = 0; i < n; ++i) {
+    if (i < at || i >= at + 3) keep.push_back(i);
+  }
+  const int k = static_cast<int>(keep.size());
+  Eigen::MatrixXd a(k, k), b(k, 3);
+  for (int i = 0; i < k; ++i) {
+    for (int j = 0; j < k; ++j)
+      a(i, j) = m(keep[static_cast<std::size_t>(i)], keep[static_cast<std::size_t>(j)]);
+    b.row(i) = m.block<1, 3>(keep[static_cast<std::size_t>(i)], at);
+  }
+  const Eigen::Matrix3d c = m.block<3, 3>(at, at);
+  return a - b * c.ldlt().solve(b.transpose());
+}
+
+// Adds one plot's J^T W J, J = [I on the site's bias, coefficient * G on a knot position].
+void add_plot(Eigen::MatrixXd& m, const BoundPlot& p,
+              std::initializer_list<std::pair<int, double>> positions) {
+  const int b = 3 * p.slot;
+  m.block<3, 3>(b, b) += p.weight;
+  for (const auto& [at, c] : positions) {
+    const Eigen::Matrix3d wg = c * p.weight * p.position_jacobian;
+    m.block<3, 3>(b, at) += wg;
+    m.block<3, 3>(at, b) += wg.transpose();
+    for (const auto& [at2, c2] : positions) {
+      m.block<3, 3>(at, at2) += c2 * p.position_jacobian.transpose() * wg;
+    }
+  }
+}
+
+}  // namespace
+
+Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<core::Plot>& plots) {
+  const int sites = static_cast<int>(sc.sites.size());
+  const int n = 3 * sites;
+  const core::RegistrarConfig cfg = registrar_config_for(sc);
+  std::vector<core::SiteFrame> frames;
+  std::map<SiteId, int> slot_of;
+  for (int i = 0; i < sites; ++i) {
+    const auto& d = sc.sites[static_cast<std::size_t>(i)].descriptor;
+    frames.emplace_back(
+        core::Geodetic{d.lat_deg * core::kDegToRad, d.lon_deg * core::kDegToRad, d.height_m});
+    slot_of[d.site_id] = i;
+  }
+  std::map<TargetId, const ScenarioTarget*> target_of;
+  for (const ScenarioTarget& t : sc.targets) target_of[t.id] = &t;
+
+  std::map<TargetId, std::vector<BoundPlot>> by_target;
+  for (const core::Plot& p : plots) {
+    const auto target = target_of.find(p.target_id);
+    if (target == target_of.end()) continue;
+    const double t_s = static_cast<double>(p.stamp_ns - sc.start_stamp_ns) * 1e-9;
+    const auto position = sc.target_position_at(*target->second, t_s);
+    if (!position) continue;
+    const int slot = slot_of.at(p.site_id);
+    const core::SiteFrame& frame = frames[static_cast<std::size_t>(slot)];
+    const Eigen::Vector3d polar = core::enu_to_polar(frame.ecef_to_enu(*position));
+    Eigen::Vector3d enu;
+    Eigen::Matrix3d h;
+    core::polar_to_enu_with_jacobian(polar, enu, h);  // h = -d enu / d polar (eq. 7)
+    const auto& d = sc.sites[static_cast<std::size_t>(slot)].descriptor;
+    BoundPlot b;
+    b.stamp_ns = p.stamp_ns;
+    b.slot = slot;
+    b.position_jacobian = (-(frame.rotation() * h)).inverse();
+    b.weight = Eigen::Vector3d(1.0 / (d.sigma_range_m * d.sigma_range_m),
+                               1.0 / (d.sigma_azimuth_rad * d.sigma_azimuth_rad),
+                               1.0 / (d.sigma_elevation_rad * d.sigma_elevation_rad))
+                   .asDiagonal();
+    by_target[p.target_id].push_back(b);
+  }
+
+  // The epoch of step k ends at start + (k + 1/2) period (registrar_config_for): a unit closed
+  // by a knot stamped before it is in the estimate of step k.
+  const auto step_of = [&](std::int64_t stamp_ns) {
+    return static_cast<int>(
+        std::max<std::int64_t>(1, (stamp_ns - cfg.epoch_offset_ns) / cfg.epoch_ns));
+  };
+  std::vector<Eigen::MatrixXd> delta(static_cast<std::size_t>(sc.steps) + 1,
+                                     Eigen::MatrixXd::Zero(n, n));
+  const std::int64_t max_gap = cfg.alignment.max_gap_ns;
+
+  for (auto& [id, list] : by_target) {
+    std::stable_sort(list.begin(), list.end(), [](const BoundPlot& a, const BoundPlot& b) {
+      return a.stamp_ns != b.stamp_ns ? a.stamp_ns < b.stamp_ns : a.slot < b.slot;
+    });
+    Eigen::MatrixXd committed = Eigen::MatrixXd::Zero(n, n);  // chains ended
+    Eigen::MatrixXd reported = Eigen::MatrixXd::Zero(n, n);
+    std::size_t begin = 0;  // first plot the next chain may use
+    while (begin < list.size()) {
+      // The chain starts at the first epoch whose plots come from two sites; its knot site is
+      // the fastest scanning of them.
+      std::size_t first_other = begin;
+      while (first_other < list.size() && list[first_other].slot == list[begin].slot) ++first_other;
+      if (first_other == list.size()) break;
+      const int start_step = step_of(list[first_other].stamp_ns);
+      int knot_slot = -1;
+      double fastest = 0.0;
+      for (std::size_t i = begin; i < list.size() && step_of(list[i].stamp_ns) <= start_step; ++i) {
+        const double period =
+            core::knot_preference_of(sc.sites[static_cast<std::size_t>(list[i].slot)].descriptor);
+        if (knot_slot < 0 || period < fastest || (period == fastest && list[i].slot < knot_slot)) {
+          fastest = period;
+          knot_slot = list[i].slot;
+        }
+      }
+      Eigen::MatrixXd joint;  // (bias, position at the last knot)
+      std::optional<std::int64_t> last_knot;
+      std::size_t i = begin;
+      std::size_t next_begin = list.size();
+      while (i < list.size()) {
+        // The next knot plot.
+        std::size_t k = i;
+        while (k < list.size() && list[k].slot != knot_slot) ++k;
+        if (k == list.size()) break;
+        const std::int64_t t = list[k].stamp_ns;
+        if (last_knot && t - *last_knot > max_gap) {
+          // The knot site lost the target: the engine gives up the chain at the first epoch
+          // end past the gap, drops what it held, and chooses a knot site again after it.
+          const std::int64_t e = cfg.epoch_ns;
+          const std::int64_t reset_end =
+              cfg.epoch_offset_ns + ((*last_knot + max_gap - cfg.epoch_offset_ns) / e + 1) * e;
+          next_begin = static_cast<std::size_t>(
+              std::partition_point(list.begin(), list.end(),
+                                   [&](const BoundPlot& b) { return b.stamp_ns < reset_end; }) -
+              list.begin());
+          break;
+        }
+        Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n + 6, n + 6);
+        const int prev = n, cur = n + 3;
+        if (last_knot) m.topLeftCorner(n + 3, n + 3) = joint;
+        for (std::size_t j = i; j < list.size() && list[j].stamp_ns <= t; ++j) {
+          const BoundPlot& p = list[j];
+          if (j == k) {
+            add_plot(m, p, {{cur, 1.0}});
+          } else if (p.stamp_ns == t) {
+            if (p.slot != knot_slot) add_plot(m, p, {{cur, 1.0}});
+          } else if (last_knot && p.stamp_ns > *last_knot && p.slot != knot_slot) {
+            const double w =
+                static_cast<double>(p.stamp_ns - *last_knot) / static_cast<double>(t - *last_knot);
+            add_plot(m, p, {{prev, 1.0 - w}, {cur, w}});
+          }
+        }
+        if (last_knot) {
+          joint = eliminate(m, prev);
+        } else {
+          // No previous knot: its rows are empty.
+          joint.resize(n + 3, n + 3);
+          joint.topLeftCorner(n, n) = m.topLeftCorner(n, n);
+          joint.topRightCorner(n, 3) = m.block(0, cur, n, 3);
+          joint.bottomLeftCorner(3, n) = m.block(cur, 0, 3, n);
+          joint.bottomRightCorner<3, 3>() = m.block<3, 3>(cur, cur);
+        }
+        // Plots up to and at this knot are used.
+        i = k + 1;
+        while (i < list.size() && list[i].stamp_ns == t) ++i;
+        last_knot = t;
+        const Eigen::MatrixXd now = committed + eliminate(joint, n);
+        const int step = step_of(t);
+        if (step <= sc.steps) delta[static_cast<std::size_t>(step)] += now - reported;
+        reported = now;
+      }
+      if (last_knot) committed = reported;
+      begin = next_begin;
+    }
+  }
+
+  Eigen::MatrixXd information =
+      core::make_prior(cfg.prior_mean, cfg.prior_sd, sites).information().matrix;
+  Eigen::MatrixXd out(sc.steps, n);
+  for (int k = 1; k <= sc.steps; ++k) {
+    information += delta[static_cast<std::size_t>(k)];
+    const Eigen::MatrixXd bound = information.llt().solve(Eigen::MatrixXd::Identity(n, n));
+    out.row(k - 1) = bound.diagonal().transpose();
+  }
+  return out;
+}
+
+}  // namespace radreg::sim
