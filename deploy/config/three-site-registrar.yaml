@@ -31,9 +31,9 @@ engine:
   epoch_offset_s: -0.5       # (example) epoch e covers [offset + e*epoch, offset + (e+1)*epoch):
                              # -0.5 centres the epochs on whole seconds, as radreg-sim does for
                              # a 1 s scenario. Default 0.
-  pairing_tolerance_s: 0.1   # (example) plots of one target from different sites this close in
-                             # time are one co-observation (of 2 or more sites). Default 0.05.
-                             # Must be < epoch_s.
+  pairing_tolerance_s: 0.1   # (example) with alignment off: plots of one target from different
+                             # sites this close in time are one co-observation, as if
+                             # simultaneous. Default 0.05. Must be < epoch_s.
   allowed_lateness_s: 0      # how far behind the slowest active site a plot may be
   site_timeout_s: 30         # a site from which no plot arrived for this long (wall clock)
                              # stops holding epochs open, until its next plot; 0 = never
@@ -46,6 +46,14 @@ engine:
     consistency_window: 40   # a target whose last 40 innovations that passed the gate fail the
     consistency_probability: 0.999999   # chi-square test at this level is excluded from the
                              # fusion (a wrong identity); 0 = no such test
+  alignment:                 # plots of a target taken at different times (docs/design.md §4.3)
+    enabled: true            # each other site's plot is compared with the two plots of the
+                             # target's knot site (its fastest-scanning site) around it,
+                             # interpolated to its time; a unit waits for the knot plot after
+                             # it (up to one scan of that site). false: pair within the tolerance
+    max_gap_s: 30            # knot plots further apart are not interpolated between
+    manoeuvre_accel_mps2: 1  # sd of a target's acceleration: the interpolation's error in R
+                             # (0 for targets known to fly straight)
   prior:                     # beta ~ N(beta0, diag(sd^2)) for every site
     beta0: {range_m: 0, azimuth_rad: 0, elevation_rad: 0}
     sd: {range_m: 2000, azimuth_rad: 0.02, elevation_rad: 0.03}

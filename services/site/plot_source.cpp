@@ -17,12 +17,18 @@ class ScenarioSource : public PlotSource {
   ScenarioSource(sim::Scenario scenario, std::uint64_t seed, int run, int site_index)
       : scenario_(std::move(scenario)), generator_(scenario_, seed, run, site_index) {}
   std::optional<std::vector<core::Plot>> next() override {
-    while (k_ < scenario_.steps) {
-      auto plots = generator_.step(++k_);
-      if (!plots.empty()) return plots;
+    // A step holds the site's scans in it; each plot goes out at its own stamp.
+    while (at_ >= step_.size()) {
+      if (k_ >= scenario_.steps) return std::nullopt;
+      step_ = generator_.step(++k_);
+      at_ = 0;
     }
-    return std::nullopt;
+    std::vector<core::Plot> group;
+    const std::int64_t stamp = step_[at_].stamp_ns;
+    while (at_ < step_.size() && step_[at_].stamp_ns == stamp) group.push_back(step_[at_++]);
+    return group;
   }
+  std::optional<std::int64_t> time_origin_ns() const override { return scenario_.start_stamp_ns; }
   std::size_t size_hint() const override {
     return static_cast<std::size_t>(scenario_.steps) * scenario_.targets.size();
   }
@@ -31,6 +37,8 @@ class ScenarioSource : public PlotSource {
   sim::Scenario scenario_;
   sim::PlotGenerator generator_;
   int k_ = 0;
+  std::vector<core::Plot> step_;
+  std::size_t at_ = 0;
 };
 
 class ReplaySource : public PlotSource {

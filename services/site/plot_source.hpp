@@ -1,6 +1,7 @@
 #pragma once
 // Where a site's plots come from: one Monte Carlo run of a scenario, or a CSV replay of
-// radreg-sim's plots.csv. Either way, plots come in groups of one stamp, in time order.
+// radreg-sim's plots.csv. Either way, plots come in groups of one stamp, in the order the radar
+// measured them.
 
 #include <cstddef>
 #include <memory>
@@ -18,6 +19,9 @@ class PlotSource {
   // The next group of plots sharing one stamp; nothing when the source is exhausted.
   virtual std::optional<std::vector<core::Plot>> next() = 0;
   virtual std::size_t size_hint() const = 0;
+  // The instant the source's stamps count from, when it has one (a scenario's start): sites
+  // paced from it publish at their own scan times relative to each other. Else the first stamp.
+  virtual std::optional<std::int64_t> time_origin_ns() const { return std::nullopt; }
 };
 
 // The site's descriptor (from the config, else from the scenario) and its plot source.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <limits>
 #include <optional>
 #include <string>
 #include <thread>
@@ -47,11 +48,16 @@ int SiteProgram::run() {
       config_.speed > 0 ? fmt::format("{}x real time", config_.speed) : "max speed");
 
   std::uint64_t written = 0, failed = 0;
-  std::optional<std::int64_t> first_stamp;
+  // Paced from the source's time origin (a scenario's start), so that sites started together
+  // publish at their own scan times and phases; a recording from its first stamp.
+  std::optional<std::int64_t> first_stamp = input_.source->time_origin_ns();
+  std::int64_t latest_stamp = std::numeric_limits<std::int64_t>::min();
   const Clock::time_point start = Clock::now();
   Clock::time_point last_report = start;
   while (auto group = input_.source->next()) {
-    const std::int64_t stamp = group->front().stamp_ns;
+    // A stamp jittered behind an earlier one goes out at once, never back in time.
+    latest_stamp = std::max(latest_stamp, group->front().stamp_ns);
+    const std::int64_t stamp = latest_stamp;
     if (!first_stamp) first_stamp = stamp;
     if (config_.speed > 0) {
       const auto offset = std::chrono::nanoseconds(

@@ -51,21 +51,42 @@ wait_status() {  # wait_status TIMEOUT_S PY_CONDITION
   echo "last status: $(cat "$WORK/status.json" 2>/dev/null)" >&2
   return 1
 }
-# Compares the registrar's latest estimate with radreg-sim's fused estimate at the last step.
+# Compares the registrar's latest estimate with radreg-sim's final fused estimate.
 compare_with_sim() {  # compare_with_sim SCENARIO RUN ESTIMATOR
   local scenario=$1 run=$2 estimator=$3
   "$BIN/radreg-sim" --scenario "$scenario" --runs $((run + 1)) --estimator "$estimator" --dump \
     --no-figures --threads 1 --out "$WORK/sim" >/dev/null 2>&1 || fail "radreg-sim failed"
-  ${RUN_MONITOR:-} "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" ||
-    fail "no BiasEstimate"
-  python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$run" <<'PY'
+  # The last epochs close at the registrar's idle flush: until then the latest estimate may be
+  # an earlier epoch's, so look again for a while.
+  local attempt
+  for attempt in 1 2 3 4 5 6 7 8 9 10; do
+    ${RUN_MONITOR:-} "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" ||
+      fail "no BiasEstimate"
+    local rc=0
+    check_final_estimate "$run" || rc=$?
+    [ "$rc" -eq 0 ] && return 0
+    [ "$rc" -eq 3 ] || fail "the live estimate differs from radreg-sim's"
+    sleep 1
+  done
+  fail "the live estimate never became radreg-sim's final one"
+}
+
+check_final_estimate() {  # check_final_estimate RUN: 0 equal, 3 not the final epoch yet, else fail
+  python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$1" <<'PY'
 import csv, json, sys
 bias = json.load(open(sys.argv[1]))
 run = sys.argv[3]
 rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == run and r["estimate"] == "fused"]
 last = max(int(r["k"]) for r in rows)
-sim = {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == last}
-assert bias["epoch_index"] == last, (bias["epoch_index"], last)
+def at(k):
+    return {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == k}
+# The live service's latest estimate is that of its last epoch with co-observations; from that
+# epoch to the scenario's last step radreg-sim holds the same estimate (with asynchronous scans
+# the last steps may bring none).
+sim = at(bias["epoch_index"])
+if not sim or sim != at(last):
+    print(f"live estimate of epoch {bias['epoch_index']}, radreg-sim's final one is later")
+    sys.exit(3)
 worst = 0.0
 for s in bias["sites"]:
     for c in ("range_m", "azimuth_rad", "elevation_rad"):

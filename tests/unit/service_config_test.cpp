@@ -60,6 +60,11 @@ TEST_F(ConfigFiles, ShippedRegistrarConfigHoldsWhatItDocuments) {
   EXPECT_EQ(c.publication.change_fraction, defaults.publication.change_fraction);
   EXPECT_EQ(c.publication.period_ns, defaults.publication.period_ns);
   EXPECT_DOUBLE_EQ(c.engine.prior_sd.range_m, engine_defaults.prior_sd.range_m);
+  EXPECT_EQ(c.engine.alignment.enabled, engine_defaults.alignment.enabled);
+  EXPECT_EQ(c.engine.alignment.max_gap_ns, engine_defaults.alignment.max_gap_ns);
+  EXPECT_EQ(c.engine.alignment.manoeuvre_accel_mps2,
+            engine_defaults.alignment.manoeuvre_accel_mps2);
+  EXPECT_EQ(c.engine.gate.probability, engine_defaults.gate.probability);
   // The examples.
   EXPECT_EQ(c.expected_sites, (std::vector<core::SiteId>{"A", "B"}));
   EXPECT_EQ(c.engine.pairing_tolerance_ns, 100'000'000);
@@ -84,6 +89,10 @@ TEST_F(ConfigFiles, RegistrarMistakesAreNamedAtTheirKey) {
                                  "azimuth_rad: 0, elevation_rad: 1}\n"))
                 .find("r3.yaml:3: publish.converged_sd.azimuth_rad: value \"0\" must be a "
                       "positive number"),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("r5.yaml",
+                                 "version: 1\nengine:\n  alignment: {max_gap_s: 0}\n"))
+                .find("r5.yaml:3: engine.alignment.max_gap_s: value \"0\""),
             std::string::npos);
   EXPECT_NE(error_of(load, write("r4.yaml", "version: 1\nengin: {}\n"))
                 .find("r4.yaml:2: engin: unknown key 'engin'"),
