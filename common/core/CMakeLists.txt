@@ -11,6 +11,7 @@ add_library(radreg_core STATIC
   src/registrar.cpp
   src/registrar_config.cpp
   src/aligned_unit.cpp
+  src/fused_filter.cpp
   src/shard.cpp
   src/site_gate.cpp
   src/site_model.cpp

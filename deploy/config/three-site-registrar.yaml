@@ -54,6 +54,18 @@ engine:
     max_gap_s: 30            # knot plots further apart are not interpolated between
     manoeuvre_accel_mps2: 1  # sd of a target's acceleration: the interpolation's error in R
                              # (0 for targets known to fly straight)
+  process_noise:             # each site's bias as a random walk, sd per sqrt(s) (relinearized);
+    range_m: 0               # above 0: the fused estimate is a Kalman filter with prediction
+    azimuth_rad: 0           # (docs/design.md §4.4); all 0: a constant bias
+    elevation_rad: 0
+  change_detection:          # a sudden change of a site's bias (maintenance; relinearized)
+    enabled: false           # on: a windowed likelihood-ratio test per site on the innovations
+    window_epochs: 20        # of the last 20 epochs' co-observations (refused ones too); beyond
+    probability: 0.999999    # this chi-square(3) quantile the change is logged, counted on
+    reinflate_sd:            # radreg/status (bias_changes, last_bias_change), and the site's
+      range_m: 500           # covariance grows by these sds
+      azimuth_rad: 0.005
+      elevation_rad: 0.005
   prior:                     # beta ~ N(beta0, diag(sd^2)) for every site
     beta0: {range_m: 0, azimuth_rad: 0, elevation_rad: 0}
     sd: {range_m: 2000, azimuth_rad: 0.02, elevation_rad: 0.03}

@@ -42,6 +42,8 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"unpaired_plots", s.unpaired_plots()},
           {"gated", s.gated()},
           {"excluded_targets", s.excluded_targets()},
+          {"bias_changes", s.bias_changes()},
+          {"last_bias_change", s.last_bias_change()},
           {"epochs_closed", s.epochs_closed()},
           {"active_targets", s.active_targets()},
           {"sites", s.sites()},

@@ -235,6 +235,15 @@ void RegistrarService::on_estimate(const core::EpochEstimate& e) {
         "one target (a wrong or shared identity?)",
         t, e.epoch_index);
   }
+  for (const auto& change : e.bias_changes) {
+    last_bias_change_ = fmt::format("site {} at epoch {} (stamp_ns {}), GLR {:.1f}", change.site,
+                                    e.epoch_index, e.stamp_ns, change.statistic);
+    spdlog::warn(
+        "bias of {}: a change was detected (its covariance is re-inflated; the estimate follows "
+        "the new bias)",
+        last_bias_change_);
+  }
+  if (!e.bias_changes.empty()) publish_status();
   if (policy_.should_publish(e)) publish_bias(e);
   if (config_.publish_target_bias) {
     for (const auto& t : e.targets) {
@@ -277,6 +286,8 @@ void RegistrarService::publish_status() {
   s.unpaired_plots(c.unpaired_plots);
   s.gated(c.gated);
   s.excluded_targets(c.excluded_targets);
+  s.bias_changes(c.bias_changes);
+  s.last_bias_change(last_bias_change_);
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_.active_targets()));
   s.sites(static_cast<std::uint32_t>(registrar_.site_ids().size()));

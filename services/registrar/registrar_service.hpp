@@ -66,6 +66,7 @@ class RegistrarService : public app::Program {
   std::uint64_t invalid_sites_ = 0;
   std::int64_t site_timeout_ns_ = 0;                    // wall clock
   std::map<core::SiteId, std::int64_t> last_heard_ns_;  // wall clock, per registered site
+  std::string last_bias_change_;                        // RegistrarStatus.last_bias_change
   std::set<core::SiteId> silent_;
   void check_silence(std::int64_t now);
   // Descriptors that came while the gate was closed: registered when it opens, in the order of

@@ -74,6 +74,19 @@ void write_summary_json(const std::filesystem::path& file, const RunInfo& info,
   j["nees"] = nees;
   const auto band = nees_band(3 * static_cast<int>(r.sites.size()), info.runs);
   j["nees_band_95"] = {band.first, band.second};
+  nlohmann::json steps = nlohmann::json::array();
+  for (const StepReport& step : r.steps_seen) {
+    const StepSummary s = summarize(step);
+    steps.push_back({{"site", step.site},
+                     {"t_s", step.t_s},
+                     {"detected_runs", s.detected},
+                     {"missed_runs", s.missed},
+                     {"detection_delay_s", {{"median", s.delay_median_s}, {"p95", s.delay_p95_s}}},
+                     {"reconverged_within_2sd_after_s",
+                      {{"median", s.reconverged_median_s}, {"p95", s.reconverged_p95_s}}}});
+  }
+  j["bias_steps"] = steps;
+  j["false_alarms"] = r.false_alarms;
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write " + file.string());
   out << j.dump(1) << '\n';

@@ -171,5 +171,28 @@ TEST(Accuracy, DifferentScanRatesAreAlignedOnTheBound) {
   expect_on_the_bound(r, "relinearized, aligned (scan-rates)", sc.steps, 1.10);
 }
 
+// Drifting biases and a 200 m range step of site B at 30 s (deploy/scenarios/drift.yaml): with
+// process noise and change detection, on the posterior bound of the drift model (crlb.hpp: the
+// random walk, and the step at a known time with the re-inflation's sd: the oracle the detector
+// approaches) with an honest covariance; the step detected and the estimate back within 2 sd.
+TEST(Accuracy, DriftingBiasesOnThePosteriorBoundAndTheStepDetected) {
+  const Scenario sc = load_scenario(scenario_path("drift.yaml"));
+  const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
+  expect_on_the_bound(r, "relinearized, process noise and change detection (drift)", sc.steps,
+                      1.15);
+  ASSERT_EQ(r.steps_seen.size(), 1u);
+  const StepSummary s = summarize(r.steps_seen[0]);
+  fmt::print(
+      "step of site {} at {} s: detected in {} of {} runs, {:.1f} s after it (median; 95 %: "
+      "{:.1f} s); back within 2 sd {:.1f} s after it (median; 95 %: {:.1f} s); {} changes "
+      "detected where no step was\n",
+      r.steps_seen[0].site, r.steps_seen[0].t_s, s.detected, s.detected + s.missed,
+      s.delay_median_s, s.delay_p95_s, s.reconverged_median_s, s.reconverged_p95_s, r.false_alarms);
+  EXPECT_GE(s.detected, 0.99 * sc.runs);
+  EXPECT_LE(s.delay_median_s, 15.0);
+  EXPECT_LE(s.reconverged_median_s, 30.0);
+  EXPECT_LE(r.false_alarms, 0.05 * sc.runs);
+}
+
 }  // namespace
 }  // namespace radreg::core

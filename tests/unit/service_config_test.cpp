@@ -65,6 +65,13 @@ TEST_F(ConfigFiles, ShippedRegistrarConfigHoldsWhatItDocuments) {
   EXPECT_EQ(c.engine.alignment.manoeuvre_accel_mps2,
             engine_defaults.alignment.manoeuvre_accel_mps2);
   EXPECT_EQ(c.engine.gate.probability, engine_defaults.gate.probability);
+  EXPECT_FALSE(c.engine.drift.drifts());
+  EXPECT_EQ(c.engine.change_detection.enabled, engine_defaults.change_detection.enabled);
+  EXPECT_EQ(c.engine.change_detection.window_epochs,
+            engine_defaults.change_detection.window_epochs);
+  EXPECT_EQ(c.engine.change_detection.probability, engine_defaults.change_detection.probability);
+  EXPECT_EQ(c.engine.change_detection.reinflate_sd.range_m,
+            engine_defaults.change_detection.reinflate_sd.range_m);
   // The examples.
   EXPECT_EQ(c.expected_sites, (std::vector<core::SiteId>{"A", "B"}));
   EXPECT_EQ(c.engine.pairing_tolerance_ns, 100'000'000);
@@ -90,9 +97,18 @@ TEST_F(ConfigFiles, RegistrarMistakesAreNamedAtTheirKey) {
                 .find("r3.yaml:3: publish.converged_sd.azimuth_rad: value \"0\" must be a "
                       "positive number"),
             std::string::npos);
-  EXPECT_NE(error_of(load, write("r5.yaml",
-                                 "version: 1\nengine:\n  alignment: {max_gap_s: 0}\n"))
+  EXPECT_NE(error_of(load, write("r5.yaml", "version: 1\nengine:\n  alignment: {max_gap_s: 0}\n"))
                 .find("r5.yaml:3: engine.alignment.max_gap_s: value \"0\""),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("r6.yaml",
+                                 "version: 1\nengine:\n  process_noise: {range_m: -1, "
+                                 "azimuth_rad: 0, elevation_rad: 0}\n"))
+                .find("r6.yaml:3: engine.process_noise.range_m: value \"-1\""),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("r7.yaml",
+                                 "version: 1\nengine:\n  change_detection:\n    "
+                                 "window_epochs: 0\n"))
+                .find("r7.yaml:4: engine.change_detection.window_epochs: value \"0\""),
             std::string::npos);
   EXPECT_NE(error_of(load, write("r4.yaml", "version: 1\nengin: {}\n"))
                 .find("r4.yaml:2: engin: unknown key 'engin'"),

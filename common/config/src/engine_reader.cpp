@@ -36,6 +36,10 @@ const char* key_name(EngineKey k) {
       return "gate";
     case EngineKey::alignment:
       return "alignment";
+    case EngineKey::process_noise:
+      return "process_noise";
+    case EngineKey::change_detection:
+      return "change_detection";
   }
   return "?";
 }
@@ -195,6 +199,34 @@ void read_engine_section(const YamlField& section, const std::vector<EngineKey>&
       }
     }
   }
+  if (has(EngineKey::process_noise)) {
+    if (auto q = section.optional("process_noise")) {
+      const BiasReading r = read_bias_values(*q);
+      c.drift.process_noise = r.bias;
+      for (const auto& [name, where] : r.where) map.bind("drift.process_noise." + name, where);
+    }
+  }
+  if (has(EngineKey::change_detection)) {
+    if (auto d = section.optional("change_detection")) {
+      d->only_keys({"enabled", "window_epochs", "probability", "reinflate_sd"});
+      if (auto f = d->optional("enabled")) c.change_detection.enabled = f->boolean();
+      if (auto f = d->optional("window_epochs")) {
+        c.change_detection.window_epochs =
+            static_cast<int>(f->integer_in(-1'000'000'000, 1'000'000'000));
+        map.bind("change_detection.window_epochs", *f);
+      }
+      if (auto f = d->optional("probability")) {
+        c.change_detection.probability = f->number();
+        map.bind("change_detection.probability", *f);
+      }
+      if (auto f = d->optional("reinflate_sd")) {
+        const BiasReading r = read_bias_values(*f);
+        c.change_detection.reinflate_sd = r.bias;
+        for (const auto& [name, where] : r.where)
+          map.bind("change_detection.reinflate_sd." + name, where);
+      }
+    }
+  }
   if (has(EngineKey::prior)) {
     if (auto p = section.optional("prior")) {
       p->only_keys({"beta0", "sd"});
@@ -219,7 +251,9 @@ const std::vector<EngineKey>& all_engine_keys() {
                                               EngineKey::max_time_jump_s,
                                               EngineKey::prior,
                                               EngineKey::gate,
-                                              EngineKey::alignment};
+                                              EngineKey::alignment,
+                                              EngineKey::process_noise,
+                                              EngineKey::change_detection};
   return keys;
 }
 

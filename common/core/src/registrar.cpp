@@ -7,6 +7,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "fused_filter.hpp"
 #include "radreg/core/chi_square.hpp"
 #include "radreg/core/hash.hpp"
 #include "radreg/core/site_model.hpp"
@@ -90,11 +91,16 @@ class Registrar::Impl {
   Eigen::MatrixXd linearization_covariance_;
   std::vector<std::uint64_t> site_co_observations_;
   std::vector<double> gate_threshold_by_rows_;
+  // With moving biases: the fused estimate as a filter, and the epoch it was last updated at.
+  std::unique_ptr<FusedFilter> fused_filter_;
+  std::optional<std::int64_t> filtered_epoch_;
 };
 
 Registrar::Impl::Impl(const RegistrarConfig& config, Sink sink)
     : config_(config), sink_(std::move(sink)) {
   validate(config_);
+  if (config_.drift.drifts() || config_.change_detection.enabled)
+    fused_filter_ = std::make_unique<FusedFilter>(config_.drift, config_.change_detection);
   rebuild_prior();
   const int shard_count = std::max(1, config_.workers);
   for (int i = 0; i < shard_count; ++i) {
@@ -121,6 +127,7 @@ void Registrar::Impl::rebuild_prior() {
         prior_.variance.tail(n - old).asDiagonal();
   }
   site_co_observations_.resize(sites_.size(), 0);
+  if (fused_filter_) fused_filter_->resize(prior_);
   gate_threshold_by_rows_.assign(static_cast<std::size_t>(n) + 1, 0.0);
   for (int rows = 1; rows <= n; ++rows) {
     gate_threshold_by_rows_[static_cast<std::size_t>(rows)] =
@@ -298,7 +305,11 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
     command.linearization_covariance = &linearization_covariance_;
     command.site_co_observations = &site_co_observations_;
     command.gate_threshold_by_rows = &gate_threshold_by_rows_;
-    command.consistency_generation = counters_.excluded_targets;
+    command.consistency_generation = counters_.excluded_targets + counters_.bias_changes;
+  }
+  if (config_.estimator == EstimatorKind::relinearized && config_.change_detection.enabled) {
+    command.linearization_covariance = &linearization_covariance_;
+    command.change_evidence = true;
   }
 
   if (pool_) {
@@ -320,6 +331,12 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   std::uint64_t co_observations = 0;
   std::uint64_t revoked = 0;
   std::vector<TargetId> excluded;
+  std::vector<Eigen::Matrix3d> change_fisher;
+  std::vector<Eigen::Vector3d> change_score;
+  if (command.change_evidence) {
+    change_fisher.assign(sites_.size(), Eigen::Matrix3d::Zero());
+    change_score.assign(sites_.size(), Eigen::Vector3d::Zero());
+  }
   std::vector<TargetEstimate> updated;
   const std::size_t known = fusion_order_.size();
   for (std::size_t i = 0; i < shards_.size(); ++i) {
@@ -334,6 +351,10 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
           static_cast<std::int64_t>(site_co_observations_[slot]) + r.site_co_observations[slot]);
     }
     counters_.unpaired_plots += r.unpaired_plots;
+    for (std::size_t slot = 0; slot < r.change_fisher.size(); ++slot) {
+      change_fisher[slot] += r.change_fisher[slot];
+      change_score[slot] += r.change_score[slot];
+    }
     fusion_order_.insert(fusion_order_.end(), r.new_targets.begin(), r.new_targets.end());
     for (auto& t : r.updated) updated.push_back(std::move(t));
   }
@@ -354,15 +375,39 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   // Eq. 10-11 in target order. relinearized counts the prior once (docs/design.md §4); paper sums
   // every target's P_i^-1, its prior included, as printed.
   const int n = prior_.mean.size();
-  Information total =
-      config_.estimator == EstimatorKind::relinearized ? prior_information_ : Information(n);
-  for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(total);
-
   EpochEstimate out;
+  if (fused_filter_) {
+    // Moving biases: the targets' information since the last epoch updates the filter, after
+    // the prediction over the time since then.
+    Information sum(n);
+    for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(sum);
+    const double dt_s =
+        static_cast<double>((filtered_epoch_ ? epoch - *filtered_epoch_ : 1) * config_.epoch_ns) *
+        1e-9;
+    filtered_epoch_ = epoch;
+    // A site is tested once the gate would act on it: before, the estimate's own error
+    // dominates every innovation.
+    std::vector<bool> testable(sites_.size());
+    for (std::size_t slot = 0; slot < sites_.size(); ++slot) {
+      testable[slot] = site_co_observations_[slot] >=
+                       static_cast<std::uint64_t>(config_.gate.after_co_observations);
+    }
+    for (const DetectedChange& c :
+         fused_filter_->update(sum, dt_s, change_fisher, change_score, testable)) {
+      out.bias_changes.push_back(
+          {sites_[static_cast<std::size_t>(c.slot)]->descriptor.site_id, c.statistic});
+    }
+    counters_.bias_changes += out.bias_changes.size();
+    out.fused = fused_filter_->estimate();
+  } else {
+    Information total =
+        config_.estimator == EstimatorKind::relinearized ? prior_information_ : Information(n);
+    for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(total);
+    out.fused = solve_information(total);
+  }
   out.epoch_index = epoch;
   out.stamp_ns = command.epoch_end_ns;
   out.sites = site_ids();
-  out.fused = solve_information(total);
   out.observability = site_observability(out.fused, prior_);
   out.targets_used = static_cast<std::size_t>(
       std::count_if(fusion_order_.begin(), fusion_order_.end(),

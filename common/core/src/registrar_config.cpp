@@ -99,6 +99,16 @@ std::vector<ConfigProblem> check(const RegistrarConfig& c) {
   if (!(std::isfinite(c.alignment.manoeuvre_accel_mps2) &&
         c.alignment.manoeuvre_accel_mps2 >= 0.0 && c.alignment.manoeuvre_accel_mps2 <= 100.0))
     out.push_back({{"alignment.manoeuvre_accel_mps2"}, "must be in [0, 100] m/s^2"});
+  join(out, check(c.drift.process_noise, BiasRole::rate, "drift.process_noise."));
+  if ((c.drift.drifts() || c.change_detection.enabled) &&
+      c.estimator != EstimatorKind::relinearized)
+    out.push_back({{"drift.process_noise.range_m", "estimator"},
+                   "needs the relinearized estimator (the paper's is the method as printed)"});
+  if (c.change_detection.window_epochs < 1 || c.change_detection.window_epochs > 100'000)
+    out.push_back({{"change_detection.window_epochs"}, "must be in [1, 100000]"});
+  if (!(c.change_detection.probability > 0.5 && c.change_detection.probability < 1.0))
+    out.push_back({{"change_detection.probability"}, "must be more than 0.5 and less than 1"});
+  join(out, check(c.change_detection.reinflate_sd, BiasRole::sd, "change_detection.reinflate_sd."));
   join(out, check(c.prior_mean, BiasRole::bias, "prior_mean."));
   join(out, check(c.prior_sd, BiasRole::sd, "prior_sd."));
   return out;

@@ -111,6 +111,10 @@ void Shard::review_provisional(const EpochCommand& command, ShardEpochResult& re
 void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
   result = ShardEpochResult{};
   result.site_co_observations.assign(sites_->size(), 0);
+  if (command.change_evidence) {
+    result.change_fisher.assign(sites_->size(), Eigen::Matrix3d::Zero());
+    result.change_score.assign(sites_->size(), Eigen::Vector3d::Zero());
+  }
   review_provisional(command, result);
   // Sorted so that filters are updated, and reported, in target order.
   std::sort(with_pending_.begin(), with_pending_.end(),
@@ -142,6 +146,14 @@ bool Shard::gate_active(const CoObservation<K>& obs, const EpochCommand& command
     }
   }
   return true;
+}
+
+template <int K>
+void Shard::gather_evidence(const CoObservation<K>& obs, const EpochCommand& command,
+                            ShardEpochResult& result) const {
+  if (!command.change_evidence) return;
+  add_change_evidence(obs, *command.linearization, *command.linearization_covariance,
+                      result.change_fisher, result.change_score);
 }
 
 template <int K>
@@ -209,10 +221,12 @@ bool Shard::offer_group(TargetState& state, const EpochCommand& command, ShardEp
   int rows = 0;
   if (group_.size() == 2) {
     build_co_observation<2>(group_, pair_observation_);
+    if (!state.filter.excluded()) gather_evidence(pair_observation_, command, result);
     nis = gate_nis(pair_observation_, command);
     rows = static_cast<int>(pair_observation_.pseudo_measurement.size());
   } else {
     build_co_observation<Eigen::Dynamic>(group_, group_observation_);
+    if (!state.filter.excluded()) gather_evidence(group_observation_, command, result);
     nis = gate_nis(group_observation_, command);
     rows = static_cast<int>(group_observation_.pseudo_measurement.size());
   }
@@ -249,6 +263,7 @@ bool Shard::offer_group(TargetState& state, const EpochCommand& command, ShardEp
 bool Shard::offer_unit(TargetState& state, const UnitRecipe& recipe, const EpochCommand& command,
                        ShardEpochResult& result, const std::shared_ptr<WhitenedUnit>& whitened) {
   form_unit(recipe, command.manoeuvre_variance, group_observation_, whitened.get());
+  if (!state.filter.excluded()) gather_evidence(group_observation_, command, result);
   const double nis = gate_nis(group_observation_, command);
   const int rows = static_cast<int>(group_observation_.pseudo_measurement.size());
   if (!admit(state, nis, rows, command, result)) return false;

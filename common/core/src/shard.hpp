@@ -85,6 +85,10 @@ struct ShardEpochResult {
   std::vector<std::pair<TargetId, const TargetFilter*>> new_targets;
   std::vector<TargetEstimate> updated;             // targets with new co-observations
   std::vector<std::int64_t> site_co_observations;  // per slot: applied minus taken back
+  // Change detection on: per slot, the evidence of a step in its bias (gate.hpp), from every
+  // co-observation formed, refused ones included.
+  std::vector<Eigen::Matrix3d> change_fisher;
+  std::vector<Eigen::Vector3d> change_score;
 };
 
 struct EpochCommand {
@@ -103,6 +107,8 @@ struct EpochCommand {
   // Counts the exclusions so far: when it changes every consistency window restarts, as their
   // innovations were measured against an estimate the excluded target had pulled.
   std::uint64_t consistency_generation = 0;
+  // Change detection: linearization and linearization_covariance are set.
+  bool change_evidence = false;
 };
 
 class Shard {
@@ -122,6 +128,10 @@ class Shard {
   // The co-observation's normalised innovation when the gate acts on it, else -1.
   template <int K>
   double gate_nis(const CoObservation<K>& obs, const EpochCommand& command) const;
+  // Adds the co-observation's evidence of a step in its sites' biases (change detection).
+  template <int K>
+  void gather_evidence(const CoObservation<K>& obs, const EpochCommand& command,
+                       ShardEpochResult& result) const;
   // Adds a gated innovation to the target's consistency window; true when the target fails.
   bool inconsistent(TargetState& state, double nis, int rows, const EpochCommand& command) const;
   // Tests the provisional co-observations whose sites the gate now acts on.

@@ -30,6 +30,8 @@ constexpr int kRunsPerBlock = 10;
 
 struct Block {
   std::vector<EstimateStatistics> stats;
+  std::vector<StepReport> steps_seen;
+  int false_alarms = 0;
   Eigen::MatrixXd bound_variance_sum;  // asynchronous scans: the sum of every run's bound
   std::string plots_csv;
   std::string estimates_csv;
@@ -55,11 +57,84 @@ std::vector<EstimateStatistics> empty_statistics(const Scenario& sc) {
   return stats;
 }
 
+std::vector<StepReport> empty_steps(const Scenario& sc) {
+  std::vector<StepReport> out;
+  for (const ScenarioSite& site : sc.sites) {
+    for (const BiasStep& step : site.bias_steps)
+      out.push_back({site.descriptor.site_id, step.t_s, {}, {}, 0});
+  }
+  return out;
+}
+
 void record(EstimateStatistics& s, int k, const Estimate& e, const Eigen::VectorXd& truth) {
   const Eigen::VectorXd error = e.bias - truth;
   s.squared_error.row(k - 1) += error.cwiseAbs2().transpose();
   s.nees_sum[k - 1] += nees(error, e.covariance);
   s.count[k - 1] += 1.0;
+}
+
+// Change detection against the scenario's steps: the delay of the first detection of the
+// stepped site after each step, and when the stepped components settled within 2 sd.
+void record_steps(const Scenario& sc, const std::vector<EpochEstimate>& epochs,
+                  const std::vector<PlotGenerator>& generators, Block& block) {
+  const double half_epoch_s = 0.5 * sc.period_s;
+  std::size_t index = 0;
+  std::vector<bool> explained;
+  for (const EpochEstimate& e : epochs) explained.push_back(e.bias_changes.empty());
+  for (std::size_t i = 0; i < sc.sites.size(); ++i) {
+    const ScenarioSite& site = sc.sites[i];
+    for (std::size_t n = 0; n < site.bias_steps.size(); ++n, ++index) {
+      const BiasStep& step = site.bias_steps[n];
+      const double next_t = n + 1 < site.bias_steps.size() ? site.bias_steps[n + 1].t_s : 1e300;
+      StepReport& report = block.steps_seen[index];
+      std::optional<double> detected;
+      for (std::size_t j = 0; j < epochs.size() && !detected; ++j) {
+        const double t = static_cast<double>(epochs[j].epoch_index) * sc.period_s;
+        if (t < step.t_s - half_epoch_s || t >= next_t) continue;
+        for (const auto& c : epochs[j].bias_changes) {
+          if (c.site == site.descriptor.site_id) {
+            detected = t - step.t_s;
+            explained[j] = true;
+          }
+        }
+      }
+      if (detected) {
+        report.detection_delay_s.push_back(*detected);
+      } else {
+        ++report.missed;
+      }
+      // Re-converged: the first epoch after the detection whose stepped components are within
+      // 2 sd of the truth, the sd being the estimate's just before the step (its accuracy then).
+      std::optional<Eigen::VectorXd> sd_before;
+      std::optional<double> back;
+      for (const EpochEstimate& e : epochs) {
+        const double t = static_cast<double>(e.epoch_index) * sc.period_s;
+        if (t < step.t_s) {
+          sd_before = e.fused.covariance.diagonal().cwiseSqrt();
+          continue;
+        }
+        if (!detected || !sd_before || t < step.t_s + *detected || t >= next_t) continue;
+        const SiteBias truth = generators[i].true_bias_at(t);
+        const double truth_v[3] = {truth.range_m, truth.azimuth_rad, truth.elevation_rad};
+        const double moved[3] = {step.change.range_m, step.change.azimuth_rad,
+                                 step.change.elevation_rad};
+        bool within = true;
+        for (int c = 0; c < 3; ++c) {
+          if (moved[c] == 0.0) continue;
+          const int col = 3 * static_cast<int>(i) + c;
+          if (std::abs(e.fused.bias[col] - truth_v[c]) > 2.0 * (*sd_before)[col]) within = false;
+        }
+        if (within) {
+          back = t - step.t_s;
+          break;
+        }
+      }
+      if (back) report.reconverged_after_s.push_back(*back);
+    }
+  }
+  for (bool ok : explained) {
+    if (!ok) ++block.false_alarms;
+  }
 }
 
 void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& block) {
@@ -97,6 +172,7 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
     }
   };
   const std::vector<SiteId> sites = registrar.site_ids();
+  record_steps(sc, epochs, generators, block);
   std::map<TargetId, std::size_t> index;  // target -> position in block.stats
   for (std::size_t i = 1; i < block.stats.size(); ++i) index[*block.stats[i].target] = i;
   std::vector<std::optional<Estimate>> current(block.stats.size());
@@ -121,6 +197,23 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
 
 }  // namespace
 
+StepSummary summarize(const StepReport& report) {
+  const auto quantile = [](std::vector<double> v, double q) {
+    if (v.empty()) return std::nan("");
+    std::sort(v.begin(), v.end());
+    const auto at = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
+    return v[std::min(at, v.size() - 1)];
+  };
+  StepSummary out;
+  out.detected = static_cast<int>(report.detection_delay_s.size());
+  out.missed = report.missed;
+  out.delay_median_s = quantile(report.detection_delay_s, 0.5);
+  out.delay_p95_s = quantile(report.detection_delay_s, 0.95);
+  out.reconverged_median_s = quantile(report.reconverged_after_s, 0.5);
+  out.reconverged_p95_s = quantile(report.reconverged_after_s, 0.95);
+  return out;
+}
+
 double EstimateStatistics::rmse(int k, int column) const {
   const double n = count[k - 1];
   return n > 0 ? std::sqrt(squared_error(k - 1, column) / n) : std::nan("");
@@ -137,6 +230,7 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
   result.steps = sc.steps;
   result.runs = opt.runs;
   result.estimates = empty_statistics(sc);
+  result.steps_seen = empty_steps(sc);
   const bool aligned_bound = !sc.scans_synchronous();
   if (!aligned_bound) result.crlb = crlb_sd(sc);
   Eigen::MatrixXd bound_variance_sum =
@@ -155,6 +249,7 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
       for (int b = next_block++; b < blocks; b = next_block++) {
         Block block;
         block.stats = empty_statistics(sc);
+        block.steps_seen = empty_steps(sc);
         block.bound_variance_sum =
             Eigen::MatrixXd::Zero(sc.steps, 3 * static_cast<int>(sc.sites.size()));
         const int first = b * kRunsPerBlock;
@@ -176,6 +271,17 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
             result.estimates[i].count += ready.stats[i].count;
           }
           bound_variance_sum += ready.bound_variance_sum;
+          for (std::size_t i = 0; i < result.steps_seen.size(); ++i) {
+            auto& to = result.steps_seen[i];
+            const auto& from = ready.steps_seen[i];
+            to.detection_delay_s.insert(to.detection_delay_s.end(), from.detection_delay_s.begin(),
+                                        from.detection_delay_s.end());
+            to.reconverged_after_s.insert(to.reconverged_after_s.end(),
+                                          from.reconverged_after_s.begin(),
+                                          from.reconverged_after_s.end());
+            to.missed += from.missed;
+          }
+          result.false_alarms += ready.false_alarms;
           if (opt.dump && opt.dump_sink) opt.dump_sink(ready.plots_csv, ready.estimates_csv);
           done[static_cast<std::size_t>(next_merge)].reset();
           ++next_merge;

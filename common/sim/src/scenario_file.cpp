@@ -162,7 +162,8 @@ Scenario parse_scenario_field(const YamlField& root) {
     config::read_engine_section(
         *f,
         {EngineKey::estimator, EngineKey::prior, EngineKey::pairing_tolerance_s, EngineKey::workers,
-         EngineKey::gate, EngineKey::alignment},
+         EngineKey::gate, EngineKey::alignment, EngineKey::process_noise,
+         EngineKey::change_detection},
         sc.registrar, where);
   }
   where.raise_first(core::check(registrar_config_for(sc)), root);

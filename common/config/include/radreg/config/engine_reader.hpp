@@ -50,6 +50,8 @@ enum class EngineKey {
   prior,
   gate,
   alignment,
+  process_noise,
+  change_detection,
 };
 
 // Reads the keys of `section` (only those in `allowed`) into `config` and records where each

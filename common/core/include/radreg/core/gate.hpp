@@ -9,6 +9,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <vector>
 
 #include "radreg/core/observation.hpp"
 
@@ -28,16 +29,15 @@ struct GateSettings {
   double consistency_probability = 1.0 - 1e-6;
 };
 
-// nu^T S^-1 nu with nu = d - G b and S = R + G P G^T, the innovation of the co-observation
-// against the estimate (b, P) it was linearised at; chi-square with d's dimension when both
-// are right.
+// The innovation nu = d - G b of a co-observation against the estimate (b, P) it was
+// linearised at, and its covariance S = R + G P G^T.
 template <int K>
-double normalized_innovation(const CoObservation<K>& obs, const Eigen::VectorXd& b,
-                             const Eigen::MatrixXd& p) {
-  constexpr int kRows = CoObservation<K>::kRows;
+void innovation_of(const CoObservation<K>& obs, const Eigen::VectorXd& b, const Eigen::MatrixXd& p,
+                   Eigen::Matrix<double, CoObservation<K>::kRows, 1>& innovation,
+                   Eigen::Matrix<double, CoObservation<K>::kRows, CoObservation<K>::kRows>& s) {
   const int k = obs.site_count();
-  Eigen::Matrix<double, kRows, 1> innovation = obs.pseudo_measurement;
-  Eigen::Matrix<double, kRows, kRows> s = obs.noise_cov;
+  innovation = obs.pseudo_measurement;
+  s = obs.noise_cov;
   for (int a = 0; a < k; ++a) {
     const auto ga = obs.design.template middleCols<3>(3 * a);
     innovation.noalias() -= ga * b.segment<3>(3 * obs.slots[a]);
@@ -46,10 +46,42 @@ double normalized_innovation(const CoObservation<K>& obs, const Eigen::VectorXd&
                      obs.design.template middleCols<3>(3 * c).transpose();
     }
   }
+}
+
+// nu^T S^-1 nu: chi-square with d's dimension when the estimate and the co-observation are
+// right.
+template <int K>
+double normalized_innovation(const CoObservation<K>& obs, const Eigen::VectorXd& b,
+                             const Eigen::MatrixXd& p) {
+  constexpr int kRows = CoObservation<K>::kRows;
+  Eigen::Matrix<double, kRows, 1> innovation;
+  Eigen::Matrix<double, kRows, kRows> s;
+  innovation_of(obs, b, p, innovation, s);
   if constexpr (K == 2) {
     return innovation.dot(s.inverse() * innovation);
   } else {
     return innovation.dot(s.ldlt().solve(innovation));
+  }
+}
+
+// The evidence a co-observation brings of a step in each of its sites' biases since the
+// estimate (b, P): a step delta in site a moves nu's mean by G_a delta, so it adds
+// G_a^T S^-1 G_a to that site's Fisher information and G_a^T S^-1 nu to its score.
+template <int K>
+void add_change_evidence(const CoObservation<K>& obs, const Eigen::VectorXd& b,
+                         const Eigen::MatrixXd& p, std::vector<Eigen::Matrix3d>& fisher,
+                         std::vector<Eigen::Vector3d>& score) {
+  constexpr int kRows = CoObservation<K>::kRows;
+  Eigen::Matrix<double, kRows, 1> innovation;
+  Eigen::Matrix<double, kRows, kRows> s;
+  innovation_of(obs, b, p, innovation, s);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(s);
+  const Eigen::VectorXd s_nu = ldlt.solve(Eigen::VectorXd(innovation));
+  for (int a = 0; a < obs.site_count(); ++a) {
+    const Eigen::MatrixXd ga = obs.design.middleCols(3 * a, 3);
+    const auto slot = static_cast<std::size_t>(obs.slots[a]);
+    fisher[slot] += ga.transpose() * ldlt.solve(ga);
+    score[slot] += ga.transpose() * s_nu;
   }
 }
 

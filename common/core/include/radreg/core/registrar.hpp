@@ -47,6 +47,13 @@ struct EpochEstimate {
   std::vector<TargetEstimate> targets;  // targets with new co-observations in this epoch, by id
   std::vector<SiteObservability> observability;  // per site, in slot order
   std::vector<TargetId> excluded_targets;        // failed their consistency test in this epoch
+  // Sites whose bias changed, detected in this epoch (change detection on); their covariance
+  // was re-inflated.
+  struct BiasChange {
+    SiteId site;
+    double statistic = 0.0;  // the windowed GLR, chi-square(3) without a change
+  };
+  std::vector<BiasChange> bias_changes;
 };
 
 struct RegistrarCounters {
@@ -56,6 +63,7 @@ struct RegistrarCounters {
   std::uint64_t co_observations = 0;
   std::uint64_t gated = 0;             // co-observations the gate refused
   std::uint64_t excluded_targets = 0;  // targets the consistency test excluded from the fusion
+  std::uint64_t bias_changes = 0;      // site bias changes detected
   std::uint64_t unpaired_plots = 0;    // plots no other site saw within the tolerance
   std::uint64_t epochs_closed = 0;
   std::uint64_t rejected_total() const;

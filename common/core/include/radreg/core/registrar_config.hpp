@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "radreg/core/alignment.hpp"
+#include "radreg/core/drift.hpp"
 #include "radreg/core/estimator.hpp"
 #include "radreg/core/gate.hpp"
 #include "radreg/core/types.hpp"
@@ -35,6 +36,9 @@ struct RegistrarConfig {
   GateSettings gate;
   // How plots taken at different times are combined (alignment.hpp).
   AlignmentSettings alignment;
+  // Moving biases (drift.hpp); relinearized only.
+  DriftSettings drift;
+  ChangeDetectionSettings change_detection;
 };
 
 // One broken rule. `fields` names the members involved (as spelled in the struct, with a

@@ -46,12 +46,34 @@ struct EstimateStatistics {
   double mean_nees(int k) const;
 };
 
+// A bias step of the scenario as the runs saw it (change detection on).
+struct StepReport {
+  SiteId site;
+  double t_s = 0.0;
+  std::vector<double> detection_delay_s;  // per run that detected it: first detection - t_s
+  // per run that detected it: when the stepped components were first back within 2 sd of the
+  // truth (the estimate's sd just before the step), after t_s
+  std::vector<double> reconverged_after_s;
+  int missed = 0;  // runs without a detection of this site after the step
+};
+
+// Medians and 95th percentiles over the runs (NaN when no run has the value).
+struct StepSummary {
+  int detected = 0;
+  int missed = 0;
+  double delay_median_s = 0.0, delay_p95_s = 0.0;
+  double reconverged_median_s = 0.0, reconverged_p95_s = 0.0;
+};
+StepSummary summarize(const StepReport& report);
+
 struct MonteCarloResult {
   std::vector<SiteId> sites;
   int steps = 0;
   int runs = 0;
   std::vector<EstimateStatistics> estimates;  // fused first, then targets by id
   Eigen::MatrixXd crlb;                       // steps x 3N, sqrt(diag(J^-1))
+  std::vector<StepReport> steps_seen;         // one per bias step of the scenario
+  int false_alarms = 0;                       // detected changes not following a step of their site
   const EstimateStatistics& fused() const { return estimates.front(); }
 };
 

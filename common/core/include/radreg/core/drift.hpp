@@ -1,0 +1,36 @@
+#pragma once
+// Biases that move (docs/design.md §4.4): a random walk of each site's bias, and a detector of
+// sudden changes (a bias that jumped after maintenance).
+
+#include <cstdint>
+
+#include "radreg/core/types.hpp"
+
+namespace radreg::core {
+
+struct DriftSettings {
+  // Each site's bias as a random walk of this sd per sqrt(s), per component (the same for every
+  // site). Any component above 0 makes the fused estimate a Kalman filter with prediction
+  // between epochs instead of a sum of information; all 0 (the default) keeps the bias constant.
+  SiteBias process_noise{0.0, 0.0, 0.0};
+  bool drifts() const {
+    return process_noise.range_m > 0.0 || process_noise.azimuth_rad > 0.0 ||
+           process_noise.elevation_rad > 0.0;
+  }
+};
+
+struct ChangeDetectionSettings {
+  // Off by default: it needs the fused estimate as a filter (as process noise does), which is
+  // the sum of information only up to rounding.
+  bool enabled = false;
+  // A site's bias changed when the generalised likelihood ratio of a step in its three
+  // components, over the innovations of the last `window_epochs` epochs, exceeds the
+  // chi-square(3) quantile of `probability`.
+  int window_epochs = 20;
+  double probability = 1.0 - 1e-6;
+  // Then the site's covariance grows by these variances (sd^2), so that the estimate follows
+  // the new bias, and the window restarts.
+  SiteBias reinflate_sd{500.0, 0.005, 0.005};
+};
+
+}  // namespace radreg::core

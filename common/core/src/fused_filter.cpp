@@ -1,0 +1,101 @@
+#include "fused_filter.hpp"
+
+#include <Eigen/Cholesky>
+#include <stdexcept>
+
+#include "radreg/core/chi_square.hpp"
+
+namespace radreg::core {
+
+FusedFilter::FusedFilter(const DriftSettings& drift, const ChangeDetectionSettings& detection)
+    : drift_(drift),
+      detection_(detection),
+      threshold_(chi_square_quantile(3, detection.probability)) {}
+
+void FusedFilter::resize(const Prior& prior) {
+  const int n = static_cast<int>(prior.mean.size());
+  const int old = static_cast<int>(estimate_.bias.size());
+  last_sum_.resize(n);
+  estimate_.bias.conservativeResize(n);
+  estimate_.covariance.conservativeResize(n, n);
+  if (n > old) {
+    estimate_.bias.tail(n - old) = prior.mean.tail(n - old);
+    estimate_.covariance.rightCols(n - old).setZero();
+    estimate_.covariance.bottomRows(n - old).setZero();
+    estimate_.covariance.bottomRightCorner(n - old, n - old) =
+        prior.variance.tail(n - old).asDiagonal();
+  }
+  window_.clear();
+}
+
+std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, double dt_s,
+                                                const std::vector<Eigen::Matrix3d>& change_fisher,
+                                                const std::vector<Eigen::Vector3d>& change_score,
+                                                const std::vector<bool>& testable) {
+  const int n = target_sum.dim();
+  const int sites = n / 3;
+  // Predict: P += Q dt (the random walk of every site's bias).
+  Eigen::MatrixXd p = estimate_.covariance;
+  if (drift_.drifts() && dt_s > 0.0) {
+    const auto& q = drift_.process_noise;
+    for (int s = 0; s < sites; ++s) {
+      p(3 * s, 3 * s) += q.range_m * q.range_m * dt_s;
+      p(3 * s + 1, 3 * s + 1) += q.azimuth_rad * q.azimuth_rad * dt_s;
+      p(3 * s + 2, 3 * s + 2) += q.elevation_rad * q.elevation_rad * dt_s;
+    }
+  }
+  // The epoch's information: what the targets' sums gained (a co-observation formed again or
+  // a target excluded makes part of it negative).
+  const Eigen::MatrixXd dy = target_sum.matrix - last_sum_.matrix;
+  const Eigen::VectorXd dv = target_sum.vector - last_sum_.vector;
+  last_sum_ = target_sum;
+
+  std::vector<DetectedChange> changes;
+  if (detection_.enabled && static_cast<int>(change_fisher.size()) == sites) {
+    window_.push_back({change_fisher, change_score});
+    if (static_cast<int>(window_.size()) > detection_.window_epochs) window_.pop_front();
+    if (static_cast<int>(window_.size()) == detection_.window_epochs) {
+      for (int s = 0; s < sites; ++s) {
+        if (!testable[static_cast<std::size_t>(s)]) continue;
+        Eigen::Matrix3d fisher = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d score = Eigen::Vector3d::Zero();
+        for (const WindowEntry& w : window_) {
+          fisher += w.fisher[static_cast<std::size_t>(s)];
+          score += w.score[static_cast<std::size_t>(s)];
+        }
+        const Eigen::LLT<Eigen::Matrix3d> f(fisher);
+        if (f.info() != Eigen::Success) continue;
+        const double glr = score.dot(f.solve(score));
+        if (glr > threshold_) changes.push_back({s, glr});
+      }
+    }
+    if (!changes.empty()) {
+      // The site's covariance grows by the re-inflation: its estimate then follows the new
+      // bias at the rate of the data. (Moving the estimate by the window's own estimate of the
+      // step, F^-1 score, was tried: the window's innovations were taken against estimates
+      // already pulled part way, and the estimate was worse.)
+      const auto& r = detection_.reinflate_sd;
+      for (const DetectedChange& c : changes) {
+        p(3 * c.slot, 3 * c.slot) += r.range_m * r.range_m;
+        p(3 * c.slot + 1, 3 * c.slot + 1) += r.azimuth_rad * r.azimuth_rad;
+        p(3 * c.slot + 2, 3 * c.slot + 2) += r.elevation_rad * r.elevation_rad;
+      }
+      window_.clear();
+    }
+  }
+
+  // Update in information form: Y = P^-1 + dY, y = P^-1 b + dv.
+  const Eigen::LLT<Eigen::MatrixXd> predicted(p);
+  if (predicted.info() != Eigen::Success)
+    throw std::runtime_error("fused covariance lost definiteness");
+  Information total(n);
+  total.matrix = predicted.solve(Eigen::MatrixXd::Identity(n, n));
+  total.vector = total.matrix * estimate_.bias;
+  total.matrix += dy;
+  total.vector += dv;
+  total.matrix = 0.5 * (total.matrix + total.matrix.transpose()).eval();
+  estimate_ = solve_information(total);
+  return changes;
+}
+
+}  // namespace radreg::core
