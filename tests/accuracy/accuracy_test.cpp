@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <thread>
 
@@ -169,6 +170,17 @@ TEST(Accuracy, DifferentScanRatesAreAlignedOnTheBound) {
   const Scenario sc = load_scenario(scenario_path("scan-rates.yaml"));
   const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
   expect_on_the_bound(r, "relinearized, aligned (scan-rates)", sc.steps, 1.10);
+}
+
+// 16 radars scanning at 4-12 s, 56 aircraft each seen by the radars it is in range and above the
+// horizon of (deploy/scenarios/network-16.yaml): on the bound of asynchronous plots, 500 runs.
+TEST(Accuracy, SixteenSiteNetworkOnTheBound) {
+  const Scenario sc = load_scenario(scenario_path("network-16.yaml"));
+  const auto start = std::chrono::steady_clock::now();
+  const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
+  fmt::print("network-16: {} runs in {:.1f} s\n", sc.runs,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  expect_on_the_bound(r, "relinearized, aligned (network-16)", sc.steps, 1.10);
 }
 
 // Drifting biases and a 200 m range step of site B at 30 s (deploy/scenarios/drift.yaml): with

@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
 #include <random>
 #include <vector>
@@ -204,6 +205,62 @@ BENCHMARK(registrar_throughput)
     ->Args({1000, 1})
     ->Args({1000, 2})
     ->Args({10000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Per plot, the Registrar with `sites` sites that all see every target, scanning once a second,
+// site s `offset_ms` * s after site 0 (0: synchronous plots; else aligned, alignment.hpp).
+// ~50k plots; items = plots. Compare 16 sites with 2, and offset 400 ms with 0, in one run.
+void registrar_network(benchmark::State& state) {
+  const auto sites = static_cast<int>(state.range(0));
+  const auto offset_ms = state.range(1);
+  const int targets = 20;
+  const Network net(sites);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise;
+  const int steps = std::max(2, 50000 / (targets * sites));
+  std::vector<std::vector<Eigen::Vector3d>> where;
+  for (int t = 0; t < targets; ++t) where.push_back(net.measure(rng));
+  std::vector<Plot> plots;
+  std::vector<std::uint64_t> seq(static_cast<std::size_t>(sites), 0);
+  for (int k = 1; k <= steps; ++k) {
+    for (int s = 0; s < sites; ++s) {
+      for (int t = 0; t < targets; ++t) {
+        const Eigen::Vector3d& m = where[static_cast<std::size_t>(t)][static_cast<std::size_t>(s)];
+        plots.push_back({fmt::format("S{}", s), static_cast<TargetId>(t),
+                         static_cast<std::int64_t>(k) * 1'000'000'000 + s * offset_ms * 1'000'000,
+                         ++seq[static_cast<std::size_t>(s)], m[0] + 150 * noise(rng),
+                         m[1] + 1e-3 * noise(rng), m[2] + 1.5e-3 * noise(rng)});
+      }
+    }
+  }
+  std::stable_sort(plots.begin(), plots.end(),
+                   [](const Plot& a, const Plot& b) { return a.stamp_ns < b.stamp_ns; });
+  RegistrarConfig cfg;
+  cfg.epoch_offset_ns = -500'000'000;
+  cfg.per_target_estimates = false;
+  for (auto _ : state) {
+    Registrar reg(cfg, nullptr);
+    for (int s = 0; s < sites; ++s) {
+      SiteDescriptor d = make_site(s);
+      d.scan_period_s = 1.0;
+      reg.register_site(d);
+    }
+    for (const Plot& p : plots) reg.submit(p);
+    reg.flush();
+    benchmark::DoNotOptimize(reg.latest());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * plots.size()));
+  state.counters["sites"] = sites;
+  state.counters["offset_ms"] = static_cast<double>(offset_ms);
+}
+BENCHMARK(registrar_network)
+    ->Name("registrar/network")
+    ->ArgNames({"sites", "offset_ms"})
+    ->Args({2, 0})
+    ->Args({2, 400})
+    ->Args({16, 0})
+    ->Args({16, 40})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
