@@ -21,7 +21,8 @@ site:
   # csv: plots.csv           # with source: csv (rows of this site and run are replayed)
   # descriptor:              # with source: csv and no scenario: where the site is
   #   {lat_deg: 58.45, lon_deg: 11.35, height_m: 120, sigma_range_m: 200,
-  #    sigma_azimuth_deg: 0.08, sigma_elevation_deg: 0.1}
+  #    sigma_azimuth_deg: 0.08, sigma_elevation_deg: 0.1,
+  #    scan_period_s: 1}        # the radar's scan period (optional; the registrar aligns to the fastest)
   speed: 1                   # times real time, or max (--speed overrides)
   history_depth: 100000      # plots kept for a registrar that joins or reconnects late:
                              # depth >= plot rate x the longest registrar absence to bridge

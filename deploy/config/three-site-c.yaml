@@ -21,7 +21,8 @@ site:
   # csv: plots.csv           # with source: csv (rows of this site and run are replayed)
   # descriptor:              # with source: csv and no scenario: where the site is
   #   {lat_deg: 57.60, lon_deg: 12.60, height_m: 80, sigma_range_m: 120,
-  #    sigma_azimuth_deg: 0.06, sigma_elevation_deg: 0.08}
+  #    sigma_azimuth_deg: 0.06, sigma_elevation_deg: 0.08,
+  #    scan_period_s: 1}        # the radar's scan period (optional; the registrar aligns to the fastest)
   speed: 1                   # times real time, or max (--speed overrides)
   history_depth: 100000      # plots kept for a registrar that joins or reconnects late:
                              # depth >= plot rate x the longest registrar absence to bridge
