@@ -31,7 +31,9 @@ add_executable(radreg-accuracy-tests accuracy/accuracy_test.cpp)
 target_link_libraries(radreg-accuracy-tests PRIVATE radreg_sim GTest::gtest_main fmt::fmt)
 target_compile_definitions(radreg-accuracy-tests PRIVATE
   RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(radreg-accuracy-tests PROPERTIES LABELS accuracy TIMEOUT 900
+# Serial: each Monte Carlo uses every core, and the timing-sensitive live tests must not run
+# beside one.
+gtest_discover_tests(radreg-accuracy-tests PROPERTIES LABELS accuracy TIMEOUT 900 RUN_SERIAL TRUE
   DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(bench)

@@ -7,8 +7,21 @@
 
 namespace radreg::core {
 
+namespace {
+// Kept per thread: a unit is formed for every knot plot, and its matrices mostly have the sizes
+// of the one before.
+struct Scratch {
+  std::vector<detail::SiteTerms> terms;
+  std::vector<int> column, previous_column;
+  Eigen::MatrixXd weight, design, noise, cross, c;
+  Eigen::VectorXd pseudo, lever;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+};
+}  // namespace
+
 void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObservation& out,
                WhitenedUnit* whitened) {
+  thread_local Scratch scratch;
   const int plot_count = static_cast<int>(recipe.plots.size());
   const int row_blocks = static_cast<int>(recipe.rows.size());
   const int rows = 3 * row_blocks;
@@ -24,9 +37,10 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
     }
     return static_cast<int>(it - slots.begin());
   };
-  std::vector<detail::SiteTerms> terms;
-  terms.reserve(recipe.plots.size());
-  std::vector<int> column(recipe.plots.size());
+  std::vector<detail::SiteTerms>& terms = scratch.terms;
+  terms.clear();
+  std::vector<int>& column = scratch.column;
+  column.resize(recipe.plots.size());
   for (int p = 0; p < plot_count; ++p) {
     terms.push_back(detail::site_terms(recipe.plots[static_cast<std::size_t>(p)]));
     column[static_cast<std::size_t>(p)] =
@@ -38,17 +52,22 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
     // dominates (a distant knot site, a near one interpolated).
     terms[static_cast<std::size_t>(recipe.shared_knot)].noise_cov = recipe.previous->knot_noise;
   }
-  std::vector<int> previous_column;
+  std::vector<int>& previous_column = scratch.previous_column;
+  previous_column.clear();
   if (recipe.previous) {
     for (int s : recipe.previous->slots) previous_column.push_back(column_of(s));
   }
   const int cols = 3 * static_cast<int>(slots.size());
 
   // W(r, p): the coefficient of plot p's noise in row block r.
-  Eigen::MatrixXd weight = Eigen::MatrixXd::Zero(row_blocks, plot_count);
-  Eigen::MatrixXd design = Eigen::MatrixXd::Zero(rows, cols);
-  Eigen::VectorXd pseudo(rows);
-  Eigen::VectorXd lever(row_blocks);
+  Eigen::MatrixXd& weight = scratch.weight;
+  weight.setZero(row_blocks, plot_count);
+  Eigen::MatrixXd& design = scratch.design;
+  design.setZero(rows, cols);
+  Eigen::VectorXd& pseudo = scratch.pseudo;
+  pseudo.resize(rows);
+  Eigen::VectorXd& lever = scratch.lever;
+  lever.resize(row_blocks);
   for (int r = 0; r < row_blocks; ++r) {
     const UnitRow& row = recipe.rows[static_cast<std::size_t>(r)];
     const auto own = static_cast<std::size_t>(row.own);
@@ -66,7 +85,8 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
     }
     lever[r] = row.lever_s2;
   }
-  Eigen::MatrixXd noise = Eigen::MatrixXd::Zero(rows, rows);
+  Eigen::MatrixXd& noise = scratch.noise;
+  noise.setZero(rows, rows);
   for (int r = 0; r < row_blocks; ++r) {
     for (int s = r; s < row_blocks; ++s) {
       Eigen::Matrix3d block = Eigen::Matrix3d::Zero();
@@ -85,15 +105,16 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
     const WhitenedUnit& prev = *recipe.previous;
     const int prev_rows = static_cast<int>(prev.pseudo.size());
     const Eigen::Matrix3d& shared = terms[static_cast<std::size_t>(recipe.shared_knot)].noise_cov;
-    Eigen::MatrixXd cross(rows, prev_rows);
+    Eigen::MatrixXd& cross = scratch.cross;
+    cross.resize(rows, prev_rows);
     for (int r = 0; r < row_blocks; ++r) {
       for (int s = 0; s < prev_rows / 3; ++s) {
         cross.block<3, 3>(3 * r, 3 * s) =
             (weight(r, recipe.shared_knot) * prev.knot_weight[s]) * shared;
       }
     }
-    const Eigen::MatrixXd c =
-        prev.factor.triangularView<Eigen::Lower>().solve(cross.transpose()).transpose();
+    Eigen::MatrixXd& c = scratch.c;
+    c = prev.factor.triangularView<Eigen::Lower>().solve(cross.transpose()).transpose();
     noise.noalias() -= c * c.transpose();
     pseudo.noalias() -= c * prev.pseudo;
     for (std::size_t i = 0; i < previous_column.size(); ++i) {
@@ -102,7 +123,8 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
     }
   }
 
-  const Eigen::LLT<Eigen::MatrixXd> llt(noise);
+  Eigen::LLT<Eigen::MatrixXd>& llt = scratch.llt;
+  llt.compute(noise);
   if (llt.info() != Eigen::Success) {
     throw std::runtime_error("aligned co-observation: noise covariance not positive definite");
   }
@@ -110,6 +132,7 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
   out.design = lower.solve(design);
   out.pseudo_measurement = lower.solve(pseudo);
   out.noise_cov.setIdentity(rows, rows);
+  out.noise_is_identity = true;
   if (whitened != nullptr) {
     whitened->slots = slots;
     whitened->design = out.design;

@@ -38,13 +38,26 @@ void innovation_of(const CoObservation<K>& obs, const Eigen::VectorXd& b, const 
   const int k = obs.site_count();
   innovation = obs.pseudo_measurement;
   s = obs.noise_cov;
-  for (int a = 0; a < k; ++a) {
-    const auto ga = obs.design.template middleCols<3>(3 * a);
-    innovation.noalias() -= ga * b.segment<3>(3 * obs.slots[a]);
-    for (int c = 0; c < k; ++c) {
-      s.noalias() += ga * p.block<3, 3>(3 * obs.slots[a], 3 * obs.slots[c]) *
-                     obs.design.template middleCols<3>(3 * c).transpose();
+  if constexpr (K == 2) {
+    for (int a = 0; a < k; ++a) {
+      const auto ga = obs.design.template middleCols<3>(3 * a);
+      innovation.noalias() -= ga * b.segment<3>(3 * obs.slots[a]);
+      for (int c = 0; c < k; ++c) {
+        s.noalias() += ga * p.block<3, 3>(3 * obs.slots[a], 3 * obs.slots[c]) *
+                       obs.design.template middleCols<3>(3 * c).transpose();
+      }
     }
+  } else {
+    // G P G^T as two dense products over the involved sites: block by block it would cost
+    // k^2 products of the full row height.
+    Eigen::MatrixXd p_sites(3 * k, 3 * k);
+    for (int a = 0; a < k; ++a) {
+      innovation.noalias() -= obs.design.middleCols(3 * a, 3) * b.segment<3>(3 * obs.slots[a]);
+      for (int c = 0; c < k; ++c)
+        p_sites.block<3, 3>(3 * a, 3 * c) = p.block<3, 3>(3 * obs.slots[a], 3 * obs.slots[c]);
+    }
+    const Eigen::MatrixXd gp = obs.design * p_sites;
+    s.noalias() += gp * obs.design.transpose();
   }
 }
 

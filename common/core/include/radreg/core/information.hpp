@@ -30,14 +30,16 @@ template <int K>
 void add_co_observation(const CoObservation<K>& obs, Information& info, double sign = 1.0) {
   constexpr int kRows = CoObservation<K>::kRows;
   constexpr int kCols = CoObservation<K>::kCols;
-  Eigen::Matrix<double, kRows, kRows> weight;
+  Eigen::Matrix<double, kCols, kRows> gtw;
   if constexpr (K == 2) {
-    weight = obs.noise_cov.inverse();  // closed form for 3x3
+    gtw = obs.design.transpose() * obs.noise_cov.inverse();  // closed form for 3x3
+  } else if (obs.noise_is_identity) {
+    gtw = obs.design.transpose();
   } else {
-    weight = obs.noise_cov.ldlt().solve(
-        Eigen::Matrix<double, kRows, kRows>::Identity(obs.noise_cov.rows(), obs.noise_cov.cols()));
+    gtw = obs.design.transpose() *
+          obs.noise_cov.ldlt().solve(Eigen::Matrix<double, kRows, kRows>::Identity(
+              obs.noise_cov.rows(), obs.noise_cov.cols()));
   }
-  const Eigen::Matrix<double, kCols, kRows> gtw = obs.design.transpose() * weight;
   const Eigen::Matrix<double, kCols, kCols> compact = gtw * obs.design;
   const Eigen::Matrix<double, kCols, 1> compact_vector = gtw * obs.pseudo_measurement;
   const int k = obs.site_count();

@@ -38,6 +38,7 @@ struct CoObservation {
   Eigen::Matrix<double, kRows, kCols> design;          // H' on the involved sites' columns
   Eigen::Matrix<double, kRows, kRows> noise_cov;       // R = H' Sigma H'^T
   Eigen::Matrix<double, kRows, 1> pseudo_measurement;  // d, such that d = H' beta + noise
+  bool noise_is_identity = false;  // whitened (an aligned unit): R = I, no weight to compute
 
   int site_count() const { return static_cast<int>(slots.size()); }
 };
@@ -71,6 +72,7 @@ inline SiteTerms site_terms(const SiteMeasurement& m) {
 template <int K>
 void build_co_observation(std::span<const SiteMeasurement> measurements, CoObservation<K>& out) {
   const int k = static_cast<int>(measurements.size());
+  out.noise_is_identity = false;
   if constexpr (K == Eigen::Dynamic) {
     out.slots.resize(k);
     out.design.setZero(3 * (k - 1), 3 * k);
