@@ -216,6 +216,18 @@ bool Shard::admit(TargetState& state, double nis, int rows, const EpochCommand& 
   return true;
 }
 
+void Shard::group_plots(const std::vector<PendingPlot>& pending, const EpochCommand& command) {
+  // Reference = lowest slot, so that the same plots give the same model whatever arrived first.
+  std::sort(group_index_.begin(), group_index_.end(),
+            [&](std::size_t a, std::size_t b) { return pending[a].slot < pending[b].slot; });
+  group_.clear();
+  for (std::size_t g : group_index_) {
+    const PendingPlot& p = pending[g];
+    group_.push_back(
+        {(*sites_)[static_cast<std::size_t>(p.slot)].get(), p.polar, lin_bias(p.slot, command)});
+  }
+}
+
 bool Shard::offer_group(TargetState& state, const EpochCommand& command, ShardEpochResult& result) {
   double nis = -1.0;
   int rows = 0;
@@ -299,7 +311,6 @@ void Shard::apply_co_observations(TargetState& state, const EpochCommand& comman
   std::vector<bool>& used = used_;
   used.assign(pending.size(), false);
   std::size_t consumed = 0;
-  const auto& sites = *sites_;
   for (std::size_t anchor = 0; anchor < pending.size(); ++anchor) {
     if (used[anchor]) continue;
     if (pending[anchor].stamp_ns >= command.epoch_end_ns) break;
@@ -320,15 +331,7 @@ void Shard::apply_co_observations(TargetState& state, const EpochCommand& comman
       ++result.unpaired_plots;
       continue;
     }
-    // Reference = lowest slot, so that the same plots give the same model whatever arrived first.
-    std::sort(group_index_.begin(), group_index_.end(),
-              [&](std::size_t a, std::size_t b) { return pending[a].slot < pending[b].slot; });
-    group_.clear();
-    for (std::size_t g : group_index_) {
-      const PendingPlot& p = pending[g];
-      group_.push_back(
-          {sites[static_cast<std::size_t>(p.slot)].get(), p.polar, lin_bias(p.slot, command)});
-    }
+    group_plots(pending, command);
     offer_group(state, command, result);
   }
   if (consumed > 0) {
@@ -416,15 +419,8 @@ void Shard::apply_aligned(TargetState& state, const EpochCommand& command,
         if (!site_taken) group_index_.push_back(i);
       }
       if (group_index_.size() >= 2) {
-        std::sort(group_index_.begin(), group_index_.end(),
-                  [&](std::size_t x, std::size_t y) { return pending[x].slot < pending[y].slot; });
-        group_.clear();
-        for (std::size_t g : group_index_) {
-          used_[g] = true;
-          const PendingPlot& p = pending[g];
-          group_.push_back(
-              {sites[static_cast<std::size_t>(p.slot)].get(), p.polar, lin_bias(p.slot, command)});
-        }
+        for (std::size_t g : group_index_) used_[g] = true;
+        group_plots(pending, command);
         offer_group(state, command, result);
       }
     }
@@ -488,15 +484,9 @@ void Shard::close_unit(TargetState& state, std::size_t run_begin, std::size_t ru
     if (!group_index_.empty()) {
       // Only simultaneous plots: the co-observation without alignment, bit for bit.
       group_index_.push_back(knot);
-      std::sort(group_index_.begin(), group_index_.end(),
-                [&](std::size_t x, std::size_t y) { return pending[x].slot < pending[y].slot; });
-      group_.clear();
-      int closing = 0;
-      for (std::size_t g : group_index_) {
-        if (g == knot) closing = static_cast<int>(group_.size());
-        group_.push_back(
-            {site_of(pending[g]), pending[g].polar, lin_bias(pending[g].slot, command)});
-      }
+      group_plots(pending, command);
+      const int closing = static_cast<int>(
+          std::find(group_index_.begin(), group_index_.end(), knot) - group_index_.begin());
       if (offer_group(state, command, result)) {
         // Kept as a recipe: whitened only if the next unit interpolates against this knot.
         UnitRecipe& r = chain.plain;

@@ -149,6 +149,8 @@ class Shard {
   // may be applied; counts what is refused and runs the consistency test.
   bool admit(TargetState& state, double nis, int rows, const EpochCommand& command,
              ShardEpochResult& result);
+  // group_ from the pending plots group_index_ points at, in slot order (reference first).
+  void group_plots(const std::vector<PendingPlot>& pending, const EpochCommand& command);
   // Builds the co-observation of group_ (reference first) and applies it if admitted.
   bool offer_group(TargetState& state, const EpochCommand& command, ShardEpochResult& result);
   // Forms the aligned unit and applies it if admitted; `whitened` gets what the next unit needs.

@@ -35,11 +35,8 @@ ScenarioSite parse_site(const YamlField& f, bool bias_required) {
   if (auto r = f.optional("max_range_m")) s.max_range_m = r->positive();
   if (auto e = f.optional("min_elevation_deg"))
     s.min_elevation_rad = e->number_in(-90, 90, "-90 to 90 degrees") * core::kDegToRad;
-  if (auto p = f.optional("scan_period_s")) {
-    if (!(s.descriptor.scan_period_s >= 1e-3))
-      p->fail_value("must be 0.001 to 3600 s (a site of a scenario scans)");
-    s.scan_period_s = s.descriptor.scan_period_s;
-  }
+  if (auto p = f.optional("scan_period_s"); p && !(s.descriptor.scan_period_s >= 1e-3))
+    p->fail_value("must be 0.001 to 3600 s (a site of a scenario scans)");
   if (auto o = f.optional("time_offset_s"))
     s.time_offset_s = o->number_in(-3600, 3600, "-3600 to 3600 s");
   if (auto j = f.optional("time_jitter_s")) s.time_jitter_s = j->number_in(0, 60, "0 to 60 s");

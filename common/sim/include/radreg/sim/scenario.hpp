@@ -34,8 +34,8 @@ struct ScenarioSite {
   // Below it the target is hidden: by default the local horizon plane (0). The paper's
   // scenario sets -90 degrees: its model ignores the earth's shadow.
   double min_elevation_rad = 0.0;
-  // Scans at time_offset_s + n * scan_period_s (n = 1, 2, ...) up to the scenario's end.
-  std::optional<double> scan_period_s;  // default: sampling.period_s
+  // Scans at time_offset_s + n * descriptor.scan_period_s (n = 1, 2, ...) up to the scenario's
+  // end; the period defaults to sampling.period_s (scenario_file sets it).
   double time_offset_s = 0.0;
   // Each plot's sampling instant is its scan's plus N(0, jitter^2); its stamp is that instant
   // (the radar knows when it looked).
@@ -45,7 +45,7 @@ struct ScenarioSite {
   std::vector<BiasStep> bias_steps;       // in time order
 
   double scan_period(double sampling_period_s) const {
-    return scan_period_s.value_or(sampling_period_s);
+    return descriptor.scan_period_s > 0.0 ? descriptor.scan_period_s : sampling_period_s;
   }
   bool drifts() const {
     return bias_drift_sd.range_m > 0 || bias_drift_sd.azimuth_rad > 0 ||
