@@ -201,14 +201,7 @@ void SimProgram::print_summary(const MonteCarloResult& result) const {
   const auto band = nees_band(dim, result.runs);
   fmt::print("mean NEES at k = {}: {:.3f} (dim {}, 95 % band of the mean {:.3f} .. {:.3f})\n", k,
              result.fused().mean_nees(k), dim, band.first, band.second);
-  for (const StepReport& step : result.steps_seen) {
-    const StepSummary s = summarize(step);
-    fmt::print(
-        "bias step of site {} at {} s: detected in {} of {} runs, {:.1f} s after it (median; 95 %: "
-        "{:.1f} s); within 2 sd again {:.1f} s after it (median; 95 %: {:.1f} s)\n",
-        step.site, step.t_s, s.detected, s.detected + s.missed, s.delay_median_s, s.delay_p95_s,
-        s.reconverged_median_s, s.reconverged_p95_s);
-  }
+  for (const StepReport& step : result.steps_seen) fmt::print("{}\n", describe(step));
   if (!result.steps_seen.empty() || result.false_alarms > 0)
     fmt::print("changes detected where no step was: {}\n", result.false_alarms);
 }

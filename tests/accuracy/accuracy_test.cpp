@@ -64,6 +64,14 @@ void expect_nees_in_band(const MonteCarloResult& r, int k) {
   EXPECT_LE(mean, hi) << "k=" << k;
 }
 
+// The largest fused RMSE / bound at step k over every site and component.
+double worst_ratio(const MonteCarloResult& r, const Eigen::MatrixXd& bound, int k) {
+  double worst = 0;
+  for (int col = 0; col < static_cast<int>(bound.cols()); ++col)
+    worst = std::max(worst, r.fused().rmse(k, col) / bound(k - 1, col));
+  return worst;
+}
+
 // Fused RMSE / bound <= limit for every site and component half-way and at the end, and the
 // mean NEES in its band there.
 void expect_on_the_bound(const MonteCarloResult& r, const char* what, int steps, double limit) {
@@ -136,9 +144,7 @@ TEST(Accuracy, OutliersAreGatedAndTheEstimateStaysOnTheBound) {
   sc.registrar.gate.enabled = false;
   const MonteCarloResult off = run(sc, EstimatorKind::relinearized, sc.runs);
   print_table(off, "relinearized, gate off (outliers)", sc.steps);
-  double worst = 0;
-  for (int col = 0; col < 6; ++col)
-    worst = std::max(worst, off.fused().rmse(sc.steps, col) / off.crlb(sc.steps - 1, col));
+  const double worst = worst_ratio(off, off.crlb, sc.steps);
   fmt::print("gate off: worst RMSE/CRLB at k = {}: {:.2f}\n", sc.steps, worst);
   EXPECT_GT(worst, 1.10) << "without the gate the outliers should show";
 }
@@ -157,9 +163,7 @@ TEST(Accuracy, AsynchronousSitesAreAlignedOnTheBound) {
   sc.registrar.pairing_tolerance_ns = 450'000'000;
   const MonteCarloResult naive = run(sc, EstimatorKind::relinearized, 1000);
   print_table(naive, "relinearized, paired within 0.45 s (async-2site)", sc.steps);
-  double worst = 0;
-  for (int col = 0; col < 6; ++col)
-    worst = std::max(worst, naive.fused().rmse(sc.steps, col) / r.crlb(sc.steps - 1, col));
+  const double worst = worst_ratio(naive, r.crlb, sc.steps);
   fmt::print("paired as if simultaneous: worst RMSE / bound at k = {}: {:.2f}\n", sc.steps, worst);
   EXPECT_GT(worst, 1.5) << "pairing plots 0.4 s apart as simultaneous should show";
 }
@@ -194,12 +198,8 @@ TEST(Accuracy, DriftingBiasesOnThePosteriorBoundAndTheStepDetected) {
                       1.15);
   ASSERT_EQ(r.steps_seen.size(), 1u);
   const StepSummary s = summarize(r.steps_seen[0]);
-  fmt::print(
-      "step of site {} at {} s: detected in {} of {} runs, {:.1f} s after it (median; 95 %: "
-      "{:.1f} s); back within 2 sd {:.1f} s after it (median; 95 %: {:.1f} s); {} changes "
-      "detected where no step was\n",
-      r.steps_seen[0].site, r.steps_seen[0].t_s, s.detected, s.detected + s.missed,
-      s.delay_median_s, s.delay_p95_s, s.reconverged_median_s, s.reconverged_p95_s, r.false_alarms);
+  fmt::print("{}\nchanges detected where no step was: {}\n", describe(r.steps_seen[0]),
+             r.false_alarms);
   EXPECT_GE(s.detected, 0.99 * sc.runs);
   EXPECT_LE(s.delay_median_s, 15.0);
   EXPECT_LE(s.reconverged_median_s, 30.0);

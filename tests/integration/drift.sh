@@ -23,15 +23,8 @@ assert "\nengine:\n" in text
 open(sys.argv[2], "w").write(text.replace("\nengine:\n", "\n" + engine, 1))
 PY
 start registrar "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN"
-site_pids=()
-for s in a b c; do
-  sed "s|^  scenario: .*|  scenario: $scenario|" "$cfg/three-site-$s.yaml" >"$WORK/site-$s.yaml"
-  "$BIN/radreg-site" --config "$WORK/site-$s.yaml" --domain "$DOMAIN" --speed max --run 1 \
-    >"$WORK/$s.log" 2>&1 &
-  site_pids+=($!)
-done
-for i in 0 1 2; do wait "${site_pids[$i]}" || fail "site $i failed"; done
-total=$(cat "$WORK"/[abc].log | grep -o 'source ended, [0-9]* plots published' | awk '{s += $3} END {print s}')
+total=$(run_three_sites max "$scenario")
+[ "$total" -gt 0 ] || fail "no plots published"
 wait_status 30 "s['accepted'] == $total and s['bias_changes'] >= 1 and s['last_bias_change'].startswith('site B ')" ||
   fail "no change of site B on radreg/status"
 grep -q "bias of site B at epoch .*: a change was detected" "$WORK/registrar.log" ||

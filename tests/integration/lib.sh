@@ -51,6 +51,22 @@ wait_status() {  # wait_status TIMEOUT_S PY_CONDITION
   echo "last status: $(cat "$WORK/status.json" 2>/dev/null)" >&2
   return 1
 }
+# Runs radreg-site for sites a, b, c of deploy/config/three-site-*.yaml, with their scenario
+# replaced when SCENARIO is given, until each ends; echoes the plots they published in all.
+run_three_sites() {  # run_three_sites SPEED [SCENARIO]
+  local speed=$1 scenario=${2:-} s i pids=()
+  for s in a b c; do
+    local cfg="$TOP/deploy/config/three-site-$s.yaml"
+    if [ -n "$scenario" ]; then
+      sed "s|^  scenario: .*|  scenario: $scenario|" "$cfg" >"$WORK/site-$s.yaml"
+      cfg=$WORK/site-$s.yaml
+    fi
+    "$BIN/radreg-site" --config "$cfg" --domain "$DOMAIN" --speed "$speed" --run 1 >"$WORK/$s.log" 2>&1 &
+    pids+=($!)
+  done
+  for i in 0 1 2; do wait "${pids[$i]}" || fail "site $i failed"; done
+  cat "$WORK"/[abc].log | grep -o 'source ended, [0-9]* plots published' | awk '{s += $3} END {print s}'
+}
 # Compares the registrar's latest estimate with radreg-sim's final fused estimate.
 compare_with_sim() {  # compare_with_sim SCENARIO RUN ESTIMATOR
   local scenario=$1 run=$2 estimator=$3

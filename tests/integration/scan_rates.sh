@@ -8,15 +8,7 @@ source "$(dirname "$0")/lib.sh"
 cfg=$TOP/deploy/config
 scenario=$TOP/tests/fixtures/three-site-scans.yaml
 start registrar "$BIN/radreg-registrar" --config "$cfg/three-site-registrar.yaml" --domain "$DOMAIN"
-site_pids=()
-for s in a b c; do
-  sed "s|^  scenario: .*|  scenario: $scenario|" "$cfg/three-site-$s.yaml" >"$WORK/site-$s.yaml"
-  "$BIN/radreg-site" --config "$WORK/site-$s.yaml" --domain "$DOMAIN" --speed 20 --run 1 \
-    >"$WORK/$s.log" 2>&1 &
-  site_pids+=($!)
-done
-for i in 0 1 2; do wait "${site_pids[$i]}" || fail "site $i failed"; done
-total=$(cat "$WORK"/[abc].log | grep -o 'source ended, [0-9]* plots published' | awk '{s += $3} END {print s}')
+total=$(run_three_sites 20 "$scenario")
 [ "$total" -gt 0 ] || fail "no plots published"
 wait_status 30 "s['accepted'] == $total and s['sites'] == 3" || fail "not every plot accepted ($total sent)"
 compare_with_sim "$scenario" 1 relinearized

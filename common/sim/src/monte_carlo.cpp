@@ -1,5 +1,7 @@
 #include "radreg/sim/monte_carlo.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -212,6 +214,15 @@ StepSummary summarize(const StepReport& report) {
   out.reconverged_median_s = quantile(report.reconverged_after_s, 0.5);
   out.reconverged_p95_s = quantile(report.reconverged_after_s, 0.95);
   return out;
+}
+
+std::string describe(const StepReport& step) {
+  const StepSummary s = summarize(step);
+  return fmt::format(
+      "bias step of site {} at {} s: detected in {} of {} runs, {:.1f} s after it (median; 95 %: "
+      "{:.1f} s); within 2 sd again {:.1f} s after it (median; 95 %: {:.1f} s)",
+      step.site, step.t_s, s.detected, s.detected + s.missed, s.delay_median_s, s.delay_p95_s,
+      s.reconverged_median_s, s.reconverged_p95_s);
 }
 
 double EstimateStatistics::rmse(int k, int column) const {

@@ -65,6 +65,8 @@ struct StepSummary {
   double reconverged_median_s = 0.0, reconverged_p95_s = 0.0;
 };
 StepSummary summarize(const StepReport& report);
+// One line: in how many runs it was detected, the delay and the re-convergence.
+std::string describe(const StepReport& report);
 
 struct MonteCarloResult {
   std::vector<SiteId> sites;
