@@ -10,6 +10,7 @@ add_executable(radreg-unit-tests
   unit/filter_test.cpp
   unit/alignment_test.cpp
   unit/gate_test.cpp
+  unit/group_information_test.cpp
   unit/geodesy_test.cpp
   unit/observation_test.cpp
   unit/publication_policy_test.cpp

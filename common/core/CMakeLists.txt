@@ -12,6 +12,7 @@ add_library(radreg_core STATIC
   src/registrar_config.cpp
   src/aligned_unit.cpp
   src/fused_filter.cpp
+  src/group_information.cpp
   src/shard.cpp
   src/site_gate.cpp
   src/site_model.cpp

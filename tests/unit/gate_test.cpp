@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "radreg/core/chi_square.hpp"
 #include "radreg/core/registrar.hpp"
@@ -20,6 +21,27 @@ TEST(ChiSquare, QuantilesAreCloseToTheExactValues) {
   EXPECT_NEAR(chi_square_quantile(3, 0.999), 16.266, 0.02 * 16.266);
   EXPECT_NEAR(chi_square_quantile(6, 0.95), 12.592, 0.01 * 12.592);
   EXPECT_NEAR(chi_square_quantile(24000, 0.975), 24431.0, 2.0);
+}
+
+TEST(WhitenedGate, TheInversionLemmaGivesTheDirectNormalisedInnovation) {
+  // A whitened co-observation on 4 sites of 6, with a correlated estimate.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal;
+  GroupObservation obs;
+  obs.slots = {4, 1, 3, 0};
+  obs.design = Eigen::MatrixXd::NullaryExpr(15, 12, [&] { return normal(rng); });
+  obs.pseudo_measurement = Eigen::VectorXd::NullaryExpr(15, [&] { return 3.0 * normal(rng); });
+  obs.noise_cov.setIdentity(15, 15);
+  obs.noise_is_identity = true;
+  const Eigen::MatrixXd root = Eigen::MatrixXd::NullaryExpr(18, 18, [&] { return normal(rng); });
+  const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(18, [&] { return normal(rng); });
+  const InformationTerm term = information_term_of(obs);
+  for (double scale : {1e-4, 1e-1, 10.0}) {
+    const Eigen::MatrixXd p = scale * (root * root.transpose() / 18.0);
+    const double expected = normalized_innovation(obs, b, p);
+    const double nis = whitened_normalized_innovation(obs, term, b, site_precision(obs.slots, p));
+    EXPECT_NEAR(nis, expected, 1e-9 * expected) << "covariance scale " << scale;
+  }
 }
 
 struct Outcome {

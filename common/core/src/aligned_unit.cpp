@@ -13,7 +13,7 @@ namespace {
 struct Scratch {
   std::vector<detail::SiteTerms> terms;
   std::vector<int> column, previous_column;
-  Eigen::MatrixXd weight, design, noise, cross, c;
+  Eigen::MatrixXd weight, design, noise, z;
   Eigen::VectorXd pseudo, lever;
   Eigen::LLT<Eigen::MatrixXd> llt;
 };
@@ -101,25 +101,21 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
   }
 
   if (recipe.previous && recipe.shared_knot >= 0) {
-    // Cov(v, v_prev) through the shared knot plot, then C = Cov(v, v_prev) L_prev^-T.
+    // C = Cov(v, v_prev) L_prev^-T = U Z^T, with U = the shared knot's coefficient in each row
+    // block (times I): R - C C^T, d - C d_prev and H - C H_prev need only Z's projections.
     const WhitenedUnit& prev = *recipe.previous;
-    const int prev_rows = static_cast<int>(prev.pseudo.size());
-    const Eigen::Matrix3d& shared = terms[static_cast<std::size_t>(recipe.shared_knot)].noise_cov;
-    Eigen::MatrixXd& cross = scratch.cross;
-    cross.resize(rows, prev_rows);
     for (int r = 0; r < row_blocks; ++r) {
-      for (int s = 0; s < prev_rows / 3; ++s) {
-        cross.block<3, 3>(3 * r, 3 * s) =
-            (weight(r, recipe.shared_knot) * prev.knot_weight[s]) * shared;
+      const double ur = weight(r, recipe.shared_knot);
+      if (ur == 0.0) continue;
+      for (int s = 0; s < row_blocks; ++s) {
+        const double us = weight(s, recipe.shared_knot);
+        if (us != 0.0) noise.block<3, 3>(3 * r, 3 * s) -= (ur * us) * prev.knot_gram;
       }
-    }
-    Eigen::MatrixXd& c = scratch.c;
-    c = prev.factor.triangularView<Eigen::Lower>().solve(cross.transpose()).transpose();
-    noise.noalias() -= c * c.transpose();
-    pseudo.noalias() -= c * prev.pseudo;
-    for (std::size_t i = 0; i < previous_column.size(); ++i) {
-      design.middleCols<3>(3 * previous_column[i]).noalias() -=
-          c * prev.design.middleCols<3>(3 * static_cast<int>(i));
+      pseudo.segment<3>(3 * r) -= ur * prev.knot_pseudo;
+      for (std::size_t i = 0; i < previous_column.size(); ++i) {
+        design.block<3, 3>(3 * r, 3 * previous_column[i]) -=
+            ur * prev.knot_design.middleCols<3>(3 * static_cast<int>(i));
+      }
     }
   }
 
@@ -134,16 +130,21 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
   out.noise_cov.setIdentity(rows, rows);
   out.noise_is_identity = true;
   if (whitened != nullptr) {
+    // Z = L^-1 V, V's row block r = (the closing knot's coefficient in r) x its noise.
     whitened->slots = slots;
-    whitened->design = out.design;
-    whitened->pseudo = out.pseudo_measurement;
-    whitened->factor = llt.matrixL();
-    whitened->knot_weight = recipe.closing_knot >= 0
-                                ? Eigen::VectorXd(weight.col(recipe.closing_knot))
-                                : Eigen::VectorXd::Zero(row_blocks);
     whitened->knot_noise = recipe.closing_knot >= 0
                                ? terms[static_cast<std::size_t>(recipe.closing_knot)].noise_cov
                                : Eigen::Matrix3d::Zero();
+    Eigen::MatrixXd& z = scratch.z;
+    z.resize(rows, 3);
+    for (int r = 0; r < row_blocks; ++r) {
+      z.middleRows<3>(3 * r) =
+          (recipe.closing_knot >= 0 ? weight(r, recipe.closing_knot) : 0.0) * whitened->knot_noise;
+    }
+    lower.solveInPlace(z);
+    whitened->knot_design.noalias() = z.transpose() * out.design;
+    whitened->knot_pseudo.noalias() = z.transpose() * out.pseudo_measurement;
+    whitened->knot_gram.noalias() = z.transpose() * z;
   }
 }
 

@@ -29,14 +29,17 @@ struct UnitRow {
   double lever_s2 = 0.0;                // (t - t1)(t2 - t) / 2 of an interpolated row, else 0
 };
 
-// A unit as the next one conditions on it.
+// A unit as the next one conditions on it. The two share one knot plot only, so the next
+// unit's noise is correlated with this unit's whitened noise through that plot's noise alone:
+// Cov(v_next, L^-1 v) = U Z^T with U the next unit's knot coefficients and Z = L^-1 V (rows x 3),
+// V the covariance of this unit's noise with the knot plot's. Conditioning needs Z only through
+// the projections below, so a unit passes on O(k) numbers, not its whitened rows.
 struct WhitenedUnit {
   std::vector<int> slots;
-  Eigen::MatrixXd design;       // L^-1 (H - C H_prev), on slots
-  Eigen::VectorXd pseudo;       // L^-1 (d - C d_prev)
-  Eigen::MatrixXd factor;       // L, lower triangular
-  Eigen::VectorXd knot_weight;  // per row block: the coefficient of the unit's closing knot
-  Eigen::Matrix3d knot_noise;   // the closing knot's A Sigma A^T, as this unit used it
+  Eigen::MatrixXd knot_design;   // Z^T (whitened design), on slots (3 x 3|slots|)
+  Eigen::Vector3d knot_pseudo;   // Z^T (whitened pseudo-measurement)
+  Eigen::Matrix3d knot_gram;     // Z^T Z
+  Eigen::Matrix3d knot_noise;    // the closing knot's A Sigma A^T, as this unit used it
 };
 
 struct UnitRecipe {

@@ -49,7 +49,7 @@ void Shard::review_provisional(const EpochCommand& command, ShardEpochResult& re
     };
     for (std::size_t i = 0; i < list.size(); ++i) {
       ProvisionalCoObservation& p = list[i];
-      if (!gate_active(p.applied, command)) {
+      if (!gate_active(p.applied.slots, command)) {
         if (w != i) list[w] = std::move(p);
         ++w;
         continue;
@@ -75,18 +75,35 @@ void Shard::review_provisional(const EpochCommand& command, ShardEpochResult& re
           group_.push_back(
               {sites[static_cast<std::size_t>(slot)].get(), polar, lin_bias(slot, command)});
         }
-        build_co_observation<Eigen::Dynamic>(group_, group_observation_);
       }
-      const double nis = normalized_innovation(group_observation_, *command.linearization,
-                                               *command.linearization_covariance);
-      const bool refused =
-          nis >
-          gate_threshold(static_cast<int>(group_observation_.pseudo_measurement.size()), command);
+      const bool eliminated = !p.aligned && uses_group_information(group_.size());
+      InformationTerm again_term;
+      double nis = 0.0;
+      int rows = 0;
+      if (eliminated) {
+        build_group_information(group_, group_information_);
+        nis = group_nis(group_information_, command);
+        rows = group_information_.rows();
+      } else if (p.aligned) {
+        again_term = information_term_of(group_observation_);
+        nis = whitened_nis(group_observation_, again_term, command);
+        rows = static_cast<int>(group_observation_.pseudo_measurement.size());
+      } else {
+        build_co_observation<Eigen::Dynamic>(group_, group_observation_);
+        nis = normalized_innovation(group_observation_, *command.linearization,
+                                    *command.linearization_covariance);
+        rows = static_cast<int>(group_observation_.pseudo_measurement.size());
+      }
+      const bool refused = nis > gate_threshold(rows, command);
       if (refused) {
         ++result.revoked;
         ++result.gated;
         for (int slot : p.counted_slots)
           --result.site_co_observations[static_cast<std::size_t>(slot)];
+      } else if (eliminated) {
+        state->filter.apply(group_information_);
+      } else if (p.aligned) {
+        state->filter.apply(again_term);
       } else {
         state->filter.apply(group_observation_);
       }
@@ -115,6 +132,8 @@ void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
     result.change_fisher.assign(sites_->size(), Eigen::Matrix3d::Zero());
     result.change_score.assign(sites_->size(), Eigen::Vector3d::Zero());
   }
+  gains_.clear();  // the fused covariance changed since the last epoch
+  precisions_.clear();
   review_provisional(command, result);
   // Sorted so that filters are updated, and reported, in target order.
   std::sort(with_pending_.begin(), with_pending_.end(),
@@ -135,11 +154,11 @@ void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
   with_pending_.resize(kept);
 }
 
-template <int K>
-bool Shard::gate_active(const CoObservation<K>& obs, const EpochCommand& command) const {
+template <class Slots>
+bool Shard::gate_active(const Slots& slots, const EpochCommand& command) const {
   if (command.gate == nullptr) return false;
-  for (int a = 0; a < obs.site_count(); ++a) {
-    const auto slot = static_cast<std::size_t>(obs.slots[a]);
+  for (const int s : slots) {
+    const auto slot = static_cast<std::size_t>(s);
     if ((*command.site_co_observations)[slot] <
         static_cast<std::uint64_t>(command.gate->after_co_observations)) {
       return false;  // not yet informative about this site
@@ -158,8 +177,38 @@ void Shard::gather_evidence(const CoObservation<K>& obs, const EpochCommand& com
 
 template <int K>
 double Shard::gate_nis(const CoObservation<K>& obs, const EpochCommand& command) const {
-  if (!gate_active(obs, command)) return -1.0;
+  if (!gate_active(obs.slots, command)) return -1.0;
   return normalized_innovation(obs, *command.linearization, *command.linearization_covariance);
+}
+
+double Shard::gate_nis(const GroupInformation& group, const EpochCommand& command) {
+  if (!gate_active(group.slots, command)) return -1.0;
+  return group_nis(group, command);
+}
+
+double Shard::gate_nis(const GroupObservation& whitened, const InformationTerm& term,
+                       const EpochCommand& command) {
+  if (!gate_active(whitened.slots, command)) return -1.0;
+  return whitened_nis(whitened, term, command);
+}
+
+double Shard::whitened_nis(const GroupObservation& whitened, const InformationTerm& term,
+                           const EpochCommand& command) {
+  auto it = precisions_.find(whitened.slots);
+  if (it == precisions_.end()) {
+    it = precisions_
+             .emplace(whitened.slots,
+                      site_precision(whitened.slots, *command.linearization_covariance))
+             .first;
+  }
+  return whitened_normalized_innovation(whitened, term, *command.linearization, it->second);
+}
+
+double Shard::group_nis(const GroupInformation& group, const EpochCommand& command) {
+  auto it = gains_.find(group.slots);
+  if (it == gains_.end())
+    it = gains_.emplace(group.slots, group_gain(group, *command.linearization_covariance)).first;
+  return group_normalized_innovation(group, *command.linearization, it->second);
 }
 
 bool Shard::inconsistent(TargetState& state, double nis, int rows,
@@ -228,14 +277,28 @@ void Shard::group_plots(const std::vector<PendingPlot>& pending, const EpochComm
   }
 }
 
+bool Shard::uses_group_information(std::size_t sites) const {
+  // The paper's estimator is the covariance-form filter of eq. 9 on the stacked differences.
+  return sites >= 3 && kind_ == EstimatorKind::relinearized;
+}
+
 bool Shard::offer_group(TargetState& state, const EpochCommand& command, ShardEpochResult& result) {
   double nis = -1.0;
   int rows = 0;
+  const bool eliminated = uses_group_information(group_.size());
   if (group_.size() == 2) {
     build_co_observation<2>(group_, pair_observation_);
     if (!state.filter.excluded()) gather_evidence(pair_observation_, command, result);
     nis = gate_nis(pair_observation_, command);
     rows = static_cast<int>(pair_observation_.pseudo_measurement.size());
+  } else if (eliminated) {
+    build_group_information(group_, group_information_);
+    if (!state.filter.excluded() && command.change_evidence) {
+      build_co_observation<Eigen::Dynamic>(group_, group_observation_);
+      gather_evidence(group_observation_, command, result);
+    }
+    nis = gate_nis(group_information_, command);
+    rows = group_information_.rows();
   } else {
     build_co_observation<Eigen::Dynamic>(group_, group_observation_);
     if (!state.filter.excluded()) gather_evidence(group_observation_, command, result);
@@ -245,6 +308,8 @@ bool Shard::offer_group(TargetState& state, const EpochCommand& command, ShardEp
   if (!admit(state, nis, rows, command, result)) return false;
   if (group_.size() == 2) {
     state.filter.apply(pair_observation_);
+  } else if (eliminated) {
+    state.filter.apply(group_information_);
   } else {
     state.filter.apply(group_observation_);
   }
@@ -252,12 +317,12 @@ bool Shard::offer_group(TargetState& state, const EpochCommand& command, ShardEp
     if (state.provisional.empty()) with_provisional_.emplace_back(id_of_current_, &state);
     ProvisionalCoObservation p;
     if (group_.size() == 2) {
-      p.applied.slots.assign(pair_observation_.slots.begin(), pair_observation_.slots.end());
-      p.applied.design = pair_observation_.design;
-      p.applied.noise_cov = pair_observation_.noise_cov;
-      p.applied.pseudo_measurement = pair_observation_.pseudo_measurement;
+      p.applied = information_term_of(pair_observation_);
+    } else if (eliminated) {
+      p.applied = {group_information_.slots, group_information_.matrix,
+                   group_information_.vector};
     } else {
-      p.applied = group_observation_;
+      p.applied = information_term_of(group_observation_);
     }
     for (const SiteMeasurement& m : group_) {
       p.plots.emplace_back(m.site->slot, m.polar);
@@ -276,10 +341,16 @@ bool Shard::offer_unit(TargetState& state, const UnitRecipe& recipe, const Epoch
                        ShardEpochResult& result, const std::shared_ptr<WhitenedUnit>& whitened) {
   form_unit(recipe, command.manoeuvre_variance, group_observation_, whitened.get());
   if (!state.filter.excluded()) gather_evidence(group_observation_, command, result);
-  const double nis = gate_nis(group_observation_, command);
+  // Its compact information serves the gate (whitened_normalized_innovation) and the filter.
+  InformationTerm term = information_term_of(group_observation_);
+  const double nis = gate_nis(group_observation_, term, command);
   const int rows = static_cast<int>(group_observation_.pseudo_measurement.size());
   if (!admit(state, nis, rows, command, result)) return false;
-  state.filter.apply(group_observation_);
+  if (kind_ == EstimatorKind::relinearized) {
+    state.filter.apply(term);
+  } else {
+    state.filter.apply(group_observation_);
+  }
   std::vector<int> counted;
   for (const SiteMeasurement& m : recipe.plots) {
     if (std::find(counted.begin(), counted.end(), m.site->slot) == counted.end())
@@ -288,7 +359,7 @@ bool Shard::offer_unit(TargetState& state, const UnitRecipe& recipe, const Epoch
   if (command.gate != nullptr && nis < 0.0) {
     if (state.provisional.empty()) with_provisional_.emplace_back(id_of_current_, &state);
     ProvisionalCoObservation p;
-    p.applied = group_observation_;
+    p.applied = std::move(term);
     p.aligned = std::make_shared<const UnitRecipe>(recipe);
     p.whitened = whitened;
     p.counted_slots = counted;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <memory>
 #include <unordered_map>
 #include <utility>
@@ -31,7 +32,7 @@ struct PendingPlot {
 // A co-observation applied before the gate could act on its sites, and its plots, to form it
 // again at a later estimate.
 struct ProvisionalCoObservation {
-  GroupObservation applied;
+  InformationTerm applied;  // what it added, to take back
   std::vector<std::pair<int, Eigen::Vector3d>> plots;  // slot, measured polar; reference first
   std::shared_ptr<const UnitRecipe> aligned;           // set for an aligned unit: its recipe
   std::shared_ptr<const WhitenedUnit> whitened;        // and what its successor was whitened on
@@ -123,8 +124,8 @@ class Shard {
 
  private:
   // Whether the gate acts on every site of the co-observation.
-  template <int K>
-  bool gate_active(const CoObservation<K>& obs, const EpochCommand& command) const;
+  template <class Slots>
+  bool gate_active(const Slots& slots, const EpochCommand& command) const;
   // The co-observation's normalised innovation when the gate acts on it, else -1.
   template <int K>
   double gate_nis(const CoObservation<K>& obs, const EpochCommand& command) const;
@@ -151,11 +152,23 @@ class Shard {
              ShardEpochResult& result);
   // group_ from the pending plots group_index_ points at, in slot order (reference first).
   void group_plots(const std::vector<PendingPlot>& pending, const EpochCommand& command);
+  // Whether a simultaneous group of this many sites is formed with the target's position
+  // eliminated (group_information.hpp) rather than as stacked differences.
+  bool uses_group_information(std::size_t sites) const;
   // Builds the co-observation of group_ (reference first) and applies it if admitted.
   bool offer_group(TargetState& state, const EpochCommand& command, ShardEpochResult& result);
   // Forms the aligned unit and applies it if admitted; `whitened` gets what the next unit needs.
   bool offer_unit(TargetState& state, const UnitRecipe& recipe, const EpochCommand& command,
                   ShardEpochResult& result, const std::shared_ptr<WhitenedUnit>& whitened);
+  // The same for a group in position-eliminated form; its gain is cached per set of sites.
+  double gate_nis(const GroupInformation& group, const EpochCommand& command);
+  double group_nis(const GroupInformation& group, const EpochCommand& command);
+  // The same for a whitened aligned unit with its compact information; the inverse of the
+  // fused covariance on its sites is cached per set of sites.
+  double gate_nis(const GroupObservation& whitened, const InformationTerm& term,
+                  const EpochCommand& command);
+  double whitened_nis(const GroupObservation& whitened, const InformationTerm& term,
+                      const EpochCommand& command);
   double gate_threshold(int rows, const EpochCommand& command) const;
   Eigen::Vector3d lin_bias(int slot, const EpochCommand& command) const;
 
@@ -176,6 +189,11 @@ class Shard {
   UnitRecipe unit_;
   GroupObservation group_observation_;
   PairObservation pair_observation_;
+  GroupInformation group_information_;
+  // The gate's gain of each set of sites seen together in this epoch (group_information.hpp):
+  // it depends on the fused covariance only, which is fixed while an epoch closes.
+  std::map<std::vector<int>, Eigen::MatrixXd> gains_;
+  std::map<std::vector<int>, Eigen::MatrixXd> precisions_;  // for whitened units, likewise
 };
 
 }  // namespace radreg::core

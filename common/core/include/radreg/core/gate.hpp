@@ -11,6 +11,7 @@
 #include <Eigen/LU>
 #include <vector>
 
+#include "radreg/core/information.hpp"
 #include "radreg/core/observation.hpp"
 
 namespace radreg::core {
@@ -75,6 +76,37 @@ double normalized_innovation(const CoObservation<K>& obs, const Eigen::VectorXd&
   } else {
     return innovation.dot(s.ldlt().solve(innovation));
   }
+}
+
+// The inverse of the covariance P on the given sites' rows and columns: what
+// whitened_normalized_innovation needs, the same for every co-observation on those sites.
+template <class Slots>
+Eigen::MatrixXd site_precision(const Slots& slots, const Eigen::MatrixXd& p) {
+  const int k = static_cast<int>(slots.size());
+  Eigen::MatrixXd sub(3 * k, 3 * k);
+  for (int a = 0; a < k; ++a)
+    for (int c = 0; c < k; ++c)
+      sub.block<3, 3>(3 * a, 3 * c) = p.block<3, 3>(3 * slots[static_cast<std::size_t>(a)],
+                                                    3 * slots[static_cast<std::size_t>(c)]);
+  const Eigen::LLT<Eigen::MatrixXd> llt(sub);
+  return llt.solve(Eigen::MatrixXd::Identity(3 * k, 3 * k));
+}
+
+// normalized_innovation for a whitened co-observation (R = I) whose compact information
+// Y = G^T G is at hand: by the matrix inversion lemma
+//   nu^T (I + G P G^T)^-1 nu = nu^T nu - u^T (P^-1 + Y)^-1 u,   u = G^T nu,
+// with P^-1 = site_precision of its sites. O((3k)^3) once instead of three dense products
+// of the row height.
+inline double whitened_normalized_innovation(const GroupObservation& obs,
+                                             const InformationTerm& term,
+                                             const Eigen::VectorXd& b,
+                                             const Eigen::MatrixXd& precision) {
+  Eigen::VectorXd innovation = obs.pseudo_measurement;
+  for (int a = 0; a < obs.site_count(); ++a)
+    innovation.noalias() -= obs.design.middleCols(3 * a, 3) * b.segment<3>(3 * obs.slots[a]);
+  const Eigen::VectorXd u = obs.design.transpose() * innovation;
+  const Eigen::LLT<Eigen::MatrixXd> llt(precision + term.matrix);
+  return innovation.squaredNorm() - u.dot(llt.solve(u));
 }
 
 // The evidence a co-observation brings of a step in each of its sites' biases since the

@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <vector>
 
 #include "radreg/core/observation.hpp"
 #include "radreg/core/types.hpp"
@@ -24,10 +25,40 @@ struct Information {
   Information& operator+=(const Information& other);
 };
 
-// Adds one co-observation's G^T R^-1 G and G^T R^-1 d to the site blocks it touches, times
-// `sign` (-1 takes back what was added).
+// What one co-observation adds to a target's information, on the sites it touches: kept while
+// it is provisional, so that it can be taken back exactly.
+struct InformationTerm {
+  std::vector<int> slots;  // beta slot of each involved site
+  Eigen::MatrixXd matrix;  // G^T R^-1 G on those sites (3k x 3k)
+  Eigen::VectorXd vector;  // G^T R^-1 d
+};
+
+// Adds a compact (3k x 3k, 3k) information on the sites `slots` to info, times `sign`.
+template <class Slots, class Matrix, class Vector>
+void scatter_information(const Slots& slots, const Matrix& compact, const Vector& compact_vector,
+                         Information& info, double sign = 1.0) {
+  const int k = static_cast<int>(slots.size());
+  for (int a = 0; a < k; ++a) {
+    const int ra = 3 * slots[static_cast<std::size_t>(a)];
+    info.vector.template segment<3>(ra) += sign * compact_vector.template segment<3>(3 * a);
+    for (int b = 0; b < k; ++b) {
+      info.matrix.template block<3, 3>(ra, 3 * slots[static_cast<std::size_t>(b)]) +=
+          sign * compact.template block<3, 3>(3 * a, 3 * b);
+    }
+  }
+}
+
+inline void add_information_term(const InformationTerm& term, Information& info,
+                                 double sign = 1.0) {
+  scatter_information(term.slots, term.matrix, term.vector, info, sign);
+}
+
+// One co-observation's G^T R^-1 G and G^T R^-1 d on the sites it touches.
 template <int K>
-void add_co_observation(const CoObservation<K>& obs, Information& info, double sign = 1.0) {
+void compact_information(
+    const CoObservation<K>& obs,
+    Eigen::Matrix<double, CoObservation<K>::kCols, CoObservation<K>::kCols>& compact,
+    Eigen::Matrix<double, CoObservation<K>::kCols, 1>& compact_vector) {
   constexpr int kRows = CoObservation<K>::kRows;
   constexpr int kCols = CoObservation<K>::kCols;
   Eigen::Matrix<double, kCols, kRows> gtw;
@@ -40,17 +71,26 @@ void add_co_observation(const CoObservation<K>& obs, Information& info, double s
           obs.noise_cov.ldlt().solve(Eigen::Matrix<double, kRows, kRows>::Identity(
               obs.noise_cov.rows(), obs.noise_cov.cols()));
   }
-  const Eigen::Matrix<double, kCols, kCols> compact = gtw * obs.design;
-  const Eigen::Matrix<double, kCols, 1> compact_vector = gtw * obs.pseudo_measurement;
-  const int k = obs.site_count();
-  for (int a = 0; a < k; ++a) {
-    const int ra = 3 * obs.slots[a];
-    info.vector.template segment<3>(ra) += sign * compact_vector.template segment<3>(3 * a);
-    for (int b = 0; b < k; ++b) {
-      info.matrix.template block<3, 3>(ra, 3 * obs.slots[b]) +=
-          sign * compact.template block<3, 3>(3 * a, 3 * b);
-    }
-  }
+  compact.noalias() = gtw * obs.design;
+  compact_vector.noalias() = gtw * obs.pseudo_measurement;
+}
+
+// Adds one co-observation's G^T R^-1 G and G^T R^-1 d to the site blocks it touches, times
+// `sign` (-1 takes back what was added).
+template <int K>
+void add_co_observation(const CoObservation<K>& obs, Information& info, double sign = 1.0) {
+  Eigen::Matrix<double, CoObservation<K>::kCols, CoObservation<K>::kCols> compact;
+  Eigen::Matrix<double, CoObservation<K>::kCols, 1> compact_vector;
+  compact_information(obs, compact, compact_vector);
+  scatter_information(obs.slots, compact, compact_vector, info, sign);
+}
+
+template <int K>
+InformationTerm information_term_of(const CoObservation<K>& obs) {
+  Eigen::Matrix<double, CoObservation<K>::kCols, CoObservation<K>::kCols> compact;
+  Eigen::Matrix<double, CoObservation<K>::kCols, 1> compact_vector;
+  compact_information(obs, compact, compact_vector);
+  return {std::vector<int>(obs.slots.begin(), obs.slots.end()), compact, compact_vector};
 }
 
 // The Gaussian prior beta ~ N(beta0, P0) with P0 diagonal, in information form.

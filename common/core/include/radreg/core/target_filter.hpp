@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "radreg/core/estimator.hpp"
+#include "radreg/core/group_information.hpp"
 #include "radreg/core/information.hpp"
 #include "radreg/core/observation.hpp"
 
@@ -20,9 +21,11 @@ class TargetFilter {
 
   template <int K>
   void apply(const CoObservation<K>& obs);
+  // A simultaneous group in position-eliminated form, or a compact term (relinearized only).
+  void apply(const GroupInformation& group);
+  void apply(const InformationTerm& term);
   // Takes back a co-observation applied before (relinearized only: its information is a sum).
-  template <int K>
-  void revoke(const CoObservation<K>& obs);
+  void revoke(const InformationTerm& term);
 
   // Adds this target's eq. 10-11 terms (information matrix and vector) to total; nothing once
   // excluded.
@@ -61,11 +64,20 @@ void TargetFilter::apply(const CoObservation<K>& obs) {
   }
 }
 
-template <int K>
-void TargetFilter::revoke(const CoObservation<K>& obs) {
+inline void TargetFilter::apply(const GroupInformation& group) {
+  ++co_observations_applied_;
+  scatter_information(group.slots, group.matrix, group.vector, information_);
+}
+
+inline void TargetFilter::apply(const InformationTerm& term) {
+  ++co_observations_applied_;
+  add_information_term(term, information_);
+}
+
+inline void TargetFilter::revoke(const InformationTerm& term) {
   if (kind_ != EstimatorKind::relinearized) return;
   --co_observations_applied_;
-  add_co_observation(obs, information_, -1.0);
+  add_information_term(term, information_, -1.0);
 }
 
 // Eq. 9 with the measurement of eq. 8: K = P H'^T (H' P H'^T + R)^-1, beta += K (Z' - H' beta),
