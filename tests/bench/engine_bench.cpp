@@ -128,6 +128,31 @@ void group_update_8_sites(benchmark::State& state) {
 }
 BENCHMARK(group_update_8_sites)->Name("group_update/8_sites");
 
+// The same groups with the target's position eliminated (what the relinearized engine uses).
+void group_information_8_sites(benchmark::State& state) {
+  const Network net(8);
+  std::mt19937_64 rng(1);
+  std::vector<std::vector<SiteMeasurement>> groups;
+  for (int i = 0; i < 256; ++i) {
+    const auto m = net.measure(rng);
+    std::vector<SiteMeasurement> g;
+    for (int s = 0; s < 8; ++s)
+      g.push_back({net.sites[static_cast<std::size_t>(s)].get(), m[static_cast<std::size_t>(s)],
+                   Eigen::Vector3d::Zero()});
+    groups.push_back(g);
+  }
+  TargetFilter filter(EstimatorKind::relinearized, net.prior);
+  GroupInformation group;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    build_group_information(groups[i], group);
+    filter.apply(group);
+    i = (i + 1) & 255;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(group_information_8_sites)->Name("group_information/8_sites");
+
 // Eq. 10-11 over N targets (2 sites): one fusion per iteration, items = targets fused.
 void fusion(benchmark::State& state) {
   const Network net(2);

@@ -35,7 +35,8 @@ class GroupForm : public ::testing::TestWithParam<int> {
       sites_.push_back(std::make_unique<SiteModel>(d, s));
       const Eigen::Vector3d bias(300 * u(rng), 0.003 * u(rng), 0.003 * u(rng));
       Eigen::Vector3d polar = enu_to_polar(sites_.back()->frame.ecef_to_enu(target)) + bias;
-      for (int c = 0; c < 3; ++c) polar[c] += std::sqrt(sites_.back()->noise_variance[c]) * normal(rng);
+      for (int c = 0; c < 3; ++c)
+        polar[c] += std::sqrt(sites_.back()->noise_variance[c]) * normal(rng);
       const Eigen::Vector3d lin = 0.8 * bias + Eigen::Vector3d(20 * u(rng), 1e-4 * u(rng), 0);
       plots_.push_back({sites_.back().get(), polar, lin});
     }
@@ -45,7 +46,8 @@ class GroupForm : public ::testing::TestWithParam<int> {
       for (int j = 0; j < 3 * k; ++j) root(i, j) = u(rng) * (i % 3 == 0 ? 20.0 : 2e-4);
     covariance_ = root * root.transpose() / (3.0 * k);
     estimate_.resize(3 * k);
-    for (int s = 0; s < k; ++s) estimate_.segment<3>(3 * s) = plots_[static_cast<std::size_t>(s)].lin_bias;
+    for (int s = 0; s < k; ++s)
+      estimate_.segment<3>(3 * s) = plots_[static_cast<std::size_t>(s)].lin_bias;
   }
   std::vector<std::unique_ptr<SiteModel>> sites_;
   std::vector<SiteMeasurement> plots_;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 
@@ -10,24 +11,32 @@ namespace radreg::core {
 namespace {
 // Kept per thread: a unit is formed for every knot plot, and its matrices mostly have the sizes
 // of the one before.
+// K = 2: one row block on two sites, in fixed-size matrices.
+template <int K>
 struct Scratch {
+  static constexpr int kRows = CoObservation<K>::kRows;
   std::vector<detail::SiteTerms> terms;
-  std::vector<int> column, previous_column;
-  Eigen::MatrixXd weight, design, noise, z;
-  Eigen::VectorXd pseudo, lever;
-  Eigen::LLT<Eigen::MatrixXd> llt;
+  std::vector<int> slots, column, previous_column;
+  Eigen::MatrixXd weight;
+  Eigen::Matrix<double, kRows, CoObservation<K>::kCols> design;
+  Eigen::Matrix<double, kRows, kRows> noise;
+  Eigen::Matrix<double, kRows, 3> z;
+  Eigen::Matrix<double, kRows, 1> pseudo;
+  Eigen::VectorXd lever;
+  Eigen::LLT<Eigen::Matrix<double, kRows, kRows>> llt;
 };
 }  // namespace
 
-void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObservation& out,
+template <int K>
+void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, CoObservation<K>& out,
                WhitenedUnit* whitened) {
-  thread_local Scratch scratch;
+  thread_local Scratch<K> scratch;
   const int plot_count = static_cast<int>(recipe.plots.size());
   const int row_blocks = static_cast<int>(recipe.rows.size());
   const int rows = 3 * row_blocks;
 
   // Columns: the slots of the plots, then those only the previous unit involves.
-  std::vector<int>& slots = out.slots;
+  std::vector<int>& slots = scratch.slots;
   slots.clear();
   const auto column_of = [&](int slot) {
     auto it = std::find(slots.begin(), slots.end(), slot);
@@ -60,11 +69,13 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
   const int cols = 3 * static_cast<int>(slots.size());
 
   // W(r, p): the coefficient of plot p's noise in row block r.
+  if (K != Eigen::Dynamic && (cols != CoObservation<K>::kCols || rows != CoObservation<K>::kRows))
+    throw std::logic_error("aligned co-observation: not of the fixed size asked for");
   Eigen::MatrixXd& weight = scratch.weight;
   weight.setZero(row_blocks, plot_count);
-  Eigen::MatrixXd& design = scratch.design;
+  auto& design = scratch.design;
   design.setZero(rows, cols);
-  Eigen::VectorXd& pseudo = scratch.pseudo;
+  auto& pseudo = scratch.pseudo;
   pseudo.resize(rows);
   Eigen::VectorXd& lever = scratch.lever;
   lever.resize(row_blocks);
@@ -72,31 +83,34 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
     const UnitRow& row = recipe.rows[static_cast<std::size_t>(r)];
     const auto own = static_cast<std::size_t>(row.own);
     const SiteMeasurement& m = recipe.plots[own];
-    pseudo.segment<3>(3 * r) = terms[own].position_ecef - terms[own].a * m.lin_bias;
-    design.block<3, 3>(3 * r, 3 * column[own]) -= terms[own].a;
+    pseudo.template segment<3>(3 * r) = terms[own].position_ecef - terms[own].a * m.lin_bias;
+    design.template block<3, 3>(3 * r, 3 * column[own]) -= terms[own].a;
     weight(r, row.own) -= 1.0;
     for (int i = 0; i < row.ref_count; ++i) {
       const auto q = static_cast<std::size_t>(row.ref[static_cast<std::size_t>(i)]);
       const double c = row.coefficient[static_cast<std::size_t>(i)];
-      pseudo.segment<3>(3 * r) -=
+      pseudo.template segment<3>(3 * r) -=
           c * (terms[q].position_ecef - terms[q].a * recipe.plots[q].lin_bias);
-      design.block<3, 3>(3 * r, 3 * column[q]) += c * terms[q].a;
+      design.template block<3, 3>(3 * r, 3 * column[q]) += c * terms[q].a;
       weight(r, static_cast<int>(q)) += c;
     }
     lever[r] = row.lever_s2;
   }
-  Eigen::MatrixXd& noise = scratch.noise;
+  auto& noise = scratch.noise;
   noise.setZero(rows, rows);
   for (int r = 0; r < row_blocks; ++r) {
     for (int s = r; s < row_blocks; ++s) {
+      // The plots both rows involve: among row r's own plot and its knots.
+      const UnitRow& row = recipe.rows[static_cast<std::size_t>(r)];
       Eigen::Matrix3d block = Eigen::Matrix3d::Zero();
-      for (int p = 0; p < plot_count; ++p) {
+      for (int i = -1; i < row.ref_count; ++i) {
+        const int p = i < 0 ? row.own : row.ref[static_cast<std::size_t>(i)];
         const double w = weight(r, p) * weight(s, p);
         if (w != 0.0) block += w * terms[static_cast<std::size_t>(p)].noise_cov;
       }
       block.diagonal().array() += manoeuvre_variance * lever[r] * lever[s];
-      noise.block<3, 3>(3 * r, 3 * s) = block;
-      if (s != r) noise.block<3, 3>(3 * s, 3 * r) = block.transpose();
+      noise.template block<3, 3>(3 * r, 3 * s) = block;
+      if (s != r) noise.template block<3, 3>(3 * s, 3 * r) = block.transpose();
     }
   }
 
@@ -109,17 +123,17 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
       if (ur == 0.0) continue;
       for (int s = 0; s < row_blocks; ++s) {
         const double us = weight(s, recipe.shared_knot);
-        if (us != 0.0) noise.block<3, 3>(3 * r, 3 * s) -= (ur * us) * prev.knot_gram;
+        if (us != 0.0) noise.template block<3, 3>(3 * r, 3 * s) -= (ur * us) * prev.knot_gram;
       }
-      pseudo.segment<3>(3 * r) -= ur * prev.knot_pseudo;
+      pseudo.template segment<3>(3 * r) -= ur * prev.knot_pseudo;
       for (std::size_t i = 0; i < previous_column.size(); ++i) {
-        design.block<3, 3>(3 * r, 3 * previous_column[i]) -=
+        design.template block<3, 3>(3 * r, 3 * previous_column[i]) -=
             ur * prev.knot_design.middleCols<3>(3 * static_cast<int>(i));
       }
     }
   }
 
-  Eigen::LLT<Eigen::MatrixXd>& llt = scratch.llt;
+  auto& llt = scratch.llt;
   llt.compute(noise);
   if (llt.info() != Eigen::Success) {
     throw std::runtime_error("aligned co-observation: noise covariance not positive definite");
@@ -129,16 +143,21 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
   out.pseudo_measurement = lower.solve(pseudo);
   out.noise_cov.setIdentity(rows, rows);
   out.noise_is_identity = true;
+  if constexpr (K == Eigen::Dynamic) {
+    out.slots = slots;
+  } else {
+    std::copy(slots.begin(), slots.end(), out.slots.begin());
+  }
   if (whitened != nullptr) {
     // Z = L^-1 V, V's row block r = (the closing knot's coefficient in r) x its noise.
     whitened->slots = slots;
     whitened->knot_noise = recipe.closing_knot >= 0
                                ? terms[static_cast<std::size_t>(recipe.closing_knot)].noise_cov
                                : Eigen::Matrix3d::Zero();
-    Eigen::MatrixXd& z = scratch.z;
+    auto& z = scratch.z;
     z.resize(rows, 3);
     for (int r = 0; r < row_blocks; ++r) {
-      z.middleRows<3>(3 * r) =
+      z.template middleRows<3>(3 * r) =
           (recipe.closing_knot >= 0 ? weight(r, recipe.closing_knot) : 0.0) * whitened->knot_noise;
     }
     lower.solveInPlace(z);
@@ -147,5 +166,26 @@ void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObserva
     whitened->knot_gram.noalias() = z.transpose() * z;
   }
 }
+
+int unit_sites(const UnitRecipe& recipe) {
+  std::array<int, 4> seen{};
+  int n = 0;
+  const auto add = [&](int slot) {
+    if (std::find(seen.begin(), seen.begin() + std::min(n, 4), slot) !=
+        seen.begin() + std::min(n, 4))
+      return;
+    if (n < 4) seen[static_cast<std::size_t>(n)] = slot;
+    ++n;
+  };
+  for (const SiteMeasurement& m : recipe.plots) add(m.site->slot);
+  if (recipe.previous) {
+    for (int s : recipe.previous->slots) add(s);
+  }
+  return n;  // exact up to 4, then "more"
+}
+
+template void form_unit<2>(const UnitRecipe&, double, CoObservation<2>&, WhitenedUnit*);
+template void form_unit<Eigen::Dynamic>(const UnitRecipe&, double, CoObservation<Eigen::Dynamic>&,
+                                        WhitenedUnit*);
 
 }  // namespace radreg::core

@@ -36,10 +36,10 @@ struct UnitRow {
 // the projections below, so a unit passes on O(k) numbers, not its whitened rows.
 struct WhitenedUnit {
   std::vector<int> slots;
-  Eigen::MatrixXd knot_design;   // Z^T (whitened design), on slots (3 x 3|slots|)
-  Eigen::Vector3d knot_pseudo;   // Z^T (whitened pseudo-measurement)
-  Eigen::Matrix3d knot_gram;     // Z^T Z
-  Eigen::Matrix3d knot_noise;    // the closing knot's A Sigma A^T, as this unit used it
+  Eigen::MatrixXd knot_design;  // Z^T (whitened design), on slots (3 x 3|slots|)
+  Eigen::Vector3d knot_pseudo;  // Z^T (whitened pseudo-measurement)
+  Eigen::Matrix3d knot_gram;    // Z^T Z
+  Eigen::Matrix3d knot_noise;   // the closing knot's A Sigma A^T, as this unit used it
 };
 
 struct UnitRecipe {
@@ -58,8 +58,13 @@ struct UnitRecipe {
 };
 
 // Forms the unit: `out` is whitened (noise_cov = I) on the slots of its plots and of
-// `previous`; `whitened` (optional) receives what the next unit conditions on.
-void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, GroupObservation& out,
+// `previous`; `whitened` (optional) receives what the next unit conditions on. K = 2 only for a
+// unit of one row block on two sites (unit_sites), else Eigen::Dynamic.
+template <int K>
+void form_unit(const UnitRecipe& recipe, double manoeuvre_variance, CoObservation<K>& out,
                WhitenedUnit* whitened);
+
+// The number of sites a unit involves: those of its plots and of the unit it is whitened on.
+int unit_sites(const UnitRecipe& recipe);
 
 }  // namespace radreg::core

@@ -5,8 +5,7 @@
 
 namespace radreg::core {
 
-void build_group_information(std::span<const SiteMeasurement> measurements,
-                             GroupInformation& out) {
+void build_group_information(std::span<const SiteMeasurement> measurements, GroupInformation& out) {
   const int k = static_cast<int>(measurements.size());
   out.sites.resize(static_cast<std::size_t>(k));
   out.slots.resize(static_cast<std::size_t>(k));
@@ -27,7 +26,8 @@ void build_group_information(std::span<const SiteMeasurement> measurements,
     t.weight_design.noalias() = -(t.noise_variance.cwiseInverse().asDiagonal() * a_inverse);
     t.weight.noalias() = -a_inverse.transpose() * t.weight_design;
     out.position_information += t.weight;
-    if (s > 0) weighted_offset.noalias() += t.weight * (t.pseudo_position - out.sites[0].pseudo_position);
+    if (s > 0)
+      weighted_offset.noalias() += t.weight * (t.pseudo_position - out.sites[0].pseudo_position);
   }
   const Eigen::LLT<Eigen::Matrix3d> position(out.position_information);
   if (position.info() != Eigen::Success)
@@ -46,7 +46,8 @@ void build_group_information(std::span<const SiteMeasurement> measurements,
   for (int s = 0; s < k; ++s) {
     for (int u = s; u < k; ++u) {
       Eigen::Matrix3d block;
-      block.noalias() = -f[static_cast<std::size_t>(s)].transpose() * f[static_cast<std::size_t>(u)];
+      block.noalias() =
+          -f[static_cast<std::size_t>(s)].transpose() * f[static_cast<std::size_t>(u)];
       if (u == s) {
         block.diagonal() += out.sites[static_cast<std::size_t>(s)].noise_variance.cwiseInverse();
         out.matrix.block<3, 3>(3 * s, 3 * s) = block;
@@ -86,9 +87,9 @@ double group_normalized_innovation(const GroupInformation& group, const Eigen::V
   for (int s = 0; s < k; ++s) {
     const GroupSiteTerms& t = group.sites[static_cast<std::size_t>(s)];
     const GroupSiteTerms& ref = group.sites[0];
-    residual[static_cast<std::size_t>(s)] =
-        (t.pseudo_position - ref.pseudo_position) + t.a * b.segment<3>(3 * group.slot(s)) -
-        ref.a * b.segment<3>(3 * group.slot(0));
+    residual[static_cast<std::size_t>(s)] = (t.pseudo_position - ref.pseudo_position) +
+                                            t.a * b.segment<3>(3 * group.slot(s)) -
+                                            ref.a * b.segment<3>(3 * group.slot(0));
     weighted.noalias() += t.weight * residual[static_cast<std::size_t>(s)];
   }
   const Eigen::Vector3d mean = group.position_information.llt().solve(weighted);
@@ -108,8 +109,8 @@ double group_normalized_innovation(const GroupInformation& group, const Eigen::V
     h.noalias() += ls.transpose() * kv.segment<3>(3 * s);
     Eigen::Matrix3d k_lambda = Eigen::Matrix3d::Zero();  // (K Lambda)_s
     for (int u = 0; u < k; ++u)
-      k_lambda.noalias() += gain.block<3, 3>(3 * s, 3 * u) *
-                            group.sites[static_cast<std::size_t>(u)].weight_design;
+      k_lambda.noalias() +=
+          gain.block<3, 3>(3 * s, 3 * u) * group.sites[static_cast<std::size_t>(u)].weight_design;
     m.noalias() -= ls.transpose() * k_lambda;
   }
   return plots - v.dot(kv) - h.dot(m.ldlt().solve(h));

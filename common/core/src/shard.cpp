@@ -319,8 +319,7 @@ bool Shard::offer_group(TargetState& state, const EpochCommand& command, ShardEp
     if (group_.size() == 2) {
       p.applied = information_term_of(pair_observation_);
     } else if (eliminated) {
-      p.applied = {group_information_.slots, group_information_.matrix,
-                   group_information_.vector};
+      p.applied = {group_information_.slots, group_information_.matrix, group_information_.vector};
     } else {
       p.applied = information_term_of(group_observation_);
     }
@@ -339,19 +338,35 @@ bool Shard::offer_group(TargetState& state, const EpochCommand& command, ShardEp
 
 bool Shard::offer_unit(TargetState& state, const UnitRecipe& recipe, const EpochCommand& command,
                        ShardEpochResult& result, const std::shared_ptr<WhitenedUnit>& whitened) {
-  form_unit(recipe, command.manoeuvre_variance, group_observation_, whitened.get());
-  if (!state.filter.excluded()) gather_evidence(group_observation_, command, result);
-  // Its compact information serves the gate (whitened_normalized_innovation) and the filter.
-  InformationTerm term = information_term_of(group_observation_);
-  const double nis = gate_nis(group_observation_, term, command);
-  const int rows = static_cast<int>(group_observation_.pseudo_measurement.size());
+  // A unit of one row block on two sites (two radars: one plot between two knot plots) in the
+  // fixed-size types of a pair, as in the synchronous case.
+  const bool pair = recipe.rows.size() == 1 && unit_sites(recipe) == 2;
+  const GroupObservation& unit = group_observation_;
+  InformationTerm term;
+  double nis = -1.0;
+  int rows = 3;
+  if (pair) {
+    form_unit(recipe, command.manoeuvre_variance, pair_observation_, whitened.get());
+    if (!state.filter.excluded()) gather_evidence(pair_observation_, command, result);
+    nis = gate_nis(pair_observation_, command);
+  } else {
+    form_unit(recipe, command.manoeuvre_variance, group_observation_, whitened.get());
+    rows = static_cast<int>(unit.pseudo_measurement.size());
+    if (!state.filter.excluded()) gather_evidence(unit, command, result);
+    // Its compact information serves the gate (whitened_normalized_innovation) and the filter.
+    term = information_term_of(unit);
+    nis = gate_nis(unit, term, command);
+  }
   if (!admit(state, nis, rows, command, result)) return false;
-  if (kind_ == EstimatorKind::relinearized) {
+  if (pair) {
+    state.filter.apply(pair_observation_);
+  } else if (kind_ == EstimatorKind::relinearized) {
     state.filter.apply(term);
   } else {
-    state.filter.apply(group_observation_);
+    state.filter.apply(unit);
   }
-  std::vector<int> counted;
+  std::vector<int>& counted = counted_;
+  counted.clear();
   for (const SiteMeasurement& m : recipe.plots) {
     if (std::find(counted.begin(), counted.end(), m.site->slot) == counted.end())
       counted.push_back(m.site->slot);
@@ -359,7 +374,7 @@ bool Shard::offer_unit(TargetState& state, const UnitRecipe& recipe, const Epoch
   if (command.gate != nullptr && nis < 0.0) {
     if (state.provisional.empty()) with_provisional_.emplace_back(id_of_current_, &state);
     ProvisionalCoObservation p;
-    p.applied = std::move(term);
+    p.applied = pair ? information_term_of(pair_observation_) : std::move(term);
     p.aligned = std::make_shared<const UnitRecipe>(recipe);
     p.whitened = whitened;
     p.counted_slots = counted;

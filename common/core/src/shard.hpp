@@ -32,7 +32,7 @@ struct PendingPlot {
 // A co-observation applied before the gate could act on its sites, and its plots, to form it
 // again at a later estimate.
 struct ProvisionalCoObservation {
-  InformationTerm applied;  // what it added, to take back
+  InformationTerm applied;                             // what it added, to take back
   std::vector<std::pair<int, Eigen::Vector3d>> plots;  // slot, measured polar; reference first
   std::shared_ptr<const UnitRecipe> aligned;           // set for an aligned unit: its recipe
   std::shared_ptr<const WhitenedUnit> whitened;        // and what its successor was whitened on
@@ -185,6 +185,7 @@ class Shard {
   std::vector<SiteMeasurement> group_;
   std::vector<std::size_t> group_index_;
   std::vector<bool> used_;
+  std::vector<int> counted_;
   std::vector<std::pair<const WhitenedUnit*, std::shared_ptr<const WhitenedUnit>>> reformed_;
   UnitRecipe unit_;
   GroupObservation group_observation_;

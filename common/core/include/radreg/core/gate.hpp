@@ -98,8 +98,7 @@ Eigen::MatrixXd site_precision(const Slots& slots, const Eigen::MatrixXd& p) {
 // with P^-1 = site_precision of its sites. O((3k)^3) once instead of three dense products
 // of the row height.
 inline double whitened_normalized_innovation(const GroupObservation& obs,
-                                             const InformationTerm& term,
-                                             const Eigen::VectorXd& b,
+                                             const InformationTerm& term, const Eigen::VectorXd& b,
                                              const Eigen::MatrixXd& precision) {
   Eigen::VectorXd innovation = obs.pseudo_measurement;
   for (int a = 0; a < obs.site_count(); ++a)

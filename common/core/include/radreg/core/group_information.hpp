@@ -9,7 +9,8 @@
 // from the stacked q_s gives exactly what differencing gives. With G_s = -A_s, the site's own
 // term G_s^T N_s^-1 G_s is Sigma_s^-1: diagonal, the same for every plot of the site. Writing
 // L_s = G_s^T N_s^-1 = -Sigma_s^-1 A_s^-1 and X = sum_s N_s^-1 (the position's information):
-//   Y_st = delta_st Sigma_s^-1 - L_s X^-1 L_t^T,   y_s = L_s (q_s - x^),   x^ = X^-1 sum N_s^-1 q_s.
+//   Y_st = delta_st Sigma_s^-1 - L_s X^-1 L_t^T,   y_s = L_s (q_s - x^),   x^ = X^-1 sum N_s^-1
+//   q_s.
 // The gate's normalised innovation follows from the same terms and a k-site gain that depends
 // on the fused covariance only, so it is computed once per set of sites and epoch.
 
@@ -23,11 +24,11 @@
 namespace radreg::core {
 
 struct GroupSiteTerms {
-  Eigen::Matrix3d a;                 // A_s = T_s H_s
-  Eigen::Matrix3d weight_design;     // L_s = G_s^T N_s^-1 = -Sigma_s^-1 A_s^-1
-  Eigen::Matrix3d weight;            // N_s^-1
-  Eigen::Vector3d pseudo_position;   // q_s
-  Eigen::Vector3d noise_variance;    // diag Sigma_s
+  Eigen::Matrix3d a;                // A_s = T_s H_s
+  Eigen::Matrix3d weight_design;    // L_s = G_s^T N_s^-1 = -Sigma_s^-1 A_s^-1
+  Eigen::Matrix3d weight;           // N_s^-1
+  Eigen::Vector3d pseudo_position;  // q_s
+  Eigen::Vector3d noise_variance;   // diag Sigma_s
 };
 
 struct GroupInformation {

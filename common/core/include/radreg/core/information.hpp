@@ -65,7 +65,13 @@ void compact_information(
   if constexpr (K == 2) {
     gtw = obs.design.transpose() * obs.noise_cov.inverse();  // closed form for 3x3
   } else if (obs.noise_is_identity) {
-    gtw = obs.design.transpose();
+    // G^T G, symmetric: half the products.
+    const int cols = static_cast<int>(obs.design.cols());
+    compact.setZero(cols, cols);
+    compact.template selfadjointView<Eigen::Lower>().rankUpdate(obs.design.transpose());
+    compact.template triangularView<Eigen::StrictlyUpper>() = compact.transpose();
+    compact_vector.noalias() = obs.design.transpose() * obs.pseudo_measurement;
+    return;
   } else {
     gtw = obs.design.transpose() *
           obs.noise_cov.ldlt().solve(Eigen::Matrix<double, kRows, kRows>::Identity(
