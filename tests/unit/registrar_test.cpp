@@ -1,5 +1,6 @@
 #include "radreg/core/registrar.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -335,6 +336,77 @@ TEST(RegistrarThreeSites, GroupsOfThreeAreOneCoObservation) {
   EXPECT_EQ(a.counters.co_observations, groups);
   cfg.workers = 3;
   expect_identical(a, feed(sc, cfg, plots));
+}
+
+// The most sites the engine is built for: 64 radars 110 km apart on an 8 x 8 grid, 49 aircraft
+// at 10 km, each plotted by every radar it is above the horizon of and within 250 km of (7-25
+// sites per co-observation). From noise-free biased plots the estimate reaches the truth.
+TEST(RegistrarManySites, SixtyFourSitesAreRegisteredAndEstimated) {
+  constexpr int kGrid = 8;
+  std::vector<SiteDescriptor> sites;
+  std::vector<std::unique_ptr<SiteModel>> models;
+  Eigen::VectorXd truth(3 * kGrid * kGrid);
+  for (int i = 0; i < kGrid * kGrid; ++i) {
+    SiteDescriptor d;
+    d.site_id = fmt::format("R{:02d}", i);
+    d.lat_deg = 45.0 + (i / kGrid);
+    d.lon_deg = 5.0 + 1.4 * (i % kGrid);
+    d.height_m = 100.0 + 10 * (i % 5);
+    d.sigma_range_m = 100;
+    d.sigma_azimuth_rad = 0.002;
+    d.sigma_elevation_rad = 0.002;
+    d.scan_period_s = 4.0;
+    truth.segment<3>(3 * i) << 200.0 * std::sin(i), 0.004 * std::cos(3.0 * i),
+        0.003 * std::sin(5.0 * i);
+    sites.push_back(d);
+    models.push_back(std::make_unique<SiteModel>(d, i));
+  }
+  std::vector<Plot> plots;
+  std::vector<std::uint64_t> seq(sites.size(), 0);
+  std::size_t largest_group = 0;
+  for (int k = 1; k <= 40; ++k) {
+    for (int t = 0; t < 49; ++t) {
+      // Aircraft fly east at 250 m/s from points of a 7 x 7 grid inside the radars'.
+      const double lat = 45.5 + (t / 7) + 0.0;
+      const double lon = 5.7 + 1.4 * (t % 7);
+      const Eigen::Vector3d start = geodetic_to_ecef({lat * kDegToRad, lon * kDegToRad, 10000});
+      const Eigen::Vector3d east(-std::sin(lon * kDegToRad), std::cos(lon * kDegToRad), 0.0);
+      const Eigen::Vector3d where = start + east * (250.0 * 4.0 * k);
+      std::size_t seen = 0;
+      for (std::size_t s = 0; s < sites.size(); ++s) {
+        const Eigen::Vector3d polar = enu_to_polar(models[s]->frame.ecef_to_enu(where));
+        if (polar[0] > 250e3 || polar[2] < 0.0) continue;
+        const Eigen::Vector3d m = polar + truth.segment<3>(3 * static_cast<int>(s));
+        plots.push_back({sites[s].site_id, static_cast<TargetId>(t + 1),
+                         static_cast<std::int64_t>(k) * 4'000'000'000, ++seq[s], m[0],
+                         wrap_two_pi(m[1]), m[2]});
+        ++seen;
+      }
+      largest_group = std::max(largest_group, seen);
+    }
+  }
+  ASSERT_GE(largest_group, 16u);
+  RegistrarConfig cfg;
+  cfg.epoch_ns = 4'000'000'000;
+  cfg.epoch_offset_ns = -2'000'000'000;
+  cfg.prior_sd = {500.0, 0.01, 0.01};
+  cfg.per_target_estimates = false;  // 192 x 192 per target and epoch: not what is tested
+  Registrar reg(cfg, nullptr);
+  for (const SiteDescriptor& d : sites) ASSERT_EQ(reg.register_site(d), SiteRegistration::added);
+  for (const Plot& p : plots) ASSERT_FALSE(reg.submit(p).has_value());
+  reg.flush();
+  ASSERT_TRUE(reg.latest().has_value());
+  const Estimate& fused = reg.latest()->fused;
+  ASSERT_EQ(fused.bias.size(), 3 * 64);
+  for (int i = 0; i < 64; ++i) {
+    EXPECT_NEAR(fused.bias[3 * i], truth[3 * i], 0.5) << sites[static_cast<std::size_t>(i)].site_id;
+    EXPECT_NEAR(fused.bias[3 * i + 1], truth[3 * i + 1], 1e-5)
+        << sites[static_cast<std::size_t>(i)].site_id;
+    EXPECT_NEAR(fused.bias[3 * i + 2], truth[3 * i + 2], 1e-5)
+        << sites[static_cast<std::size_t>(i)].site_id;
+  }
+  EXPECT_EQ(reg.counters().gated, 0u);
+  EXPECT_EQ(reg.counters().rejected_total(), 0u);
 }
 
 }  // namespace
