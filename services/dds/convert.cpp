@@ -51,6 +51,7 @@ core::Plot to_core(const radreg::Plot& p) {
   c.range_m = p.range_m();
   c.azimuth_rad = p.azimuth_rad();
   c.elevation_rad = p.elevation_rad();
+  c.incarnation = p.incarnation();
   return c;
 }
 
@@ -63,6 +64,7 @@ radreg::Plot to_wire(const core::Plot& c) {
   p.range_m(c.range_m);
   p.azimuth_rad(c.azimuth_rad);
   p.elevation_rad(c.elevation_rad);
+  p.incarnation(c.incarnation);
   return p;
 }
 
@@ -74,7 +76,8 @@ core::SiteDescriptor to_core(const radreg::SiteDescriptor& s) {
           s.sigma_range_m(),
           s.sigma_azimuth_rad(),
           s.sigma_elevation_rad(),
-          s.scan_period_s()};
+          s.scan_period_s(),
+          s.incarnation()};
 }
 
 radreg::SiteDescriptor to_wire(const core::SiteDescriptor& c) {
@@ -87,6 +90,7 @@ radreg::SiteDescriptor to_wire(const core::SiteDescriptor& c) {
   s.sigma_azimuth_rad(c.sigma_azimuth_rad);
   s.sigma_elevation_rad(c.sigma_elevation_rad);
   s.scan_period_s(c.scan_period_s);
+  s.incarnation(c.incarnation);
   return s;
 }
 

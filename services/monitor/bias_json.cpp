@@ -44,6 +44,8 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"excluded_targets", s.excluded_targets()},
           {"bias_changes", s.bias_changes()},
           {"last_bias_change", s.last_bias_change()},
+          {"site_restarts", s.site_restarts()},
+          {"last_site_restart", s.last_site_restart()},
           {"epochs_closed", s.epochs_closed()},
           {"active_targets", s.active_targets()},
           {"sites", s.sites()},

@@ -208,7 +208,18 @@ void RegistrarService::check_silence(std::int64_t now) {
 }
 
 void RegistrarService::submit(const core::Plot& plot) {
+  const std::uint64_t restarts = registrar_.counters().site_restarts;
   if (auto reason = registrar_.submit(plot)) log_rejection(plot, *reason);
+  if (registrar_.counters().site_restarts != restarts) {
+    const core::SiteRestart& r = *registrar_.last_site_restart();
+    last_site_restart_ = fmt::format("site {}: incarnation {} after {}, from stamp_ns {}", r.site,
+                                     r.incarnation, r.previous_incarnation, r.stamp_ns);
+    spdlog::warn(
+        "site {} restarted: incarnation {} after {}; its sequence numbers start again, plots of "
+        "the incarnation before are stale from now on",
+        r.site, r.incarnation, r.previous_incarnation);
+    publish_status();
+  }
 }
 
 void RegistrarService::log_rejection(const core::Plot& plot, core::RejectReason reason) {
@@ -288,6 +299,8 @@ void RegistrarService::publish_status() {
   s.excluded_targets(c.excluded_targets);
   s.bias_changes(c.bias_changes);
   s.last_bias_change(last_bias_change_);
+  s.site_restarts(c.site_restarts);
+  s.last_site_restart(last_site_restart_);
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_.active_targets()));
   s.sites(static_cast<std::uint32_t>(registrar_.site_ids().size()));

@@ -67,6 +67,7 @@ class RegistrarService : public app::Program {
   std::int64_t site_timeout_ns_ = 0;                    // wall clock
   std::map<core::SiteId, std::int64_t> last_heard_ns_;  // wall clock, per registered site
   std::string last_bias_change_;                        // RegistrarStatus.last_bias_change
+  std::string last_site_restart_;                       // RegistrarStatus.last_site_restart
   std::set<core::SiteId> silent_;
   void check_silence(std::int64_t now);
   // Descriptors that came while the gate was closed: registered when it opens, in the order of

@@ -39,12 +39,22 @@ bool SiteProgram::sleep_until(TimePoint when) const {
 }
 
 int SiteProgram::run() {
-  const core::SiteDescriptor& d = input_.descriptor;
+  core::SiteDescriptor& d = input_.descriptor;
+  // This start's incarnation: its wall-clock time, larger than any before it on a sane clock.
+  // A registrar that has this site's plots of an earlier start then knows that the sequence
+  // numbers start again (and that plots of that start still in flight are stale).
+  const auto incarnation =
+      static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                     std::chrono::system_clock::now().time_since_epoch())
+                                     .count());
+  d.incarnation = incarnation;
   radreg::SiteDescriptor wire_site = dds::to_wire(d);
   if (!sites_->write(&wire_site)) throw dds::DdsError("cannot write the SiteDescriptor");
   spdlog::info(
-      "site {} on domain {}: {:.5f} deg, {:.5f} deg, {:.1f} m; publishing up to {} plots at {}",
-      config_.id, config_.dds.domain, d.lat_deg, d.lon_deg, d.height_m, input_.source->size_hint(),
+      "site {} on domain {}: {:.5f} deg, {:.5f} deg, {:.1f} m; incarnation {}; publishing up to "
+      "{} plots at {}",
+      config_.id, config_.dds.domain, d.lat_deg, d.lon_deg, d.height_m, incarnation,
+      input_.source->size_hint(),
       config_.speed > 0 ? fmt::format("{}x real time", config_.speed) : "max speed");
 
   std::uint64_t written = 0, failed = 0;
@@ -66,7 +76,8 @@ int SiteProgram::run() {
     } else if (stop_requested()) {
       break;
     }
-    for (const core::Plot& p : *group) {
+    for (core::Plot& p : *group) {
+      p.incarnation = incarnation;
       radreg::Plot wire = dds::to_wire(p);
       if (plots_->write(&wire)) {
         ++written;

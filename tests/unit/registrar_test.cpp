@@ -201,6 +201,37 @@ TEST_F(RegistrarBasics, PlotForAClosedEpochIsLate) {
   EXPECT_EQ(reg.counters().rejected[static_cast<std::size_t>(RejectReason::late)], 1u);
 }
 
+TEST_F(RegistrarBasics, ARestartedSiteIsANewIncarnationWhoseSequenceStartsAgain) {
+  Registrar reg(cfg_, nullptr);
+  for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
+  const auto with = [&](Plot p, std::uint64_t incarnation) {
+    p.incarnation = incarnation;
+    return p;
+  };
+  EXPECT_FALSE(reg.submit(with(plot("A", 1, 1.0, 1), 100)).has_value());
+  EXPECT_FALSE(reg.submit(with(plot("A", 1, 2.0, 2), 100)).has_value());
+  EXPECT_EQ(reg.submit(with(plot("A", 1, 2.5, 2), 100)), RejectReason::duplicate_sequence);
+  EXPECT_EQ(reg.counters().site_restarts, 0u);
+  // Site A's process starts again and numbers its plots from 1.
+  EXPECT_FALSE(reg.submit(with(plot("A", 1, 3.0, 1), 200)).has_value());
+  EXPECT_EQ(reg.counters().site_restarts, 1u);
+  ASSERT_TRUE(reg.last_site_restart().has_value());
+  EXPECT_EQ(reg.last_site_restart()->site, "A");
+  EXPECT_EQ(reg.last_site_restart()->previous_incarnation, 100u);
+  EXPECT_EQ(reg.last_site_restart()->incarnation, 200u);
+  EXPECT_FALSE(reg.submit(with(plot("A", 1, 4.0, 2), 200)).has_value());
+  // Duplicates are still dropped, per incarnation; the old incarnation's plots are stale.
+  EXPECT_EQ(reg.submit(with(plot("A", 1, 4.0, 2), 200)), RejectReason::duplicate_sequence);
+  EXPECT_EQ(reg.submit(with(plot("A", 1, 4.2, 3), 100)), RejectReason::stale_incarnation);
+  EXPECT_EQ(reg.counters().site_restarts, 1u);
+  // Another site's incarnations are its own; 0 (not given) is an incarnation like any other.
+  EXPECT_FALSE(reg.submit(plot("B", 1, 1.0, 1)).has_value());
+  EXPECT_FALSE(reg.submit(plot("B", 1, 2.0, 2)).has_value());
+  EXPECT_EQ(reg.submit(plot("B", 1, 2.0, 1)), RejectReason::stale_sequence);
+  EXPECT_EQ(reg.counters().site_restarts, 1u);
+  EXPECT_EQ(reg.counters().rejected[static_cast<std::size_t>(RejectReason::stale_incarnation)], 1u);
+}
+
 TEST_F(RegistrarBasics, ASilentSiteStopsHoldingTheWatermark) {
   cfg_.site_timeout_ns = 5'000'000'000;
   std::vector<EpochEstimate> out;

@@ -26,6 +26,8 @@ std::string_view to_string(RejectReason reason) {
       return "time_jump";
     case RejectReason::late:
       return "late";
+    case RejectReason::stale_incarnation:
+      return "stale_incarnation";
     case RejectReason::count_:
       break;
   }

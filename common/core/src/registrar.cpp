@@ -1,6 +1,7 @@
 #include "radreg/core/registrar.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <latch>
 #include <map>
 #include <stdexcept>
@@ -24,6 +25,7 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 }
 
 constexpr std::size_t kBatch = 256;
+constexpr std::size_t kPastIncarnations = 16;  // per site
 
 }  // namespace
 
@@ -48,12 +50,18 @@ class Registrar::Impl {
   Sink sink_;
   RegistrarCounters counters_;
   std::optional<EpochEstimate> latest_;
+  std::optional<SiteRestart> last_site_restart_;
   // Every target with a co-observation, sorted by id: the fixed order of the fusion sum.
   std::vector<std::pair<TargetId, const TargetFilter*>> fusion_order_;
   std::map<std::int64_t, std::uint64_t> open_epochs_;  // epoch -> plots queued in it
 
  private:
   struct SiteClock {
+    std::uint64_t incarnation = 0;
+    bool has_incarnation = false;
+    // Incarnations replaced, newest last; kept to refuse their late plots (a few suffice: a
+    // site restarts rarely, and an old writer's plots stop soon after it died).
+    std::deque<std::uint64_t> past_incarnations;
     std::uint64_t last_sequence = 0;
     bool has_sequence = false;
     std::int64_t latest_stamp_ns = 0;
@@ -181,6 +189,20 @@ std::optional<RejectReason> Registrar::Impl::submit(const Plot& plot) {
   auto it = slot_by_id_.find(plot.site_id);
   if (it == slot_by_id_.end()) return reject(RejectReason::unknown_site);
   SiteClock& clock = clocks_[it->second];
+  if (clock.has_incarnation && plot.incarnation != clock.incarnation) {
+    const auto& past = clock.past_incarnations;
+    if (std::find(past.begin(), past.end(), plot.incarnation) != past.end())
+      return reject(RejectReason::stale_incarnation);
+    // The site's process started again: duplicates and order are judged per incarnation.
+    clock.past_incarnations.push_back(clock.incarnation);
+    if (clock.past_incarnations.size() > kPastIncarnations) clock.past_incarnations.pop_front();
+    last_site_restart_ =
+        SiteRestart{plot.site_id, clock.incarnation, plot.incarnation, plot.stamp_ns};
+    ++counters_.site_restarts;
+    clock.has_sequence = false;
+  }
+  clock.incarnation = plot.incarnation;
+  clock.has_incarnation = true;
   if (clock.has_sequence && plot.sequence <= clock.last_sequence) {
     return reject(plot.sequence == clock.last_sequence ? RejectReason::duplicate_sequence
                                                        : RejectReason::stale_sequence);
@@ -453,6 +475,9 @@ void Registrar::flush() { impl_->flush(); }
 void Registrar::mark_site_silent(const SiteId& id) { impl_->mark_site_silent(id); }
 const RegistrarCounters& Registrar::counters() const { return impl_->counters_; }
 const std::optional<EpochEstimate>& Registrar::latest() const { return impl_->latest_; }
+const std::optional<SiteRestart>& Registrar::last_site_restart() const {
+  return impl_->last_site_restart_;
+}
 std::vector<SiteId> Registrar::site_ids() const { return impl_->site_ids(); }
 std::size_t Registrar::active_targets() const {
   return static_cast<std::size_t>(

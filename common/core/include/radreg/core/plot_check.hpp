@@ -21,6 +21,7 @@ enum class RejectReason : std::size_t {
   stale_sequence,          // sequence below the site's last accepted one
   time_jump,               // stamp further than max_time_jump from the newest stamp seen
   late,                    // its epoch was already closed (later than the allowed lateness)
+  stale_incarnation,       // of an incarnation of its site that a newer one replaced
   count_
 };
 

@@ -64,12 +64,22 @@ struct RegistrarCounters {
   std::uint64_t gated = 0;             // co-observations the gate refused
   std::uint64_t excluded_targets = 0;  // targets the consistency test excluded from the fusion
   std::uint64_t bias_changes = 0;      // site bias changes detected
+  std::uint64_t site_restarts = 0;     // new incarnations of sites already heard from
   std::uint64_t unpaired_plots = 0;    // plots no other site saw within the tolerance
   std::uint64_t epochs_closed = 0;
   std::uint64_t rejected_total() const;
 };
 
 enum class SiteRegistration { added, unchanged, updated };
+
+// A site whose plots came from a new incarnation of its process (a restart): its sequence
+// numbers start again, and plots of the incarnation before are stale from now on.
+struct SiteRestart {
+  SiteId site;
+  std::uint64_t previous_incarnation = 0;
+  std::uint64_t incarnation = 0;
+  std::int64_t stamp_ns = 0;  // of the new incarnation's first plot
+};
 
 class Registrar {
  public:
@@ -93,6 +103,7 @@ class Registrar {
 
   const RegistrarCounters& counters() const;
   const std::optional<EpochEstimate>& latest() const;
+  const std::optional<SiteRestart>& last_site_restart() const;
   std::vector<SiteId> site_ids() const;
   std::size_t active_targets() const;  // targets with a co-observation, not excluded
   bool has_open_epochs() const;

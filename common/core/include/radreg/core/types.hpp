@@ -16,10 +16,12 @@ struct Plot {
   SiteId site_id;
   TargetId target_id = 0;
   std::int64_t stamp_ns = 0;   // measurement time, ns since the UTC epoch
-  std::uint64_t sequence = 0;  // per-site, strictly increasing
+  std::uint64_t sequence = 0;  // per site and incarnation, strictly increasing
   double range_m = 0.0;
   double azimuth_rad = 0.0;
   double elevation_rad = 0.0;
+  // The site process's incarnation (SiteDescriptor::incarnation); 0: not given.
+  std::uint64_t incarnation = 0;
 };
 
 // A radar site as it announces itself: where it stands and how noisy it is.
@@ -34,6 +36,9 @@ struct SiteDescriptor {
   // The radar's scan (rotation) period; 0: not declared. The fastest scanning site that sees
   // a target is the one the other sites' plots are aligned to (alignment.hpp).
   double scan_period_s = 0.0;
+  // New at each start of the site's process (its start time in ns): a restarted site numbers
+  // its plots from 1 again. 0: not given. Not part of the site's model.
+  std::uint64_t incarnation = 0;
 };
 
 // The three systematic errors of one site: measured = true + bias + noise.
