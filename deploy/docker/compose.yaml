@@ -1,8 +1,9 @@
 # The paper's two sites, the registrar and a monitor, each in its own container on one bridge
-# network (multicast discovery over UDP). From the repository root:
-#   docker compose -f deploy/docker/compose.yaml up --build
+# network (multicast discovery over UDP). From the repository root, with Compose v2 or v1:
+#   docker compose -p radreg -f deploy/docker/compose.yaml up --build
+#   docker-compose -p radreg -f deploy/docker/compose.yaml up --build
+# No top-level `name:` (docker-compose v1 rejects it): the project name is the -p option.
 # The integration test tests/integration/netns.sh runs this topology with network namespaces.
-name: radreg
 x-radreg: &radreg
   build: {context: ../.., dockerfile: deploy/docker/Dockerfile}
   image: radreg:latest
