@@ -38,6 +38,9 @@ engine:
   site_timeout_s: 30         # a site from which no plot arrived for this long (wall clock)
                              # stops holding epochs open, until its next plot; 0 = never
   max_time_jump_s: 3600      # a plot this far from the newest stamp is rejected (time_jump)
+  target_timeout_s: 300      # a target without a plot for this long (event time) is evicted:
+                             # its information stays in the estimate, its memory is freed; a
+                             # later plot of it starts a new target. 0 = never; else > epoch_s
   gate:                      # chi-square gate on co-observations (relinearized only)
     enabled: true            # refuse a co-observation whose normalised innovation at the
     probability: 0.999       # fused estimate is beyond this chi-square quantile (corrupted or

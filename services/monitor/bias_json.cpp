@@ -46,6 +46,7 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"last_bias_change", s.last_bias_change()},
           {"site_restarts", s.site_restarts()},
           {"last_site_restart", s.last_site_restart()},
+          {"evicted_targets", s.evicted_targets()},
           {"epochs_closed", s.epochs_closed()},
           {"active_targets", s.active_targets()},
           {"sites", s.sites()},

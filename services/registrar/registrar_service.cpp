@@ -300,6 +300,7 @@ void RegistrarService::publish_status() {
   s.bias_changes(c.bias_changes);
   s.last_bias_change(last_bias_change_);
   s.site_restarts(c.site_restarts);
+  s.evicted_targets(c.evicted_targets);
   s.last_site_restart(last_site_restart_);
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_.active_targets()));

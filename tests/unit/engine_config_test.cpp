@@ -89,6 +89,7 @@ TEST(EngineSection, ReadsEveryKey) {
   const auto c = read(
       "engine:\n  estimator: paper\n  workers: 3\n  epoch_s: 2\n  epoch_offset_s: -1\n"
       "  pairing_tolerance_s: 0.2\n  allowed_lateness_s: 4\n  site_timeout_s: 0\n"
+      "  target_timeout_s: 600\n"
       "  max_time_jump_s: 60\n  prior:\n    beta0: {range_m: 10, azimuth_rad: 0.001, "
       "elevation_rad: 0}\n    sd: {range_m: 500, azimuth_rad: 0.01, elevation_rad: 0.02}\n");
   EXPECT_EQ(c.estimator, core::EstimatorKind::paper);
@@ -97,6 +98,7 @@ TEST(EngineSection, ReadsEveryKey) {
   EXPECT_EQ(c.epoch_offset_ns, -1'000'000'000);
   EXPECT_EQ(c.pairing_tolerance_ns, 200'000'000);
   EXPECT_EQ(c.allowed_lateness_ns, 4'000'000'000);
+  EXPECT_EQ(c.target_timeout_ns, 600'000'000'000);
   EXPECT_EQ(c.site_timeout_ns, 0);
   EXPECT_EQ(c.max_time_jump_ns, 60'000'000'000);
   EXPECT_DOUBLE_EQ(c.prior_mean.range_m, 10);

@@ -153,6 +153,49 @@ INSTANTIATE_TEST_SUITE_P(Estimators, RegistrarOnPaper,
                            return std::string(to_string(param_info.param));
                          });
 
+TEST_P(RegistrarOnPaper, EvictedTargetsKeepTheirInformationAndFreeTheirMemory) {
+  // Every aircraft changes its identity every 10 s (a new Mode S code), so that the old ones
+  // fall silent: 10 generations of targets over the run.
+  std::vector<Plot> plots = plots_;
+  for (Plot& p : plots)
+    p.target_id = p.target_id * 1000 + static_cast<TargetId>((p.stamp_ns - 1) / 10'000'000'000);
+  RegistrarConfig never = cfg_;
+  never.target_timeout_ns = 0;
+  RegistrarConfig evicting = cfg_;
+  evicting.target_timeout_ns = 5'000'000'000;
+  const auto run = [&](const RegistrarConfig& cfg, std::size_t* held) {
+    Outcome out;
+    Registrar reg(cfg, [&](const EpochEstimate& e) { out.epochs.push_back(e); });
+    for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
+    for (const Plot& p : plots) reg.submit(p);
+    reg.flush();
+    out.counters = reg.counters();
+    *held = reg.targets_held();
+    return out;
+  };
+  std::size_t held_never = 0, held_evicting = 0;
+  const Outcome all = run(never, &held_never);
+  const Outcome evicted = run(evicting, &held_evicting);
+  const std::size_t targets = sc_.targets.size();
+  EXPECT_EQ(held_never, 10 * targets);
+  EXPECT_LE(held_evicting, 2 * targets);  // the current generation and the one before
+  EXPECT_EQ(evicted.counters.evicted_targets, 10 * targets - held_evicting);
+  EXPECT_EQ(all.counters.evicted_targets, 0u);
+  // The information of an evicted target stays in the fusion: the same estimate, up to the
+  // order of the sums.
+  const Estimate& a = all.epochs.back().fused;
+  const Estimate& b = evicted.epochs.back().fused;
+  EXPECT_EQ(all.epochs.back().epoch_index, evicted.epochs.back().epoch_index);
+  EXPECT_LT((a.bias - b.bias).norm(), 1e-9 * a.bias.norm());
+  EXPECT_LT((a.covariance - b.covariance).norm(), 1e-9 * a.covariance.norm());
+  // And it does not depend on the worker count, bit for bit.
+  RegistrarConfig threaded = evicting;
+  threaded.workers = 3;
+  std::size_t held_threaded = 0;
+  expect_identical(evicted, run(threaded, &held_threaded));
+  EXPECT_EQ(held_threaded, held_evicting);
+}
+
 class RegistrarBasics : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -298,6 +341,9 @@ TEST_F(RegistrarBasics, RejectsInvalidConfiguration) {
   EXPECT_THROW(Registrar(c, nullptr), std::invalid_argument);
   c = cfg_;
   c.workers = -1;
+  EXPECT_THROW(Registrar(c, nullptr), std::invalid_argument);
+  c = cfg_;
+  c.target_timeout_ns = c.epoch_ns;  // would evict a target in the epoch that made it
   EXPECT_THROW(Registrar(c, nullptr), std::invalid_argument);
 }
 

@@ -28,6 +28,8 @@ const char* key_name(EngineKey k) {
       return "allowed_lateness_s";
     case EngineKey::site_timeout_s:
       return "site_timeout_s";
+    case EngineKey::target_timeout_s:
+      return "target_timeout_s";
     case EngineKey::max_time_jump_s:
       return "max_time_jump_s";
     case EngineKey::prior:
@@ -160,6 +162,7 @@ void read_engine_section(const YamlField& section, const std::vector<EngineKey>&
   duration(EngineKey::pairing_tolerance_s, "pairing_tolerance_ns", c.pairing_tolerance_ns);
   duration(EngineKey::allowed_lateness_s, "allowed_lateness_ns", c.allowed_lateness_ns);
   duration(EngineKey::site_timeout_s, "site_timeout_ns", c.site_timeout_ns);
+  duration(EngineKey::target_timeout_s, "target_timeout_ns", c.target_timeout_ns);
   duration(EngineKey::max_time_jump_s, "max_time_jump_ns", c.max_time_jump_ns);
   if (has(EngineKey::gate)) {
     if (auto g = section.optional("gate")) {
@@ -248,6 +251,7 @@ const std::vector<EngineKey>& all_engine_keys() {
                                               EngineKey::pairing_tolerance_s,
                                               EngineKey::allowed_lateness_s,
                                               EngineKey::site_timeout_s,
+                                              EngineKey::target_timeout_s,
                                               EngineKey::max_time_jump_s,
                                               EngineKey::prior,
                                               EngineKey::gate,

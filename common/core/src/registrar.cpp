@@ -45,12 +45,20 @@ class Registrar::Impl {
   void mark_site_silent(const SiteId& id);
   std::vector<SiteId> site_ids() const;
   std::vector<std::size_t> queue_depths() const;
+  std::size_t targets_held() {
+    wait_idle();
+    std::size_t n = 0;
+    for (const auto& shard : shards_) n += shard->targets_held();
+    return n;
+  }
 
   RegistrarConfig config_;
   Sink sink_;
   RegistrarCounters counters_;
   std::optional<EpochEstimate> latest_;
   std::optional<SiteRestart> last_site_restart_;
+  // The fusion terms of evicted targets, summed in target order as they were evicted.
+  Information retired_;
   // Every target with a co-observation, sorted by id: the fixed order of the fusion sum.
   std::vector<std::pair<TargetId, const TargetFilter*>> fusion_order_;
   std::map<std::int64_t, std::uint64_t> open_epochs_;  // epoch -> plots queued in it
@@ -123,6 +131,7 @@ void Registrar::Impl::rebuild_prior() {
   const int n = static_cast<int>(sites_.size()) * kBiasPerSite;
   prior_ = make_prior(config_.prior_mean, config_.prior_sd, static_cast<int>(sites_.size()));
   prior_information_ = prior_.information();
+  retired_.resize(n);
   const int old = static_cast<int>(linearization_.size());
   linearization_.conservativeResize(n);
   if (n > old) linearization_.tail(n - old) = prior_.mean.tail(n - old);
@@ -322,6 +331,7 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   command.linearization =
       config_.estimator == EstimatorKind::relinearized ? &linearization_ : nullptr;
   command.per_target_estimates = config_.per_target_estimates;
+  command.target_timeout_ns = config_.target_timeout_ns;
   if (config_.estimator == EstimatorKind::relinearized && config_.gate.enabled) {
     command.gate = &config_.gate;
     command.linearization_covariance = &linearization_covariance_;
@@ -360,6 +370,26 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
     change_score.assign(sites_.size(), Eigen::Vector3d::Zero());
   }
   std::vector<TargetEstimate> updated;
+  // Evicted targets: their fusion terms join the retired sum in target order (the same for
+  // every worker count), and they leave the fusion order (their filters are gone).
+  std::vector<std::pair<TargetId, Information>*> evicted;
+  for (ShardEpochResult& r : shard_results_) {
+    for (auto& e : r.evicted) evicted.push_back(&e);
+  }
+  std::sort(evicted.begin(), evicted.end(),
+            [](const auto* a, const auto* b) { return a->first < b->first; });
+  std::vector<TargetId> evicted_ids;
+  for (const auto* e : evicted) {
+    retired_ += e->second;
+    evicted_ids.push_back(e->first);
+  }
+  counters_.evicted_targets += evicted_ids.size();
+  const auto was_evicted = [&](TargetId id) {
+    return std::binary_search(evicted_ids.begin(), evicted_ids.end(), id);
+  };
+  if (!evicted_ids.empty()) {
+    std::erase_if(fusion_order_, [&](const auto& entry) { return was_evicted(entry.first); });
+  }
   const std::size_t known = fusion_order_.size();
   for (std::size_t i = 0; i < shards_.size(); ++i) {
     ShardEpochResult& r = shard_results_[i];
@@ -377,7 +407,9 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
       change_fisher[slot] += r.change_fisher[slot];
       change_score[slot] += r.change_score[slot];
     }
-    fusion_order_.insert(fusion_order_.end(), r.new_targets.begin(), r.new_targets.end());
+    for (const auto& entry : r.new_targets) {
+      if (!was_evicted(entry.first)) fusion_order_.push_back(entry);
+    }
     for (auto& t : r.updated) updated.push_back(std::move(t));
   }
   if (fusion_order_.size() != known) {
@@ -391,7 +423,7 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   ++counters_.epochs_closed;
   // Taken back: they were counted as applied in the epochs that applied them.
   counters_.co_observations -= revoked;
-  if (co_observations == 0 && revoked == 0 && excluded.empty()) return;
+  if (co_observations == 0 && revoked == 0 && excluded.empty() && evicted_ids.empty()) return;
   counters_.co_observations += co_observations;
 
   // Eq. 10-11 in target order. relinearized counts the prior once (docs/design.md §4); paper sums
@@ -401,7 +433,7 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   if (fused_filter_) {
     // Moving biases: the targets' information since the last epoch updates the filter, after
     // the prediction over the time since then.
-    Information sum(n);
+    Information sum = retired_;
     for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(sum);
     const double dt_s =
         static_cast<double>((filtered_epoch_ ? epoch - *filtered_epoch_ : 1) * config_.epoch_ns) *
@@ -424,6 +456,7 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   } else {
     Information total =
         config_.estimator == EstimatorKind::relinearized ? prior_information_ : Information(n);
+    total += retired_;
     for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(total);
     out.fused = solve_information(total);
   }
@@ -484,6 +517,7 @@ std::size_t Registrar::active_targets() const {
       std::count_if(impl_->fusion_order_.begin(), impl_->fusion_order_.end(),
                     [](const auto& entry) { return !entry.second->excluded(); }));
 }
+std::size_t Registrar::targets_held() const { return impl_->targets_held(); }
 bool Registrar::has_open_epochs() const { return !impl_->open_epochs_.empty(); }
 std::vector<std::size_t> Registrar::queue_depths() const { return impl_->queue_depths(); }
 

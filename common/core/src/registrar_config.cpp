@@ -86,6 +86,9 @@ std::vector<ConfigProblem> check(const RegistrarConfig& c) {
   }
   duration_in(out, "allowed_lateness_ns", c.allowed_lateness_ns, 0, 3600);
   duration_in(out, "site_timeout_ns", c.site_timeout_ns, 0, 86400, "0 (never) or ");
+  duration_in(out, "target_timeout_ns", c.target_timeout_ns, 0, 86400, "0 (never) or ");
+  if (c.target_timeout_ns != 0 && c.target_timeout_ns <= c.epoch_ns)
+    out.push_back({{"target_timeout_ns", "epoch_ns"}, "must be 0 (never) or longer than an epoch"});
   duration_in(out, "max_time_jump_ns", c.max_time_jump_ns, 1e-3, 1e6);
   if (!(c.gate.probability > 0.5 && c.gate.probability < 1.0))
     out.push_back({{"gate.probability"}, "must be more than 0.5 and less than 1"});

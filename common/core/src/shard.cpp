@@ -18,6 +18,7 @@ void Shard::add_plot(TargetId target, const PendingPlot& plot) {
   }
   auto& pending = it->second.pending;
   if (pending.empty()) with_pending_.emplace_back(target, &it->second);
+  it->second.last_stamp_ns = std::max(it->second.last_stamp_ns, plot.stamp_ns);
   const auto later = [](const PendingPlot& a, const PendingPlot& b) {
     if (a.stamp_ns != b.stamp_ns) return a.stamp_ns < b.stamp_ns;
     if (a.slot != b.slot) return a.slot < b.slot;
@@ -152,6 +153,24 @@ void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
     if (!state->pending.empty()) with_pending_[kept++] = {id, state};
   }
   with_pending_.resize(kept);
+  evict(command, result);
+}
+
+void Shard::evict(const EpochCommand& command, ShardEpochResult& result) {
+  if (command.target_timeout_ns <= 0) return;
+  const std::int64_t before = command.epoch_end_ns - command.target_timeout_ns;
+  for (auto it = targets_.begin(); it != targets_.end();) {
+    TargetState& state = it->second;
+    // Pending plots or provisional co-observations still have work to do.
+    if (state.last_stamp_ns >= before || !state.pending.empty() || !state.provisional.empty()) {
+      ++it;
+      continue;
+    }
+    Information terms(static_cast<int>(prior_->mean.size()));
+    state.filter.add_fusion_terms(terms);
+    result.evicted.emplace_back(it->first, std::move(terms));
+    it = targets_.erase(it);
+  }
 }
 
 template <class Slots>

@@ -62,6 +62,7 @@ struct AlignmentChain {
 struct TargetState {
   explicit TargetState(EstimatorKind kind, const Prior& prior) : filter(kind, prior) {}
   std::vector<PendingPlot> pending;  // sorted by (stamp, slot, sequence)
+  std::int64_t last_stamp_ns = 0;    // of its latest plot
   TargetFilter filter;
   AlignmentChain chain;
   int co_observations_in_epoch = 0;
@@ -84,7 +85,10 @@ struct ShardEpochResult {
   // Targets whose first co-observation came in this epoch, by id; the filter lives as long as
   // the shard.
   std::vector<std::pair<TargetId, const TargetFilter*>> new_targets;
-  std::vector<TargetEstimate> updated;             // targets with new co-observations
+  std::vector<TargetEstimate> updated;  // targets with new co-observations
+  // Targets evicted (no plot for the target timeout), by id, with their fusion terms; their
+  // filters are gone.
+  std::vector<std::pair<TargetId, Information>> evicted;
   std::vector<std::int64_t> site_co_observations;  // per slot: applied minus taken back
   // Change detection on: per slot, the evidence of a step in its bias (gate.hpp), from every
   // co-observation formed, refused ones included.
@@ -110,6 +114,7 @@ struct EpochCommand {
   std::uint64_t consistency_generation = 0;
   // Change detection: linearization and linearization_covariance are set.
   bool change_evidence = false;
+  std::int64_t target_timeout_ns = 0;  // 0: never evict
 };
 
 class Shard {
@@ -121,6 +126,7 @@ class Shard {
   void close_epoch(const EpochCommand& command, ShardEpochResult& result);
   // After a site registration: every filter grows to the prior's dimension.
   void resize_filters();
+  std::size_t targets_held() const { return targets_.size(); }
 
  private:
   // Whether the gate acts on every site of the co-observation.
@@ -137,6 +143,8 @@ class Shard {
   bool inconsistent(TargetState& state, double nis, int rows, const EpochCommand& command) const;
   // Tests the provisional co-observations whose sites the gate now acts on.
   void review_provisional(const EpochCommand& command, ShardEpochResult& result);
+  // Evicts the targets without a plot for the target timeout, with nothing waiting.
+  void evict(const EpochCommand& command, ShardEpochResult& result);
   // Groups the target's plots of the closing epoch into co-observations and applies them.
   void apply_co_observations(TargetState& state, const EpochCommand& command,
                              ShardEpochResult& result);

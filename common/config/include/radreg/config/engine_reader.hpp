@@ -46,6 +46,7 @@ enum class EngineKey {
   pairing_tolerance_s,
   allowed_lateness_s,
   site_timeout_s,
+  target_timeout_s,
   max_time_jump_s,
   prior,
   gate,

@@ -65,6 +65,7 @@ struct RegistrarCounters {
   std::uint64_t excluded_targets = 0;  // targets the consistency test excluded from the fusion
   std::uint64_t bias_changes = 0;      // site bias changes detected
   std::uint64_t site_restarts = 0;     // new incarnations of sites already heard from
+  std::uint64_t evicted_targets = 0;   // targets without a plot for the target timeout
   std::uint64_t unpaired_plots = 0;    // plots no other site saw within the tolerance
   std::uint64_t epochs_closed = 0;
   std::uint64_t rejected_total() const;
@@ -106,6 +107,7 @@ class Registrar {
   const std::optional<SiteRestart>& last_site_restart() const;
   std::vector<SiteId> site_ids() const;
   std::size_t active_targets() const;  // targets with a co-observation, not excluded
+  std::size_t targets_held() const;    // targets in memory (not evicted), with or without one
   bool has_open_epochs() const;
   // Per worker: plots submitted and not yet in the worker's shard (empty when inline).
   std::vector<std::size_t> queue_depths() const;

@@ -28,6 +28,10 @@ struct RegistrarConfig {
   // mark_site_silent()).
   std::int64_t site_timeout_ns = 30'000'000'000;
   std::int64_t max_time_jump_ns = 3'600'000'000'000;
+  // A target with no plot for this long (event time) is evicted: its information stays in the
+  // fused sum, its filter and buffers are freed, so memory stays flat on a long run. A plot
+  // of it after that starts a new target. 0 = never; else more than one epoch.
+  std::int64_t target_timeout_ns = 300'000'000'000;
   SiteBias prior_mean{};                  // beta0, the same for every site
   SiteBias prior_sd{2000.0, 0.02, 0.03};  // sqrt(diag(P0)) per site
   bool per_target_estimates = true;
