@@ -5,6 +5,9 @@
 //      plots/s processed with none lost, and the latency from a plot's write to the reception
 //      of the first BiasEstimate that includes it, at the same paced rate.
 // Prints one JSON object with --json. Run: build/release/bin/radreg-bench e2e --json
+// radreg-bench soak: a long run at a fixed rate through a radreg-registrar process, with
+// targets that come and go (ids replaced every --target-lifetime-s), reporting the
+// registrar's RSS over time and plots lost. Run: build/release/bin/radreg-bench soak --json
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -68,6 +71,13 @@ struct Options {
   int window = 2000;
   int shm_mb = 16;
   int shm_queue = 8192;
+  // soak
+  double minutes = 10;
+  double soak_rate = 20000;
+  int targets = 1000;
+  double target_lifetime_s = 60;
+  double target_timeout_s = 30;
+  double warmup_s = 120;
 };
 
 rdds::DdsSettings settings(const Options& o, int domain) {
@@ -353,6 +363,170 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
   return lost == 0 ? 0 : 1;
 }
 
+// The resident set of a process, in KiB (/proc/PID/status VmRSS).
+long rss_kib(pid_t pid) {
+  std::ifstream in(fmt::format("/proc/{}/status", pid));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+pid_t spawn_registrar(const Options& o, const std::string& config, const std::string& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::string config_arg = config;
+  std::vector<char*> args{const_cast<char*>(o.registrar.c_str()), const_cast<char*>("--config"),
+                          config_arg.data(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, o.registrar.c_str(), &actions, nullptr, args.data(), environ) != 0)
+    throw std::runtime_error("cannot start " + o.registrar);
+  return pid;
+}
+
+int run_soak(const Options& o) {
+  namespace fs = std::filesystem;
+  const fs::path work = fs::temp_directory_path() / fmt::format("radreg-soak-{}", getpid());
+  fs::create_directories(work);
+  const int domain = o.service_domain.value_or(o.domain + 1);
+  const fs::path config = work / "registrar.yaml";
+  std::ofstream(config) << fmt::format(R"(version: 1
+dds: {{domain: {}, shm_segment_mb: {}, shm_port_queue: {}}}
+registrar: {{id: soak, expected_sites: [A, B], idle_flush_s: 5, plot_reader_depth: 100000}}
+engine: {{estimator: relinearized, workers: 0, epoch_s: 1, target_timeout_s: {}}}
+publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_period_s: 1}}
+)",
+                                       domain, o.shm_mb, o.shm_queue, o.target_timeout_s);
+  const std::string log = (work / "registrar.log").string();
+  const pid_t registrar = spawn_registrar(o, config.string(), log);
+  std::uint64_t sent = 0;
+  radreg::RegistrarStatus last;
+  bool have_status = false;
+  nlohmann::json samples = nlohmann::json::array();
+  long rss_start = -1, rss_end = -1;
+  {
+    rdds::Participant participant(settings(o, domain), "radreg-bench soak sites");
+    auto* sites = participant.writer(participant.sites_topic(), rdds::sites_writer_qos());
+    auto* writer = participant.writer(participant.plots_topic(), rdds::plots_writer_qos(100000));
+    auto* status = participant.reader(participant.status_topic(), rdds::status_reader_qos());
+    const Geometry g = paper_geometry(o.scenario, o.targets);
+    for (const auto& s : g.sites) {
+      radreg::SiteDescriptor d = rdds::to_wire(s);
+      sites->write(&d);
+    }
+    if (!rdds::wait_for_reader(writer, 20, nullptr))
+      throw std::runtime_error("registrar did not match");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    const auto take_status = [&] {
+      radreg::RegistrarStatus st;
+      fdds::SampleInfo info;
+      while (status->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data) {
+          last = st;
+          have_status = true;
+        }
+      }
+    };
+    // Every 10 ms a burst of pairs, stamped now (event time = wall time). Slot t of the target
+    // population carries id t + (generation << 32), the generation advancing every lifetime
+    // (the slots staggered), so that ids fall silent and are evicted all the time.
+    std::uint64_t sequence[2] = {0, 0};
+    radreg::Plot p;
+    const double total_s = o.minutes * 60.0;
+    const double per_tick = o.soak_rate / 2.0 / 100.0;  // pairs per 10 ms
+    const auto start = Clock::now();
+    const std::int64_t start_ns = wall_ns();
+    double owed = 0.0;
+    std::uint64_t next_target = 0;
+    auto next_sample = start + std::chrono::seconds(30);
+    for (std::int64_t tick = 0;; ++tick) {
+      const auto when = start + std::chrono::milliseconds(10 * tick);
+      if (when > start + std::chrono::duration<double>(total_s)) break;
+      std::this_thread::sleep_until(when);
+      owed += per_tick;
+      const std::int64_t now = wall_ns();
+      const double elapsed_s = static_cast<double>(now - start_ns) * 1e-9;
+      for (; owed >= 1.0; owed -= 1.0) {
+        const std::uint64_t slot = next_target++ % static_cast<std::uint64_t>(o.targets);
+        const auto generation = static_cast<std::uint64_t>(
+            (elapsed_s +
+             o.target_lifetime_s * static_cast<double>(slot) / static_cast<double>(o.targets)) /
+            o.target_lifetime_s);
+        for (int s = 0; s < 2; ++s) {
+          const auto& m = g.polar[slot][static_cast<std::size_t>(s)];
+          p.site_id(g.sites[static_cast<std::size_t>(s)].site_id);
+          p.target_id(slot + (generation << 32));
+          p.stamp_ns(now);
+          p.sequence_number(++sequence[s]);
+          p.range_m(m[0]);
+          p.azimuth_rad(m[1]);
+          p.elevation_rad(m[2]);
+          writer->write(&p);
+          ++sent;
+        }
+      }
+      if (Clock::now() >= next_sample) {
+        next_sample += std::chrono::seconds(30);
+        take_status();
+        const long rss = rss_kib(registrar);
+        if (rss_start < 0 && elapsed_s >= o.warmup_s) rss_start = rss;
+        samples.push_back({{"t_s", std::round(elapsed_s)},
+                           {"rss_kib", rss},
+                           {"sent", sent},
+                           {"accepted", have_status ? last.accepted() : 0},
+                           {"active_targets", have_status ? last.active_targets() : 0},
+                           {"evicted_targets", have_status ? last.evicted_targets() : 0}});
+        fmt::print(stderr,
+                   "radreg-bench soak: {:.0f} s of {:.0f}: {} plots sent, {} accepted, {} active "
+                   "targets, {} evicted, registrar RSS {} KiB\n",
+                   elapsed_s, total_s, sent, have_status ? last.accepted() : 0,
+                   have_status ? last.active_targets() : 0,
+                   have_status ? last.evicted_targets() : 0, rss);
+      }
+    }
+    rss_end = rss_kib(registrar);
+    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(60, 0));
+    const auto deadline = Clock::now() + std::chrono::seconds(30);
+    while (Clock::now() < deadline) {
+      take_status();
+      if (have_status && last.received() >= sent) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+  }
+  kill(registrar, SIGINT);
+  int st = 0;
+  waitpid(registrar, &st, 0);
+  const std::uint64_t accepted = have_status ? last.accepted() : 0;
+  const std::uint64_t lost = sent - std::min(sent, accepted);
+  const double growth =
+      rss_start > 0 ? static_cast<double>(rss_end - rss_start) / static_cast<double>(rss_start)
+                    : std::nan("");
+  nlohmann::json j = {{"minutes", o.minutes},
+                      {"rate_plots_per_s", o.soak_rate},
+                      {"targets", o.targets},
+                      {"target_lifetime_s", o.target_lifetime_s},
+                      {"target_timeout_s", o.target_timeout_s},
+                      {"plots_sent", sent},
+                      {"plots_accepted", accepted},
+                      {"plots_lost", lost},
+                      {"evicted_targets", have_status ? last.evicted_targets() : 0},
+                      {"rss_kib_after_warmup", rss_start},
+                      {"rss_kib_end", rss_end},
+                      {"rss_growth", growth},
+                      {"warmup_s", o.warmup_s},
+                      {"samples", samples}};
+  fmt::print("{}\n", o.json ? j.dump() : j.dump(2));
+  if (lost == 0) {
+    fs::remove_all(work);
+  } else {
+    fmt::print(stderr, "radreg-bench soak: {} plots lost; registrar log kept in {}\n", lost, log);
+  }
+  return lost == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -381,6 +555,25 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   e2e->add_option("--reader-depth", o.reader_depth, "raw reader history (samples)")
       ->capture_default_str();
+  auto* soak = cli.add_subcommand(
+      "soak", "a long run at a fixed rate through the registrar: RSS over time, plots lost");
+  soak->add_option("--domain", o.domain, "DDS domain - 1 (the run uses --domain + 1)")
+      ->capture_default_str();
+  soak->add_option("--minutes", o.minutes, "duration")->capture_default_str();
+  soak->add_option("--rate", o.soak_rate, "plots/s (two sites)")->capture_default_str();
+  soak->add_option("--targets", o.targets, "targets in the air at once")->capture_default_str();
+  soak->add_option("--target-lifetime-s", o.target_lifetime_s,
+                   "each target's id is replaced by a new one after this long")
+      ->capture_default_str();
+  soak->add_option("--target-timeout-s", o.target_timeout_s, "the registrar's target_timeout_s")
+      ->capture_default_str();
+  soak->add_option("--warmup-s", o.warmup_s, "RSS growth is measured from this time on")
+      ->capture_default_str();
+  soak->add_option("--registrar", o.registrar,
+                   "radreg-registrar binary (default: next to this one)");
+  soak->add_option("--scenario", o.scenario, "scenario whose first two sites the sites play")
+      ->capture_default_str();
+  soak->add_flag("--json", o.json, "one JSON object on stdout");
   cli.require_subcommand(1);
   CLI11_PARSE(cli, argc, argv);
   if (o.registrar.empty()) {
@@ -388,7 +581,7 @@ int main(int argc, char** argv) {
         (std::filesystem::canonical("/proc/self/exe").parent_path() / "radreg-registrar").string();
   }
   try {
-    return run_e2e(o);
+    return soak->parsed() ? run_soak(o) : run_e2e(o);
   } catch (const std::exception& e) {
     fmt::print(stderr, "radreg-bench: {}\n", e.what());
     return 1;
