@@ -103,19 +103,24 @@ void pair_update_paper(benchmark::State& state) {
 }
 BENCHMARK(pair_update_paper)->Name("pair_update_paper/2_sites");
 
-// One target seen by all 8 sites at once: 7 correlated differences.
-void group_update_8_sites(benchmark::State& state) {
-  const Network net(8);
+// 256 targets, each seen by all of the network's sites at once.
+std::vector<std::vector<SiteMeasurement>> all_sites_groups(const Network& net) {
   std::mt19937_64 rng(1);
   std::vector<std::vector<SiteMeasurement>> groups;
   for (int i = 0; i < 256; ++i) {
     const auto m = net.measure(rng);
     std::vector<SiteMeasurement> g;
-    for (int s = 0; s < 8; ++s)
-      g.push_back({net.sites[static_cast<std::size_t>(s)].get(), m[static_cast<std::size_t>(s)],
-                   Eigen::Vector3d::Zero()});
+    for (std::size_t s = 0; s < net.sites.size(); ++s)
+      g.push_back({net.sites[s].get(), m[s], Eigen::Vector3d::Zero()});
     groups.push_back(g);
   }
+  return groups;
+}
+
+// One target seen by all 8 sites at once: 7 correlated differences.
+void group_update_8_sites(benchmark::State& state) {
+  const Network net(8);
+  const auto groups = all_sites_groups(net);
   TargetFilter filter(EstimatorKind::relinearized, net.prior);
   GroupObservation obs;
   std::size_t i = 0;
@@ -131,16 +136,7 @@ BENCHMARK(group_update_8_sites)->Name("group_update/8_sites");
 // The same groups with the target's position eliminated (what the relinearized engine uses).
 void group_information_8_sites(benchmark::State& state) {
   const Network net(8);
-  std::mt19937_64 rng(1);
-  std::vector<std::vector<SiteMeasurement>> groups;
-  for (int i = 0; i < 256; ++i) {
-    const auto m = net.measure(rng);
-    std::vector<SiteMeasurement> g;
-    for (int s = 0; s < 8; ++s)
-      g.push_back({net.sites[static_cast<std::size_t>(s)].get(), m[static_cast<std::size_t>(s)],
-                   Eigen::Vector3d::Zero()});
-    groups.push_back(g);
-  }
+  const auto groups = all_sites_groups(net);
   TargetFilter filter(EstimatorKind::relinearized, net.prior);
   GroupInformation group;
   std::size_t i = 0;

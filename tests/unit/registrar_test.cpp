@@ -19,6 +19,7 @@ using namespace radreg::sim;  // NOLINT(google-build-using-namespace)
 struct Outcome {
   std::vector<EpochEstimate> epochs;
   RegistrarCounters counters;
+  std::size_t targets_held = 0;
 };
 
 Outcome feed(const Scenario& sc, RegistrarConfig cfg, const std::vector<Plot>& plots) {
@@ -28,6 +29,7 @@ Outcome feed(const Scenario& sc, RegistrarConfig cfg, const std::vector<Plot>& p
   for (const Plot& p : plots) reg.submit(p);
   reg.flush();
   out.counters = reg.counters();
+  out.targets_held = reg.targets_held();
   return out;
 }
 
@@ -163,23 +165,12 @@ TEST_P(RegistrarOnPaper, EvictedTargetsKeepTheirInformationAndFreeTheirMemory) {
   never.target_timeout_ns = 0;
   RegistrarConfig evicting = cfg_;
   evicting.target_timeout_ns = 5'000'000'000;
-  const auto run = [&](const RegistrarConfig& cfg, std::size_t* held) {
-    Outcome out;
-    Registrar reg(cfg, [&](const EpochEstimate& e) { out.epochs.push_back(e); });
-    for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
-    for (const Plot& p : plots) reg.submit(p);
-    reg.flush();
-    out.counters = reg.counters();
-    *held = reg.targets_held();
-    return out;
-  };
-  std::size_t held_never = 0, held_evicting = 0;
-  const Outcome all = run(never, &held_never);
-  const Outcome evicted = run(evicting, &held_evicting);
+  const Outcome all = feed(sc_, never, plots);
+  const Outcome evicted = feed(sc_, evicting, plots);
   const std::size_t targets = sc_.targets.size();
-  EXPECT_EQ(held_never, 10 * targets);
-  EXPECT_LE(held_evicting, 2 * targets);  // the current generation and the one before
-  EXPECT_EQ(evicted.counters.evicted_targets, 10 * targets - held_evicting);
+  EXPECT_EQ(all.targets_held, 10 * targets);
+  EXPECT_LE(evicted.targets_held, 2 * targets);  // the current generation and the one before
+  EXPECT_EQ(evicted.counters.evicted_targets, 10 * targets - evicted.targets_held);
   EXPECT_EQ(all.counters.evicted_targets, 0u);
   // The information of an evicted target stays in the fusion: the same estimate, up to the
   // order of the sums.
@@ -191,9 +182,9 @@ TEST_P(RegistrarOnPaper, EvictedTargetsKeepTheirInformationAndFreeTheirMemory) {
   // And it does not depend on the worker count, bit for bit.
   RegistrarConfig threaded = evicting;
   threaded.workers = 3;
-  std::size_t held_threaded = 0;
-  expect_identical(evicted, run(threaded, &held_threaded));
-  EXPECT_EQ(held_threaded, held_evicting);
+  const Outcome with_workers = feed(sc_, threaded, plots);
+  expect_identical(evicted, with_workers);
+  EXPECT_EQ(with_workers.targets_held, evicted.targets_held);
 }
 
 class RegistrarBasics : public ::testing::Test {

@@ -164,6 +164,44 @@ Geometry paper_geometry(const std::string& scenario_file, int targets) {
   return g;
 }
 
+pid_t spawn_registrar(const Options& o, const std::string& config, const std::string& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::string config_arg = config;
+  std::vector<char*> args{const_cast<char*>(o.registrar.c_str()), const_cast<char*>("--config"),
+                          config_arg.data(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, o.registrar.c_str(), &actions, nullptr, args.data(), environ) != 0)
+    throw std::runtime_error("cannot start " + o.registrar);
+  return pid;
+}
+
+// Writes the sites' descriptors and waits for the registrar to match the plots writer.
+void announce_sites(const Geometry& g, fdds::DataWriter* sites, fdds::DataWriter* plots) {
+  for (const auto& s : g.sites) {
+    radreg::SiteDescriptor d = rdds::to_wire(s);
+    sites->write(&d);
+  }
+  if (!rdds::wait_for_reader(plots, 20, nullptr))
+    throw std::runtime_error("registrar did not match");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+}
+
+// One site's plot of a target of the geometry.
+void fill_plot(radreg::Plot& p, const Geometry& g, int site, std::size_t target, std::uint64_t id,
+               std::int64_t stamp, std::uint64_t sequence) {
+  const auto& m = g.polar[target][static_cast<std::size_t>(site)];
+  p.site_id(g.sites[static_cast<std::size_t>(site)].site_id);
+  p.target_id(id);
+  p.stamp_ns(stamp);
+  p.sequence_number(sequence);
+  p.range_m(m[0]);
+  p.azimuth_rad(m[1]);
+  p.elevation_rad(m[2]);
+}
+
 int run_e2e(const Options& o) {
   namespace fs = std::filesystem;
   const fs::path work = fs::temp_directory_path() / fmt::format("radreg-bench-{}", getpid());
@@ -230,17 +268,7 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
 )",
                                        domain, o.shm_mb, o.shm_queue, std::max(o.plots + 10, 1000));
   const std::string log = (work / "registrar.log").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::string config_arg = config.string();
-  std::vector<char*> args{const_cast<char*>(o.registrar.c_str()), const_cast<char*>("--config"),
-                          config_arg.data(), nullptr};
-  pid_t registrar = 0;
-  if (posix_spawn(&registrar, o.registrar.c_str(), &actions, nullptr, args.data(), environ) != 0) {
-    throw std::runtime_error("cannot start " + o.registrar);
-  }
+  const pid_t registrar = spawn_registrar(o, config.string(), log);
   double service_plots_per_s = 0, p50 = 0, p99 = 0;
   std::uint64_t accepted = 0, lost = 0;
   {
@@ -251,25 +279,13 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
     auto* bias = participant.reader(participant.bias_topic(), rdds::bias_reader_qos(10000));
     auto* status = participant.reader(participant.status_topic(), rdds::status_reader_qos());
     const Geometry g = paper_geometry(o.scenario, 100);
-    for (const auto& s : g.sites) {
-      radreg::SiteDescriptor d = rdds::to_wire(s);
-      sites->write(&d);
-    }
-    if (!rdds::wait_for_reader(writer, 20, nullptr))
-      throw std::runtime_error("registrar did not match");
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    announce_sites(g, sites, writer);
     std::uint64_t sequence[2] = {0, 0};
     radreg::Plot p;
     auto write_pair = [&](int target, std::int64_t stamp) {
       for (int s = 0; s < 2; ++s) {
-        const auto& m = g.polar[static_cast<std::size_t>(target)][static_cast<std::size_t>(s)];
-        p.site_id(g.sites[static_cast<std::size_t>(s)].site_id);
-        p.target_id(static_cast<std::uint64_t>(target));
-        p.stamp_ns(stamp);
-        p.sequence_number(++sequence[s]);
-        p.range_m(m[0]);
-        p.azimuth_rad(m[1]);
-        p.elevation_rad(m[2]);
+        fill_plot(p, g, s, static_cast<std::size_t>(target), static_cast<std::uint64_t>(target),
+                  stamp, ++sequence[s]);
         writer->write(&p);
       }
     };
@@ -373,20 +389,6 @@ long rss_kib(pid_t pid) {
   return -1;
 }
 
-pid_t spawn_registrar(const Options& o, const std::string& config, const std::string& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::string config_arg = config;
-  std::vector<char*> args{const_cast<char*>(o.registrar.c_str()), const_cast<char*>("--config"),
-                          config_arg.data(), nullptr};
-  pid_t pid = 0;
-  if (posix_spawn(&pid, o.registrar.c_str(), &actions, nullptr, args.data(), environ) != 0)
-    throw std::runtime_error("cannot start " + o.registrar);
-  return pid;
-}
-
 int run_soak(const Options& o) {
   namespace fs = std::filesystem;
   const fs::path work = fs::temp_directory_path() / fmt::format("radreg-soak-{}", getpid());
@@ -413,13 +415,7 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
     auto* writer = participant.writer(participant.plots_topic(), rdds::plots_writer_qos(100000));
     auto* status = participant.reader(participant.status_topic(), rdds::status_reader_qos());
     const Geometry g = paper_geometry(o.scenario, o.targets);
-    for (const auto& s : g.sites) {
-      radreg::SiteDescriptor d = rdds::to_wire(s);
-      sites->write(&d);
-    }
-    if (!rdds::wait_for_reader(writer, 20, nullptr))
-      throw std::runtime_error("registrar did not match");
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    announce_sites(g, sites, writer);
     const auto take_status = [&] {
       radreg::RegistrarStatus st;
       fdds::SampleInfo info;
@@ -456,14 +452,7 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
              o.target_lifetime_s * static_cast<double>(slot) / static_cast<double>(o.targets)) /
             o.target_lifetime_s);
         for (int s = 0; s < 2; ++s) {
-          const auto& m = g.polar[slot][static_cast<std::size_t>(s)];
-          p.site_id(g.sites[static_cast<std::size_t>(s)].site_id);
-          p.target_id(slot + (generation << 32));
-          p.stamp_ns(now);
-          p.sequence_number(++sequence[s]);
-          p.range_m(m[0]);
-          p.azimuth_rad(m[1]);
-          p.elevation_rad(m[2]);
+          fill_plot(p, g, s, slot, slot + (generation << 32), now, ++sequence[s]);
           writer->write(&p);
           ++sent;
         }
