@@ -21,6 +21,9 @@ cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"
 
 step "tests: release (labels: ${LABELS:-all})"
+# Tests kill processes on purpose (SIGKILL): free the shared-memory segments no live process
+# uses, whatever the outcome.
+trap 'fastdds shm clean >/dev/null 2>&1 || true' EXIT
 if [ -n "${LABELS:-}" ]; then
   ctest --preset release -L "$LABELS"
 else
