@@ -12,7 +12,12 @@ dds:
   #                                       # named by FASTRTPS_DEFAULT_PROFILES_FILE.
 
 registrar:
-  id: registrar              # registrar_id in radreg/bias and radreg/status
+  id: registrar              # registrar_id in radreg/bias and radreg/status (--id overrides)
+  rank: 0                    # failover: of the registrars alive on the domain, the one of lowest
+                             # rank (then id) publishes radreg/bias; the others compute the same
+                             # estimate and stand by (--rank overrides)
+  failover_timeout_s: 3      # a better-ranked registrar not heard from on radreg/status for this
+                             # long is gone; must exceed publish.status_period_s
   expected_sites: [A, B]     # (example) plots are held until these sites have announced
                              # themselves, so no site's first plots are lost; default: none
   startup_wait_s: 10         # ...or until this long after the first plot

@@ -47,6 +47,8 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"site_restarts", s.site_restarts()},
           {"last_site_restart", s.last_site_restart()},
           {"evicted_targets", s.evicted_targets()},
+          {"rank", s.rank()},
+          {"publishing", s.publishing()},
           {"epochs_closed", s.epochs_closed()},
           {"active_targets", s.active_targets()},
           {"sites", s.sites()},

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   std::string config_file;
   std::optional<int> domain;
   std::optional<int> workers;
+  std::optional<std::string> id;
+  std::optional<int> rank;
   cli.add_option("--config", config_file,
                  "registrar configuration YAML (see deploy/config/registrar.yaml)")
       ->required()
@@ -25,12 +27,19 @@ int main(int argc, char** argv) {
   radreg::dds::add_domain_option(cli, domain);
   cli.add_option("--workers", workers, "engine worker threads, overrides engine.workers")
       ->check(CLI::Range(0, 256));
+  cli.add_option("--id", id, "this registrar's id, overrides registrar.id");
+  cli.add_option("--rank", rank,
+                 "failover rank, overrides registrar.rank (0 first: the alive registrar of lowest "
+                 "rank publishes radreg/bias)")
+      ->check(CLI::Range(0, 1000));
   app::CommonOptions common;
   app::add_common_options(cli, common);
   return app::run_main(cli, argc, argv, common, [&] {
     registrar::RegistrarServiceConfig config = registrar::load_registrar_config(config_file);
     if (domain) config.dds.domain = *domain;
     if (workers) config.engine.workers = *workers;
+    if (id) config.id = *id;
+    if (rank) config.rank = *rank;
     return std::make_unique<registrar::RegistrarService>(config);
   });
 }

@@ -28,9 +28,12 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
   RegistrarServiceConfig c;
   c.dds = dds::parse_dds_settings(root);
   if (auto r = root.optional("registrar")) {
-    r->only_keys({"id", "expected_sites", "startup_wait_s", "unknown_site_wait_s", "idle_flush_s",
-                  "plot_reader_depth"});
+    r->only_keys({"id", "rank", "failover_timeout_s", "expected_sites", "startup_wait_s",
+                  "unknown_site_wait_s", "idle_flush_s", "plot_reader_depth"});
     if (auto f = r->optional("id")) c.id = f->text();
+    if (auto f = r->optional("rank")) c.rank = static_cast<int>(f->integer_in(0, 1000));
+    if (auto f = r->optional("failover_timeout_s"))
+      c.failover_timeout_s = seconds_in(*f, 0.1, 3600);
     if (auto f = r->optional("expected_sites")) {
       for (const auto& s : f->sequence()) c.expected_sites.push_back(s.text());
     }
@@ -64,6 +67,13 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
       c.publication.converged_sd = config::read_site_bias(*f, core::BiasRole::sd);
   }
   c.engine.per_target_estimates = c.publish_target_bias;
+  if (c.failover_timeout_s <= c.status_period_s) {
+    const config::YamlField& at = root.optional("registrar").value_or(root);
+    at.fail(fmt::format("registrar.failover_timeout_s ({} s) must be longer than "
+                        "publish.status_period_s ({} s): a registrar is heard from every status "
+                        "period",
+                        c.failover_timeout_s, c.status_period_s));
+  }
   where.raise_first(core::check(c.engine), root.optional("engine").value_or(root));
   return c;
 }

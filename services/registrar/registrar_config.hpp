@@ -13,6 +13,10 @@ namespace radreg::registrar {
 struct RegistrarServiceConfig {
   dds::DdsSettings dds;
   std::string id = "registrar";
+  // Failover: of the registrars alive on the domain, the one of lowest rank (then id) publishes
+  // radreg/bias; a better one not heard from (radreg/status) for failover_timeout_s is gone.
+  int rank = 0;
+  double failover_timeout_s = 3.0;
   std::vector<core::SiteId> expected_sites;
   double startup_wait_s = 10.0;
   double unknown_site_wait_s = 5.0;

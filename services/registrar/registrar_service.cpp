@@ -53,6 +53,8 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
   target_writer_ =
       participant_->writer(participant_->target_bias_topic(), dds::target_bias_writer_qos());
   status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
+  // No listener: polled every pass of the engine loop (it runs at least every 20 ms).
+  status_reader_ = participant_->reader(participant_->status_topic(), dds::status_reader_qos());
   listener_ = std::make_unique<WakeListener>(wake_);
   sites_reader_ =
       participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), listener_.get());
@@ -106,13 +108,15 @@ int RegistrarService::run() {
     gate_.poll(now, ready);
     register_pending_sites(now);
     for (const core::Plot& p : ready) submit(p);
+    take_peer_status(now);
+    decide_publishing(now);
     check_silence(now);
     if (idle_flush > 0 && now - last_plot_ns >= idle_flush && gate_.held() == 0 &&
         registrar_.has_open_epochs()) {
       spdlog::info("no plot for {} s: closing the open epochs", config_.idle_flush_s);
       registrar_.flush();
     }
-    if (registrar_.latest() && policy_.due(now)) publish_bias(*registrar_.latest());
+    if (publishing_ && registrar_.latest() && policy_.due(now)) publish_bias(*registrar_.latest());
     if (now - last_status_ns >= status_period) {
       publish_status();
       last_status_ns = now;
@@ -196,6 +200,63 @@ void RegistrarService::register_site(const core::SiteDescriptor& site, std::int6
   last_heard_ns_.try_emplace(site.site_id, now);
 }
 
+void RegistrarService::take_peer_status(std::int64_t now) {
+  radreg::RegistrarStatus s;
+  fdds::SampleInfo info;
+  while (status_reader_->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) {
+      // The instance lost its writer (the registrar stopped, or its participant's lease ran
+      // out): which one is known only from the instance handle.
+      for (auto& [id, peer] : peers_) {
+        radreg::RegistrarStatus key;
+        key.registrar_id(id);
+        if (status_reader_->lookup_instance(&key) == info.instance_handle) peer.alive = false;
+      }
+      continue;
+    }
+    if (s.registrar_id() == config_.id) continue;  // our own status
+    Peer& peer = peers_[s.registrar_id()];
+    peer.rank = s.rank();
+    peer.heard_ns = now;
+    peer.alive = true;
+  }
+}
+
+std::optional<std::string> RegistrarService::preferred_peer(std::int64_t now) const {
+  const auto timeout = std::llround(config_.failover_timeout_s * 1e9);
+  const auto own = std::pair(static_cast<std::uint32_t>(config_.rank), config_.id);
+  std::optional<std::string> best;
+  std::pair<std::uint32_t, std::string> best_key;
+  for (const auto& [id, peer] : peers_) {
+    if (!peer.alive || now - peer.heard_ns > timeout) continue;
+    const auto key = std::pair(peer.rank, id);
+    if (key < own && (!best || key < best_key)) {
+      best = id;
+      best_key = key;
+    }
+  }
+  return best;
+}
+
+void RegistrarService::decide_publishing(std::int64_t now) {
+  const std::optional<std::string> preferred = preferred_peer(now);
+  const bool publish = !preferred.has_value();
+  if (publish == publishing_) return;
+  publishing_ = publish;
+  if (publishing_) {
+    spdlog::warn(
+        "registrar {} (rank {}) takes over publishing radreg/bias: no registrar of a better rank "
+        "heard from for {} s",
+        config_.id, config_.rank, config_.failover_timeout_s);
+    // Displays get the current estimate at once, not at the next change or period.
+    if (registrar_.latest()) publish_bias(*registrar_.latest());
+  } else {
+    spdlog::warn("registrar {} (rank {}) stands by: registrar {} (rank {}) publishes radreg/bias",
+                 config_.id, config_.rank, *preferred, peers_.at(*preferred).rank);
+  }
+  publish_status();
+}
+
 void RegistrarService::check_silence(std::int64_t now) {
   if (site_timeout_ns_ <= 0) return;
   for (const auto& [site, heard] : last_heard_ns_) {
@@ -255,6 +316,7 @@ void RegistrarService::on_estimate(const core::EpochEstimate& e) {
         last_bias_change_);
   }
   if (!e.bias_changes.empty()) publish_status();
+  if (!publishing_) return;  // a standby computes everything and publishes nothing
   if (policy_.should_publish(e)) publish_bias(e);
   if (config_.publish_target_bias) {
     for (const auto& t : e.targets) {
@@ -301,6 +363,8 @@ void RegistrarService::publish_status() {
   s.last_bias_change(last_bias_change_);
   s.site_restarts(c.site_restarts);
   s.evicted_targets(c.evicted_targets);
+  s.rank(static_cast<std::uint32_t>(config_.rank));
+  s.publishing(publishing_);
   s.last_site_restart(last_site_restart_);
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_.active_targets()));

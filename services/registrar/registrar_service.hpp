@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -58,6 +59,20 @@ class RegistrarService : public app::Program {
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* target_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
+  eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
+
+  // Failover (docs/design.md §1): the other registrars on the domain, from radreg/status.
+  struct Peer {
+    std::uint32_t rank = 0;
+    std::int64_t heard_ns = 0;  // wall clock of its last status
+    bool alive = true;          // false once its status instance has no writer
+  };
+  std::map<std::string, Peer> peers_;
+  bool publishing_ = true;
+  void take_peer_status(std::int64_t now);
+  // The alive registrar preferred to this one (lower rank, then id), if any.
+  std::optional<std::string> preferred_peer(std::int64_t now) const;
+  void decide_publishing(std::int64_t now);
 
   core::Registrar registrar_;
   core::SiteGate gate_;
