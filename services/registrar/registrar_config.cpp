@@ -68,11 +68,16 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
   }
   c.engine.per_target_estimates = c.publish_target_bias;
   if (c.failover_timeout_s <= c.status_period_s) {
-    const config::YamlField& at = root.optional("registrar").value_or(root);
-    at.fail(fmt::format("registrar.failover_timeout_s ({} s) must be longer than "
-                        "publish.status_period_s ({} s): a registrar is heard from every status "
-                        "period",
-                        c.failover_timeout_s, c.status_period_s));
+    // Named at whichever of the two keys was written (the failover timeout first).
+    std::optional<config::YamlField> at;
+    if (auto r = root.optional("registrar")) at = r->optional("failover_timeout_s");
+    if (!at) {
+      if (auto p = root.optional("publish")) at = p->optional("status_period_s");
+    }
+    at.value_or(root).fail_value(
+        fmt::format("must be longer than the status period: registrar.failover_timeout_s {} s, "
+                    "publish.status_period_s {} s (a registrar is heard from once a status period)",
+                    c.failover_timeout_s, c.status_period_s));
   }
   where.raise_first(core::check(c.engine), root.optional("engine").value_or(root));
   return c;

@@ -55,6 +55,9 @@ TEST_F(ConfigFiles, ShippedRegistrarConfigHoldsWhatItDocuments) {
   EXPECT_EQ(c.engine.allowed_lateness_ns, engine_defaults.allowed_lateness_ns);
   EXPECT_EQ(c.engine.site_timeout_ns, engine_defaults.site_timeout_ns);
   EXPECT_EQ(c.engine.max_time_jump_ns, engine_defaults.max_time_jump_ns);
+  EXPECT_EQ(c.engine.target_timeout_ns, engine_defaults.target_timeout_ns);
+  EXPECT_EQ(c.rank, defaults.rank);
+  EXPECT_EQ(c.failover_timeout_s, defaults.failover_timeout_s);
   EXPECT_EQ(c.startup_wait_s, defaults.startup_wait_s);
   EXPECT_EQ(c.idle_flush_s, defaults.idle_flush_s);
   EXPECT_EQ(c.publication.change_fraction, defaults.publication.change_fraction);
@@ -109,6 +112,13 @@ TEST_F(ConfigFiles, RegistrarMistakesAreNamedAtTheirKey) {
                                  "version: 1\nengine:\n  change_detection:\n    "
                                  "window_epochs: 0\n"))
                 .find("r7.yaml:4: engine.change_detection.window_epochs: value \"0\""),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("r8.yaml", "version: 1\nregistrar:\n  failover_timeout_s: 1\n"))
+                .find("r8.yaml:3: registrar.failover_timeout_s: value \"1\" must be longer "
+                      "than the status period"),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("r9.yaml", "version: 1\nengine:\n  target_timeout_s: 1\n"))
+                .find("r9.yaml:3: engine.target_timeout_s: value \"1\""),
             std::string::npos);
   EXPECT_NE(error_of(load, write("r4.yaml", "version: 1\nengin: {}\n"))
                 .find("r4.yaml:2: engin: unknown key 'engin'"),
