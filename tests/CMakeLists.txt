@@ -89,6 +89,12 @@ radreg_integration(registrar_kill registrar_kill.sh)
 radreg_integration(failover failover.sh)
 radreg_integration(netns netns.sh)
 set_tests_properties(integration.netns PROPERTIES SKIP_RETURN_CODE 77)
+# Links cut for 30 s each in network namespaces (label multihost, ~3 minutes).
+add_test(NAME multihost.link_cuts
+  COMMAND ${RADREG_IT}/link_cuts.sh ${RADREG_BIN} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/it-link_cuts)
+set_tests_properties(multihost.link_cuts PROPERTIES LABELS multihost TIMEOUT 420
+  SKIP_RETURN_CODE 77)
 foreach(program registrar site site-lingering monitor sim sim-dump)
   foreach(signal INT TERM)
     radreg_integration(signal.${program}.${signal} signals.sh ${program} ${signal})
