@@ -220,6 +220,10 @@ double Shard::whitened_nis(const GroupObservation& whitened, const InformationTe
                       site_precision(whitened.slots, *command.linearization_covariance))
              .first;
   }
+  if (it->second.size() == 0) {
+    return normalized_innovation(whitened, *command.linearization,
+                                 *command.linearization_covariance);
+  }
   return whitened_normalized_innovation(whitened, term, *command.linearization, it->second);
 }
 

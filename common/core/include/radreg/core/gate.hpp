@@ -80,6 +80,7 @@ double normalized_innovation(const CoObservation<K>& obs, const Eigen::VectorXd&
 
 // The inverse of the covariance P on the given sites' rows and columns: what
 // whitened_normalized_innovation needs, the same for every co-observation on those sites.
+// Empty when that block is not numerically positive definite.
 template <class Slots>
 Eigen::MatrixXd site_precision(const Slots& slots, const Eigen::MatrixXd& p) {
   const int k = static_cast<int>(slots.size());
@@ -89,6 +90,7 @@ Eigen::MatrixXd site_precision(const Slots& slots, const Eigen::MatrixXd& p) {
       sub.block<3, 3>(3 * a, 3 * c) = p.block<3, 3>(3 * slots[static_cast<std::size_t>(a)],
                                                     3 * slots[static_cast<std::size_t>(c)]);
   const Eigen::LLT<Eigen::MatrixXd> llt(sub);
+  if (llt.info() != Eigen::Success) return {};  // not positive definite: use the direct form
   return llt.solve(Eigen::MatrixXd::Identity(3 * k, 3 * k));
 }
 
