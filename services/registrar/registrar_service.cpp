@@ -108,6 +108,10 @@ int RegistrarService::run() {
     gate_.poll(now, ready);
     register_pending_sites(now);
     for (const core::Plot& p : ready) submit(p);
+    // Idle means no plot reached the engine: plots the site gate held and released just now
+    // (a late site announced itself) are as new as any, or the idle flush would close the
+    // epochs before the late site's own plots could join them.
+    if (!ready.empty()) last_plot_ns = now;
     take_peer_status(now);
     decide_publishing(now);
     check_silence(now);
