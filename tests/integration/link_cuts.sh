@@ -16,7 +16,14 @@ if [ "$(id -u)" -ne 0 ] || ! command -v ip >/dev/null; then
   exit 77
 fi
 reg=rl-reg-$DOMAIN site=rl-site-$DOMAIN disp=rl-disp-$DOMAIN
+display_group=
 teardown() {
+  # The display is a pipeline in a session of its own: stop it whole.
+  if [ -n "$display_group" ]; then
+    kill -TERM -- "-$display_group" 2>/dev/null || true
+    sleep 0.5
+    kill -KILL -- "-$display_group" 2>/dev/null || true
+  fi
   cleanup
   for n in "$reg" "$site" "$disp"; do ip netns del "$n" 2>/dev/null || true; done
 }
@@ -49,10 +56,12 @@ sed -e "s/^  idle_flush_s: 2/  idle_flush_s: $(( CUT_S + 15 ))/" \
     -e "s/^  estimator: relinearized/  estimator: relinearized\n  site_timeout_s: $(( CUT_S * 3 ))/" \
     "$TOP/tests/fixtures/registrar-relinearized.yaml" >"$WORK/registrar.yaml"
 start registrar ip netns exec "$reg" "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN"
-# The display's log, each line stamped with its arrival (ns).
-( ip netns exec "$disp" "$BIN/radreg-monitor" --domain "$DOMAIN" --json --every 0 2>"$WORK/monitor.err" |
-    while IFS= read -r line; do echo "$(date +%s%N) $line"; done >"$WORK/display.log" ) &
-pids+=($!)
+# The display's log, each line stamped with its arrival (ns): a pipeline in its own session
+# (setsid), so that teardown can stop all of it, and with no descriptor of this script open.
+setsid bash -c 'ip netns exec "$0" "$1" --domain "$2" --json --every 0 |
+  while IFS= read -r line; do echo "$(date +%s%N) $line"; done' \
+  "$disp" "$BIN/radreg-monitor" "$DOMAIN" >"$WORK/display.log" 2>"$WORK/display.err" </dev/null &
+display_group=$!
 sleep 1
 RUN_MONITOR="ip netns exec $reg"
 start a ip netns exec "$site" "$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed 1 --run 4
