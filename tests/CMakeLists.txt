@@ -9,6 +9,7 @@ add_executable(radreg-unit-tests
   unit/engine_config_test.cpp
   unit/filter_test.cpp
   unit/alignment_test.cpp
+  unit/checkpoint_test.cpp
   unit/gate_test.cpp
   unit/group_information_test.cpp
   unit/geodesy_test.cpp

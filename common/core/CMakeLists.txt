@@ -14,6 +14,9 @@ add_library(radreg_core STATIC
   src/fused_filter.cpp
   src/group_information.cpp
   src/shard.cpp
+  src/shard_checkpoint.cpp
+  src/checkpoint.cpp
+  src/registrar_checkpoint.cpp
   src/site_gate.cpp
   src/site_model.cpp
   src/target_filter.cpp

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   std::optional<int> workers;
   std::optional<std::string> id;
   std::optional<int> rank;
+  std::optional<std::string> checkpoint;
   cli.add_option("--config", config_file,
                  "registrar configuration YAML (see deploy/config/registrar.yaml)")
       ->required()
@@ -32,6 +33,10 @@ int main(int argc, char** argv) {
                  "failover rank, overrides registrar.rank (0 first: the alive registrar of lowest "
                  "rank publishes radreg/bias)")
       ->check(CLI::Range(0, 1000));
+  cli.add_option("--checkpoint", checkpoint,
+                 "checkpoint file, overrides registrar.checkpoint.file (on with its period, 10 s "
+                 "by default): the state is written there every period and at a stop, and "
+                 "restored from there at start");
   app::CommonOptions common;
   app::add_common_options(cli, common);
   return app::run_main(cli, argc, argv, common, [&] {
@@ -40,6 +45,7 @@ int main(int argc, char** argv) {
     if (workers) config.engine.workers = *workers;
     if (id) config.id = *id;
     if (rank) config.rank = *rank;
+    if (checkpoint) config.checkpoint_file = *checkpoint;
     return std::make_unique<registrar::RegistrarService>(config);
   });
 }

@@ -29,7 +29,7 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
   c.dds = dds::parse_dds_settings(root);
   if (auto r = root.optional("registrar")) {
     r->only_keys({"id", "rank", "failover_timeout_s", "expected_sites", "startup_wait_s",
-                  "unknown_site_wait_s", "idle_flush_s", "plot_reader_depth"});
+                  "unknown_site_wait_s", "idle_flush_s", "plot_reader_depth", "checkpoint"});
     if (auto f = r->optional("id")) c.id = f->text();
     if (auto f = r->optional("rank")) c.rank = static_cast<int>(f->integer_in(0, 1000));
     if (auto f = r->optional("failover_timeout_s"))
@@ -43,6 +43,12 @@ RegistrarServiceConfig load_registrar_config(const std::string& path) {
     if (auto f = r->optional("idle_flush_s")) c.idle_flush_s = seconds_in(*f, 0, 86400);
     if (auto f = r->optional("plot_reader_depth")) {
       c.plot_reader_depth = static_cast<int>(f->integer_in(1000, 10000000));
+    }
+    if (auto cp = r->optional("checkpoint")) {
+      cp->only_keys({"file", "period_s"});
+      c.checkpoint_file = (*cp)["file"].path_relative_to_file();
+      if (c.checkpoint_file.empty()) (*cp)["file"].fail_value("must name a file");
+      if (auto f = cp->optional("period_s")) c.checkpoint_period_s = seconds_in(*f, 0.1, 86400);
     }
   }
   config::FieldMap where;

@@ -26,6 +26,10 @@ struct RegistrarServiceConfig {
   bool publish_target_bias = true;
   double status_period_s = 1.0;
   int plot_reader_depth = 100000;
+  // Checkpoint (registrar.checkpoint): the engine's whole state written every period and at a
+  // stop, restored at start. Empty file: off.
+  std::string checkpoint_file;
+  double checkpoint_period_s = 10.0;
 };
 
 // Throws config::ConfigError (file, key, line, value, what is allowed).

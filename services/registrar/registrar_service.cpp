@@ -13,6 +13,7 @@
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "checkpoint_file.hpp"
 #include "dds/convert.hpp"
 #include "radreg/app/version.hpp"
 #include "radreg/core/registrar_config.hpp"
@@ -42,12 +43,12 @@ core::RegistrarConfig live_engine_config(core::RegistrarConfig c) {
 
 RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
     : config_(config),
-      registrar_(live_engine_config(config.engine),
-                 [this](const core::EpochEstimate& e) { on_estimate(e); }),
+      registrar_(make_registrar()),
       gate_(config.expected_sites, std::llround(config.startup_wait_s * 1e9),
             std::llround(config.unknown_site_wait_s * 1e9), 1'000'000),
       policy_(config.publication),
       site_timeout_ns_(config.engine.site_timeout_ns) {
+  restore_checkpoint();
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
   bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
   target_writer_ =
@@ -68,6 +69,90 @@ RegistrarService::~RegistrarService() {
   if (plots_reader_ != nullptr) plots_reader_->set_listener(nullptr);
   if (sites_reader_ != nullptr) sites_reader_->set_listener(nullptr);
   participant_.reset();
+}
+
+std::unique_ptr<core::Registrar> RegistrarService::make_registrar() {
+  return std::make_unique<core::Registrar>(
+      live_engine_config(config_.engine), [this](const core::EpochEstimate& e) { on_estimate(e); });
+}
+
+void RegistrarService::restore_checkpoint() {
+  const std::string& file = config_.checkpoint_file;
+  if (file.empty()) return;
+  std::string why;
+  try {
+    const std::optional<std::string> payload = read_checkpoint_file(file);
+    if (!payload) {
+      spdlog::info("checkpoint {}: none yet; starting clean, writing one every {} s", file,
+                   config_.checkpoint_period_s);
+      return;
+    }
+    core::CheckpointReader r(*payload);
+    r.tag("radreg registrar service");
+    const std::string id = r.text("the registrar id");
+    publications_ = r.u64("the bias publications");
+    last_bias_change_ = r.text("the last bias change");
+    last_site_restart_ = r.text("the last site restart");
+    invalid_sites_ = r.u64("the invalid site descriptors");
+    registrar_->restore(r);
+    if (!r.at_end()) r.fail("bytes after the end of the state");
+    const std::int64_t now = now_ns();
+    std::vector<core::Plot> none;
+    for (const core::SiteId& site : registrar_->site_ids()) {
+      gate_.site_registered(site, now, none);
+      last_heard_ns_.try_emplace(site, now);
+    }
+    const auto& c = registrar_->counters();
+    spdlog::info(
+        "checkpoint {} (of registrar {}) restored: {} sites, {} targets, {} plots accepted, {} "
+        "epochs closed{}; plots after it come from the sites' history",
+        file, id, registrar_->site_ids().size(), registrar_->targets_held(), c.accepted,
+        c.epochs_closed,
+        registrar_->latest() ? fmt::format(", latest epoch {}", registrar_->latest()->epoch_index)
+                             : std::string());
+    return;
+  } catch (const CheckpointFileError& e) {
+    why = e.what();
+  } catch (const core::CheckpointError& e) {
+    why = fmt::format("{} cannot be restored: {}", file, e.what());
+  }
+  // Nothing of it is kept: a fresh engine and fresh counters, never a mix of two states.
+  registrar_ = make_registrar();
+  publications_ = 0;
+  last_bias_change_.clear();
+  last_site_restart_.clear();
+  invalid_sites_ = 0;
+  try {
+    const std::string aside = move_checkpoint_aside(file);
+    spdlog::error("checkpoint refused: {}. Moved aside to {}; starting clean", why, aside);
+  } catch (const CheckpointFileError& e) {
+    spdlog::error("checkpoint refused: {}. Starting clean; and it could not be moved aside: {}",
+                  why, e.what());
+  }
+}
+
+void RegistrarService::write_checkpoint() {
+  const auto started = std::chrono::steady_clock::now();
+  core::CheckpointWriter w;
+  w.tag("radreg registrar service");
+  w.text(config_.id);
+  w.u64(publications_);
+  w.text(last_bias_change_);
+  w.text(last_site_restart_);
+  w.u64(invalid_sites_);
+  registrar_->save(w);
+  try {
+    write_checkpoint_file(config_.checkpoint_file, w.bytes());
+  } catch (const CheckpointFileError& e) {
+    // Kept running: the estimate matters more than its checkpoint. Said at every attempt.
+    spdlog::error("checkpoint not written: {}", e.what());
+    return;
+  }
+  spdlog::debug("checkpoint {}: {} bytes, {} plots accepted, in {} ms", config_.checkpoint_file,
+                w.bytes().size(), registrar_->counters().accepted,
+                std::chrono::duration_cast<std::chrono::milliseconds>(
+                    std::chrono::steady_clock::now() - started)
+                    .count());
 }
 
 std::int64_t RegistrarService::now_ns() const {
@@ -93,6 +178,8 @@ int RegistrarService::run() {
   std::int64_t last_status_ns = 0;
   const auto status_period = std::llround(config_.status_period_s * 1e9);
   const auto idle_flush = std::llround(config_.idle_flush_s * 1e9);
+  const auto checkpoint_period = std::llround(config_.checkpoint_period_s * 1e9);
+  last_checkpoint_ns_ = now_ns();
   publish_status();
   bool more = false;
   while (!stop_requested()) {
@@ -116,21 +203,27 @@ int RegistrarService::run() {
     decide_publishing(now);
     check_silence(now);
     if (idle_flush > 0 && now - last_plot_ns >= idle_flush && gate_.held() == 0 &&
-        registrar_.has_open_epochs()) {
+        registrar_->has_open_epochs()) {
       spdlog::info("no plot for {} s: closing the open epochs", config_.idle_flush_s);
-      registrar_.flush();
+      registrar_->flush();
     }
-    if (publishing_ && registrar_.latest() && policy_.due(now)) publish_bias(*registrar_.latest());
+    if (publishing_ && registrar_->latest() && policy_.due(now))
+      publish_bias(*registrar_->latest());
     if (now - last_status_ns >= status_period) {
       publish_status();
       last_status_ns = now;
     }
+    if (!config_.checkpoint_file.empty() && now - last_checkpoint_ns_ >= checkpoint_period) {
+      write_checkpoint();
+      last_checkpoint_ns_ = now;
+    }
   }
   publish_status();
+  if (!config_.checkpoint_file.empty()) write_checkpoint();
   spdlog::info(
       "registrar {}: stopping; {} plots received, {} accepted, {} rejected, {} co-observations",
-      config_.id, registrar_.counters().received, registrar_.counters().accepted,
-      registrar_.counters().rejected_total(), registrar_.counters().co_observations);
+      config_.id, registrar_->counters().received, registrar_->counters().accepted,
+      registrar_->counters().rejected_total(), registrar_->counters().co_observations);
   return app::kOk;
 }
 
@@ -195,7 +288,7 @@ void RegistrarService::register_pending_sites(std::int64_t now) {
 }
 
 void RegistrarService::register_site(const core::SiteDescriptor& site, std::int64_t now) {
-  const auto what = registrar_.register_site(site);
+  const auto what = registrar_->register_site(site);
   if (what != core::SiteRegistration::unchanged) {
     spdlog::info("site {} {}: {:.5f} deg, {:.5f} deg, {:.1f} m", site.site_id,
                  what == core::SiteRegistration::added ? "registered" : "updated", site.lat_deg,
@@ -253,7 +346,7 @@ void RegistrarService::decide_publishing(std::int64_t now) {
         "heard from for {} s",
         config_.id, config_.rank, config_.failover_timeout_s);
     // Displays get the current estimate at once, not at the next change or period.
-    if (registrar_.latest()) publish_bias(*registrar_.latest());
+    if (registrar_->latest()) publish_bias(*registrar_->latest());
   } else {
     spdlog::warn("registrar {} (rank {}) stands by: registrar {} (rank {}) publishes radreg/bias",
                  config_.id, config_.rank, *preferred, peers_.at(*preferred).rank);
@@ -268,15 +361,15 @@ void RegistrarService::check_silence(std::int64_t now) {
     silent_.insert(site);
     spdlog::warn("site {}: no plot for {} s; it no longer holds epochs open", site,
                  static_cast<double>(site_timeout_ns_) * 1e-9);
-    registrar_.mark_site_silent(site);
+    registrar_->mark_site_silent(site);
   }
 }
 
 void RegistrarService::submit(const core::Plot& plot) {
-  const std::uint64_t restarts = registrar_.counters().site_restarts;
-  if (auto reason = registrar_.submit(plot)) log_rejection(plot, *reason);
-  if (registrar_.counters().site_restarts != restarts) {
-    const core::SiteRestart& r = *registrar_.last_site_restart();
+  const std::uint64_t restarts = registrar_->counters().site_restarts;
+  if (auto reason = registrar_->submit(plot)) log_rejection(plot, *reason);
+  if (registrar_->counters().site_restarts != restarts) {
+    const core::SiteRestart& r = *registrar_->last_site_restart();
     last_site_restart_ = fmt::format("site {}: incarnation {} after {}, from stamp_ns {}", r.site,
                                      r.incarnation, r.previous_incarnation, r.stamp_ns);
     spdlog::warn(
@@ -343,7 +436,7 @@ void RegistrarService::publish_bias(const core::EpochEstimate& e) {
 }
 
 void RegistrarService::publish_status() {
-  const auto& c = registrar_.counters();
+  const auto& c = registrar_->counters();
   radreg::RegistrarStatus s;
   s.registrar_id(config_.id);
   s.version(radreg::kVersion);
@@ -371,11 +464,11 @@ void RegistrarService::publish_status() {
   s.publishing(publishing_);
   s.last_site_restart(last_site_restart_);
   s.epochs_closed(c.epochs_closed);
-  s.active_targets(static_cast<std::uint32_t>(registrar_.active_targets()));
-  s.sites(static_cast<std::uint32_t>(registrar_.site_ids().size()));
+  s.active_targets(static_cast<std::uint32_t>(registrar_->active_targets()));
+  s.sites(static_cast<std::uint32_t>(registrar_->site_ids().size()));
   s.queue_depth(plots_reader_->get_unread_count() + gate_.held());
   std::vector<std::uint64_t> depths;
-  for (auto d : registrar_.queue_depths()) depths.push_back(d);
+  for (auto d : registrar_->queue_depths()) depths.push_back(d);
   s.worker_queue_depths(depths);
   s.bias_publications(publications_);
   s.health(health());
@@ -388,7 +481,7 @@ std::string RegistrarService::health() const {
   if (gate_.overflowed() > 0) reasons.emplace_back("site gate overflowed");
   if (invalid_sites_ > 0) reasons.emplace_back("invalid SiteDescriptor received");
   if (!reasons.empty()) return fmt::format("degraded: {}", fmt::join(reasons, "; "));
-  return registrar_.latest() ? "ok" : "waiting";
+  return registrar_->latest() ? "ok" : "waiting";
 }
 
 }  // namespace radreg::registrar

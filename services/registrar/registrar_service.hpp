@@ -74,7 +74,14 @@ class RegistrarService : public app::Program {
   std::optional<std::string> preferred_peer(std::int64_t now) const;
   void decide_publishing(std::int64_t now);
 
-  core::Registrar registrar_;
+  // A unique_ptr so that a checkpoint refused half-way is discarded with the registrar it was
+  // read into, and a fresh one takes its place.
+  std::unique_ptr<core::Registrar> registrar_;
+  std::unique_ptr<core::Registrar> make_registrar();
+  // Restores registrar.checkpoint.file if there is one; a refused one is moved aside.
+  void restore_checkpoint();
+  void write_checkpoint();
+  std::int64_t last_checkpoint_ns_ = 0;
   core::SiteGate gate_;
   core::PublicationPolicy policy_;
   std::uint64_t publications_ = 0;

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <stdexcept>
 
+#include "checkpoint_fields.hpp"
 #include "radreg/core/chi_square.hpp"
 
 namespace radreg::core {
@@ -96,6 +97,34 @@ std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, d
   total.matrix = 0.5 * (total.matrix + total.matrix.transpose()).eval();
   estimate_ = solve_information(total);
   return changes;
+}
+
+void FusedFilter::save(CheckpointWriter& w) const {
+  save_information(last_sum_, w);
+  save_estimate(estimate_, w);
+  w.u64(window_.size());
+  for (const WindowEntry& e : window_) {
+    w.u64(e.fisher.size());
+    for (const auto& f : e.fisher) w.matrix(f);
+    for (const auto& s : e.score) w.matrix(s);
+  }
+}
+
+void FusedFilter::load(CheckpointReader& r, int dim) {
+  load_information(r, "the fused filter's information", last_sum_, dim);
+  load_estimate(r, "the fused filter's estimate", estimate_, dim);
+  window_.clear();
+  const std::size_t entries = r.count("the change detection window");
+  for (std::size_t i = 0; i < entries; ++i) {
+    WindowEntry e;
+    const std::size_t sites = r.count("a window entry's sites");
+    if (sites != static_cast<std::size_t>(dim / 3)) r.fail("a window entry of another site count");
+    e.fisher.resize(sites);
+    e.score.resize(sites);
+    for (auto& f : e.fisher) r.matrix("a window entry's Fisher information", f);
+    for (auto& s : e.score) r.matrix("a window entry's score", s);
+    window_.push_back(std::move(e));
+  }
 }
 
 }  // namespace radreg::core

@@ -11,6 +11,7 @@
 #include <deque>
 #include <vector>
 
+#include "radreg/core/checkpoint.hpp"
 #include "radreg/core/drift.hpp"
 #include "radreg/core/information.hpp"
 
@@ -36,6 +37,11 @@ class FusedFilter {
                                      const std::vector<Eigen::Vector3d>& change_score,
                                      const std::vector<bool>& testable);
   const Estimate& estimate() const { return estimate_; }
+
+  // Checkpoint: what it learnt (the settings come from the config); load throws
+  // CheckpointError.
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r, int dim);
 
  private:
   struct WindowEntry {

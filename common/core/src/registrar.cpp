@@ -8,12 +8,10 @@
 #include <string>
 #include <unordered_map>
 
-#include "fused_filter.hpp"
 #include "radreg/core/chi_square.hpp"
 #include "radreg/core/hash.hpp"
 #include "radreg/core/site_model.hpp"
-#include "shard.hpp"
-#include "worker_pool.hpp"
+#include "registrar_impl.hpp"
 
 namespace radreg::core {
 namespace {
@@ -25,7 +23,6 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 }
 
 constexpr std::size_t kBatch = 256;
-constexpr std::size_t kPastIncarnations = 16;  // per site
 
 }  // namespace
 
@@ -34,83 +31,6 @@ std::uint64_t RegistrarCounters::rejected_total() const {
   for (auto c : rejected) n += c;
   return n;
 }
-
-class Registrar::Impl {
- public:
-  Impl(const RegistrarConfig& config, Sink sink);
-
-  SiteRegistration register_site(const SiteDescriptor& site);
-  std::optional<RejectReason> submit(const Plot& plot);
-  void flush();
-  void mark_site_silent(const SiteId& id);
-  std::vector<SiteId> site_ids() const;
-  std::vector<std::size_t> queue_depths() const;
-  std::size_t targets_held() {
-    wait_idle();
-    std::size_t n = 0;
-    for (const auto& shard : shards_) n += shard->targets_held();
-    return n;
-  }
-
-  RegistrarConfig config_;
-  Sink sink_;
-  RegistrarCounters counters_;
-  std::optional<EpochEstimate> latest_;
-  std::optional<SiteRestart> last_site_restart_;
-  // The fusion terms of evicted targets, summed in target order as they were evicted.
-  Information retired_;
-  // Every target with a co-observation, sorted by id: the fixed order of the fusion sum.
-  std::vector<std::pair<TargetId, const TargetFilter*>> fusion_order_;
-  std::map<std::int64_t, std::uint64_t> open_epochs_;  // epoch -> plots queued in it
-
- private:
-  struct SiteClock {
-    std::uint64_t incarnation = 0;
-    bool has_incarnation = false;
-    // Incarnations replaced, newest last; kept to refuse their late plots (a few suffice: a
-    // site restarts rarely, and an old writer's plots stop soon after it died).
-    std::deque<std::uint64_t> past_incarnations;
-    std::uint64_t last_sequence = 0;
-    bool has_sequence = false;
-    std::int64_t latest_stamp_ns = 0;
-    bool has_stamp = false;
-    bool silent = false;
-  };
-
-  std::int64_t epoch_of(std::int64_t stamp_ns) const;
-  std::int64_t epoch_end(std::int64_t epoch) const;
-  std::optional<std::int64_t> watermark() const;
-  void close_ready_epochs();
-  void close_epoch(std::int64_t epoch);
-  void rebuild_prior();
-  void wait_idle();
-  void send_outbox(std::size_t shard);
-  std::size_t shard_of(TargetId target) const;
-
-  std::vector<std::unique_ptr<SiteModel>> sites_;
-  std::unordered_map<SiteId, std::size_t> slot_by_id_;
-  std::vector<SiteClock> clocks_;
-  Prior prior_;
-  Information prior_information_;
-  std::vector<std::unique_ptr<Shard>> shards_;
-  std::unique_ptr<WorkerPool> pool_;
-  std::vector<ShardEpochResult> shard_results_;
-  // Plots waiting to go to each worker: sent in batches, since a queue operation per plot
-  // would cost more than the plot's own work.
-  std::vector<std::vector<std::pair<TargetId, PendingPlot>>> outbox_;
-  std::optional<std::int64_t> next_epoch_;  // lowest epoch not yet closed
-  std::optional<std::int64_t> newest_stamp_ns_;
-  std::optional<std::int64_t> first_stamp_ns_;
-  Eigen::VectorXd linearization_;
-  // The gate's: the covariance of linearization_, every site's co-observations so far (by
-  // slot), and the threshold by the rows of a co-observation.
-  Eigen::MatrixXd linearization_covariance_;
-  std::vector<std::uint64_t> site_co_observations_;
-  std::vector<double> gate_threshold_by_rows_;
-  // With moving biases: the fused estimate as a filter, and the epoch it was last updated at.
-  std::unique_ptr<FusedFilter> fused_filter_;
-  std::optional<std::int64_t> filtered_epoch_;
-};
 
 Registrar::Impl::Impl(const RegistrarConfig& config, Sink sink)
     : config_(config), sink_(std::move(sink)) {
@@ -520,5 +440,7 @@ std::size_t Registrar::active_targets() const {
 std::size_t Registrar::targets_held() const { return impl_->targets_held(); }
 bool Registrar::has_open_epochs() const { return !impl_->open_epochs_.empty(); }
 std::vector<std::size_t> Registrar::queue_depths() const { return impl_->queue_depths(); }
+void Registrar::save(CheckpointWriter& w) { impl_->save(w); }
+void Registrar::restore(CheckpointReader& r) { impl_->restore(r); }
 
 }  // namespace radreg::core

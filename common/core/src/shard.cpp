@@ -141,11 +141,14 @@ void Shard::close_epoch(const EpochCommand& command, ShardEpochResult& result) {
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::size_t kept = 0;
   for (auto& [id, state] : with_pending_) {
-    const bool is_new = state->filter.co_observations_applied() == 0;
     id_of_current_ = id;
     apply_co_observations(*state, command, result);
-    if (is_new && state->filter.co_observations_applied() > 0)
+    if (!state->in_fusion && state->filter.co_observations_applied() > 0) {
+      // Once: a target whose co-observations were all taken back and that gets one again is
+      // already in the fusion order (counting it twice would double its information).
+      state->in_fusion = true;
       result.new_targets.emplace_back(id, &state->filter);
+    }
     if (state->co_observations_in_epoch > 0 && command.per_target_estimates) {
       result.updated.push_back(
           {id, state->filter.estimate(*prior_), state->filter.co_observations_applied()});

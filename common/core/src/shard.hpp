@@ -14,6 +14,7 @@
 
 #include "aligned_unit.hpp"
 #include "radreg/core/alignment.hpp"
+#include "radreg/core/checkpoint.hpp"
 #include "radreg/core/gate.hpp"
 #include "radreg/core/information.hpp"
 #include "radreg/core/registrar.hpp"
@@ -64,6 +65,9 @@ struct TargetState {
   std::vector<PendingPlot> pending;  // sorted by (stamp, slot, sequence)
   std::int64_t last_stamp_ns = 0;    // of its latest plot
   TargetFilter filter;
+  // In the registrar's fusion order: set once, when its first co-observation is applied (a
+  // target whose provisional ones were all taken back stays there, with no information).
+  bool in_fusion = false;
   AlignmentChain chain;
   int co_observations_in_epoch = 0;
   // Applied before the gate could act on their sites: tested again once it can.
@@ -127,6 +131,12 @@ class Shard {
   // After a site registration: every filter grows to the prior's dimension.
   void resize_filters();
   std::size_t targets_held() const { return targets_.size(); }
+
+  // Checkpoint (shard_checkpoint.cpp). Every target held, by id.
+  std::vector<std::pair<TargetId, const TargetState*>> targets_by_id() const;
+  static void save_target(const TargetState& state, CheckpointWriter& w);
+  // Reads a target saved by save_target into this shard; throws CheckpointError.
+  const TargetState& restore_target(TargetId id, CheckpointReader& r);
 
  private:
   // Whether the gate acts on every site of the co-observation.

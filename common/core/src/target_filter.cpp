@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "checkpoint_fields.hpp"
+
 namespace radreg::core {
 
 TargetFilter::TargetFilter(EstimatorKind kind, const Prior& prior) : kind_(kind) {
@@ -49,6 +51,33 @@ void TargetFilter::resize(const Prior& prior) {
   covariance_.rightCols(n - old).setZero();
   covariance_.bottomRows(n - old).setZero();
   covariance_.bottomRightCorner(n - old, n - old) = prior.variance.tail(n - old).asDiagonal();
+}
+
+void TargetFilter::save(CheckpointWriter& w) const {
+  w.u64(static_cast<std::uint64_t>(kind_));
+  w.boolean(excluded_);
+  w.i64(co_observations_applied_);
+  if (kind_ == EstimatorKind::relinearized) {
+    save_information(information_, w);
+  } else {
+    w.matrix(bias_);
+    w.matrix(covariance_);
+  }
+}
+
+void TargetFilter::load(CheckpointReader& r, int dim) {
+  if (r.u64("the filter's estimator") != static_cast<std::uint64_t>(kind_))
+    r.fail("a target filter of another estimator");
+  excluded_ = r.boolean("the filter's exclusion");
+  const std::int64_t applied = r.i64("the filter's co-observation count");
+  if (applied < 0 || applied > 1'000'000'000) r.fail("a negative or absurd co-observation count");
+  co_observations_applied_ = static_cast<int>(applied);
+  if (kind_ == EstimatorKind::relinearized) {
+    load_information(r, "the filter's information", information_, dim);
+  } else {
+    read_matrix_of(r, "the filter's bias", bias_, dim, 1);
+    read_matrix_of(r, "the filter's covariance", covariance_, dim, dim);
+  }
 }
 
 }  // namespace radreg::core

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "radreg/core/checkpoint.hpp"
 #include "radreg/core/information.hpp"
 #include "radreg/core/observability.hpp"
 #include "radreg/core/plot_check.hpp"
@@ -111,6 +112,16 @@ class Registrar {
   bool has_open_epochs() const;
   // Per worker: plots submitted and not yet in the worker's shard (empty when inline).
   std::vector<std::size_t> queue_depths() const;
+
+  // Checkpoint (checkpoint.hpp): everything the registrar holds (sites, sequences per site and
+  // incarnation, pending plots, filters, alignment chains, the fused estimate, counters), so
+  // that a Registrar of the same config restores it and goes on as if it had never stopped:
+  // the same plots after it give the same estimates. Waits for the workers.
+  void save(CheckpointWriter& w);
+  // Only into a Registrar that has seen no site and no plot. Throws CheckpointError when the
+  // record is damaged or was written with another engine config (naming the field and both
+  // values; the worker count may differ); this Registrar must then be discarded.
+  void restore(CheckpointReader& r);
 
  private:
   class Impl;

@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "radreg/core/checkpoint.hpp"
 #include "radreg/core/estimator.hpp"
 #include "radreg/core/group_information.hpp"
 #include "radreg/core/information.hpp"
@@ -39,6 +40,11 @@ class TargetFilter {
   void resize(const Prior& prior);
   // Co-observations applied (of 2 or more sites each).
   int co_observations_applied() const { return co_observations_applied_; }
+
+  // Checkpoint: the filter's whole state; load throws CheckpointError when what it reads does
+  // not fit a filter of this kind on `dim` bias rows.
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r, int dim);
 
  private:
   template <int K>
