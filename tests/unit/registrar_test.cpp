@@ -406,6 +406,25 @@ TEST(RegistrarThreeSites, GroupsOfThreeAreOneCoObservation) {
   expect_identical(a, feed(sc, cfg, plots));
 }
 
+TEST_P(RegistrarOnPaper, ATargetWhoseFirstCoObservationsWereAllTakenBackCountsOnce) {
+  if (GetParam() != EstimatorKind::relinearized) GTEST_SKIP() << "the gate is relinearized's";
+  // Target 1's first 5 s of site-A plots are 20 km off: applied before the gate acts (its
+  // sites have too few co-observations), then formed again at the better estimate and refused,
+  // which leaves its filter with none; its later good ones are applied again.
+  std::vector<Plot> plots = plots_;
+  for (Plot& p : plots) {
+    if (p.target_id == 1 && p.site_id == "A" && p.stamp_ns <= 5'000'000'000) p.range_m += 20000;
+  }
+  Registrar reg(cfg_, nullptr);
+  for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
+  for (const Plot& p : plots) reg.submit(p);
+  reg.flush();
+  ASSERT_GE(reg.counters().gated, 5u) << reg.counters().co_observations;
+  // Before the fix it joined the fusion order a second time: its information counted twice.
+  EXPECT_EQ(reg.active_targets(), sc_.targets.size());
+  EXPECT_EQ(reg.latest()->targets_used, sc_.targets.size());
+}
+
 // The most sites the engine is built for: 64 radars 110 km apart on an 8 x 8 grid, 49 aircraft
 // at 10 km, each plotted by every radar it is above the horizon of and within 250 km of (7-25
 // sites per co-observation). From noise-free biased plots the estimate reaches the truth.
