@@ -79,6 +79,8 @@ TEST_F(ConfigFiles, ShippedRegistrarConfigHoldsWhatItDocuments) {
   EXPECT_EQ(c.expected_sites, (std::vector<core::SiteId>{"A", "B"}));
   EXPECT_EQ(c.engine.pairing_tolerance_ns, 100'000'000);
   EXPECT_EQ(c.engine.epoch_offset_ns, -500'000'000);
+  EXPECT_EQ(c.checkpoint_file, "");  // off unless configured
+  EXPECT_EQ(c.checkpoint_period_s, defaults.checkpoint_period_s);
   const auto three =
       registrar::load_registrar_config(source("deploy/config/three-site-registrar.yaml"));
   EXPECT_EQ(three.expected_sites, (std::vector<core::SiteId>{"A", "B", "C"}));
@@ -120,11 +122,26 @@ TEST_F(ConfigFiles, RegistrarMistakesAreNamedAtTheirKey) {
   EXPECT_NE(error_of(load, write("r9.yaml", "version: 1\nengine:\n  target_timeout_s: 1\n"))
                 .find("r9.yaml:3: engine.target_timeout_s: value \"1\""),
             std::string::npos);
+  EXPECT_NE(error_of(load, write("r10.yaml",
+                                 "version: 1\nregistrar:\n  checkpoint: {file: cp, period_s: 0}\n"))
+                .find("r10.yaml:3: registrar.checkpoint.period_s: value \"0\" is out of range"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(load, write("r11.yaml", "version: 1\nregistrar:\n  checkpoint: {period_s: 5}\n"))
+          .find("r11.yaml:3: registrar.checkpoint: missing required key 'file'"),
+      std::string::npos);
   EXPECT_NE(error_of(load, write("r4.yaml", "version: 1\nengin: {}\n"))
                 .find("r4.yaml:2: engin: unknown key 'engin'"),
             std::string::npos);
   EXPECT_NE(error_of(load, (dir_ / "none.yaml").string()).find("none.yaml: cannot open file"),
             std::string::npos);
+}
+
+TEST_F(ConfigFiles, TheCheckpointFileIsRelativeToTheConfig) {
+  const auto c = registrar::load_registrar_config(write(
+      "cp.yaml", "version: 1\nregistrar:\n  checkpoint: {file: state/reg.ckpt, period_s: 2.5}\n"));
+  EXPECT_EQ(c.checkpoint_file, (dir_ / "state/reg.ckpt").string());
+  EXPECT_EQ(c.checkpoint_period_s, 2.5);
 }
 
 TEST_F(ConfigFiles, ShippedSiteConfigsLoad) {
