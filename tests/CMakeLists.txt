@@ -99,6 +99,13 @@ add_test(NAME multihost.link_cuts
           ${CMAKE_CURRENT_BINARY_DIR}/it-link_cuts)
 set_tests_properties(multihost.link_cuts PROPERTIES LABELS multihost TIMEOUT 420
   SKIP_RETURN_CODE 77)
+# The compose topology in real containers (label compose, ~10 minutes from a cold image cache:
+# it builds the image). Needs a Docker engine: started if none runs, skipped (77) if none can.
+add_test(NAME compose.topology
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compose/compose.sh ${RADREG_BIN} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/compose-topology)
+set_tests_properties(compose.topology PROPERTIES LABELS compose TIMEOUT 1800 RUN_SERIAL TRUE
+  SKIP_RETURN_CODE 77)
 foreach(program registrar site site-lingering monitor sim sim-dump)
   foreach(signal INT TERM)
     radreg_integration(signal.${program}.${signal} signals.sh ${program} ${signal})

@@ -14,6 +14,8 @@ step() { printf '\n==> %s (%ss)\n' "$*" "$(( $(date +%s) - start ))"; }
 
 step "dependencies"
 bash deploy/install-deps.sh
+# The compose label's: a Docker engine, Compose and mmdebstrap (for the base image).
+if [ -z "${LABELS:-}" ] || [[ compose =~ ${LABELS} ]]; then bash deploy/docker/install-docker.sh; fi
 
 jobs=$(nproc)
 step "configure + build: release"

@@ -1,21 +1,45 @@
-# radreg services on Debian 12. Build from the repository root:
-#   docker build -f deploy/docker/Dockerfile -t radreg .
+# radreg on Debian 12: one image with every radreg executable (registrar, site, monitor, sim),
+# built in one stage and run from a second that holds only their runtime libraries.
+# From the repository root (debian:12 missing? deploy/docker/make-base-image.sh):
+#   docker build --network host -f deploy/docker/Dockerfile -t radreg .
 FROM debian:12 AS build
 WORKDIR /src
+# The packages first, in a layer of their own: a change of the sources does not fetch them again.
+COPY deploy/install-deps.sh deploy/
+RUN bash deploy/install-deps.sh
 COPY . .
-RUN bash deploy/install-deps.sh \
- && cmake --preset release \
- && cmake --build --preset release --target radreg-registrar radreg-site radreg-monitor radreg-sim
+RUN cmake --preset release \
+ && cmake --build --preset release \
+      --target radreg-registrar radreg-site radreg-monitor radreg-sim
+# The runtime stage installs exactly the Debian packages that own the libraries the
+# executables load, as the dynamic linker resolves them here.
+RUN set -e; cd build/release/bin; \
+    for b in radreg-registrar radreg-site radreg-monitor radreg-sim; do ldd "$b"; done \
+      | awk '/=> \// {print $3}' | sort -u > /tmp/libs; \
+    while read -r lib; do \
+      dpkg -S "$lib" 2>/dev/null || dpkg -S "$(readlink -f "$lib")" 2>/dev/null \
+        || dpkg -S "/usr$lib" 2>/dev/null || { echo "no package owns $lib" >&2; exit 1; }; \
+    done < /tmp/libs | cut -d: -f1 | sort -u > /runtime-packages; \
+    cat /runtime-packages
 
 FROM debian:12
+COPY --from=build /runtime-packages /usr/share/radreg/runtime-packages
 RUN apt-get update -qq \
- && apt-get install -y -qq --no-install-recommends libfastrtps2.9 libyaml-cpp0.7 libspdlog1.10 \
-      libgeographiclib23 libfmt9 \
- && rm -rf /var/lib/apt/lists/*
-COPY --from=build /src/build/release/bin/ /usr/local/bin/
+ && xargs -a /usr/share/radreg/runtime-packages apt-get install -y -qq --no-install-recommends \
+ && rm -rf /var/lib/apt/lists/* \
+ && useradd --system --uid 10001 --home-dir /var/lib/radreg --create-home radreg \
+ && install -d -o radreg -g radreg /var/lib/radreg/state
+COPY --from=build /src/build/release/bin/radreg-registrar /src/build/release/bin/radreg-site \
+     /src/build/release/bin/radreg-monitor /src/build/release/bin/radreg-sim /usr/local/bin/
 COPY deploy/config /etc/radreg/config
 COPY deploy/scenarios /etc/radreg/scenarios
 COPY deploy/qos /etc/radreg/qos
-# Containers share no /dev/shm: talk UDP.
-ENV RADREG_DDS_TRANSPORT=udp
+# Containers share no /dev/shm: talk UDP. Domain 0 unless RADREG_DOMAIN says otherwise.
+ENV RADREG_DDS_TRANSPORT=udp RADREG_DOMAIN=0
+USER radreg
+WORKDIR /var/lib/radreg
+# Healthy when a registrar answers on the domain from here: its radreg/status reaches this
+# container (for the registrar's own container, that it runs and publishes).
+HEALTHCHECK --interval=30s --timeout=15s --start-period=20s --retries=3 \
+  CMD radreg-monitor --domain "$RADREG_DOMAIN" --once --json --status --timeout 10 >/dev/null
 ENTRYPOINT []

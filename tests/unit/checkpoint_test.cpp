@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <memory>
+#include <ostream>
 #include <random>
 #include <string>
 
@@ -87,6 +88,10 @@ struct Case {
   const char* scenario;
   EstimatorKind estimator;
 };
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.scenario << " " << to_string(c.estimator);
+}
 
 class CheckpointRoundTrip : public ::testing::TestWithParam<Case> {};
 

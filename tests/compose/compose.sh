@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# ctest -L compose: the shipped compose topology (deploy/docker/compose.yaml: registrar, sites A
+# and B, monitor) in real containers. Builds the image from this tree (multi-stage, non-root),
+# runs the paper's run 0 with the sites at 5x real time, kills the registrar's container with
+# SIGKILL mid-run once it has written its first checkpoint (every 10 s) and starts it again:
+# it restores the checkpoint from its volume and the sites' history gives it the rest. Every
+# plot is accepted once, the healthcheck says healthy, the final estimate equals radreg-sim's,
+# and `down -v` leaves nothing behind.
+# Starts a Docker engine when none runs (deploy/docker/start-dockerd.sh: bridges inside
+# 198.51.100.0/24) and stops it at the end; exits 77 (skipped) where no engine can run.
+BIN=$1 TOP=$2 WORK=$3
+rm -rf "$WORK" && mkdir -p "$WORK"
+source "$TOP/tests/integration/lib.sh"
+skip() { echo "SKIPPED: $*" >&2; exit 77; }
+t0=$(date +%s)
+elapsed() { echo "$(( $(date +%s) - t0 )) s"; }
+
+command -v docker >/dev/null && command -v dockerd >/dev/null ||
+  skip "no Docker engine installed (deploy/docker/install-docker.sh installs Debian's docker.io)"
+if command -v docker-compose >/dev/null; then
+  compose=(docker-compose)
+elif docker compose version >/dev/null 2>&1; then
+  compose=(docker compose)
+else
+  skip "neither docker-compose (v1) nor docker compose (v2) is installed"
+fi
+engine_pid=$("$TOP/deploy/docker/start-dockerd.sh" "$WORK/dockerd.log") ||
+  skip "no Docker engine can start here (see above)"
+[ -n "$engine_pid" ] && echo "started a Docker engine (pid $engine_pid); it is stopped at the end"
+
+project=radregtest$$
+# The test's own: the sites faster, and the bridge pinned inside 198.51.100.0/24 whichever
+# engine runs (one started here would choose from there anyway).
+cat >"$WORK/override.yaml" <<YAML
+services:
+  site-a:
+    command: [radreg-site, --config, /etc/radreg/config/site-a.yaml, --speed, "5"]
+  site-b:
+    command: [radreg-site, --config, /etc/radreg/config/site-b.yaml, --speed, "5"]
+networks:
+  radar:
+    ipam:
+      config: [{subnet: 198.51.100.208/28}]
+YAML
+dc() { "${compose[@]}" -p "$project" -f "$TOP/deploy/docker/compose.yaml" -f "$WORK/override.yaml" "$@"; }
+teardown() {
+  dc down -v --remove-orphans >"$WORK/down.log" 2>&1 || true
+  if [ -n "${engine_pid:-}" ]; then
+    kill -TERM "$engine_pid" 2>/dev/null || true
+    for _ in $(seq 100); do kill -0 "$engine_pid" 2>/dev/null || break; sleep 0.2; done
+    kill -KILL "$engine_pid" 2>/dev/null || true
+  fi
+}
+trap 'teardown; cleanup' EXIT
+
+"$TOP/deploy/docker/make-base-image.sh" || fail "no debian:12 base image"
+echo "building the image with ${compose[*]} ($(elapsed))"
+dc build >"$WORK/build.log" 2>&1 || { tail -20 "$WORK/build.log"; fail "the image did not build"; }
+size=$(docker image inspect -f '{{.Size}}' radreg:latest)
+echo "image radreg:latest built: $(awk -v s="$size" 'BEGIN {printf "%.0f MB", s / 1e6}') ($(elapsed))"
+
+dc up -d >"$WORK/up.log" 2>&1 || { cat "$WORK/up.log"; fail "compose up failed"; }
+registrar=$(dc ps -q registrar)
+[ -n "$registrar" ] || fail "no registrar container"
+status() {  # the registrar's status, read with the monitor inside its own container
+  docker exec "$registrar" radreg-monitor --once --json --status --timeout 5 >"$WORK/status.json" 2>/dev/null
+}
+wait_accepted() {  # wait_accepted TIMEOUT_S PY_CONDITION
+  local deadline=$(( $(date +%s) + $1 ))
+  while [ "$(date +%s)" -lt "$deadline" ]; do
+    status && python3 -c "import json,sys; s=json.load(open('$WORK/status.json')); sys.exit(0 if ($2) else 1)" && return 0
+    sleep 1
+  done
+  echo "last status: $(cat "$WORK/status.json" 2>/dev/null)" >&2
+  return 1
+}
+[ "$(docker exec "$registrar" id -u)" = 10001 ] || fail "the registrar does not run as the radreg user"
+wait_accepted 90 "s['accepted'] >= 300" || fail "the registrar never took 300 plots: $(docker logs --tail 5 "$registrar" 2>&1)"
+checkpoint=/var/lib/radreg/state/registrar.ckpt
+for _ in $(seq 30); do docker exec "$registrar" test -s "$checkpoint" && break; sleep 0.5; done
+docker exec "$registrar" test -s "$checkpoint" || fail "the registrar wrote no checkpoint"
+status || fail "no status"
+at=$(python3 -c "import json; print(json.load(open('$WORK/status.json'))['accepted'])")
+docker kill -s KILL "$registrar" >/dev/null
+echo "registrar container killed with SIGKILL after >= $at accepted plots ($(elapsed))"
+sleep 2
+docker start "$registrar" >/dev/null
+for _ in $(seq 30); do docker logs "$registrar" 2>&1 | grep -q "restored" && break; sleep 0.5; done
+docker logs "$registrar" 2>&1 | grep "checkpoint.*restored" || fail "the restarted registrar did not restore its checkpoint"
+wait_accepted 120 "s['accepted'] == 800 and s['pairs'] == 400" ||
+  fail "not every plot was accepted once after the restart"
+echo "after the restart: 800 of 800 plots accepted once, 400 pairs ($(elapsed))"
+
+"$BIN/radreg-sim" --scenario "$TOP/deploy/scenarios/zhang2013.yaml" --runs 1 --estimator relinearized \
+  --dump --no-figures --threads 1 --out "$WORK/sim" >/dev/null 2>&1 || fail "radreg-sim failed"
+ok=0
+for _ in $(seq 20); do
+  docker exec "$registrar" radreg-monitor --once --json --timeout 10 >"$WORK/bias.json" 2>/dev/null || fail "no BiasEstimate"
+  rc=0
+  check_final_estimate 0 || rc=$?
+  if [ "$rc" -eq 0 ]; then ok=1; break; fi
+  [ "$rc" -eq 3 ] || fail "the containers' estimate differs from radreg-sim's"
+  sleep 1
+done
+[ "$ok" -eq 1 ] || fail "the containers' estimate never became radreg-sim's final one"
+
+for _ in $(seq 90); do
+  health=$(docker inspect -f '{{.State.Health.Status}}' "$registrar")
+  [ "$health" = healthy ] && break
+  sleep 1
+done
+[ "$health" = healthy ] || fail "the registrar's healthcheck says $health"
+echo "registrar container healthy ($(elapsed))"
+
+dc down -v --remove-orphans >"$WORK/down.log" 2>&1 || { cat "$WORK/down.log"; fail "compose down failed"; }
+left=$(docker ps -aq --filter "label=com.docker.compose.project=$project")
+left+=$(docker network ls -q --filter "label=com.docker.compose.project=$project")
+left+=$(docker volume ls -q --filter "label=com.docker.compose.project=$project")
+[ -z "$left" ] || fail "down left containers, networks or volumes: $left"
+echo "down: no container, network or volume of the project left ($(elapsed))"
+if [ "${compose[*]}" = docker-compose ] && docker compose version >/dev/null 2>&1; then
+  docker compose -p "$project" -f "$TOP/deploy/docker/compose.yaml" config -q ||
+    fail "docker compose (v2) rejects the compose file"
+  echo "docker compose (v2) accepts the compose file too"
+fi
+echo "ok"
