@@ -9,6 +9,7 @@ add_executable(radreg-unit-tests
   unit/engine_config_test.cpp
   unit/filter_test.cpp
   unit/alignment_test.cpp
+  unit/asterix_test.cpp
   unit/checkpoint_test.cpp
   unit/gate_test.cpp
   unit/group_information_test.cpp
@@ -20,7 +21,7 @@ add_executable(radreg-unit-tests
   unit/scenario_test.cpp
   unit/site_gate_test.cpp
 )
-target_link_libraries(radreg-unit-tests PRIVATE radreg_sim GTest::gtest_main)
+target_link_libraries(radreg-unit-tests PRIVATE radreg_sim radreg_asterix GTest::gtest_main)
 target_compile_definitions(radreg-unit-tests PRIVATE RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(radreg-unit-tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

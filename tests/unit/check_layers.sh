@@ -18,8 +18,10 @@ check() {  # check LAYER FORBIDDEN_REGEX WHY
 dds='fastdds/|fastrtps/|fastcdr/|radreg\.h|dds/'
 check core "yaml-cpp/|CLI/|spdlog/|fmt/|nlohmann/|radreg/(config|sim|app)/|$dds" \
   "(the engine) must need only Eigen, GeographicLib and a queue"
+check asterix "yaml-cpp/|CLI/|spdlog/|fmt/|nlohmann/|radreg/(config|sim|app)/|$dds" \
+  "(ASTERIX) may use only core"
 check config "CLI/|spdlog/|radreg/(sim|app)/|$dds" "(YAML reading) may use only core and yaml-cpp"
 check sim "CLI/|spdlog/|radreg/app/|$dds" "(simulation) may not use the app layer or DDS"
 check app "radreg/sim/|$dds" "(executable plumbing) may not use sim or DDS"
-[ $status -eq 0 ] && echo "layers ok: core < config < sim, config < app; no DDS in common/"
+[ $status -eq 0 ] && echo "layers ok: core < asterix, core < config < sim, config < app; no DDS in common/"
 exit $status

@@ -1,0 +1,108 @@
+#include "radreg/asterix/radar_plots.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace radreg::asterix {
+namespace {
+
+constexpr std::int64_t kDayNs = 86'400'000'000'000;
+constexpr std::array<std::string_view, kIgnoredCount> kIgnoredNames = {
+    "other_source", "no_detection", "test_or_simulated",  "no_address",
+    "no_time",      "no_position",  "no_height",          "height_unreachable"};
+
+}  // namespace
+
+std::string_view to_string(EarthModel m) {
+  return m == EarthModel::four_thirds ? "four_thirds" : "spherical";
+}
+
+std::optional<EarthModel> parse_earth_model(std::string_view name) {
+  if (name == "four_thirds") return EarthModel::four_thirds;
+  if (name == "spherical") return EarthModel::spherical;
+  return std::nullopt;
+}
+
+double earth_radius_m(EarthModel m) {
+  return m == EarthModel::four_thirds ? 6'371'000.0 * 4.0 / 3.0 : 6'371'000.0;
+}
+
+double height_from_elevation(double range_m, double elevation_rad, double site_height_m,
+                             EarthModel m) {
+  const double re = earth_radius_m(m);
+  return site_height_m +
+         std::sqrt(range_m * range_m + re * re + 2.0 * range_m * re * std::sin(elevation_rad)) - re;
+}
+
+std::optional<double> elevation_from_height(double range_m, double height_m, double site_height_m,
+                                            EarthModel m) {
+  if (!(range_m > 0.0)) return std::nullopt;
+  const double re = earth_radius_m(m);
+  const double d = re + height_m - site_height_m;
+  const double s = (d * d - range_m * range_m - re * re) / (2.0 * range_m * re);
+  if (!(s >= -1.0 && s <= 1.0)) return std::nullopt;
+  return std::asin(s);
+}
+
+core::SiteBias quantisation_sd(double reference_range_m) {
+  const double k = 1.0 / std::sqrt(12.0);
+  return {kRangeLsbM * k, kAzimuthLsbRad * k, kHeightLsbM * k / reference_range_m};
+}
+
+std::string_view to_string(Ignored reason) { return kIgnoredNames[static_cast<std::size_t>(reason)]; }
+
+std::int64_t utc_day_ns(std::int64_t stamp_ns) {
+  std::int64_t q = stamp_ns / kDayNs;
+  if (stamp_ns % kDayNs < 0) --q;
+  return q * kDayNs;
+}
+
+std::variant<core::Plot, Ignored> PlotReader::plot_of(const Cat048Report& r) {
+  if (r.sac != source_.sac || r.sic != source_.sic) return Ignored::other_source;
+  if (r.detection_type == 0) return Ignored::no_detection;
+  if (r.test || r.simulated) return Ignored::test_or_simulated;
+  if (!r.aircraft_address) return Ignored::no_address;
+  if (!r.time_of_day_s) return Ignored::no_time;
+  if (!r.range_m || !r.azimuth_rad) return Ignored::no_position;
+  if (!r.height_m) return Ignored::no_height;
+  const auto elevation =
+      elevation_from_height(*r.range_m, *r.height_m, source_.site_height_m, source_.earth_model);
+  if (!elevation) return Ignored::height_unreachable;
+  const double tod = *r.time_of_day_s;
+  if (last_time_of_day_s_) {
+    if (tod < *last_time_of_day_s_ - 43'200.0) day_ns_ += kDayNs;
+    if (tod > *last_time_of_day_s_ + 43'200.0) day_ns_ -= kDayNs;
+  }
+  last_time_of_day_s_ = tod;
+  core::Plot p;
+  p.site_id = source_.site_id;
+  p.target_id = *r.aircraft_address;
+  p.stamp_ns = day_ns_ + std::llround(tod * 1e9);
+  p.range_m = *r.range_m;
+  // CAT048 counts azimuth in [0, 2 pi); radreg's plots are in (-pi, pi] as the simulator's.
+  p.azimuth_rad = *r.azimuth_rad > 3.141592653589793 ? *r.azimuth_rad - 6.283185307179586
+                                                      : *r.azimuth_rad;
+  p.elevation_rad = *elevation;
+  return p;
+}
+
+Cat048Report report_of(const core::Plot& plot, const RadarSource& source) {
+  if (plot.target_id > 0xffffff)
+    throw std::out_of_range("target " + std::to_string(plot.target_id) +
+                            " has no 24-bit Mode S address");
+  Cat048Report r;
+  r.sac = source.sac;
+  r.sic = source.sic;
+  r.time_of_day_s = static_cast<double>(plot.stamp_ns - utc_day_ns(plot.stamp_ns)) * 1e-9;
+  r.detection_type = 2;
+  r.range_m = plot.range_m;
+  r.azimuth_rad = plot.azimuth_rad;
+  r.height_m =
+      height_from_elevation(plot.range_m, plot.elevation_rad, source.site_height_m,
+                            source.earth_model);
+  r.aircraft_address = static_cast<std::uint32_t>(plot.target_id);
+  return r;
+}
+
+}  // namespace radreg::asterix
