@@ -1,5 +1,7 @@
 #include "sim_program.hpp"
 
+#include "asterix_export.hpp"
+
 #include <fmt/format.h>
 #include <fmt/os.h>
 #include <spdlog/spdlog.h>
@@ -102,6 +104,27 @@ void add_sim_options(CLI::App& cli, SimOptions& o) {
   cli.add_option("--out", o.out_dir, "output directory")->capture_default_str();
   cli.add_flag("--dump", o.dump, "also write plots.csv and estimates.csv (every run and step)");
   cli.add_flag("--no-figures", o.no_figures, "do not draw the PNG figures");
+  auto* asterix_out =
+      cli.add_option("--asterix-out", o.asterix_out,
+                     "instead of the Monte Carlo: write each site's plots of run --asterix-run as "
+                     "the radar would send them, DIR/<site>.ast (ASTERIX CAT034 north markers and "
+                     "CAT048 target reports), for radreg-site's source: asterix")
+          ->excludes(replay);
+  cli.add_option("--asterix-run", o.asterix_run, "the run --asterix-out writes")
+      ->check(CLI::Range(0, 10000000))
+      ->needs(asterix_out)
+      ->capture_default_str();
+  cli.add_option("--asterix-sac", o.asterix_sac,
+                 "the SAC of every site in --asterix-out (its SIC is its position in the "
+                 "scenario, from 1)")
+      ->check(CLI::Range(0, 255))
+      ->needs(asterix_out)
+      ->capture_default_str();
+  cli.add_option("--asterix-earth-model", o.asterix_earth_model,
+                 "how heights are derived from elevations in --asterix-out")
+      ->check(CLI::IsMember({"four_thirds", "spherical"}))
+      ->needs(asterix_out)
+      ->capture_default_str();
 }
 
 SimProgram::SimProgram(SimOptions options, Scenario scenario)
@@ -118,6 +141,28 @@ SimProgram::SimProgram(SimOptions options, Scenario scenario)
 }
 
 int SimProgram::run() {
+  if (!options_.asterix_out.empty()) {
+    AsterixExport e;
+    e.out_dir = options_.asterix_out;
+    e.run = options_.asterix_run;
+    e.seed = monte_carlo_.seed;
+    e.sac = static_cast<std::uint8_t>(options_.asterix_sac);
+    e.earth_model = *asterix::parse_earth_model(options_.asterix_earth_model);
+    const auto counts = export_asterix(scenario_, e);
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+      const auto& n = counts[i];
+      spdlog::info(
+          "site {} (SAC {} SIC {}): {}/{}.ast, {} CAT048 reports, {} CAT034 north markers{}",
+          scenario_.sites[i].descriptor.site_id, e.sac, i + 1, e.out_dir,
+          scenario_.sites[i].descriptor.site_id, n.written, n.north_markers,
+          n.beyond_format > 0
+              ? fmt::format("; {} plots beyond what CAT048 can hold (range beyond 256 NM) left "
+                            "out",
+                            n.beyond_format)
+              : "");
+    }
+    return app::kOk;
+  }
   const RunInfo info{scenario_.name, std::string(core::to_string(monte_carlo_.estimator)),
                      monte_carlo_.runs, monte_carlo_.seed};
   const fs::path out(options_.out_dir);

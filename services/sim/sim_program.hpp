@@ -23,6 +23,11 @@ struct SimOptions {
   std::string out_dir = "sim-out";
   bool dump = false;
   bool no_figures = false;
+  // --asterix-out: instead of the Monte Carlo, one run's plots as ASTERIX recordings.
+  std::string asterix_out;
+  int asterix_run = 0;
+  int asterix_sac = 0;
+  std::string asterix_earth_model = "four_thirds";
   // Replay instead of a Monte Carlo (replay_program.hpp).
   std::string replay_plots;
   std::string replay_sites;

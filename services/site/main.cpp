@@ -40,7 +40,6 @@ int main(int argc, char** argv) {
         throw app::UsageError(std::string("--speed: ") + e.what());
       }
     }
-    site::SiteInput input = site::open_site_input(config);
-    return std::make_unique<site::SiteProgram>(std::move(config), std::move(input));
+    return std::make_unique<site::SiteProgram>(std::move(config));
   });
 }

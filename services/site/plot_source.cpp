@@ -1,9 +1,11 @@
 #include "plot_source.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <utility>
 
+#include "asterix_source.hpp"
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/csv_formats.hpp"
 #include "radreg/sim/plot_generator.hpp"
@@ -60,7 +62,7 @@ class ReplaySource : public PlotSource {
 
 }  // namespace
 
-SiteInput open_site_input(const SiteConfig& c) {
+SiteInput open_site_input(const SiteConfig& c, const std::atomic<bool>* stop) {
   SiteInput input;
   std::optional<sim::Scenario> scenario;
   if (!c.scenario.empty()) scenario = sim::load_scenario(c.scenario);
@@ -73,6 +75,18 @@ SiteInput open_site_input(const SiteConfig& c) {
     input.descriptor = scenario->sites[static_cast<std::size_t>(site_index)].descriptor;
   }
   if (c.descriptor) input.descriptor = *c.descriptor;
+  if (c.source == SiteConfig::Source::asterix) {
+    // The format's resolution is noise the radar's own does not include (elevation's at
+    // 100 km: it shrinks with range, and is far below any radar's elevation noise there).
+    const core::SiteBias q = asterix::quantisation_sd(100'000.0);
+    auto& d = input.descriptor;
+    d.sigma_range_m = std::hypot(d.sigma_range_m, q.range_m);
+    d.sigma_azimuth_rad = std::hypot(d.sigma_azimuth_rad, q.azimuth_rad);
+    d.sigma_elevation_rad = std::hypot(d.sigma_elevation_rad, q.elevation_rad);
+    input.asterix = std::make_shared<AsterixCounts>();
+    input.source = open_asterix_source(c.asterix, input.descriptor, stop, input.asterix);
+    return input;
+  }
   if (c.source == SiteConfig::Source::scenario) {
     const std::uint64_t seed = c.seed.value_or(scenario->seed);
     input.source = std::make_unique<ScenarioSource>(std::move(*scenario), seed, c.run, site_index);

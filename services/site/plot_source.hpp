@@ -3,6 +3,7 @@
 // radreg-sim's plots.csv. Either way, plots come in groups of one stamp, in the order the radar
 // measured them.
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -22,14 +23,21 @@ class PlotSource {
   // The instant the source's stamps count from, when it has one (a scenario's start): sites
   // paced from it publish at their own scan times relative to each other. Else the first stamp.
   virtual std::optional<std::int64_t> time_origin_ns() const { return std::nullopt; }
+  // Live input (a radar's UDP feed): published as it comes, not paced by its stamps.
+  virtual bool live() const { return false; }
 };
+
+struct AsterixCounts;
 
 // The site's descriptor (from the config, else from the scenario) and its plot source.
 // Throws config::ConfigError for a bad scenario or CSV file (file, line, column, value).
+// For ASTERIX input the descriptor's sds include the format's quantisation, and `asterix` counts
+// what the input saw. `stop` ends a live source's wait for data.
 struct SiteInput {
   core::SiteDescriptor descriptor;
   std::unique_ptr<PlotSource> source;
+  std::shared_ptr<AsterixCounts> asterix;
 };
-SiteInput open_site_input(const SiteConfig& config);
+SiteInput open_site_input(const SiteConfig& config, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace radreg::site

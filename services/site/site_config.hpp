@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "asterix_settings.hpp"
 #include "dds/participant.hpp"
 #include "radreg/core/types.hpp"
 
@@ -13,11 +14,12 @@ namespace radreg::site {
 struct SiteConfig {
   dds::DdsSettings dds;
   core::SiteId id;
-  enum class Source { scenario, csv } source = Source::scenario;
+  enum class Source { scenario, csv, asterix } source = Source::scenario;
   std::string scenario;               // scenario file (source: scenario; or the descriptor for csv)
   int run = 0;                        // Monte Carlo run whose plots this site publishes
   std::optional<std::uint64_t> seed;  // default: the scenario's seed
   std::string csv;                    // plots.csv of radreg-sim --dump (source: csv)
+  AsterixSettings asterix;            // source: asterix
   std::optional<core::SiteDescriptor> descriptor;  // overrides the scenario's
   double speed = 1.0;  // x real time; 0 = as fast as the transport allows
   int history_depth = 100000;

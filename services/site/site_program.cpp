@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "asterix_source.hpp"
 #include "dds/convert.hpp"
 
 namespace radreg::site {
@@ -20,8 +21,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 }  // namespace
 
-SiteProgram::SiteProgram(SiteConfig config, SiteInput input)
-    : config_(std::move(config)), input_(std::move(input)) {
+SiteProgram::SiteProgram(SiteConfig config)
+    : config_(std::move(config)), input_(open_site_input(config_, &stop_flag())) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-site " + config_.id);
   sites_ = participant_->writer(participant_->sites_topic(), dds::sites_writer_qos());
   plots_ = participant_->writer(participant_->plots_topic(),
@@ -69,7 +70,7 @@ int SiteProgram::run() {
     latest_stamp = std::max(latest_stamp, group->front().stamp_ns);
     const std::int64_t stamp = latest_stamp;
     if (!first_stamp) first_stamp = stamp;
-    if (config_.speed > 0) {
+    if (config_.speed > 0 && !input_.source->live()) {
       const auto offset = std::chrono::nanoseconds(
           static_cast<std::int64_t>(static_cast<double>(stamp - *first_stamp) / config_.speed));
       if (!sleep_until(start + offset)) break;
@@ -88,8 +89,10 @@ int SiteProgram::run() {
     if (Clock::now() - last_report > std::chrono::seconds(5)) {
       last_report = Clock::now();
       spdlog::info("site {}: {} plots published", config_.id, written);
+      log_asterix();
     }
   }
+  log_asterix();
   if (stop_requested()) {
     spdlog::info("site {}: stopped after {} plots", config_.id, written);
     return app::kOk;
@@ -98,6 +101,21 @@ int SiteProgram::run() {
       "site {}: source ended, {} plots published ({} failed); waiting up to {} s for delivery",
       config_.id, written, failed, config_.linger_s);
   return deliver(written, failed);
+}
+
+void SiteProgram::log_asterix() const {
+  if (!input_.asterix) return;
+  const AsterixCounts& c = *input_.asterix;
+  spdlog::info(
+      "site {}: ASTERIX {} datagrams, {} blocks, {} records: {} plots, {} north markers{}; not "
+      "used: {}",
+      config_.id, c.decode.datagrams, c.decode.blocks, c.decode.records, c.plots, c.north_markers,
+      c.scan_period_s ? fmt::format(" (scan period {:.3f} s)", *c.scan_period_s) : "", describe(c));
+  if (c.clock_disagreements > 0)
+    spdlog::warn(
+        "site {}: {} plots lie outside the scan their north marker began: the radar's "
+        "clock disagrees with its north markers",
+        config_.id, c.clock_disagreements);
 }
 
 // Deliver what was written: wait for a registrar, then for its acknowledgements.

@@ -15,8 +15,9 @@ namespace radreg::site {
 
 class SiteProgram : public app::Program {
  public:
-  // Creates the participant and the writers; throws dds::DdsError.
-  SiteProgram(SiteConfig config, SiteInput input);
+  // Opens the site's input (open_site_input) and creates the participant and the writers;
+  // throws config::ConfigError, std::runtime_error, dds::DdsError.
+  explicit SiteProgram(SiteConfig config);
   int run() override;
 
  private:
@@ -24,6 +25,7 @@ class SiteProgram : public app::Program {
   template <typename TimePoint>
   bool sleep_until(TimePoint when) const;
   int deliver(std::uint64_t written, std::uint64_t failed);
+  void log_asterix() const;
 
   SiteConfig config_;
   SiteInput input_;

@@ -104,9 +104,8 @@ TEST(Cat048, ItemsRadregDoesNotUseAreSkippedByTheirLength) {
   // with a repetitive subfield) and SP (explicit).
   RecordWriter w;
   const std::vector<std::uint8_t> i010{7, 42}, i140{0x58, 0x7a, 0x40}, i020{0xa0},
-      i040{0xbb, 0x80, 0x40, 0x00}, i130{0xe0, 1, 2, 3}, i220{0x4c, 0xa1, 0xf3},
-      i250(1 + 16, 0x55), i170{0x41, 0x20}, i110{0x05, 0xa0}, i120{0x40, 2, 1, 2, 3, 4, 5, 6, 7,
-                                                                   8, 9, 10, 11, 12},
+      i040{0xbb, 0x80, 0x40, 0x00}, i130{0xe0, 1, 2, 3}, i220{0x4c, 0xa1, 0xf3}, i250(1 + 16, 0x55),
+      i170{0x41, 0x20}, i110{0x05, 0xa0}, i120{0x40, 2, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12},
       sp{4, 9, 9, 9};
   std::vector<std::uint8_t> rep = i250;
   rep[0] = 2;
@@ -158,9 +157,7 @@ TEST(Cat034, NorthMarkersAndSectorsRoundTrip) {
 
 class Malformed : public ::testing::Test {
  protected:
-  void SetUp() override {
-    append_block(kCat048, {write_cat048(sample_report())}, good_);
-  }
+  void SetUp() override { append_block(kCat048, {write_cat048(sample_report())}, good_); }
   Datagram good_;
 };
 
@@ -191,16 +188,13 @@ TEST_F(Malformed, AnFspecOrItemRunningPastTheBlockEndsIt) {
 
 TEST_F(Malformed, BitsTheUapDoesNotDefineAreCounted) {
   // FRN 29+: the fifth FSPEC octet.
-  EXPECT_EQ(
-      errors(decode({48, 0, 8, 0x01, 0x01, 0x01, 0x01, 0x80}), DecodeError::item_beyond_uap),
-      1u);
+  EXPECT_EQ(errors(decode({48, 0, 8, 0x01, 0x01, 0x01, 0x01, 0x80}), DecodeError::item_beyond_uap),
+            1u);
   // I048/120 (FRN 20) with its undefined third subfield bit.
-  EXPECT_EQ(errors(decode({48, 0, 8, 0x01, 0x01, 0x04, 0x20, 0}),
-                   DecodeError::undefined_subfield),
+  EXPECT_EQ(errors(decode({48, 0, 8, 0x01, 0x01, 0x04, 0x20, 0}), DecodeError::undefined_subfield),
             1u);
   // SP (FRN 27) with length 0.
-  EXPECT_EQ(errors(decode({48, 0, 8, 0x01, 0x01, 0x01, 0x04, 0}),
-                   DecodeError::bad_explicit_length),
+  EXPECT_EQ(errors(decode({48, 0, 8, 0x01, 0x01, 0x01, 0x04, 0}), DecodeError::bad_explicit_length),
             1u);
 }
 
@@ -238,7 +232,8 @@ TEST(RadarPlots, APlotBecomesAReportAndBackWithinTheQuantisation) {
   EXPECT_NEAR(q.range_m, p.range_m, kRangeLsbM / 2);
   EXPECT_NEAR(q.azimuth_rad, p.azimuth_rad, kAzimuthLsbRad / 2);
   // Half a height LSB, seen from 150 km.
-  EXPECT_NEAR(q.elevation_rad, p.elevation_rad, kHeightLsbM / 2 / (p.range_m * std::cos(0.05)) * 1.01);
+  EXPECT_NEAR(q.elevation_rad, p.elevation_rad,
+              kHeightLsbM / 2 / (p.range_m * std::cos(0.05)) * 1.01);
 }
 
 TEST(RadarPlots, TimesOfDayRollOverAtMidnight) {

@@ -36,26 +36,25 @@ std::uint32_t quantise(double value, double lsb, double max_counts, const char* 
 }  // namespace
 
 const Uap& cat034_uap() {
-  static const Uap uap{
-      kCat034,
-      {
-          fixed(2),  // 1 I034/010
-          fixed(1),  // 2 I034/000
-          fixed(3),  // 3 I034/030
-          fixed(1),  // 4 I034/020
-          fixed(2),  // 5 I034/041
-          // 6 I034/050: COM, -, -, PSR, SSR, MDS
-          {Kind::compound, 0, {fixed(1), {}, {}, fixed(1), fixed(1), fixed(2)}},
-          // 7 I034/060: COM, -, -, PSR, SSR, MDS
-          {Kind::compound, 0, {fixed(1), {}, {}, fixed(1), fixed(1), fixed(1)}},
-          {Kind::repetitive, 2, {}},          // 8 I034/070
-          fixed(8),                           // 9 I034/100
-          fixed(1),                           // 10 I034/110
-          fixed(8),                           // 11 I034/120
-          fixed(2),                           // 12 I034/090
-          {Kind::explicit_length, 0, {}},     // 13 RE
-          {Kind::explicit_length, 0, {}},     // 14 SP
-      }};
+  static const Uap uap{kCat034,
+                       {
+                           fixed(2),  // 1 I034/010
+                           fixed(1),  // 2 I034/000
+                           fixed(3),  // 3 I034/030
+                           fixed(1),  // 4 I034/020
+                           fixed(2),  // 5 I034/041
+                           // 6 I034/050: COM, -, -, PSR, SSR, MDS
+                           {Kind::compound, 0, {fixed(1), {}, {}, fixed(1), fixed(1), fixed(2)}},
+                           // 7 I034/060: COM, -, -, PSR, SSR, MDS
+                           {Kind::compound, 0, {fixed(1), {}, {}, fixed(1), fixed(1), fixed(1)}},
+                           {Kind::repetitive, 2, {}},       // 8 I034/070
+                           fixed(8),                        // 9 I034/100
+                           fixed(1),                        // 10 I034/110
+                           fixed(8),                        // 11 I034/120
+                           fixed(2),                        // 12 I034/090
+                           {Kind::explicit_length, 0, {}},  // 13 RE
+                           {Kind::explicit_length, 0, {}},  // 14 SP
+                       }};
   return uap;
 }
 
@@ -80,9 +79,8 @@ std::vector<std::uint8_t> write_cat034(const Cat034Message& m) {
   w.add(kFrn010, bytes_of((static_cast<std::uint32_t>(m.sac) << 8) | m.sic, 2));
   w.add(kFrn000, bytes_of(m.type, 1));
   if (m.time_of_day_s)
-    w.add(kFrn030, bytes_of(quantise(*m.time_of_day_s, 1.0 / 128, 86400.0 * 128 - 1,
-                                     "time of day (s)"),
-                            3));
+    w.add(kFrn030,
+          bytes_of(quantise(*m.time_of_day_s, 1.0 / 128, 86400.0 * 128 - 1, "time of day (s)"), 3));
   if (m.sector_rad) {
     const double s = std::fmod(std::fmod(*m.sector_rad, kTurn) + kTurn, kTurn);
     w.add(kFrn020, bytes_of(quantise(s, kTurn / 256, 256, "sector") & 0xff, 1));

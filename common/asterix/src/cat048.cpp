@@ -14,8 +14,7 @@ ItemRule repetitive(std::size_t n) { return {Kind::repetitive, n, {}}; }
 ItemRule explicit_length() { return {Kind::explicit_length, 0, {}}; }
 
 // FRNs of the items radreg uses.
-constexpr std::size_t kFrn010 = 1, kFrn140 = 2, kFrn020 = 3, kFrn040 = 4, kFrn220 = 8,
-                      kFrn110 = 19;
+constexpr std::size_t kFrn010 = 1, kFrn140 = 2, kFrn020 = 3, kFrn040 = 4, kFrn220 = 8, kFrn110 = 19;
 
 std::uint32_t be(Bytes b, std::size_t at, std::size_t n) {
   std::uint32_t v = 0;
@@ -38,38 +37,37 @@ long long quantise(double value, double lsb, long long lo, long long hi, const c
 }  // namespace
 
 const Uap& cat048_uap() {
-  static const Uap uap{
-      kCat048,
-      {
-          fixed(2),                                             // 1  I048/010
-          fixed(3),                                             // 2  I048/140
-          extended(1),                                          // 3  I048/020
-          fixed(4),                                             // 4  I048/040
-          fixed(2),                                             // 5  I048/070
-          fixed(2),                                             // 6  I048/090
-          {Kind::compound, 0, std::vector<ItemRule>(7, fixed(1))},  // 7  I048/130
-          fixed(3),                                             // 8  I048/220
-          fixed(6),                                             // 9  I048/240
-          repetitive(8),                                        // 10 I048/250
-          fixed(2),                                             // 11 I048/161
-          fixed(4),                                             // 12 I048/042
-          fixed(4),                                             // 13 I048/200
-          extended(1),                                          // 14 I048/170
-          fixed(4),                                             // 15 I048/210
-          extended(1),                                          // 16 I048/030
-          fixed(2),                                             // 17 I048/080
-          fixed(4),                                             // 18 I048/100
-          fixed(2),                                             // 19 I048/110
-          {Kind::compound, 0, {fixed(2), repetitive(6)}},       // 20 I048/120
-          fixed(2),                                             // 21 I048/230
-          fixed(7),                                             // 22 I048/260
-          fixed(1),                                             // 23 I048/055
-          fixed(2),                                             // 24 I048/050
-          fixed(1),                                             // 25 I048/065
-          fixed(2),                                             // 26 I048/060
-          explicit_length(),                                    // 27 SP
-          explicit_length(),                                    // 28 RE
-      }};
+  static const Uap uap{kCat048,
+                       {
+                           fixed(2),                                                 // 1  I048/010
+                           fixed(3),                                                 // 2  I048/140
+                           extended(1),                                              // 3  I048/020
+                           fixed(4),                                                 // 4  I048/040
+                           fixed(2),                                                 // 5  I048/070
+                           fixed(2),                                                 // 6  I048/090
+                           {Kind::compound, 0, std::vector<ItemRule>(7, fixed(1))},  // 7  I048/130
+                           fixed(3),                                                 // 8  I048/220
+                           fixed(6),                                                 // 9  I048/240
+                           repetitive(8),                                            // 10 I048/250
+                           fixed(2),                                                 // 11 I048/161
+                           fixed(4),                                                 // 12 I048/042
+                           fixed(4),                                                 // 13 I048/200
+                           extended(1),                                              // 14 I048/170
+                           fixed(4),                                                 // 15 I048/210
+                           extended(1),                                              // 16 I048/030
+                           fixed(2),                                                 // 17 I048/080
+                           fixed(4),                                                 // 18 I048/100
+                           fixed(2),                                                 // 19 I048/110
+                           {Kind::compound, 0, {fixed(2), repetitive(6)}},           // 20 I048/120
+                           fixed(2),                                                 // 21 I048/230
+                           fixed(7),                                                 // 22 I048/260
+                           fixed(1),                                                 // 23 I048/055
+                           fixed(2),                                                 // 24 I048/050
+                           fixed(1),                                                 // 25 I048/065
+                           fixed(2),                                                 // 26 I048/060
+                           explicit_length(),                                        // 27 SP
+                           explicit_length(),                                        // 28 RE
+                       }};
   return uap;
 }
 
@@ -111,8 +109,9 @@ std::vector<std::uint8_t> write_cat048(const Cat048Report& r) {
   put(item, r.sic, 1);
   add(kFrn010);
   if (r.time_of_day_s) {
-    put(item, static_cast<std::uint32_t>(quantise(*r.time_of_day_s, kTimeLsbS, 0, 86400 * 128 - 1,
-                                                  "time of day (s)")),
+    put(item,
+        static_cast<std::uint32_t>(
+            quantise(*r.time_of_day_s, kTimeLsbS, 0, 86400 * 128 - 1, "time of day (s)")),
         3);
     add(kFrn140);
   }
@@ -129,8 +128,8 @@ std::vector<std::uint8_t> write_cat048(const Cat048Report& r) {
     // Azimuth wraps by nature (a full turn is 2^16 LSB); a range beyond the format does not.
     const double turn = 2.0 * 3.141592653589793;
     const double az = std::fmod(std::fmod(*r.azimuth_rad, turn) + turn, turn);
-    put(item, static_cast<std::uint32_t>(quantise(az, kAzimuthLsbRad, 0, 65536, "azimuth")) & 0xffff,
-        2);
+    put(item,
+        static_cast<std::uint32_t>(quantise(az, kAzimuthLsbRad, 0, 65536, "azimuth")) & 0xffff, 2);
     add(kFrn040);
   }
   if (r.aircraft_address) {

@@ -6,9 +6,15 @@ namespace radreg::asterix {
 namespace {
 
 constexpr std::array<std::string_view, kDecodeErrorCount> kErrorNames = {
-    "short_block",   "block_length_beyond_datagram", "block_length_too_small",
-    "unknown_category", "fspec_past_end",            "item_past_end",
-    "item_beyond_uap",  "undefined_subfield",        "bad_explicit_length"};
+    "short_block",
+    "block_length_beyond_datagram",
+    "block_length_too_small",
+    "unknown_category",
+    "fspec_past_end",
+    "item_past_end",
+    "item_beyond_uap",
+    "undefined_subfield",
+    "bad_explicit_length"};
 
 struct Failure {
   DecodeError error;
@@ -58,8 +64,7 @@ std::size_t item_length(const ItemRule& rule, Bytes rest) {
         for (int bit = 7; bit >= 1; --bit) {
           if ((rest[octet] & (1u << bit)) == 0) continue;
           const std::size_t index = octet * 7 + static_cast<std::size_t>(7 - bit);
-          if (index >= rule.subfields.size() ||
-              rule.subfields[index].kind == ItemRule::Kind::none)
+          if (index >= rule.subfields.size() || rule.subfields[index].kind == ItemRule::Kind::none)
             throw Failure{DecodeError::undefined_subfield};
           n += item_length(rule.subfields[index], rest.subspan(n));
         }

@@ -9,8 +9,8 @@ namespace {
 
 constexpr std::int64_t kDayNs = 86'400'000'000'000;
 constexpr std::array<std::string_view, kIgnoredCount> kIgnoredNames = {
-    "other_source", "no_detection", "test_or_simulated",  "no_address",
-    "no_time",      "no_position",  "no_height",          "height_unreachable"};
+    "other_source", "no_detection", "test_or_simulated", "no_address",
+    "no_time",      "no_position",  "no_height",         "height_unreachable"};
 
 }  // namespace
 
@@ -50,7 +50,9 @@ core::SiteBias quantisation_sd(double reference_range_m) {
   return {kRangeLsbM * k, kAzimuthLsbRad * k, kHeightLsbM * k / reference_range_m};
 }
 
-std::string_view to_string(Ignored reason) { return kIgnoredNames[static_cast<std::size_t>(reason)]; }
+std::string_view to_string(Ignored reason) {
+  return kIgnoredNames[static_cast<std::size_t>(reason)];
+}
 
 std::int64_t utc_day_ns(std::int64_t stamp_ns) {
   std::int64_t q = stamp_ns / kDayNs;
@@ -81,8 +83,8 @@ std::variant<core::Plot, Ignored> PlotReader::plot_of(const Cat048Report& r) {
   p.stamp_ns = day_ns_ + std::llround(tod * 1e9);
   p.range_m = *r.range_m;
   // CAT048 counts azimuth in [0, 2 pi); radreg's plots are in (-pi, pi] as the simulator's.
-  p.azimuth_rad = *r.azimuth_rad > 3.141592653589793 ? *r.azimuth_rad - 6.283185307179586
-                                                      : *r.azimuth_rad;
+  p.azimuth_rad =
+      *r.azimuth_rad > 3.141592653589793 ? *r.azimuth_rad - 6.283185307179586 : *r.azimuth_rad;
   p.elevation_rad = *elevation;
   return p;
 }
@@ -98,9 +100,8 @@ Cat048Report report_of(const core::Plot& plot, const RadarSource& source) {
   r.detection_type = 2;
   r.range_m = plot.range_m;
   r.azimuth_rad = plot.azimuth_rad;
-  r.height_m =
-      height_from_elevation(plot.range_m, plot.elevation_rad, source.site_height_m,
-                            source.earth_model);
+  r.height_m = height_from_elevation(plot.range_m, plot.elevation_rad, source.site_height_m,
+                                     source.earth_model);
   r.aircraft_address = static_cast<std::uint32_t>(plot.target_id);
   return r;
 }

@@ -25,9 +25,9 @@ struct Cat034Message {
   };
   std::uint8_t sac = 0;
   std::uint8_t sic = 0;
-  std::uint8_t type = 0;                  // Type, or another value as received
-  std::optional<double> time_of_day_s;    // I034/030
-  std::optional<double> sector_rad;       // I034/020, 2 pi / 256 resolution
+  std::uint8_t type = 0;                    // Type, or another value as received
+  std::optional<double> time_of_day_s;      // I034/030
+  std::optional<double> sector_rad;         // I034/020, 2 pi / 256 resolution
   std::optional<double> rotation_period_s;  // I034/041, 1/128 s resolution
 };
 

@@ -17,25 +17,25 @@ inline constexpr std::uint8_t kCat048 = 48;
 inline constexpr double kMetresPerNm = 1852.0;
 inline constexpr double kMetresPerFoot = 0.3048;
 // The resolutions of the items radreg uses (their LSBs).
-inline constexpr double kRangeLsbM = kMetresPerNm / 256.0;                 // I048/040 RHO
-inline constexpr double kAzimuthLsbRad = 6.283185307179586 / 65536.0;      // I048/040 THETA
-inline constexpr double kHeightLsbM = 25.0 * kMetresPerFoot;               // I048/110
-inline constexpr double kTimeLsbS = 1.0 / 128.0;                           // I048/140
-inline constexpr double kMaxRangeM = 65535.0 * kRangeLsbM;                 // RHO < 256 NM
-inline constexpr double kMaxHeightM = 8191.0 * kHeightLsbM;                // 14 bits signed
+inline constexpr double kRangeLsbM = kMetresPerNm / 256.0;             // I048/040 RHO
+inline constexpr double kAzimuthLsbRad = 6.283185307179586 / 65536.0;  // I048/040 THETA
+inline constexpr double kHeightLsbM = 25.0 * kMetresPerFoot;           // I048/110
+inline constexpr double kTimeLsbS = 1.0 / 128.0;                       // I048/140
+inline constexpr double kMaxRangeM = 65535.0 * kRangeLsbM;             // RHO < 256 NM
+inline constexpr double kMaxHeightM = 8191.0 * kHeightLsbM;            // 14 bits signed
 
 const Uap& cat048_uap();
 
 struct Cat048Report {
   std::uint8_t sac = 0;
   std::uint8_t sic = 0;
-  std::optional<double> time_of_day_s;  // UTC seconds since midnight, [0, 86400)
-  std::uint8_t detection_type = 0;      // I048/020 TYP (0 no detection ... 7)
-  bool simulated = false;               // I048/020 SIM
-  bool test = false;                    // I048/020 TST (first extension)
-  std::optional<double> range_m;        // I048/040 RHO
-  std::optional<double> azimuth_rad;    // I048/040 THETA, [0, 2 pi) clockwise from north
-  std::optional<double> height_m;       // I048/110, above mean sea level
+  std::optional<double> time_of_day_s;            // UTC seconds since midnight, [0, 86400)
+  std::uint8_t detection_type = 0;                // I048/020 TYP (0 no detection ... 7)
+  bool simulated = false;                         // I048/020 SIM
+  bool test = false;                              // I048/020 TST (first extension)
+  std::optional<double> range_m;                  // I048/040 RHO
+  std::optional<double> azimuth_rad;              // I048/040 THETA, [0, 2 pi) clockwise from north
+  std::optional<double> height_m;                 // I048/110, above mean sea level
   std::optional<std::uint32_t> aircraft_address;  // I048/220, 24 bits
 };
 

@@ -34,14 +34,14 @@ std::optional<double> elevation_from_height(double range_m, double height_m, dou
 core::SiteBias quantisation_sd(double reference_range_m);
 
 enum class Ignored : std::size_t {
-  other_source,       // SAC/SIC not this site's
-  no_detection,       // I048/020 TYP 0: an extrapolated position, not a measurement
-  test_or_simulated,  // I048/020 TST or SIM set
-  no_address,         // no I048/220: no identity to pair the plot with other sites'
-  no_time,            // no I048/140
-  no_position,        // no I048/040
-  no_height,          // no I048/110: a 2D report gives no elevation
-  height_unreachable, // no elevation gives the reported height at the reported range
+  other_source,        // SAC/SIC not this site's
+  no_detection,        // I048/020 TYP 0: an extrapolated position, not a measurement
+  test_or_simulated,   // I048/020 TST or SIM set
+  no_address,          // no I048/220: no identity to pair the plot with other sites'
+  no_time,             // no I048/140
+  no_position,         // no I048/040
+  no_height,           // no I048/110: a 2D report gives no elevation
+  height_unreachable,  // no elevation gives the reported height at the reported range
   count_
 };
 inline constexpr std::size_t kIgnoredCount = static_cast<std::size_t>(Ignored::count_);

@@ -1,0 +1,22 @@
+#pragma once
+// site.asterix in radreg-site's config: where the radar's ASTERIX comes from and how to read it.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "radreg/asterix/radar_plots.hpp"
+
+namespace radreg::site {
+
+struct AsterixSettings {
+  std::string file;               // a recording, or
+  std::string udp;                // "ADDRESS:PORT" to listen on (a multicast group is joined)
+  std::string interface_address;  // the interface's IPv4 address for a multicast group
+  std::uint8_t sac = 0;
+  std::uint8_t sic = 0;
+  std::optional<std::int64_t> date_ns;  // UTC midnight of the first report's day; else today
+  asterix::EarthModel earth_model = asterix::EarthModel::four_thirds;
+};
+
+}  // namespace radreg::site

@@ -1,0 +1,257 @@
+#include "asterix_source.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "radreg/asterix/cat034.hpp"
+#include "radreg/asterix/cat048.hpp"
+#include "radreg/config/yaml_field.hpp"
+
+namespace radreg::site {
+namespace {
+
+// Decodes datagrams into plots, keeping the counts and the north-marker clock check.
+class Decoder {
+ public:
+  Decoder(const AsterixSettings& s, const core::SiteDescriptor& site,
+          std::shared_ptr<AsterixCounts> counts, std::int64_t first_day_ns)
+      : settings_(s),
+        reader_({s.sac, s.sic, site.site_id, site.height_m, s.earth_model, first_day_ns}),
+        counts_(std::move(counts)) {}
+
+  void datagram(asterix::Bytes bytes, std::vector<core::Plot>& out) {
+    asterix::decode_datagram(
+        bytes, {&asterix::cat048_uap(), &asterix::cat034_uap()},
+        [&](std::uint8_t category, const asterix::Record& record) {
+          if (category == asterix::kCat034) {
+            north_marker(asterix::read_cat034(record));
+            return;
+          }
+          const asterix::Cat048Report report = asterix::read_cat048(record);
+          auto plot = reader_.plot_of(report);
+          if (auto* reason = std::get_if<asterix::Ignored>(&plot)) {
+            ++counts_->ignored[static_cast<std::size_t>(*reason)];
+            return;
+          }
+          check_clock(*report.time_of_day_s);
+          ++counts_->plots;
+          out.push_back(std::get<core::Plot>(std::move(plot)));
+        },
+        counts_->decode);
+  }
+
+ private:
+  void north_marker(const asterix::Cat034Message& m) {
+    if (m.sac != settings_.sac || m.sic != settings_.sic || !m.time_of_day_s ||
+        m.type != static_cast<std::uint8_t>(asterix::Cat034Message::Type::north_marker))
+      return;
+    ++counts_->north_markers;
+    if (m.rotation_period_s && *m.rotation_period_s > 0) {
+      counts_->scan_period_s = *m.rotation_period_s;
+    } else if (last_north_s_) {
+      double d = *m.time_of_day_s - *last_north_s_;
+      if (d < 0) d += 86'400.0;
+      if (d > 0) counts_->scan_period_s = d;
+    }
+    last_north_s_ = *m.time_of_day_s;
+  }
+  // A plot belongs to the turn its north marker started: within one scan period after it
+  // (a quarter of a period of slack for the marker's and plot's own timing).
+  void check_clock(double time_of_day_s) {
+    if (!last_north_s_ || !counts_->scan_period_s) return;
+    double d = time_of_day_s - *last_north_s_;
+    if (d < -43'200.0) d += 86'400.0;
+    const double p = *counts_->scan_period_s;
+    if (d < -0.25 * p || d > 1.25 * p) ++counts_->clock_disagreements;
+  }
+
+  AsterixSettings settings_;
+  asterix::PlotReader reader_;
+  std::shared_ptr<AsterixCounts> counts_;
+  std::optional<double> last_north_s_;
+};
+
+std::int64_t today_ns() {
+  const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                       std::chrono::system_clock::now().time_since_epoch())
+                       .count();
+  return asterix::utc_day_ns(now);
+}
+
+// Plots in groups of one stamp, in time order.
+std::vector<std::vector<core::Plot>> group_by_stamp(std::vector<core::Plot> plots) {
+  std::stable_sort(plots.begin(), plots.end(), [](const core::Plot& a, const core::Plot& b) {
+    return a.stamp_ns < b.stamp_ns;
+  });
+  std::vector<std::vector<core::Plot>> groups;
+  for (core::Plot& p : plots) {
+    if (groups.empty() || groups.back().front().stamp_ns != p.stamp_ns) groups.emplace_back();
+    groups.back().push_back(std::move(p));
+  }
+  return groups;
+}
+
+class RecordingSource : public PlotSource {
+ public:
+  RecordingSource(const AsterixSettings& s, const core::SiteDescriptor& site,
+                  std::shared_ptr<AsterixCounts> counts) {
+    std::ifstream in(s.file, std::ios::binary);
+    if (!in) throw config::ConfigError(s.file + ": cannot open the ASTERIX recording");
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                          std::istreambuf_iterator<char>());
+    Decoder decoder(s, site, counts, s.date_ns.value_or(today_ns()));
+    std::vector<core::Plot> plots;
+    // A recording is a stream of blocks: fed block by block, so one bad block loses itself.
+    std::size_t at = 0;
+    while (at < bytes.size()) {
+      std::size_t n = bytes.size() - at;
+      if (n >= 3) {
+        const std::size_t len = (static_cast<std::size_t>(bytes[at + 1]) << 8) | bytes[at + 2];
+        if (len >= 3 && len <= n) n = len;
+      }
+      decoder.datagram(asterix::Bytes(bytes.data() + at, n), plots);
+      at += n;
+    }
+    std::uint64_t sequence = 0;
+    for (auto& g : group_by_stamp(std::move(plots))) {
+      for (core::Plot& p : g) p.sequence = ++sequence;  // in publication order, from 1
+      size_ += g.size();
+      groups_.push_back(std::move(g));
+    }
+  }
+  std::optional<std::vector<core::Plot>> next() override {
+    if (at_ >= groups_.size()) return std::nullopt;
+    return std::move(groups_[at_++]);
+  }
+  std::size_t size_hint() const override { return size_; }
+
+ private:
+  std::vector<std::vector<core::Plot>> groups_;
+  std::size_t at_ = 0;
+  std::size_t size_ = 0;
+};
+
+class UdpSource : public PlotSource {
+ public:
+  UdpSource(const AsterixSettings& s, const core::SiteDescriptor& site,
+            const std::atomic<bool>* stop, std::shared_ptr<AsterixCounts> counts)
+      : decoder_(s, site, counts, s.date_ns.value_or(today_ns())), stop_(stop) {
+    const auto colon = s.udp.rfind(':');
+    const std::string host = s.udp.substr(0, colon);
+    const int port = colon == std::string::npos ? -1 : std::atoi(s.udp.c_str() + colon + 1);
+    in_addr address{};
+    if (colon == std::string::npos || port <= 0 || port > 65535 ||
+        ::inet_pton(AF_INET, host.c_str(), &address) != 1)
+      throw config::ConfigError("site.asterix.udp: \"" + s.udp + "\" is not an IPv4 ADDRESS:PORT");
+    fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    if (fd_ < 0) throw std::runtime_error(fmt::format("socket: {}", std::strerror(errno)));
+    const int one = 1;
+    ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    const int buffer = 8 << 20;  // a burst of a whole scan
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
+    sockaddr_in bind_to{};
+    bind_to.sin_family = AF_INET;
+    bind_to.sin_port = htons(static_cast<std::uint16_t>(port));
+    bind_to.sin_addr = address;
+    const bool multicast = (ntohl(address.s_addr) >> 28) == 0xe;
+    if (::bind(fd_, reinterpret_cast<sockaddr*>(&bind_to), sizeof bind_to) != 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd_);
+      throw std::runtime_error(fmt::format("cannot listen on {}: {}", s.udp, why));
+    }
+    if (multicast) {
+      ip_mreq join{};
+      join.imr_multiaddr = address;
+      join.imr_interface.s_addr = htonl(INADDR_ANY);
+      if (!s.interface_address.empty() &&
+          ::inet_pton(AF_INET, s.interface_address.c_str(), &join.imr_interface) != 1) {
+        ::close(fd_);
+        throw config::ConfigError("site.asterix.interface: \"" + s.interface_address +
+                                  "\" is not an IPv4 address");
+      }
+      if (::setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &join, sizeof join) != 0) {
+        const std::string why = std::strerror(errno);
+        ::close(fd_);
+        throw std::runtime_error(
+            fmt::format("cannot join {} on {}: {}", host,
+                        s.interface_address.empty() ? "any interface" : s.interface_address, why));
+      }
+    }
+  }
+  ~UdpSource() override { ::close(fd_); }
+  UdpSource(const UdpSource&) = delete;
+  UdpSource& operator=(const UdpSource&) = delete;
+
+  // The next datagram's plots as they came (live: the radar paces them).
+  std::optional<std::vector<core::Plot>> next() override {
+    std::vector<core::Plot> plots;
+    std::vector<std::uint8_t> buffer(65536);
+    while (plots.empty()) {
+      if (stop_ != nullptr && stop_->load()) return std::nullopt;
+      pollfd p{fd_, POLLIN, 0};
+      const int ready = ::poll(&p, 1, 100);
+      if (ready <= 0) continue;
+      const ssize_t n = ::recv(fd_, buffer.data(), buffer.size(), 0);
+      if (n <= 0) continue;
+      decoder_.datagram(asterix::Bytes(buffer.data(), static_cast<std::size_t>(n)), plots);
+    }
+    for (core::Plot& p : plots) p.sequence = ++sequence_;  // in publication order, from 1
+    return plots;
+  }
+  std::size_t size_hint() const override { return 0; }
+  bool live() const override { return true; }
+
+ private:
+  Decoder decoder_;
+  const std::atomic<bool>* stop_;
+  int fd_ = -1;
+  std::uint64_t sequence_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<PlotSource> open_asterix_source(const AsterixSettings& settings,
+                                                const core::SiteDescriptor& site,
+                                                const std::atomic<bool>* stop,
+                                                std::shared_ptr<AsterixCounts> counts) {
+  if (!settings.file.empty()) return std::make_unique<RecordingSource>(settings, site, counts);
+  return std::make_unique<UdpSource>(settings, site, stop, counts);
+}
+
+std::string describe(const AsterixCounts& c) {
+  std::vector<std::string> parts;
+  for (std::size_t i = 0; i < c.decode.errors.size(); ++i) {
+    if (c.decode.errors[i] > 0)
+      parts.push_back(fmt::format("{} {}", c.decode.errors[i],
+                                  asterix::to_string(static_cast<asterix::DecodeError>(i))));
+  }
+  for (std::size_t i = 0; i < c.ignored.size(); ++i) {
+    if (c.ignored[i] > 0)
+      parts.push_back(
+          fmt::format("{} {}", c.ignored[i], asterix::to_string(static_cast<asterix::Ignored>(i))));
+  }
+  if (c.clock_disagreements > 0)
+    parts.push_back(
+        fmt::format("{} plots outside the scan of their north marker (the radar's "
+                    "clock disagrees with its north markers)",
+                    c.clock_disagreements));
+  return parts.empty() ? "none" : fmt::format("{}", fmt::join(parts, ", "));
+}
+
+}  // namespace radreg::site

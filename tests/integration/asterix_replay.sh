@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# The three-site scenario's run 1 written by radreg-sim as ASTERIX (CAT034 north markers, CAT048
+# reports: what the radars would send) and replayed by three radreg-site processes with
+# source: asterix into the registrar. The live estimate equals the one from the same plots
+# unquantised (radreg-sim, the CSV path) within 0.25 of its sd: CAT048's quantisation (LSB
+# 7.2 m, 0.0055 deg, 25 ft; sd LSB/sqrt 12 = 2.1 m, 2.8e-5 rad, 2.2 m) is 1-3 % of these radars'
+# noise (120-200 m, 0.05-0.08 deg), so it moves the estimate by a few percent of its sd.
+BIN=$1 TOP=$2 WORK=$3
+rm -rf "$WORK" && mkdir -p "$WORK"
+source "$(dirname "$0")/lib.sh"
+scenario=$TOP/deploy/scenarios/three-site.yaml
+"$BIN/radreg-sim" --scenario "$scenario" --asterix-out "$WORK/ast" --asterix-run 1 \
+  >"$WORK/export.log" 2>&1 || fail "radreg-sim --asterix-out: $(tail -3 "$WORK/export.log")"
+grep -o "site .*" "$WORK/export.log"
+sic=0
+for s in A B C; do
+  sic=$((sic + 1))
+  cat >"$WORK/site-$s.yaml" <<YAML
+version: 1
+site:
+  id: $s
+  source: asterix
+  scenario: $scenario
+  asterix: {file: $WORK/ast/$s.ast, sac: 0, sic: $sic, date: 1970-01-01}
+  speed: 20
+YAML
+done
+start registrar "$BIN/radreg-registrar" --config "$TOP/deploy/config/three-site-registrar.yaml" --domain "$DOMAIN"
+sleep 1
+for s in A B C; do
+  start "site$s" "$BIN/radreg-site" --config "$WORK/site-$s.yaml" --domain "$DOMAIN"
+done
+for s in A B C; do
+  pid=pid_site$s
+  wait "${!pid}" || fail "site $s: $(tail -3 "$WORK/site$s.log")"
+  grep -o "ASTERIX .*" "$WORK/site$s.log" | tail -1
+  grep -q "not used: none" "$WORK/site$s.log" || fail "site $s could not use all of its recording"
+done
+"$BIN/radreg-sim" --scenario "$scenario" --runs 2 --dump --no-figures --threads 1 \
+  --out "$WORK/sim" >/dev/null 2>&1 || fail "radreg-sim failed"
+ok=0
+for _ in $(seq 10); do
+  "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" || fail "no BiasEstimate"
+  if python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" <<'PY'
+import csv, json, sys
+bias = json.load(open(sys.argv[1]))
+rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == "1" and r["estimate"] == "fused"]
+last = max(int(r["k"]) for r in rows)
+if bias["epoch_index"] < last - 1:
+    sys.exit(3)  # not the final epoch yet
+sim = {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == last}
+worst = 0.0
+for s in bias["sites"]:
+    for c in ("range_m", "azimuth_rad", "elevation_rad"):
+        v, sd = sim[(s["site_id"], c)]
+        off = abs(s[c] - v) / sd
+        worst = max(worst, off)
+        assert off <= 0.25, (s["site_id"], c, s[c], v, sd, off)
+        assert abs(s["sd_" + c] / sd - 1) < 0.05, (s["site_id"], c, s["sd_" + c], sd)
+print(f"estimate from ASTERIX equals the unquantised one within {worst:.3f} sd (limit 0.25)")
+PY
+  then ok=1; break; fi
+  sleep 1
+done
+[ "$ok" -eq 1 ] || fail "the estimate from ASTERIX input is not radreg-sim's within the quantisation"
+echo "ok"
