@@ -93,6 +93,8 @@ radreg_integration(registrar_checkpoint registrar_checkpoint.sh)
 radreg_integration(failover failover.sh)
 radreg_integration(late_site late_site.sh)
 radreg_integration(asterix_replay asterix_replay.sh)
+radreg_integration(asterix_tshark asterix_tshark.sh)
+set_tests_properties(integration.asterix_tshark PROPERTIES SKIP_RETURN_CODE 77)
 radreg_integration(netns netns.sh)
 set_tests_properties(integration.netns PROPERTIES SKIP_RETURN_CODE 77)
 # Links cut for 30 s each in network namespaces (label multihost, ~3 minutes).

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   std::optional<int> domain;
   std::string speed;
   std::optional<int> run;
+  bool print_plots = false;
   cli.add_option("--config", config_file, "site configuration YAML (see deploy/config/site-a.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -27,9 +28,13 @@ int main(int argc, char** argv) {
   cli.add_option("--speed", speed, "times real time, or \"max\"; overrides site.speed");
   cli.add_option("--run", run, "Monte Carlo run to publish; overrides site.run")
       ->check(CLI::Range(0, 10000000));
+  cli.add_flag("--print-plots", print_plots,
+               "print the plots the site's source gives as plots.csv rows (k: the plot's "
+               "sequence number) on stdout and exit, without DDS: to check an input, e.g. an "
+               "ASTERIX recording");
   app::CommonOptions common;
   app::add_common_options(cli, common);
-  return app::run_main(cli, argc, argv, common, [&] {
+  return app::run_main(cli, argc, argv, common, [&]() -> std::unique_ptr<app::Program> {
     site::SiteConfig config = site::load_site_config(config_file);
     if (domain) config.dds.domain = *domain;
     if (run) config.run = *run;
@@ -40,6 +45,7 @@ int main(int argc, char** argv) {
         throw app::UsageError(std::string("--speed: ") + e.what());
       }
     }
+    if (print_plots) return site::make_plot_printer(std::move(config));
     return std::make_unique<site::SiteProgram>(std::move(config));
   });
 }

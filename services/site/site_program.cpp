@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <optional>
@@ -15,6 +16,7 @@
 
 #include "asterix_source.hpp"
 #include "dds/convert.hpp"
+#include "radreg/sim/csv_formats.hpp"
 
 namespace radreg::site {
 namespace {
@@ -142,6 +144,44 @@ int SiteProgram::deliver(std::uint64_t written, std::uint64_t failed) {
   }
   spdlog::info("site {}: all {} plots delivered", config_.id, written);
   return failed == 0 ? app::kOk : app::kRuntimeError;
+}
+
+namespace {
+
+class PlotPrinter : public app::Program {
+ public:
+  explicit PlotPrinter(SiteConfig config)
+      : config_(std::move(config)), input_(open_site_input(config_, &stop_flag())) {}
+  int run() override {
+    fmt::print("{}\n", sim::kPlotsCsvHeader);
+    while (auto group = input_.source->next()) {
+      for (const core::Plot& p : *group) {
+        fmt::print("{},{},{},{},{},{:.17g},{:.17g},{:.17g}\n", config_.run, p.site_id, p.target_id,
+                   p.sequence, p.stamp_ns, p.range_m, p.azimuth_rad, p.elevation_rad);
+      }
+      std::fflush(stdout);
+      if (stop_requested()) break;
+    }
+    if (input_.asterix) {
+      const AsterixCounts& c = *input_.asterix;
+      spdlog::info(
+          "ASTERIX {} datagrams, {} blocks, {} records: {} plots, {} north markers; not "
+          "used: {}",
+          c.decode.datagrams, c.decode.blocks, c.decode.records, c.plots, c.north_markers,
+          describe(c));
+    }
+    return app::kOk;
+  }
+
+ private:
+  SiteConfig config_;
+  SiteInput input_;
+};
+
+}  // namespace
+
+std::unique_ptr<app::Program> make_plot_printer(SiteConfig config) {
+  return std::make_unique<PlotPrinter>(std::move(config));
 }
 
 }  // namespace radreg::site

@@ -34,4 +34,8 @@ class SiteProgram : public app::Program {
   dds::fdds::DataWriter* plots_ = nullptr;
 };
 
+// radreg-site --print-plots: the site's input as plots.csv rows on stdout, and for ASTERIX
+// input what it saw on stderr; no DDS.
+std::unique_ptr<app::Program> make_plot_printer(SiteConfig config);
+
 }  // namespace radreg::site

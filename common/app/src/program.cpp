@@ -1,6 +1,7 @@
 #include "radreg/app/program.hpp"
 
 #include <pthread.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <csignal>
@@ -69,6 +70,8 @@ int run_main(CLI::App& cli, int argc, char** argv, CommonOptions& common,
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? kOk : kUsageError;
   }
+  // The log on stderr: stdout carries what an executable outputs (JSON, tables, plots.csv).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("radreg"));
   spdlog::set_level(spdlog::level::from_str(common.log_level));
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
   try {
