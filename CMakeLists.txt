@@ -11,6 +11,8 @@ option(RADREG_WERROR "Treat warnings as errors" ON)
 option(RADREG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # OFF: the engine, radreg-sim and their tests only, without Fast DDS.
 option(RADREG_WITH_DDS "Build the Fast DDS services (radreg-site, -registrar, -monitor)" ON)
+# ON (preset fuzz, clang): coverage for libFuzzer everywhere, and the fuzz targets of tests/fuzz.
+option(RADREG_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(RADREG_WERROR)
@@ -19,6 +21,9 @@ endif()
 if(RADREG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(RADREG_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)

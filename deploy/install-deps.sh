@@ -13,8 +13,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev libconcurrentqueue-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev iproute2 procps python3
-  # ASTERIX checked against Wireshark's dissector
-  tshark
+  # ASTERIX checked against Wireshark's dissector; fuzzing (clang with libFuzzer)
+  tshark clang libclang-rt-14-dev
   # figures
   gnuplot-nox
 )

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # THE test command: installs what is missing, builds, runs every ctest label, then the unit
-# tests again under ASan+UBSan, then the engine alone (RADREG_WITH_DDS=OFF). Non-zero on any
-# failure.
+# tests again under ASan+UBSan, then the engine alone (RADREG_WITH_DDS=OFF) built with clang
+# with its unit tests and the fuzzers (label fuzz). Non-zero on any failure.
 #   tests/run.sh            everything
 #   LABELS=unit tests/run.sh   only the labels given (a ctest -L regex), still with the asan pass
 set -euo pipefail
@@ -39,11 +39,13 @@ cmake --build --preset asan -j "$jobs" --target radreg-unit-tests radreg-service
 step "tests: asan, label unit"
 ctest --preset asan
 
-step "configure + build: nodds (the engine, radreg-sim and their tests without Fast DDS)"
-cmake --preset nodds >/dev/null
-cmake --build --preset nodds -j "$jobs" --target radreg-unit-tests radreg-sim
+# One pass for two checks: the engine and radreg-sim build without Fast DDS, and with clang
+# (ASan + UBSan, libFuzzer coverage) the unit tests pass and the fuzzers find nothing.
+step "configure + build: fuzz (clang; the engine, radreg-sim, unit tests and fuzzers without Fast DDS)"
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j "$jobs"
 
-step "tests: nodds, label unit"
-ctest --preset nodds
+step "tests: fuzz, labels unit and fuzz"
+ctest --preset fuzz
 
 step "all tests passed"

@@ -138,5 +138,19 @@ TEST(ScenarioConfig, MissingFileIsNamed) {
   }
 }
 
+TEST(ScenarioConfig, AKeyThatIsNotANameIsNamedAtItsLine) {
+  // Found by fuzz.config (tests/fuzz/regressions/config): a tagged sequence as a key made
+  // yaml-cpp throw its own conversion error, which names no file.
+  try {
+    const auto root = config::YamlField::from_string("a: 1\n[x, y]: 2\n", "keys.yaml");
+    root.only_keys({"a"});
+    FAIL() << "accepted a sequence as a key";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("keys.yaml:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a key must be a plain name"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace radreg::core

@@ -152,6 +152,33 @@ TEST_F(ConfigFiles, ShippedSiteConfigsLoad) {
     EXPECT_TRUE(std::filesystem::is_regular_file(c.scenario)) << name << ": " << c.scenario;
     EXPECT_EQ(c.speed, 1.0) << name;
   }
+  const auto a = site::load_site_config(source("deploy/config/site-asterix.yaml"));
+  EXPECT_EQ(a.source, site::SiteConfig::Source::asterix);
+  EXPECT_EQ(a.asterix.udp, "239.255.48.1:8600");
+  EXPECT_EQ(a.asterix.interface_address, "127.0.0.1");
+  EXPECT_EQ(a.asterix.sic, 1);
+  EXPECT_FALSE(a.asterix.date_ns);
+  EXPECT_EQ(a.asterix.earth_model, asterix::EarthModel::four_thirds);
+  ASSERT_TRUE(a.descriptor);
+  EXPECT_EQ(a.descriptor->scan_period_s, 4.0);
+}
+
+TEST_F(ConfigFiles, AsterixMistakesAreNamedAtTheirKey) {
+  const auto load = [](const std::string& p) { site::load_site_config(p); };
+  const std::string head = "version: 1\nsite:\n  id: A\n  source: asterix\n  scenario: x.yaml\n";
+  EXPECT_NE(error_of(load, write("a1.yaml", head + "  asterix: {sac: 0, sic: 1}\n"))
+                .find("a1.yaml:6: site.asterix: needs exactly one of 'file'"),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("a2.yaml", head + "  asterix: {udp: \"h:1\", sac: 0, sic: 300}\n"))
+                .find("a2.yaml:6: site.asterix.sic: value \"300\" is out of range"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(load, write("a3.yaml", head + "  asterix: {udp: \"h:1\", sac: 0, sic: 1, date: "
+                                             "2026-02-30}\n"))
+          .find("a3.yaml:6: site.asterix.date: value \"2026-02-30\" must be a date"),
+      std::string::npos);
+  EXPECT_NE(error_of(load, write("a4.yaml", head)).find("source: asterix needs the key 'asterix'"),
+            std::string::npos);
 }
 
 TEST_F(ConfigFiles, SiteMistakesAreNamedAtTheirKey) {

@@ -78,7 +78,14 @@ std::vector<YamlField> YamlField::sequence() const {
 void YamlField::only_keys(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) fail("expected a mapping, got " + raw());
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      // A mapping or sequence where a key belongs: yaml-cpp's own conversion would throw an
+      // error that names no file.
+      YamlField(kv.first, file_, path_, kv.first.Mark().line + 1)
+          .fail("a key must be a plain name, not " +
+                YamlField(kv.first, file_, path_, line_).raw());
+    }
+    const std::string key = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;

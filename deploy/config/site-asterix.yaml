@@ -1,0 +1,34 @@
+# radreg-site beside a real radar: its ASTERIX CAT048 target reports (and CAT034 north
+# markers) over UDP, published as plots. Schema version 1; units SI and radians.
+version: 1
+
+dds:
+  domain: 0                  # DDS domain id, 0..232 (--domain overrides)
+
+site:
+  id: A                      # (example) the site's id on radreg/sites and radreg/plots
+  source: asterix            # the radar's own reports
+  asterix:
+    udp: "239.255.48.1:8600" # (example) ADDRESS:PORT to listen on; a multicast group (224/4)
+                             # is joined on `interface`. Or, instead of udp:
+    # file: recording.ast    # a recording (concatenated data blocks, as radreg-sim
+                             # --asterix-out writes), paced by `speed` as a CSV replay
+    interface: 127.0.0.1     # (example) the interface's IPv4 address for the multicast group;
+                             # default: any
+    sac: 0                   # (example) the radar's System Area Code and System Identification
+    sic: 1                   # Code (I048/010); reports of any other source are counted, ignored
+    # date: 2026-12-16       # UTC date of the first report (I048/140 is a time of day; the
+                             # midnight roll-over is followed). Default: today's UTC date
+    earth_model: four_thirds # how the radar turns its elevation into I048/110's height:
+                             # four_thirds (R = 4/3 x 6 371 km) or spherical (6 371 km); the
+                             # height is taken on the datum of the site's height_m
+  descriptor:                # (example) where the radar stands and how noisy it is (or
+    lat_deg: 68.92           # `scenario:` naming a scenario with a site of this id); the
+    lon_deg: -137.25         # sds published add CAT048's quantisation (README)
+    height_m: 50.93
+    sigma_range_m: 400
+    sigma_azimuth_deg: 0.1
+    sigma_elevation_deg: 0.1
+    scan_period_s: 4
+  history_depth: 100000      # plots kept for a registrar that joins or reconnects late
+  linger_s: 30               # at a stop: wait this long for delivery

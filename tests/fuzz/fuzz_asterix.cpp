@@ -1,0 +1,31 @@
+// libFuzzer target: any datagram through the ASTERIX decoder, every record read as CAT048 or
+// CAT034 and turned into a plot. Must never crash, read out of bounds or hang.
+
+#include <cstddef>
+#include <cstdint>
+#include <variant>
+
+#include "radreg/asterix/cat034.hpp"
+#include "radreg/asterix/cat048.hpp"
+#include "radreg/asterix/data_block.hpp"
+#include "radreg/asterix/radar_plots.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace radreg::asterix;  // NOLINT(google-build-using-namespace)
+  static PlotReader reader({0, 1, "A", 100.0, EarthModel::four_thirds, 0});
+  DecodeCounts counts;
+  decode_datagram(
+      Bytes(data, size), {&cat048_uap(), &cat034_uap()},
+      [&](std::uint8_t category, const Record& record) {
+        if (category == kCat034) {
+          (void)read_cat034(record);
+          return;
+        }
+        Cat048Report r = read_cat048(record);
+        r.sac = 0;
+        r.sic = 1;
+        (void)reader.plot_of(r);
+      },
+      counts);
+  return 0;
+}
