@@ -24,6 +24,8 @@ elif docker compose version >/dev/null 2>&1; then
 else
   skip "neither docker-compose (v1) nor docker compose (v2) is installed"
 fi
+had_docker0=0
+ip link show docker0 >/dev/null 2>&1 && had_docker0=1
 engine_pid=$("$TOP/deploy/docker/start-dockerd.sh" "$WORK/dockerd.log") ||
   skip "no Docker engine can start here (see above)"
 [ -n "$engine_pid" ] && echo "started a Docker engine (pid $engine_pid); it is stopped at the end"
@@ -49,6 +51,8 @@ teardown() {
     kill -TERM "$engine_pid" 2>/dev/null || true
     for _ in $(seq 100); do kill -0 "$engine_pid" 2>/dev/null || break; sleep 0.2; done
     kill -KILL "$engine_pid" 2>/dev/null || true
+    # dockerd leaves its bridge behind when it stops: remove the one it made for this test.
+    [ "$had_docker0" -eq 1 ] || ip link del docker0 2>/dev/null || true
   fi
 }
 trap 'teardown; cleanup' EXIT
