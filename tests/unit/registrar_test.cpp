@@ -406,12 +406,13 @@ TEST(RegistrarThreeSites, GroupsOfThreeAreOneCoObservation) {
   expect_identical(a, feed(sc, cfg, plots));
 }
 
-TEST_P(RegistrarOnPaper, ATargetWhoseFirstCoObservationsWereAllTakenBackCountsOnce) {
-  if (GetParam() != EstimatorKind::relinearized) GTEST_SKIP() << "the gate is relinearized's";
+// The gate that takes co-observations back is the relinearized estimator's.
+TEST_F(RegistrarBasics, ATargetWhoseFirstCoObservationsWereAllTakenBackCountsOnce) {
+  cfg_.estimator = EstimatorKind::relinearized;
+  std::vector<Plot> plots = test::run_plots(sc_, 3);
   // Target 1's first 5 s of site-A plots are 20 km off: applied before the gate acts (its
   // sites have too few co-observations), then formed again at the better estimate and refused,
   // which leaves its filter with none; its later good ones are applied again.
-  std::vector<Plot> plots = plots_;
   for (Plot& p : plots) {
     if (p.target_id == 1 && p.site_id == "A" && p.stamp_ns <= 5'000'000'000) p.range_m += 20000;
   }
