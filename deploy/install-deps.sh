@@ -19,6 +19,9 @@ packages=(
   gnuplot-nox
 )
 
+# With arguments: those packages instead (deploy/docker/install-docker.sh).
+if [ $# -gt 0 ]; then packages=("$@"); fi
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
