@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
   app::CommonOptions common("warn");
   app::add_common_options(cli, common);
   return app::run_main(cli, argc, argv, common, [&] {
+    // A status has no table of its own: it is a JSON object or nothing.
+    if (options.status && !options.json)
+      throw app::UsageError("--status needs --json: a RegistrarStatus is printed as JSON");
     const radreg::dds::DdsSettings settings = monitor::load_monitor_settings(options);
     std::optional<radreg::sim::Scenario> truth;
     if (!options.truth_file.empty()) truth = radreg::sim::load_scenario(options.truth_file);

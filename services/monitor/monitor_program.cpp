@@ -118,7 +118,8 @@ void add_monitor_options(CLI::App& cli, MonitorOptions& o) {
       ->check(CLI::Range(0.0, 86400.0))
       ->capture_default_str();
   cli.add_flag("--status", o.status,
-               "with --once --json: print the latest RegistrarStatus instead of the estimate");
+               "with --json: print RegistrarStatus instead of the estimate (with --once the "
+               "latest one; live, a JSON line for each one published)");
   cli.add_option("--every", o.every_s, "live mode: redraw at most every this many seconds")
       ->check(CLI::Range(0.0, 3600.0));
   cli.add_option("--truth", o.truth_file,
@@ -188,6 +189,15 @@ int MonitorProgram::run() {
         spdlog::error("no BiasEstimate on domain {} within {} s", settings_.domain,
                       options_.timeout_s);
         return app::kTimeout;
+      }
+    } else if (options_.status) {
+      std::uint64_t status_count = 0;
+      const auto s = status_->get(&status_count);
+      if (s && status_count != shown &&
+          Clock::now() - last_draw >= std::chrono::duration<double>(options_.every_s)) {
+        shown = status_count;
+        last_draw = Clock::now();
+        print(to_json(*s).dump() + "\n");
       }
     } else if (latest && count != shown &&
                Clock::now() - last_draw >= std::chrono::duration<double>(options_.every_s)) {

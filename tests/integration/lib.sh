@@ -57,6 +57,32 @@ wait_status() {  # wait_status TIMEOUT_S PY_CONDITION
   echo "last status: $(cat "$WORK/status.json" 2>/dev/null)" >&2
   return 1
 }
+# A monitor that stays up and writes each RegistrarStatus as a JSON line to $WORK/status.jsonl:
+# cheaper and quicker to read than a query per look, whose discovery takes seconds under load.
+stream_status() {
+  ${RUN_MONITOR:-} "$BIN/radreg-monitor" --domain "$DOMAIN" --json --status \
+    >"$WORK/status.jsonl" 2>"$WORK/status_stream.log" &
+  pids+=($!)
+}
+# Waits until the python condition on `s`, the latest streamed status, holds (see stream_status).
+wait_streamed_status() {  # wait_streamed_status TIMEOUT_S PY_CONDITION
+  python3 - "$WORK/status.jsonl" "$WORK/status.json" "$1" "$2" <<'PY'
+import json, sys, time
+path, out, timeout, cond = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
+deadline, s = time.monotonic() + timeout, None
+while time.monotonic() < deadline:
+    with open(path) as f:
+        lines = [l for l in f if l.startswith("{") and l.endswith("\n")]
+    if lines:
+        s = json.loads(lines[-1])
+        if eval(cond):
+            open(out, "w").write(lines[-1])
+            sys.exit(0)
+    time.sleep(0.05)
+print(f"last status: {json.dumps(s)}", file=sys.stderr)
+sys.exit(1)
+PY
+}
 # Runs radreg-site for sites a, b, c of deploy/config/three-site-*.yaml, with their scenario
 # replaced when SCENARIO is given, until each ends; echoes the plots they published in all.
 run_three_sites() {  # run_three_sites SPEED [SCENARIO]

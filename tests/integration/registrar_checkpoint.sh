@@ -10,19 +10,22 @@ BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
 history=150
-sed '/^registrar:/a\  checkpoint: {file: checkpoint.bin, period_s: 0.5}' \
+# A status every 0.2 s, so that each kill comes soon after its moment.
+sed '/^registrar:/a\  checkpoint: {file: checkpoint.bin, period_s: 0.5}
+/^publish:/a\  status_period_s: 0.2' \
   "$TOP/tests/fixtures/registrar-relinearized.yaml" >"$WORK/registrar.yaml"
 for s in a b; do
   sed "s|^  history_depth: .*|  history_depth: $history|; s|^  scenario: \.\./|  scenario: $TOP/deploy/|" \
     "$TOP/deploy/config/site-$s.yaml" >"$WORK/site-$s.yaml"
 done
-grep -q "checkpoint.bin" "$WORK/registrar.yaml" && grep -q "history_depth: $history" "$WORK/site-a.yaml" ||
+grep -q "checkpoint.bin" "$WORK/registrar.yaml" && grep -q "status_period_s: 0.2" "$WORK/registrar.yaml" && grep -q "history_depth: $history" "$WORK/site-a.yaml" ||
   fail "could not derive the test's configs"
 
 start_registrar() {
   start registrar "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN"
 }
 start_registrar
+stream_status
 sleep 1
 start a "$BIN/radreg-site" --config "$WORK/site-a.yaml" --domain "$DOMAIN" --speed 5 --run 2
 start b "$BIN/radreg-site" --config "$WORK/site-b.yaml" --domain "$DOMAIN" --speed 5 --run 2
@@ -35,16 +38,18 @@ print(r.randint(320, 400), r.randint(460, 540), r.randint(600, 680))")
 echo "kills after $k1, $k2 and $k3 accepted plots"
 n=0
 restored=0
+since=0  # a status of the registrar now running is published after this (ns)
 for k in $k1 $k2 $k3; do
   n=$((n + 1))
   # Each registrar takes new plots of its own before it is killed.
   [ "$k" -gt $((restored + 40)) ] || k=$((restored + 40))
-  wait_status 40 "s['accepted'] >= $k" || fail "registrar $n never reached $k accepted plots"
+  wait_streamed_status 40 "s['accepted'] >= $k and s['published_ns'] > $since" || fail "registrar $n never reached $k accepted plots"
   kill -KILL "$pid_registrar"
   wait "$pid_registrar" 2>/dev/null || true
   at=$(python3 -c "import json; print(json.load(open('$WORK/status.json'))['accepted'])")
   echo "registrar $n killed with SIGKILL at >= $at accepted plots (2 x $history in the histories)"
   mv "$WORK/registrar.log" "$WORK/registrar-$n.log"
+  since=$(date +%s%N)
   start_registrar
   # Started from the checkpoint, not from scratch.
   for _ in $(seq 50); do grep -q "restored" "$WORK/registrar.log" && break; sleep 0.1; done
@@ -54,7 +59,7 @@ for k in $k1 $k2 $k3; do
 done
 wait "$pid_a" || fail "site A: $(tail -3 "$WORK/a.log")"
 wait "$pid_b" || fail "site B: $(tail -3 "$WORK/b.log")"
-wait_status 30 "s['accepted'] == 800 and s['pairs'] == 400" ||
+wait_streamed_status 30 "s['accepted'] == 800 and s['pairs'] == 400 and s['published_ns'] > $since" ||
   fail "not every plot was accepted exactly once: $(tail -5 "$WORK/registrar.log")"
 python3 - "$WORK/status.json" <<'PY'
 import json, sys
