@@ -109,6 +109,13 @@ add_test(NAME multihost.link_cuts
           ${CMAKE_CURRENT_BINARY_DIR}/it-link_cuts)
 set_tests_properties(multihost.link_cuts PROPERTIES LABELS multihost TIMEOUT 420
   SKIP_RETURN_CODE 77)
+# DDS-Security in a network namespace of its own: strangers refused, permissions held, the
+# estimate unchanged and nothing readable on the wire (label security).
+add_test(NAME security.topology
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security/security.sh ${RADREG_BIN} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/security-topology)
+set_tests_properties(security.topology PROPERTIES LABELS security TIMEOUT 300
+  SKIP_RETURN_CODE 77)
 # The compose topology in real containers (label compose, ~10 minutes from a cold image cache:
 # it builds the image). Needs a Docker engine: started if none runs, skipped (77) if none can.
 add_test(NAME compose.topology

@@ -21,7 +21,8 @@ add_library(radreg_dds STATIC
   dds_config.cpp
   participant.cpp
   qos.cpp
+  security.cpp
 )
 target_include_directories(radreg_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(radreg_dds PUBLIC radreg_core radreg_config radreg_types CLI11::CLI11
-  PRIVATE spdlog::spdlog)
+  PRIVATE spdlog::spdlog OpenSSL::Crypto tinyxml2::tinyxml2)

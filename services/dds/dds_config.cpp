@@ -27,7 +27,9 @@ DdsSettings parse_dds_settings(const config::YamlField& root) {
   }
   auto dds = root.optional("dds");
   if (!dds) return s;
-  dds->only_keys({"domain", "qos_profiles", "transport", "shm_segment_mb", "shm_port_queue"});
+  dds->only_keys(
+      {"domain", "qos_profiles", "transport", "shm_segment_mb", "shm_port_queue", "security"});
+  if (auto sec = dds->optional("security")) s.security = parse_security_settings(*sec);
   if (auto t = dds->optional("transport")) s.udp_only = t->one_of({"shm+udp", "udp"}) == "udp";
   if (auto d = dds->optional("domain")) s.domain = static_cast<int>(d->integer_in(0, kMaxDomain));
   if (auto f = dds->optional("shm_segment_mb")) {

@@ -3,6 +3,8 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <spdlog/spdlog.h>
@@ -12,13 +14,54 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <sstream>
+#include <string_view>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "radregPubSubTypes.h"
 
 namespace radreg::dds {
 namespace {
+
+// Fast DDS's own log (its security plugins say there why a peer was refused) into ours, on
+// stderr with the rest, rather than on stdout where the monitor's JSON goes.
+class FastDdsLog : public fdds::LogConsumer {
+ public:
+  explicit FastDdsLog(std::shared_ptr<spdlog::logger> log) : log_(std::move(log)) {}
+
+  void Consume(const fdds::Log::Entry& e) override {
+    const std::string_view category = e.context.category != nullptr ? e.context.category : "";
+    log_->log(level_of(e.kind, category, e.message), "Fast DDS [{}] {}", category, e.message);
+  }
+
+ private:
+  // Errors stay errors. Of the warnings only the security plugins' say something an operator
+  // must see (why a peer was refused); the rest, and the security plugins' chatter while keys
+  // are exchanged, is debug.
+  static spdlog::level::level_enum level_of(fdds::Log::Kind kind, std::string_view category,
+                                            std::string_view message) {
+    if (kind == fdds::Log::Error) return spdlog::level::err;
+    if (kind == fdds::Log::Warning && category.starts_with("SECURITY") &&
+        message.find("No key material yet") == std::string_view::npos) {
+      return spdlog::level::warn;
+    }
+    return spdlog::level::debug;
+  }
+
+  std::shared_ptr<spdlog::logger> log_;
+};
+
+void forward_fast_dds_log() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    fdds::Log::ClearConsumers();
+    fdds::Log::RegisterConsumer(std::make_unique<FastDdsLog>(spdlog::default_logger()));
+    fdds::Log::SetVerbosity(fdds::Log::Warning);
+  });
+}
 
 template <typename PubSubType>
 fdds::Topic* make_topic(fdds::DomainParticipant* participant, const char* name) {
@@ -34,7 +77,30 @@ fdds::Topic* make_topic(fdds::DomainParticipant* participant, const char* name) 
 
 }  // namespace
 
+// Which peers authenticated and which were refused: the one trace of a stranger on a secure
+// domain (its discovery data is encrypted, so only its GUID is known).
+class Participant::AuthenticationLog : public fdds::DomainParticipantListener {
+ public:
+  void onParticipantAuthentication(
+      fdds::DomainParticipant* /*participant*/,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    std::ostringstream guid;
+    guid << info.guid.guidPrefix;
+    if (info.status ==
+        eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) {
+      spdlog::info("DDS-Security: participant {} authenticated", guid.str());
+    } else {
+      spdlog::warn(
+          "DDS-Security: participant {} refused: it did not authenticate (no identity, a "
+          "certificate our identity CA did not sign or that expired, or permissions our "
+          "permissions CA did not sign)",
+          guid.str());
+    }
+  }
+};
+
 Participant::Participant(const DdsSettings& settings, const std::string& name) {
+  forward_fast_dds_log();
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!settings.qos_profiles.empty()) {
     // A missing file is only logged by Fast DDS: check it here and fail clearly.
@@ -68,11 +134,23 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
     pqos.transport().user_transports.push_back(
         std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
   }
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(settings.domain), pqos);
+  if (settings.security) {
+    check_security_domain(*settings.security, settings.domain);
+    add_security_properties(*settings.security, pqos);
+    authentication_log_ = std::make_unique<AuthenticationLog>();
+  }
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(settings.domain), pqos,
+                                             authentication_log_.get(), fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DomainParticipant on domain " +
-                   std::to_string(settings.domain));
+                   std::to_string(settings.domain) +
+                   (settings.security ? " with DDS-Security (see Fast DDS's reason above)" : ""));
   }
+  if (settings.security) {
+    spdlog::info("DDS-Security on: {} (grant {}), governance {}", settings.security->subject,
+                 settings.security->grant, settings.security->governance);
+  }
+  security_ = settings.security.has_value();
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr)
@@ -88,6 +166,7 @@ Participant::~Participant() {
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  fdds::Log::Flush();
 }
 
 fdds::DataWriter* Participant::writer(fdds::Topic* topic, fdds::DataWriterQos qos,
@@ -98,8 +177,11 @@ fdds::DataWriter* Participant::writer(fdds::Topic* topic, fdds::DataWriterQos qo
                  topic->get_name());
   }
   fdds::DataWriter* w = publisher_->create_datawriter(topic, qos, listener);
-  if (w == nullptr)
-    throw DdsError("cannot create a writer for " + topic->get_name() + " (QoS inconsistent?)");
+  if (w == nullptr) {
+    throw DdsError("cannot create a writer for " + topic->get_name() +
+                   (security_ ? " (do the permissions allow publishing it? else: QoS inconsistent?)"
+                              : " (QoS inconsistent?)"));
+  }
   return w;
 }
 
@@ -111,8 +193,12 @@ fdds::DataReader* Participant::reader(fdds::Topic* topic, fdds::DataReaderQos qo
                  topic->get_name());
   }
   fdds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
-  if (r == nullptr)
-    throw DdsError("cannot create a reader for " + topic->get_name() + " (QoS inconsistent?)");
+  if (r == nullptr) {
+    throw DdsError("cannot create a reader for " + topic->get_name() +
+                   (security_ ? " (do the permissions allow subscribing to it? else: QoS "
+                                "inconsistent?)"
+                              : " (QoS inconsistent?)"));
+  }
   return r;
 }
 

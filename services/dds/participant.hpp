@@ -12,10 +12,13 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "dds/qos.hpp"
+#include "dds/security.hpp"
 
 namespace radreg::dds {
 
@@ -35,6 +38,8 @@ struct DdsSettings {
   std::uint32_t shm_port_queue = 8192;
   // UDPv4 only: for hosts that share no /dev/shm (containers, separate machines).
   bool udp_only = false;
+  // DDS-Security with these files; none: an open participant.
+  std::optional<SecuritySettings> security;
 };
 
 class Participant {
@@ -58,6 +63,8 @@ class Participant {
   fdds::DomainParticipant* get() const { return participant_; }
 
  private:
+  class AuthenticationLog;
+  std::unique_ptr<AuthenticationLog> authentication_log_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
@@ -67,6 +74,7 @@ class Participant {
   fdds::Topic* target_bias_ = nullptr;
   fdds::Topic* status_ = nullptr;
   bool profiles_ = false;
+  bool security_ = false;
 };
 
 // Waits until the writer has at least one matched reader, or the timeout passes.

@@ -1,6 +1,7 @@
 # Shared by the integration tests: process control and checks. Source it with BIN, TOP and WORK
 # set; it claims a DDS domain of its own in DOMAIN (see claim_domain).
-# RUN_MONITOR may name a command prefix for the monitor (e.g. "ip netns exec NS").
+# RUN_MONITOR may name a command prefix for the monitor (e.g. "ip netns exec NS"), MONITOR_OPTS
+# options of its own (e.g. "--config display.yaml" for DDS-Security).
 set -euo pipefail
 pids=()
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -48,7 +49,7 @@ start() {  # start NAME CMD...: runs in the background, output to $WORK/NAME.log
 wait_status() {  # wait_status TIMEOUT_S PY_CONDITION
   local deadline=$(( $(date +%s) + $1 ))
   while [ "$(date +%s)" -lt "$deadline" ]; do
-    if ${RUN_MONITOR:-} "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --status --timeout 2 >"$WORK/status.json" 2>/dev/null &&
+    if ${RUN_MONITOR:-} "$BIN/radreg-monitor" ${MONITOR_OPTS:-} --domain "$DOMAIN" --once --json --status --timeout 2 >"$WORK/status.json" 2>/dev/null &&
        python3 -c "import json,sys; s=json.load(open('$WORK/status.json')); sys.exit(0 if ($2) else 1)"; then
       return 0
     fi
@@ -60,7 +61,7 @@ wait_status() {  # wait_status TIMEOUT_S PY_CONDITION
 # A monitor that stays up and writes each RegistrarStatus as a JSON line to $WORK/status.jsonl:
 # cheaper and quicker to read than a query per look, whose discovery takes seconds under load.
 stream_status() {
-  ${RUN_MONITOR:-} "$BIN/radreg-monitor" --domain "$DOMAIN" --json --status \
+  ${RUN_MONITOR:-} "$BIN/radreg-monitor" ${MONITOR_OPTS:-} --domain "$DOMAIN" --json --status \
     >"$WORK/status.jsonl" 2>"$WORK/status_stream.log" &
   pids+=($!)
 }
@@ -108,7 +109,7 @@ compare_with_sim() {  # compare_with_sim SCENARIO RUN ESTIMATOR
   # an earlier epoch's, so look again for a while.
   local attempt
   for attempt in 1 2 3 4 5 6 7 8 9 10; do
-    ${RUN_MONITOR:-} "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" ||
+    ${RUN_MONITOR:-} "$BIN/radreg-monitor" ${MONITOR_OPTS:-} --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" ||
       fail "no BiasEstimate"
     local rc=0
     check_final_estimate "$run" || rc=$?
