@@ -5,6 +5,9 @@
 //      plots/s processed with none lost, and the latency from a plot's write to the reception
 //      of the first BiasEstimate that includes it, at the same paced rate.
 // Prints one JSON object with --json. Run: build/release/bin/radreg-bench e2e --json
+// With --secure both again with DDS-Security (a PKI of deploy/security/make-pki.sh: the sites
+// as a site identity, the bias and status read by a display identity), in the same run, and
+// the ratios secure / plain.
 // radreg-bench soak: a long run at a fixed rate through a radreg-registrar process, with
 // targets that come and go (ids replaced every --target-lifetime-s), reporting the
 // registrar's RSS over time and plots lost. Run: build/release/bin/radreg-bench soak --json
@@ -16,6 +19,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -31,6 +36,8 @@
 
 #include "dds/convert.hpp"
 #include "dds/participant.hpp"
+#include "dds/security.hpp"
+#include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/scenario_file.hpp"
 
 extern char** environ;
@@ -71,6 +78,8 @@ struct Options {
   int window = 2000;
   int shm_mb = 16;
   int shm_queue = 8192;
+  bool secure = false;
+  std::optional<int> secure_domain, secure_service_domain;  // default: +2 of the plain ones
   // soak
   double minutes = 10;
   double soak_rate = 20000;
@@ -80,11 +89,40 @@ struct Options {
   double warmup_s = 120;
 };
 
-rdds::DdsSettings settings(const Options& o, int domain) {
+// The identities of a secure measurement, from a PKI made by make-pki.sh; none: plain.
+struct Pki {
+  std::string dir;
+  // The dds.security section of IDENTITY, as YAML flow.
+  std::string section(const std::string& identity) const {
+    return fmt::format(
+        "{{identity_ca: {0}/identity_ca.pem, certificate: {0}/{1}/cert.pem, private_key: "
+        "{0}/{1}/key.pem, permissions_ca: {0}/permissions_ca.pem, governance: "
+        "{0}/governance.p7s, permissions: {0}/{1}/permissions.p7s}}",
+        dir, identity);
+  }
+  rdds::SecuritySettings of(const std::string& identity) const {
+    return rdds::parse_security_settings(radreg::config::YamlField::from_string(
+        section(identity), "<radreg-bench " + identity + ">"));
+  }
+};
+
+Pki make_pki(const std::filesystem::path& work) {
+  const std::string dir = (work / "pki").string();
+  const std::string cmd = fmt::format(
+      "bash '{}/deploy/security/make-pki.sh' '{}' registrar:registrar site:bench "
+      "display:display >/dev/null",
+      RADREG_SOURCE_DIR, dir);
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("make-pki.sh failed: " + cmd);
+  return Pki{dir};
+}
+
+rdds::DdsSettings settings(const Options& o, int domain, const Pki* pki = nullptr,
+                           const std::string& identity = "") {
   rdds::DdsSettings s;
   s.domain = domain;
   s.shm_segment_bytes = static_cast<std::uint32_t>(o.shm_mb * 1024 * 1024);
   s.shm_port_queue = static_cast<std::uint32_t>(o.shm_queue);
+  if (pki != nullptr) s.security = pki->of(identity);
   return s;
 }
 
@@ -102,10 +140,13 @@ void paced(double rate, double seconds, F&& write) {
   }
 }
 
-// The raw reader, in a child process: counts phase 1, records latencies in phase 2, and writes
+// The raw reader, in a child process forked before this one touches DDS: waits for `go` to
+// exist, counts phase 1, records latencies in phase 2, and writes
 // {last_receive_ns, received, latencies_us[]} to `out`.
-int raw_reader(const Options& o, const std::string& out) {
-  rdds::Participant participant(settings(o, o.domain), "radreg-bench raw reader");
+int raw_reader(const Options& o, int domain, const Pki* pki, const std::string& go,
+               const std::string& out) {
+  while (!std::filesystem::exists(go)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  rdds::Participant participant(settings(o, domain, pki, "registrar"), "radreg-bench raw reader");
   auto* reader =
       participant.reader(participant.plots_topic(), rdds::plots_reader_qos(o.reader_depth));
   std::uint64_t received = 0;
@@ -202,19 +243,33 @@ void fill_plot(radreg::Plot& p, const Geometry& g, int site, std::size_t target,
   p.elevation_rad(m[2]);
 }
 
-int run_e2e(const Options& o) {
-  namespace fs = std::filesystem;
-  const fs::path work = fs::temp_directory_path() / fmt::format("radreg-bench-{}", getpid());
-  fs::create_directories(work);
-  const std::string raw_out = (work / "raw.json").string();
+// A raw reader process, forked before this one touches DDS, that starts on go().
+struct RawReader {
+  pid_t pid = 0;
+  std::string go_file, out;
+  void go() const { std::ofstream(go_file) << "go\n"; }
+};
 
-  // (a) raw. Fork before this process touches DDS.
-  const pid_t child = fork();
-  if (child == 0) _exit(raw_reader(o, raw_out));
+RawReader fork_raw_reader(const Options& o, int domain, const Pki* pki,
+                          const std::filesystem::path& work, const std::string& name) {
+  RawReader r{0, (work / (name + ".go")).string(), (work / (name + ".json")).string()};
+  r.pid = fork();
+  if (r.pid == 0) _exit(raw_reader(o, domain, pki, r.go_file, r.out));
+  return r;
+}
+
+// One measurement of (a) and (b); `lost` gets the service's plots lost.
+nlohmann::json measure(const Options& o, int raw_domain, int domain, const Pki* pki,
+                       const RawReader& raw, const std::filesystem::path& work,
+                       const std::string& name, std::uint64_t& lost) {
+  namespace fs = std::filesystem;
+  const std::string& raw_out = raw.out;
   double raw_plots_per_s = 0, raw_p50 = 0, raw_p99 = 0;
   std::uint64_t raw_received = 0;
+  raw.go();
+  const pid_t child = raw.pid;
   {
-    rdds::Participant participant(settings(o, o.domain), "radreg-bench raw writer");
+    rdds::Participant participant(settings(o, raw_domain, pki, "bench"), "radreg-bench raw writer");
     auto* writer =
         participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
     if (!rdds::wait_for_reader(writer, 20, nullptr))
@@ -258,26 +313,31 @@ int run_e2e(const Options& o) {
   }
 
   // (b) the service.
-  const int domain = o.service_domain.value_or(o.domain + 1);
-  const fs::path config = work / "registrar.yaml";
-  std::ofstream(config) << fmt::format(R"(version: 1
-dds: {{domain: {}, shm_segment_mb: {}, shm_port_queue: {}}}
+  const fs::path config = work / (name + "-registrar.yaml");
+  std::ofstream(config) << fmt::format(
+      R"(version: 1
+dds: {{domain: {}, shm_segment_mb: {}, shm_port_queue: {}{}}}
 registrar: {{id: bench, expected_sites: [A, B], idle_flush_s: 5, plot_reader_depth: {}}}
 engine: {{estimator: relinearized, workers: 0, epoch_s: 0.01, pairing_tolerance_s: 0.001}}
 publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_period_s: 0.02}}
 )",
-                                       domain, o.shm_mb, o.shm_queue, std::max(o.plots + 10, 1000));
-  const std::string log = (work / "registrar.log").string();
+      domain, o.shm_mb, o.shm_queue,
+      pki != nullptr ? ", security: " + pki->section("registrar") : std::string(),
+      std::max(o.plots + 10, 1000));
+  const std::string log = (work / (name + "-registrar.log")).string();
   const pid_t registrar = spawn_registrar(o, config.string(), log);
   double service_plots_per_s = 0, p50 = 0, p99 = 0;
-  std::uint64_t accepted = 0, lost = 0;
+  std::uint64_t accepted = 0;
+  lost = 0;
   {
-    rdds::Participant participant(settings(o, domain), "radreg-bench sites");
+    // The sites write, a display reads: two identities when secure.
+    rdds::Participant participant(settings(o, domain, pki, "bench"), "radreg-bench sites");
+    rdds::Participant display(settings(o, domain, pki, "display"), "radreg-bench display");
     auto* sites = participant.writer(participant.sites_topic(), rdds::sites_writer_qos());
     auto* writer =
         participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
-    auto* bias = participant.reader(participant.bias_topic(), rdds::bias_reader_qos(10000));
-    auto* status = participant.reader(participant.status_topic(), rdds::status_reader_qos());
+    auto* bias = display.reader(display.bias_topic(), rdds::bias_reader_qos(10000));
+    auto* status = display.reader(display.status_topic(), rdds::status_reader_qos());
     const Geometry g = paper_geometry(o.scenario, 100);
     announce_sites(g, sites, writer);
     std::uint64_t sequence[2] = {0, 0};
@@ -347,36 +407,72 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
     }
     p50 = percentile(lat, 0.5);
     p99 = percentile(lat, 0.99);
+    // Acknowledged before the writer goes: deleting a writer whose large history is still
+    // unacknowledged spun for minutes in Fast DDS 2.9 (heartbeat gaps against the release).
+    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(30, 0));
   }
   kill(registrar, SIGINT);
   int st = 0;
   waitpid(registrar, &st, 0);
 
-  nlohmann::json j = {
-      {"raw_plots_per_s", raw_plots_per_s},
-      {"raw_received", raw_received},
-      {"service_plots_per_s", service_plots_per_s},
-      {"ratio", service_plots_per_s / raw_plots_per_s},
-      {"plots_lost", lost},
-      {"plots", o.plots},
-      {"latency_rate_plots_per_s", o.rate},
-      {"latency_p50_us", p50},
-      {"latency_p99_us", p99},
-      {"raw_latency_p50_us", raw_p50},
-      {"raw_latency_p99_us", raw_p99},
-      {"epoch_s", 0.01},
-      {"note", "service latency includes waiting for the 10 ms epoch to close (event time)"}};
-  if (o.json) {
-    fmt::print("{}\n", j.dump());
-  } else {
-    fmt::print("{}\n", j.dump(2));
+  if (lost > 0) {
+    fmt::print(stderr, "radreg-bench: {}: {} plots lost; registrar log kept in {}\n", name, lost,
+               log);
   }
-  if (lost == 0) {
-    fs::remove_all(work);
-  } else {
-    fmt::print(stderr, "radreg-bench: {} plots lost; registrar log kept in {}\n", lost, log);
+  return {{"raw_plots_per_s", raw_plots_per_s},
+          {"raw_received", raw_received},
+          {"service_plots_per_s", service_plots_per_s},
+          {"ratio", service_plots_per_s / raw_plots_per_s},
+          {"plots_lost", lost},
+          {"plots", o.plots},
+          {"latency_rate_plots_per_s", o.rate},
+          {"latency_p50_us", p50},
+          {"latency_p99_us", p99},
+          {"raw_latency_p50_us", raw_p50},
+          {"raw_latency_p99_us", raw_p99},
+          {"epoch_s", 0.01},
+          {"note", "service latency includes waiting for the 10 ms epoch to close (event time)"}};
+}
+
+int run_e2e(const Options& o) {
+  namespace fs = std::filesystem;
+  const fs::path work = fs::temp_directory_path() / fmt::format("radreg-bench-{}", getpid());
+  fs::create_directories(work);
+  const int domain = o.service_domain.value_or(o.domain + 1);
+  // Both raw readers are forked now, before this process has DDS threads.
+  std::optional<Pki> pki;
+  if (o.secure) pki = make_pki(work);
+  const RawReader plain_reader = fork_raw_reader(o, o.domain, nullptr, work, "plain-raw");
+  std::optional<RawReader> secure_reader;
+  const int secure_raw_domain = o.secure_domain.value_or(o.domain + 2);
+  const int secure_domain = o.secure_service_domain.value_or(domain + 2);
+  if (pki) secure_reader = fork_raw_reader(o, secure_raw_domain, &*pki, work, "secure-raw");
+  std::uint64_t lost = 0, secure_lost = 0;
+  nlohmann::json j = measure(o, o.domain, domain, nullptr, plain_reader, work, "plain", lost);
+  if (pki) {
+    const nlohmann::json plain = j;
+    const nlohmann::json secure = measure(o, secure_raw_domain, secure_domain, &*pki,
+                                          *secure_reader, work, "secure", secure_lost);
+    const auto ratio = [&](const char* key) {
+      return secure[key].get<double>() / plain[key].get<double>();
+    };
+    j = {{"plain", plain},
+         {"secure", secure},
+         {"secure_over_plain",
+          {{"raw_plots_per_s", ratio("raw_plots_per_s")},
+           {"service_plots_per_s", ratio("service_plots_per_s")},
+           {"raw_latency_p50_us", ratio("raw_latency_p50_us")},
+           {"raw_latency_p99_us", ratio("raw_latency_p99_us")},
+           {"latency_p50_us", ratio("latency_p50_us")},
+           {"latency_p99_us", ratio("latency_p99_us")}}},
+         {"security",
+          "PKI-DH, Access-Permissions, AES-GCM-GMAC; governance of make-pki.sh (submessages "
+          "and payloads encrypted, RTPS protection NONE)"}};
   }
-  return lost == 0 ? 0 : 1;
+  fmt::print("{}\n", o.json ? j.dump() : j.dump(2));
+  const bool ok = lost == 0 && secure_lost == 0;
+  if (ok) fs::remove_all(work);
+  return ok ? 0 : 1;
 }
 
 // The resident set of a process, in KiB (/proc/PID/status VmRSS).
@@ -544,6 +640,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   e2e->add_option("--reader-depth", o.reader_depth, "raw reader history (samples)")
       ->capture_default_str();
+  e2e->add_flag("--secure", o.secure, "measure again with DDS-Security and report secure / plain");
+  e2e->add_option("--secure-domain", o.secure_domain,
+                  "with --secure: DDS domain of the secure raw test (default: --domain + 2)");
+  e2e->add_option("--secure-service-domain", o.secure_service_domain,
+                  "with --secure: DDS domain of the secure service test (default: service + 2)");
   auto* soak = cli.add_subcommand(
       "soak", "a long run at a fixed rate through the registrar: RSS over time, plots lost");
   soak->add_option("--domain", o.domain, "DDS domain - 1 (the run uses --domain + 1)")
@@ -565,6 +666,9 @@ int main(int argc, char** argv) {
   soak->add_flag("--json", o.json, "one JSON object on stdout");
   cli.require_subcommand(1);
   CLI11_PARSE(cli, argc, argv);
+  // stdout is the JSON; the adapter's log (security, Fast DDS) goes to stderr, warnings up.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("radreg-bench"));
+  spdlog::set_level(spdlog::level::warn);
   if (o.registrar.empty()) {
     o.registrar =
         (std::filesystem::canonical("/proc/self/exe").parent_path() / "radreg-registrar").string();
