@@ -7,6 +7,7 @@
 #                           discovery, liveliness and every radreg/* submessage and payload are
 #                           encrypted (AES-GCM), each with its own key per writer
 #   OUT/NAME/cert.pem, key.pem, permissions.p7s   one identity per process
+#   OUT/identity_crl.pem    the identities revoked (--revoke NAME), valid a year: reissue it
 #   OUT/ca/                 the CAs' private keys and openssl databases: keep them off the hosts
 # An identity is ROLE:NAME, the role fixes what its permissions allow:
 #   site       publishes radreg/sites and radreg/plots, reads nothing
@@ -27,6 +28,8 @@ options:
   --not-before YYYYMMDDHHMMSSZ, --not-after YYYYMMDDHHMMSSZ
                            explicit validity of new identity certificates (e.g. to test expiry)
   --organisation TEXT      O= of every subject (default "radreg demo")
+  --revoke NAME            revoke NAME's identity certificate and reissue identity_crl.pem
+  --crl                    reissue identity_crl.pem (it is valid for a year)
   --rtps-protection KIND   NONE (default), SIGN or ENCRYPT: protection of whole RTPS messages
                            on top of the submessages'. Fast DDS 2.9.1 (Debian 12) aborts on an
                            assertion when a protected message fills up (add_statistics_submessage):
@@ -36,7 +39,7 @@ EOF
 }
 
 domains=0-232 days=365 not_before= not_after= org="radreg demo" out= rtps_protection=NONE
-ids=()
+ids=() revoke=() crl=0
 while [ $# -gt 0 ]; do
   case $1 in
     --domains) domains=$2; shift 2 ;;
@@ -45,13 +48,15 @@ while [ $# -gt 0 ]; do
     --not-after) not_after=$2; shift 2 ;;
     --organisation) org=$2; shift 2 ;;
     --rtps-protection) rtps_protection=$2; shift 2 ;;
+    --revoke) revoke+=("$2"); shift 2 ;;
+    --crl) crl=1; shift ;;
     -h|--help) usage; exit 0 ;;
     -*) echo "make-pki.sh: unknown option $1" >&2; usage >&2; exit 2 ;;
     *) if [ -z "$out" ]; then out=$1; else ids+=("$1"); fi; shift ;;
   esac
 done
 [ -n "$out" ] || { usage >&2; exit 2; }
-[ ${#ids[@]} -gt 0 ] || ids=(registrar:registrar registrar:registrar-2 site:A site:B site:C display:display)
+[ ${#ids[@]} -gt 0 ] || [ ${#revoke[@]} -gt 0 ] || [ $crl -eq 1 ] || ids=(registrar:registrar registrar:registrar-2 site:A site:B site:C display:display)
 [[ $domains =~ ^([0-9]+)-([0-9]+)$ ]] && [ "${BASH_REMATCH[1]}" -le "${BASH_REMATCH[2]}" ] &&
   [ "${BASH_REMATCH[2]}" -le 232 ] ||
   { echo "make-pki.sh: --domains $domains: want MIN-MAX within 0-232" >&2; exit 2; }
@@ -77,6 +82,7 @@ make_ca() {  # make_ca NAME CN
   mkdir -p "$dir"
   : >"$dir/index.txt"
   openssl rand -hex 16 >"$dir/serial"
+  echo 01 >"$dir/crlnumber"
   cat >"$dir/openssl.cnf" <<EOF
 [ca]
 default_ca = this
@@ -84,6 +90,8 @@ default_ca = this
 dir = $dir
 database = \$dir/index.txt
 serial = \$dir/serial
+crlnumber = \$dir/crlnumber
+default_crl_days = 365
 new_certs_dir = \$dir
 certificate = $out/$name.pem
 private_key = \$dir/key.pem
@@ -217,4 +225,18 @@ EOF
   chmod 644 "$dir/cert.pem" "$dir/permissions.p7s" "$dir/permissions.xml" "$dir/role"
   echo "made $name ($role): $subject, valid $from to $to"
 done
+# Revocations, then the list every process may load (dds.security.identity_crl).
+identity_cnf=$out/ca/identity_ca/openssl.cnf
+for name in "${revoke[@]}"; do
+  [ -f "$out/$name/cert.pem" ] || { echo "make-pki.sh: --revoke $name: no $out/$name/cert.pem" >&2; exit 2; }
+  openssl ca -batch -config "$identity_cnf" -revoke "$out/$name/cert.pem" 2>/dev/null ||
+    { echo "make-pki.sh: openssl ca could not revoke $name (revoked already?)" >&2; exit 1; }
+  echo "revoked $name"
+done
+if [ ! -f "$out/identity_crl.pem" ] || [ ${#revoke[@]} -gt 0 ] || [ $crl -eq 1 ]; then
+  [ -f "$out/ca/identity_ca/crlnumber" ] || echo 01 >"$out/ca/identity_ca/crlnumber"
+  openssl ca -batch -config "$identity_cnf" -gencrl -out "$out/identity_crl.pem" 2>/dev/null ||
+    { echo "make-pki.sh: openssl ca could not issue the revocation list" >&2; exit 1; }
+  echo "issued identity_crl.pem ($(grep -c . "$out/ca/identity_ca/index.txt" | tr -d '\n') identities signed, $(grep -c '^R' "$out/ca/identity_ca/index.txt" | tr -d '\n') revoked)"
+fi
 chmod 644 "$out"/*.pem "$out"/governance.*

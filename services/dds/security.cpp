@@ -38,6 +38,9 @@ struct StoreFree {
 struct StoreCtxFree {
   void operator()(X509_STORE_CTX* c) const { X509_STORE_CTX_free(c); }
 };
+struct CrlFree {
+  void operator()(X509_CRL* c) const { X509_CRL_free(c); }
+};
 struct Pkcs7Free {
   void operator()(PKCS7* p) const { PKCS7_free(p); }
 };
@@ -97,13 +100,39 @@ std::unique_ptr<X509_STORE, StoreFree> store_of(X509* ca) {
   return store;
 }
 
-// The identity: signed by the identity CA, valid now, and the key is its key.
+// The revocation list, signed by the identity CA and current, into the store.
+void add_crl(const YamlField& field, const std::string& path, X509* ca, X509_STORE* store) {
+  const Bio bio = open_file(field, path);
+  const std::unique_ptr<X509_CRL, CrlFree> crl(
+      PEM_read_bio_X509_CRL(bio.get(), nullptr, nullptr, nullptr));
+  if (!crl) {
+    field.fail(fmt::format("file \"{}\" is not a PEM certificate revocation list ({})", path,
+                           openssl_reason()));
+  }
+  EVP_PKEY* ca_key = X509_get0_pubkey(ca);
+  if (ca_key == nullptr || X509_CRL_verify(crl.get(), ca_key) != 1) {
+    ERR_clear_error();
+    field.fail(fmt::format("revocation list \"{}\" is not signed by the identity CA", path));
+  }
+  const ASN1_TIME* next = X509_CRL_get0_nextUpdate(crl.get());
+  if (next != nullptr && X509_cmp_current_time(next) < 0) {
+    field.fail(fmt::format(
+        "revocation list \"{}\" expired on {}: issue a new one (make-pki.sh --revoke or --crl)",
+        path, utc(next)));
+  }
+  X509_STORE_add_crl(store, crl.get());
+  X509_STORE_set_flags(store, X509_V_FLAG_CRL_CHECK);
+}
+
+// The identity: signed by the identity CA, valid now, not revoked, and the key is its key.
 void check_identity(const YamlField& ca_field, const YamlField& cert_field,
-                    const YamlField& key_field, SecuritySettings& s) {
+                    const YamlField& key_field, const std::optional<YamlField>& crl_field,
+                    SecuritySettings& s) {
   const Certificate ca = read_certificate(ca_field, s.identity_ca);
   const Certificate cert = read_certificate(cert_field, s.certificate);
   s.subject = rfc2253(X509_get_subject_name(cert.get()));
   const auto store = store_of(ca.get());
+  if (crl_field) add_crl(*crl_field, s.identity_crl, ca.get(), store.get());
   const std::unique_ptr<X509_STORE_CTX, StoreCtxFree> ctx(X509_STORE_CTX_new());
   X509_STORE_CTX_init(ctx.get(), store.get(), cert.get(), nullptr);
   if (X509_verify_cert(ctx.get()) != 1) {
@@ -112,6 +141,9 @@ void check_identity(const YamlField& ca_field, const YamlField& cert_field,
     switch (error) {
       case X509_V_ERR_CERT_HAS_EXPIRED:
         why = "expired on " + utc(X509_get0_notAfter(cert.get()));
+        break;
+      case X509_V_ERR_CERT_REVOKED:
+        why = fmt::format("is revoked (revocation list \"{}\")", s.identity_crl);
         break;
       case X509_V_ERR_CERT_NOT_YET_VALID:
         why = "is not valid before " + utc(X509_get0_notBefore(cert.get()));
@@ -321,8 +353,8 @@ std::string file_uri(const std::string& path) {
 }  // namespace
 
 SecuritySettings parse_security_settings(const YamlField& security) {
-  security.only_keys(
-      {"identity_ca", "certificate", "private_key", "permissions_ca", "governance", "permissions"});
+  security.only_keys({"identity_ca", "certificate", "private_key", "permissions_ca", "governance",
+                      "permissions", "identity_crl"});
   SecuritySettings s;
   const YamlField identity_ca = security["identity_ca"];
   const YamlField certificate = security["certificate"];
@@ -336,7 +368,9 @@ SecuritySettings parse_security_settings(const YamlField& security) {
   s.permissions_ca = permissions_ca.path_relative_to_file();
   s.governance = governance.path_relative_to_file();
   s.permissions = permissions.path_relative_to_file();
-  check_identity(identity_ca, certificate, private_key, s);
+  const std::optional<YamlField> crl = security.optional("identity_crl");
+  if (crl) s.identity_crl = crl->path_relative_to_file();
+  check_identity(identity_ca, certificate, private_key, crl, s);
   const Certificate ca = read_certificate(permissions_ca, s.permissions_ca);
   const auto store = store_of(ca.get());
   check_governance(governance,
@@ -365,6 +399,9 @@ void add_security_properties(const SecuritySettings& s,
   p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file_uri(s.identity_ca));
   p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file_uri(s.certificate));
   p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file_uri(s.private_key));
+  if (!s.identity_crl.empty()) {
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", file_uri(s.identity_crl));
+  }
   p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
   p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
                  file_uri(s.permissions_ca));

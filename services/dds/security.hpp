@@ -30,6 +30,7 @@ struct SecuritySettings {
   std::string permissions_ca;  // PEM: the CA that signs governance and permissions
   std::string governance;      // S/MIME signed governance XML (openssl smime -sign -text)
   std::string permissions;     // S/MIME signed permissions XML with a grant for `subject`
+  std::string identity_crl;    // optional PEM: certificates identity_ca revoked
   // Found by the check:
   std::string subject;  // the certificate's subject, RFC 2253
   std::string grant;    // the name of the permissions' grant for it
@@ -38,8 +39,8 @@ struct SecuritySettings {
 };
 
 // dds.security: {identity_ca, certificate, private_key, permissions_ca, governance,
-// permissions}, each a file relative to the config file. Every file is read and checked (see
-// above); a problem is a ConfigError naming the key, the file and the reason.
+// permissions, identity_crl (optional)}, each a file relative to the config file. Every file is
+// read and checked (see above); a problem is a ConfigError naming the key, the file and the reason.
 SecuritySettings parse_security_settings(const config::YamlField& security);
 
 // Throws DdsError when the governance or the permissions do not cover the domain.

@@ -3,8 +3,9 @@
 # over UDP on its loopback, so that a capture there holds every byte the processes exchanged.
 # With the PKI of deploy/security/make-pki.sh:
 #  - strangers are refused and none of their plots is taken: a site without identity, a site
-#    whose PKI is its own (the registrar logs why), an expired certificate and one signed by
-#    another CA (refused before they start, the file and the reason named);
+#    whose PKI is its own (the registrar logs why), a revoked identity that does not know it
+#    (the registrar's revocation list does); an expired certificate, one signed by another CA
+#    and a revoked one are refused before they start, the file and the reason named;
 #  - permissions hold: a display identity cannot publish plots, a site identity cannot publish
 #    radreg/bias;
 #  - the secure topology gives the estimate of the plain one, bit for bit, and radreg-sim's;
@@ -39,12 +40,14 @@ pki=$WORK/pki
 "$TOP/deploy/security/make-pki.sh" "$pki" registrar:registrar site:A site:B display:display >/dev/null
 "$TOP/deploy/security/make-pki.sh" --not-before 20240101000000Z --not-after 20240201000000Z \
   "$pki" site:expired >/dev/null
+"$TOP/deploy/security/make-pki.sh" "$pki" site:revoked >/dev/null
+"$TOP/deploy/security/make-pki.sh" --revoke revoked "$pki" >/dev/null
 "$TOP/deploy/security/make-pki.sh" "$WORK/rogue" site:A >/dev/null  # a stranger's own PKI
 
 # with_security IN OUT IDENTITY [PKI]: the config IN with a dds.security section for IDENTITY.
 with_security() {
   local p=${4:-$pki}
-  sed "/^dds:/a\\  security: {identity_ca: $p/identity_ca.pem, certificate: $p/$3/cert.pem, private_key: $p/$3/key.pem, permissions_ca: $p/permissions_ca.pem, governance: $p/governance.p7s, permissions: $p/$3/permissions.p7s}" \
+  sed "/^dds:/a\\  security: {identity_ca: $p/identity_ca.pem, certificate: $p/$3/cert.pem, private_key: $p/$3/key.pem, permissions_ca: $p/permissions_ca.pem, governance: $p/governance.p7s, permissions: $p/$3/permissions.p7s, identity_crl: $p/identity_crl.pem}" \
     "$1" >"$2"
   grep -q "^  security: {identity_ca: $p/" "$2" || fail "could not derive $2"
 }
@@ -61,6 +64,10 @@ with_security "$WORK/plain-display.yaml" "$WORK/display.yaml" display
 with_security "$WORK/plain-a.yaml" "$WORK/rogue-a.yaml" A "$WORK/rogue"
 with_security "$WORK/plain-a.yaml" "$WORK/display-as-site.yaml" display
 with_security "$WORK/plain-a.yaml" "$WORK/expired-a.yaml" expired
+with_security "$WORK/plain-a.yaml" "$WORK/revoked-a.yaml" revoked
+# The revoked identity where nobody gave it the revocation list.
+sed 's|, identity_crl: [^}]*}|}|' "$WORK/revoked-a.yaml" >"$WORK/revoked-no-crl-a.yaml"
+grep -q identity_crl "$WORK/revoked-no-crl-a.yaml" && fail "could not derive revoked-no-crl-a.yaml"
 # A's certificate from the stranger's CA, everything else ours.
 sed "s|certificate: $pki/A/cert.pem|certificate: $WORK/rogue/A/cert.pem|" "$WORK/site-a.yaml" >"$WORK/wrong-ca-a.yaml"
 MONITOR_OPTS="--config $WORK/display.yaml"
@@ -117,6 +124,8 @@ strangers() {
     "$BIN/radreg-site" --config "$WORK/plain-a.yaml" --domain "$DOMAIN" --speed max --run $run
   expect_refusal own-pki 1 "no registrar subscribed" \
     "$BIN/radreg-site" --config "$WORK/rogue-a.yaml" --domain "$DOMAIN" --speed max --run $run
+  expect_refusal revoked-unaware 1 "no registrar subscribed" \
+    "$BIN/radreg-site" --config "$WORK/revoked-no-crl-a.yaml" --domain "$DOMAIN" --speed max --run $run
   expect_refusal display-publishes-plots 1 "radreg/(sites|plots) topic not found in allow rule" \
     "$BIN/radreg-site" --config "$WORK/display-as-site.yaml" --domain "$DOMAIN" --speed max --run $run
   expect_refusal site-publishes-bias 1 "cannot create a writer for radreg/bias" \
@@ -124,6 +133,8 @@ strangers() {
     --scenario "$TOP/deploy/scenarios/zhang2013.yaml" --forge-bias 5
   expect_refusal expired 3 "dds.security.certificate: certificate .* expired on 2024-02-01T00:00:00Z" \
     "$BIN/radreg-site" --config "$WORK/expired-a.yaml" --domain "$DOMAIN"
+  expect_refusal revoked 3 "dds.security.certificate: certificate .* is revoked" \
+    "$BIN/radreg-site" --config "$WORK/revoked-a.yaml" --domain "$DOMAIN"
   expect_refusal wrong-ca 3 "dds.security.certificate: .* is not signed by the identity CA" \
     "$BIN/radreg-site" --config "$WORK/wrong-ca-a.yaml" --domain "$DOMAIN"
   wait_status 10 "s['received'] == 0" || fail "plots of strangers reached the registrar"
@@ -133,6 +144,7 @@ strangers() {
   # who began the handshake.
   grep -m1 -H "unable to get local issuer certificate" "$log" "$WORK/own-pki.log" ||
     fail "neither the registrar nor the stranger said why the certificate was refused"
+  grep -m1 "certificate revoked" "$log" || fail "the registrar did not refuse the revoked identity"
   echo "strangers: 0 plots received from them"
 }
 
