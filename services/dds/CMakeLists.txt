@@ -15,14 +15,13 @@ target_compile_options(radreg_types PRIVATE -w)
 target_include_directories(radreg_types SYSTEM PUBLIC ${RADREG_GEN})
 target_link_libraries(radreg_types PUBLIC fastrtps fastcdr)
 
-# The adapter: participant and QoS, the dds: config section, wire <-> engine conversions.
+# The adapter: participant and QoS, wire <-> engine conversions (the dds: config section is
+# radreg_service_config's).
 add_library(radreg_dds STATIC
   convert.cpp
-  dds_config.cpp
   participant.cpp
   qos.cpp
-  security.cpp
 )
 target_include_directories(radreg_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(radreg_dds PUBLIC radreg_core radreg_config radreg_types CLI11::CLI11
-  PRIVATE spdlog::spdlog OpenSSL::Crypto tinyxml2::tinyxml2)
+target_link_libraries(radreg_dds PUBLIC radreg_core radreg_config radreg_types
+  radreg_service_config CLI11::CLI11 PRIVATE spdlog::spdlog)

@@ -135,8 +135,10 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
         std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
   }
   if (settings.security) {
-    check_security_domain(*settings.security, settings.domain);
-    add_security_properties(*settings.security, pqos);
+    if (auto why = domain_not_covered(*settings.security, settings.domain)) throw DdsError(*why);
+    for (auto& [property, value] : security_properties(*settings.security)) {
+      pqos.properties().properties().emplace_back(property, value);
+    }
     authentication_log_ = std::make_unique<AuthenticationLog>();
   }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(settings.domain), pqos,

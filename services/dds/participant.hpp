@@ -17,29 +17,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "dds/dds_settings.hpp"
 #include "dds/qos.hpp"
-#include "dds/security.hpp"
 
 namespace radreg::dds {
 
 class DdsError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-struct DdsSettings {
-  int domain = 0;
-  std::string qos_profiles;  // Fast DDS XML profiles file; empty: code defaults only
-  // Shared-memory transport (with UDPv4 beside it). Fast DDS's default segment, 512 KiB, drops
-  // bursts of plots that the reliability protocol must then repair: 20 000 plots written at
-  // once went 5.7k plots/s with it and 40-67k plots/s with 8-32 MiB (radreg-bench e2e).
-  // 0: Fast DDS's default transports.
-  std::uint32_t shm_segment_bytes = 16U * 1024U * 1024U;
-  std::uint32_t shm_port_queue = 8192;
-  // UDPv4 only: for hosts that share no /dev/shm (containers, separate machines).
-  bool udp_only = false;
-  // DDS-Security with these files; none: an open participant.
-  std::optional<SecuritySettings> security;
 };
 
 class Participant {

@@ -16,8 +16,6 @@
 #include <memory>
 #include <optional>
 
-#include "dds/participant.hpp"
-
 namespace radreg::dds {
 namespace {
 
@@ -76,6 +74,11 @@ std::string utc(const ASN1_TIME* t) {
 }
 
 Bio open_file(const YamlField& field, const std::string& path) {
+  // Not a FIFO or a device: reading one for a PEM header could wait or read forever.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    field.fail(fmt::format("file \"{}\" does not exist or is not a regular file", path));
+  }
   Bio bio(BIO_new_file(path.c_str(), "r"));
   if (!bio) {
     ERR_clear_error();
@@ -380,34 +383,34 @@ SecuritySettings parse_security_settings(const YamlField& security) {
   return s;
 }
 
-void check_security_domain(const SecuritySettings& s, int domain) {
+std::optional<std::string> domain_not_covered(const SecuritySettings& s, int domain) {
   if (!covers(s.governance_domains, domain)) {
-    throw DdsError(fmt::format("DDS domain {} is not one of the governance \"{}\" (domains {})",
-                               domain, s.governance, describe(s.governance_domains)));
+    return fmt::format("DDS domain {} is not one of the governance \"{}\" (domains {})", domain,
+                       s.governance, describe(s.governance_domains));
   }
   if (!covers(s.permission_domains, domain)) {
-    throw DdsError(fmt::format(
+    return fmt::format(
         "DDS domain {} is not one the permissions \"{}\" allow {} (grant {}: domains {})", domain,
-        s.permissions, s.subject, s.grant, describe(s.permission_domains)));
+        s.permissions, s.subject, s.grant, describe(s.permission_domains));
   }
+  return std::nullopt;
 }
 
-void add_security_properties(const SecuritySettings& s,
-                             eprosima::fastdds::dds::DomainParticipantQos& qos) {
-  auto& p = qos.properties().properties();
-  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
-  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file_uri(s.identity_ca));
-  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file_uri(s.certificate));
-  p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file_uri(s.private_key));
+std::vector<std::pair<std::string, std::string>> security_properties(const SecuritySettings& s) {
+  std::vector<std::pair<std::string, std::string>> p = {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", file_uri(s.identity_ca)},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", file_uri(s.certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", file_uri(s.private_key)},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", file_uri(s.permissions_ca)},
+      {"dds.sec.access.builtin.Access-Permissions.governance", file_uri(s.governance)},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", file_uri(s.permissions)},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
   if (!s.identity_crl.empty()) {
     p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_crl", file_uri(s.identity_crl));
   }
-  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
-  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
-                 file_uri(s.permissions_ca));
-  p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file_uri(s.governance));
-  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file_uri(s.permissions));
-  p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  return p;
 }
 
 std::string describe(const std::vector<DomainRange>& ranges) {

@@ -8,7 +8,7 @@
 // order than RFC 2253, with "cannot create a participant" and no reason. The check names the
 // file, the field and what is wrong with it.
 
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,12 +43,12 @@ struct SecuritySettings {
 // read and checked (see above); a problem is a ConfigError naming the key, the file and the reason.
 SecuritySettings parse_security_settings(const config::YamlField& security);
 
-// Throws DdsError when the governance or the permissions do not cover the domain.
-void check_security_domain(const SecuritySettings& security, int domain);
+// Why the governance or the permissions do not cover the domain; nothing when they do.
+std::optional<std::string> domain_not_covered(const SecuritySettings& security, int domain);
 
-// The properties that turn the builtin plugins on with these files.
-void add_security_properties(const SecuritySettings& security,
-                             eprosima::fastdds::dds::DomainParticipantQos& qos);
+// The participant properties (name, value) that turn the builtin plugins on with these files.
+std::vector<std::pair<std::string, std::string>> security_properties(
+    const SecuritySettings& security);
 
 // "0-232" or "0-3, 7-9".
 std::string describe(const std::vector<DomainRange>& ranges);

@@ -22,7 +22,10 @@ std::int64_t ns(double s) { return std::llround(s * 1e9); }
 }  // namespace
 
 RegistrarServiceConfig load_registrar_config(const std::string& path) {
-  const config::YamlField root = config::YamlField::load_file(path);
+  return parse_registrar_config(config::YamlField::load_file(path));
+}
+
+RegistrarServiceConfig parse_registrar_config(const config::YamlField& root) {
   root.only_keys({"version", "dds", "registrar", "engine", "publish"});
   root["version"].integer_in(1, 1);
   RegistrarServiceConfig c;

@@ -4,7 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "dds/participant.hpp"
+#include "dds/dds_settings.hpp"
+#include "radreg/config/yaml_field.hpp"
 #include "radreg/core/publication_policy.hpp"
 #include "radreg/core/registrar.hpp"
 
@@ -34,5 +35,7 @@ struct RegistrarServiceConfig {
 
 // Throws config::ConfigError (file, key, line, value, what is allowed).
 RegistrarServiceConfig load_registrar_config(const std::string& path);
+// The same from YAML already read (what load_registrar_config does after reading the file).
+RegistrarServiceConfig parse_registrar_config(const config::YamlField& root);
 
 }  // namespace radreg::registrar

@@ -59,7 +59,10 @@ AsterixSettings read_asterix_settings(const config::YamlField& a) {
 }  // namespace
 
 SiteConfig load_site_config(const std::string& path) {
-  const config::YamlField root = config::YamlField::load_file(path);
+  return parse_site_config(config::YamlField::load_file(path));
+}
+
+SiteConfig parse_site_config(const config::YamlField& root) {
   root.only_keys({"version", "dds", "site"});
   root["version"].integer_in(1, 1);
   SiteConfig c;

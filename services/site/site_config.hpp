@@ -6,7 +6,8 @@
 #include <string>
 
 #include "asterix_settings.hpp"
-#include "dds/participant.hpp"
+#include "dds/dds_settings.hpp"
+#include "radreg/config/yaml_field.hpp"
 #include "radreg/core/types.hpp"
 
 namespace radreg::site {
@@ -28,6 +29,8 @@ struct SiteConfig {
 
 // Throws config::ConfigError (file, key, line, value, what is allowed).
 SiteConfig load_site_config(const std::string& path);
+// The same from YAML already read.
+SiteConfig parse_site_config(const config::YamlField& root);
 // "max" or a positive number; throws std::invalid_argument.
 double parse_speed(const std::string& text);
 

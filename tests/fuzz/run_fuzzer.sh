@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target for RUNS inputs: first every regression input (each must pass), then
 # fuzzing from the seeds. A crash is kept in WORK as crash-* with what to do with it.
-#   run_fuzzer.sh FUZZER RUNS WORK SEEDS REGRESSIONS
+#   run_fuzzer.sh FUZZER RUNS WORK SEEDS REGRESSIONS   (SEEDS: directories, ':' between them)
 set -euo pipefail
 fuzzer=$1 runs=$2 work=$3 seeds=$4 regressions=$5
 rm -rf "$work" && mkdir -p "$work/corpus"
 name=$(basename "$fuzzer")
 # A target with no regression input yet has no directory for it (git keeps no empty ones).
-dirs=("$work/corpus" "$seeds")
+IFS=: read -ra seed_dirs <<<"$seeds"
+dirs=("$work/corpus" "${seed_dirs[@]}")
 inputs=()
 if [ -d "$regressions" ]; then
   dirs+=("$regressions")
