@@ -61,7 +61,7 @@ endif()
 
 # The services' config readers (they link the DDS adapter for its dds: section).
 add_executable(radreg-service-unit-tests unit/service_config_test.cpp
-  unit/checkpoint_file_test.cpp)
+  unit/checkpoint_file_test.cpp unit/security_settings_test.cpp)
 target_link_libraries(radreg-service-unit-tests PRIVATE radreg_registrar_program
   radreg_site_program GTest::gtest_main)
 target_compile_definitions(radreg-service-unit-tests PRIVATE
