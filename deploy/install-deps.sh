@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git clang-format
   # middleware and its code generator
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  # DDS-Security: its files checked (OpenSSL, tinyxml2), certificates made (openssl)
+  libssl-dev libtinyxml2-dev openssl
   # engine libraries
   libeigen3-dev libgeographiclib-dev libspdlog-dev libfmt-dev libyaml-cpp-dev
   libcli11-dev nlohmann-json3-dev libconcurrentqueue-dev
