@@ -37,7 +37,7 @@ if [ $secure -eq 1 ]; then
   # in the configs are relative to them, so the derived ones name the scenario absolutely).
   secure_config() {  # secure_config IN OUT IDENTITY
     sed -e "s|^  scenario: \.\./|  scenario: $top/deploy/|" \
-        -e "/^dds:/a\\  security: {identity_ca: $pki/identity_ca.pem, certificate: $pki/$3/cert.pem, private_key: $pki/$3/key.pem, permissions_ca: $pki/permissions_ca.pem, governance: $pki/governance.p7s, permissions: $pki/$3/permissions.p7s}" \
+        -e "/^dds:/a\\  security: {identity_ca: $pki/identity_ca.pem, certificate: $pki/$3/cert.pem, private_key: $pki/$3/key.pem, permissions_ca: $pki/permissions_ca.pem, governance: $pki/governance.p7s, permissions: $pki/$3/permissions.p7s, identity_crl: $pki/identity_crl.pem}" \
         "$1" >"$2"
     grep -q "^  security: " "$2" || { echo "run-demo.sh: could not derive $2" >&2; exit 1; }
   }

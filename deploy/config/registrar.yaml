@@ -10,6 +10,15 @@ dds:
   # qos_profiles: ../qos/radreg-qos.xml   # Fast DDS XML profiles overriding the code's QoS;
   #                                       # relative to this file. Default: none, or the file
   #                                       # named by FASTRTPS_DEFAULT_PROFILES_FILE.
+  # security:                # DDS-Security (README); every file relative to this one, e.g.
+  #                           # as run-demo.sh --secure makes them (make-pki.sh build/demo/pki)
+  #   identity_ca: ../../build/demo/pki/identity_ca.pem
+  #   certificate: ../../build/demo/pki/registrar/cert.pem
+  #   private_key: ../../build/demo/pki/registrar/key.pem
+  #   permissions_ca: ../../build/demo/pki/permissions_ca.pem
+  #   governance: ../../build/demo/pki/governance.p7s
+  #   permissions: ../../build/demo/pki/registrar/permissions.p7s
+  #   identity_crl: ../../build/demo/pki/identity_crl.pem   # optional
 
 registrar:
   id: registrar              # registrar_id in radreg/bias and radreg/status (--id overrides)

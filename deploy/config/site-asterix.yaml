@@ -4,6 +4,15 @@ version: 1
 
 dds:
   domain: 0                  # DDS domain id, 0..232 (--domain overrides)
+  # security:                # DDS-Security (README); every file relative to this one, e.g.
+  #                           # as run-demo.sh --secure makes them (make-pki.sh build/demo/pki)
+  #   identity_ca: ../../build/demo/pki/identity_ca.pem
+  #   certificate: ../../build/demo/pki/A/cert.pem
+  #   private_key: ../../build/demo/pki/A/key.pem
+  #   permissions_ca: ../../build/demo/pki/permissions_ca.pem
+  #   governance: ../../build/demo/pki/governance.p7s
+  #   permissions: ../../build/demo/pki/A/permissions.p7s
+  #   identity_crl: ../../build/demo/pki/identity_crl.pem   # optional
 
 site:
   id: A                      # (example) the site's id on radreg/sites and radreg/plots

@@ -10,6 +10,15 @@ dds:
   # shm_segment_mb: 16       # shared-memory segment; Fast DDS's 512 KiB drops plot bursts
   # shm_port_queue: 8192     # shared-memory port queue, messages
   # qos_profiles: ../qos/radreg-qos.xml
+  # security:                # DDS-Security (README); every file relative to this one, e.g.
+  #                           # as run-demo.sh --secure makes them (make-pki.sh build/demo/pki)
+  #   identity_ca: ../../build/demo/pki/identity_ca.pem
+  #   certificate: ../../build/demo/pki/B/cert.pem
+  #   private_key: ../../build/demo/pki/B/key.pem
+  #   permissions_ca: ../../build/demo/pki/permissions_ca.pem
+  #   governance: ../../build/demo/pki/governance.p7s
+  #   permissions: ../../build/demo/pki/B/permissions.p7s
+  #   identity_crl: ../../build/demo/pki/identity_crl.pem   # optional
 
 site:
   id: B                      # must be a site of the scenario (or have a descriptor below)
