@@ -43,8 +43,7 @@ ctest --preset asan
 # (ASan + UBSan, libFuzzer coverage) the unit tests pass and the fuzzers find nothing.
 step "configure + build: fuzz (clang; the engine, radreg-sim, unit tests and fuzzers without Fast DDS)"
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "$jobs" --target radreg-unit-tests radreg-sim radreg-fuzz-asterix \
-  radreg-fuzz-plots_csv radreg-fuzz-config
+cmake --build --preset fuzz -j "$jobs" --target radreg-unit-tests radreg-sim radreg-fuzzers
 
 step "tests: fuzz, labels unit and fuzz"
 ctest --preset fuzz
