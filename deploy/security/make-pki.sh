@@ -235,7 +235,7 @@ for name in "${revoke[@]}"; do
 done
 if [ ! -f "$out/identity_crl.pem" ] || [ ${#revoke[@]} -gt 0 ] || [ $crl -eq 1 ]; then
   [ -f "$out/ca/identity_ca/crlnumber" ] || echo 01 >"$out/ca/identity_ca/crlnumber"
-  openssl ca -batch -config "$identity_cnf" -gencrl -out "$out/identity_crl.pem" 2>/dev/null ||
+  openssl ca -batch -config "$identity_cnf" -gencrl -crldays 365 -out "$out/identity_crl.pem" 2>/dev/null ||
     { echo "make-pki.sh: openssl ca could not issue the revocation list" >&2; exit 1; }
   echo "issued identity_crl.pem ($(grep -c . "$out/ca/identity_ca/index.txt" | tr -d '\n') identities signed, $(grep -c '^R' "$out/ca/identity_ca/index.txt" | tr -d '\n') revoked)"
 fi
