@@ -175,6 +175,11 @@ int RegistrarService::run() {
   std::vector<int> wakes(256);
   std::vector<core::Plot> ready;
   std::int64_t last_plot_ns = now_ns();
+  // The idle flush ends a stream: it waits for the first plot of this process's life. A
+  // registrar restored from its checkpoint holds open epochs at once, and its sites may take
+  // longer than idle_flush_s to be discovered (seconds under load); flushing then made their
+  // replayed plots of those epochs late.
+  bool plots_since_start = false;
   std::int64_t last_status_ns = 0;
   const auto status_period = std::llround(config_.status_period_s * 1e9);
   const auto idle_flush = std::llround(config_.idle_flush_s * 1e9);
@@ -198,12 +203,15 @@ int RegistrarService::run() {
     // Idle means no plot reached the engine: plots the site gate held and released just now
     // (a late site announced itself) are as new as any, or the idle flush would close the
     // epochs before the late site's own plots could join them.
-    if (!ready.empty()) last_plot_ns = now;
+    if (!ready.empty()) {
+      last_plot_ns = now;
+      plots_since_start = true;
+    }
     take_peer_status(now);
     decide_publishing(now);
     check_silence(now);
-    if (idle_flush > 0 && now - last_plot_ns >= idle_flush && gate_.held() == 0 &&
-        registrar_->has_open_epochs()) {
+    if (idle_flush > 0 && plots_since_start && now - last_plot_ns >= idle_flush &&
+        gate_.held() == 0 && registrar_->has_open_epochs()) {
       spdlog::info("no plot for {} s: closing the open epochs", config_.idle_flush_s);
       registrar_->flush();
     }

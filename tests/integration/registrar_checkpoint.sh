@@ -44,6 +44,9 @@ for k in $k1 $k2 $k3; do
   # Each registrar takes new plots of its own before it is killed.
   [ "$k" -gt $((restored + 40)) ] || k=$((restored + 40))
   wait_streamed_status 40 "s['accepted'] >= $k and s['published_ns'] > $since" || fail "registrar $n never reached $k accepted plots"
+  # The last restart finds its sites slow to come back (paused 3 s, longer than the idle
+  # flush): the restored open epochs must wait for them, not be flushed.
+  [ "$n" -lt 3 ] || kill -STOP "$pid_a" "$pid_b"
   kill -KILL "$pid_registrar"
   wait "$pid_registrar" 2>/dev/null || true
   at=$(python3 -c "import json; print(json.load(open('$WORK/status.json'))['accepted'])")
@@ -55,6 +58,12 @@ for k in $k1 $k2 $k3; do
   for _ in $(seq 50); do grep -q "restored" "$WORK/registrar.log" && break; sleep 0.1; done
   grep "checkpoint" "$WORK/registrar.log" | head -2
   grep -q "restored" "$WORK/registrar.log" || fail "restart $n did not restore the checkpoint"
+  if [ "$n" -eq 3 ]; then
+    sleep 3
+    kill -CONT "$pid_a" "$pid_b"
+    grep "closing the open epochs" "$WORK/registrar.log" &&
+      fail "the restored registrar flushed its open epochs before its sites came back"
+  fi
   restored=$(grep -o 'restored: [0-9]* sites, [0-9]* targets, [0-9]* plots' "$WORK/registrar.log" | awk '{print $6}')
 done
 wait "$pid_a" || fail "site A: $(tail -3 "$WORK/a.log")"

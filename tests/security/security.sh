@@ -67,7 +67,7 @@ with_security "$WORK/plain-a.yaml" "$WORK/expired-a.yaml" expired
 with_security "$WORK/plain-a.yaml" "$WORK/revoked-a.yaml" revoked
 # The revoked identity where nobody gave it the revocation list.
 sed 's|, identity_crl: [^}]*}|}|' "$WORK/revoked-a.yaml" >"$WORK/revoked-no-crl-a.yaml"
-grep -q identity_crl "$WORK/revoked-no-crl-a.yaml" && fail "could not derive revoked-no-crl-a.yaml"
+grep -q "^  security: .*identity_crl" "$WORK/revoked-no-crl-a.yaml" && fail "could not derive revoked-no-crl-a.yaml"
 # A's certificate from the stranger's CA, everything else ours.
 sed "s|certificate: $pki/A/cert.pem|certificate: $WORK/rogue/A/cert.pem|" "$WORK/site-a.yaml" >"$WORK/wrong-ca-a.yaml"
 MONITOR_OPTS="--config $WORK/display.yaml"
