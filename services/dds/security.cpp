@@ -21,29 +21,20 @@ namespace {
 
 using config::YamlField;
 
-struct BioFree {
-  void operator()(BIO* b) const { BIO_free_all(b); }
+// An OpenSSL object owned with its own free function.
+template <typename T, void (*Free)(T*)>
+struct Deleter {
+  void operator()(T* p) const { Free(p); }
 };
-struct X509Free {
-  void operator()(X509* x) const { X509_free(x); }
-};
-struct KeyFree {
-  void operator()(EVP_PKEY* k) const { EVP_PKEY_free(k); }
-};
-struct StoreFree {
-  void operator()(X509_STORE* s) const { X509_STORE_free(s); }
-};
-struct StoreCtxFree {
-  void operator()(X509_STORE_CTX* c) const { X509_STORE_CTX_free(c); }
-};
-struct CrlFree {
-  void operator()(X509_CRL* c) const { X509_CRL_free(c); }
-};
-struct Pkcs7Free {
-  void operator()(PKCS7* p) const { PKCS7_free(p); }
-};
-using Bio = std::unique_ptr<BIO, BioFree>;
-using Certificate = std::unique_ptr<X509, X509Free>;
+template <typename T, void (*Free)(T*)>
+using Owned = std::unique_ptr<T, Deleter<T, Free>>;
+using Bio = Owned<BIO, BIO_free_all>;
+using Certificate = Owned<X509, X509_free>;
+using PrivateKey = Owned<EVP_PKEY, EVP_PKEY_free>;
+using Store = Owned<X509_STORE, X509_STORE_free>;
+using StoreContext = Owned<X509_STORE_CTX, X509_STORE_CTX_free>;
+using Crl = Owned<X509_CRL, X509_CRL_free>;
+using Pkcs7 = Owned<PKCS7, PKCS7_free>;
 
 // The reason OpenSSL gave last, without its error-queue codes.
 std::string openssl_reason() {
@@ -97,8 +88,8 @@ Certificate read_certificate(const YamlField& field, const std::string& path) {
   return cert;
 }
 
-std::unique_ptr<X509_STORE, StoreFree> store_of(X509* ca) {
-  std::unique_ptr<X509_STORE, StoreFree> store(X509_STORE_new());
+Store store_of(X509* ca) {
+  Store store(X509_STORE_new());
   X509_STORE_add_cert(store.get(), ca);
   return store;
 }
@@ -106,8 +97,7 @@ std::unique_ptr<X509_STORE, StoreFree> store_of(X509* ca) {
 // The revocation list, signed by the identity CA and current, into the store.
 void add_crl(const YamlField& field, const std::string& path, X509* ca, X509_STORE* store) {
   const Bio bio = open_file(field, path);
-  const std::unique_ptr<X509_CRL, CrlFree> crl(
-      PEM_read_bio_X509_CRL(bio.get(), nullptr, nullptr, nullptr));
+  const Crl crl(PEM_read_bio_X509_CRL(bio.get(), nullptr, nullptr, nullptr));
   if (!crl) {
     field.fail(fmt::format("file \"{}\" is not a PEM certificate revocation list ({})", path,
                            openssl_reason()));
@@ -136,7 +126,7 @@ void check_identity(const YamlField& ca_field, const YamlField& cert_field,
   s.subject = rfc2253(X509_get_subject_name(cert.get()));
   const auto store = store_of(ca.get());
   if (crl_field) add_crl(*crl_field, s.identity_crl, ca.get(), store.get());
-  const std::unique_ptr<X509_STORE_CTX, StoreCtxFree> ctx(X509_STORE_CTX_new());
+  const StoreContext ctx(X509_STORE_CTX_new());
   X509_STORE_CTX_init(ctx.get(), store.get(), cert.get(), nullptr);
   if (X509_verify_cert(ctx.get()) != 1) {
     const int error = X509_STORE_CTX_get_error(ctx.get());
@@ -169,8 +159,7 @@ void check_identity(const YamlField& ca_field, const YamlField& cert_field,
     cert_field.fail(fmt::format("certificate \"{}\" of {} {}", s.certificate, s.subject, why));
   }
   const Bio bio = open_file(key_field, s.private_key);
-  const std::unique_ptr<EVP_PKEY, KeyFree> key(
-      PEM_read_bio_PrivateKey(bio.get(), nullptr, nullptr, nullptr));
+  const PrivateKey key(PEM_read_bio_PrivateKey(bio.get(), nullptr, nullptr, nullptr));
   if (!key) {
     key_field.fail(fmt::format(
         "file \"{}\" is not an unencrypted PEM private key ({}); Fast DDS reads no password here",
@@ -188,7 +177,7 @@ std::string signed_content(const YamlField& field, const std::string& path, X509
                            const std::string& ca_path) {
   const Bio bio = open_file(field, path);
   BIO* content_raw = nullptr;
-  const std::unique_ptr<PKCS7, Pkcs7Free> p7(SMIME_read_PKCS7(bio.get(), &content_raw));
+  const Pkcs7 p7(SMIME_read_PKCS7(bio.get(), &content_raw));
   const Bio content(content_raw);
   if (!p7) {
     field.fail(
