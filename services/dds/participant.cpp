@@ -152,7 +152,6 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
     spdlog::info("DDS-Security on: {} (grant {}), governance {}", settings.security->subject,
                  settings.security->grant, settings.security->governance);
   }
-  security_ = settings.security.has_value();
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr)
@@ -181,8 +180,8 @@ fdds::DataWriter* Participant::writer(fdds::Topic* topic, fdds::DataWriterQos qo
   fdds::DataWriter* w = publisher_->create_datawriter(topic, qos, listener);
   if (w == nullptr) {
     throw DdsError("cannot create a writer for " + topic->get_name() +
-                   (security_ ? " (do the permissions allow publishing it? else: QoS inconsistent?)"
-                              : " (QoS inconsistent?)"));
+                   (secure() ? " (do the permissions allow publishing it? else: QoS inconsistent?)"
+                             : " (QoS inconsistent?)"));
   }
   return w;
 }
@@ -197,9 +196,9 @@ fdds::DataReader* Participant::reader(fdds::Topic* topic, fdds::DataReaderQos qo
   fdds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
   if (r == nullptr) {
     throw DdsError("cannot create a reader for " + topic->get_name() +
-                   (security_ ? " (do the permissions allow subscribing to it? else: QoS "
-                                "inconsistent?)"
-                              : " (QoS inconsistent?)"));
+                   (secure() ? " (do the permissions allow subscribing to it? else: QoS "
+                               "inconsistent?)"
+                             : " (QoS inconsistent?)"));
   }
   return r;
 }

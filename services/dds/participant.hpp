@@ -46,6 +46,8 @@ class Participant {
   fdds::DataReader* reader(fdds::Topic* topic, fdds::DataReaderQos qos,
                            fdds::DataReaderListener* listener = nullptr);
   fdds::DomainParticipant* get() const { return participant_; }
+  // With DDS-Security: only then is there an authentication log.
+  bool secure() const { return authentication_log_ != nullptr; }
 
  private:
   class AuthenticationLog;
@@ -59,7 +61,6 @@ class Participant {
   fdds::Topic* target_bias_ = nullptr;
   fdds::Topic* status_ = nullptr;
   bool profiles_ = false;
-  bool security_ = false;
 };
 
 // Waits until the writer has at least one matched reader, or the timeout passes.
