@@ -152,8 +152,11 @@ topology secure "$WORK/registrar.yaml" "$WORK/site-a.yaml" "$WORK/site-b.yaml"
 MONITOR_OPTS=
 topology plain "$TOP/tests/fixtures/registrar-relinearized.yaml" "$WORK/plain-a.yaml" "$WORK/plain-b.yaml"
 
-cmp -s <(python3 -c "import json,sys; b=json.load(open(sys.argv[1])); [b.pop(k) for k in ('publication','published_ns')]; print(json.dumps(b, sort_keys=True))" "$WORK/bias-secure.json") \
-       <(python3 -c "import json,sys; b=json.load(open(sys.argv[1])); [b.pop(k) for k in ('publication','published_ns')]; print(json.dumps(b, sort_keys=True))" "$WORK/bias-plain.json") ||
+# An estimate without what differs between any two publications of it.
+estimate_of() {
+  python3 -c "import json,sys; b=json.load(open(sys.argv[1])); [b.pop(k) for k in ('publication','published_ns')]; print(json.dumps(b, sort_keys=True))" "$1"
+}
+cmp -s <(estimate_of "$WORK/bias-secure.json") <(estimate_of "$WORK/bias-plain.json") ||
   fail "the secure estimate differs from the plain one: $(diff "$WORK/bias-secure.json" "$WORK/bias-plain.json")"
 echo "secure estimate = plain estimate, bit for bit"
 
