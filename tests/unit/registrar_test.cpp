@@ -279,6 +279,31 @@ TEST_F(RegistrarBasics, ASilentSiteStopsHoldingTheWatermark) {
   EXPECT_EQ(out[0].co_observations_in_epoch, 1u);
 }
 
+// Before: a site that had sent nothing held the watermark at the first stamp seen, so its own
+// first plot, older than that (its scan began earlier, its plots arrived later), was late.
+TEST_F(RegistrarBasics, ASitesFirstPlotOlderThanTheOthersIsNotLate) {
+  Registrar reg(cfg_, nullptr);
+  for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
+  for (int k = 5; k <= 9; ++k) reg.submit(plot("B", 1, k, static_cast<std::uint64_t>(k)));
+  EXPECT_EQ(reg.counters().epochs_closed, 0u);
+  EXPECT_FALSE(reg.submit(plot("A", 1, 1.0, 1)).has_value());
+  for (int k = 5; k <= 9; ++k)
+    EXPECT_FALSE(reg.submit(plot("A", 1, k, static_cast<std::uint64_t>(k))).has_value());
+  EXPECT_EQ(reg.counters().rejected[static_cast<std::size_t>(RejectReason::late)], 0u);
+  EXPECT_GE(reg.counters().epochs_closed, 3u);
+}
+
+// A site that never sends holds the epochs only until its timeout, counted from the first stamp.
+TEST_F(RegistrarBasics, ASiteThatNeverSendsHoldsTheEpochsUntilItsTimeout) {
+  cfg_.site_timeout_ns = 5'000'000'000;
+  Registrar reg(cfg_, nullptr);
+  for (const auto& s : sc_.sites) reg.register_site(s.descriptor);
+  for (int k = 1; k <= 6; ++k) reg.submit(plot("B", 1, k, static_cast<std::uint64_t>(k)));
+  EXPECT_EQ(reg.counters().epochs_closed, 0u);
+  for (int k = 7; k <= 12; ++k) reg.submit(plot("B", 1, k, static_cast<std::uint64_t>(k)));
+  EXPECT_GE(reg.counters().epochs_closed, 5u);
+}
+
 // Before: the stamp was subtracted from the newest one as int64 before the time-jump check
 // (signed overflow on a hostile stamp), and not_finite, which claims the stamp, ignored it: a
 // first plot stamped INT64_MIN was accepted and every later plot became a time jump.

@@ -175,12 +175,14 @@ std::optional<std::int64_t> Registrar::Impl::watermark() const {
   if (!newest_stamp_ns_) return std::nullopt;
   std::optional<std::int64_t> oldest;
   for (const SiteClock& c : clocks_) {
-    // A registered site that has sent nothing yet holds the watermark at the first stamp seen,
-    // until its timeout: its first plots are not late merely for being its first.
-    const std::int64_t latest = c.has_stamp ? c.latest_stamp_ns : *first_stamp_ns_;
     if (c.silent) continue;
+    // A registered site that has sent nothing yet may start with plots older than any seen so
+    // far (its radar's scan began before the others' first plots arrived). It holds every epoch
+    // open until its first plot, its silence, or its timeout counted from the first stamp seen.
+    const std::int64_t latest = c.has_stamp ? c.latest_stamp_ns : *first_stamp_ns_;
     if (config_.site_timeout_ns > 0 && latest < *newest_stamp_ns_ - config_.site_timeout_ns)
       continue;
+    if (!c.has_stamp) return std::nullopt;
     if (!oldest || latest < *oldest) oldest = latest;
   }
   if (!oldest) return std::nullopt;
