@@ -61,7 +61,7 @@ endif()
 
 # The services' config readers (they link the DDS adapter for its dds: section).
 add_executable(radreg-service-unit-tests unit/service_config_test.cpp
-  unit/checkpoint_file_test.cpp unit/security_settings_test.cpp)
+  unit/checkpoint_file_test.cpp unit/security_settings_test.cpp unit/plot_batcher_test.cpp)
 target_link_libraries(radreg-service-unit-tests PRIVATE radreg_registrar_program
   radreg_site_program GTest::gtest_main)
 target_compile_definitions(radreg-service-unit-tests PRIVATE
@@ -93,6 +93,7 @@ radreg_integration(scan_rates scan_rates.sh)
 radreg_integration(drift drift.sh)
 radreg_integration(site_restart site_restart.sh)
 radreg_integration(registrar_kill registrar_kill.sh)
+radreg_integration(batches batches.sh)
 radreg_integration(registrar_checkpoint registrar_checkpoint.sh)
 radreg_integration(failover failover.sh)
 radreg_integration(late_site late_site.sh)

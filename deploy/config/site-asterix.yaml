@@ -40,4 +40,8 @@ site:
     sigma_elevation_deg: 0.1
     scan_period_s: 4
   history_depth: 100000      # plots kept for a registrar that joins or reconnects late
+  # batch:                   # plots per DDS sample (README "Batches"); max_plots 1 (the
+  #   max_plots: 256         # default): each plot a Plot on radreg/plots; more: batches on
+  #   max_delay_ms: 20       # radreg/plot_batches, leaving full or this long after their first
+                             # plot. --batch N overrides max_plots
   linger_s: 30               # at a stop: wait this long for delivery

@@ -36,5 +36,9 @@ site:
   history_depth: 100000      # plots kept for a registrar that joins or reconnects late:
                              # depth >= plot rate x the longest registrar absence to bridge
                              # (the paper's site: 4 plots/s, so 100000 covers ~7 hours)
+  # batch:                   # plots per DDS sample (README "Batches"); max_plots 1 (the
+  #   max_plots: 256         # default): each plot a Plot on radreg/plots; more: batches on
+  #   max_delay_ms: 20       # radreg/plot_batches, leaving full or this long after their first
+                             # plot. --batch N overrides max_plots
   linger_s: 30               # after the last plot: wait this long for the registrar to
                              # acknowledge every plot, then exit (1 if it did not)

@@ -30,6 +30,8 @@ registrar:
   idle_flush_s: 2            # no plot for this long: close every open epoch (end of a replay);
                              # 0 = never
   plot_reader_depth: 100000  # plots the reader may hold before it pushes back on the sites
+  batch_reader_depth: 1024   # PlotBatch samples (radreg/plot_batches) the reader may hold
+                             # before it pushes back on the sites; up to 4096 plots each
 
 engine:
   estimator: relinearized    # relinearized (default) or paper (the method exactly as printed)

@@ -10,9 +10,9 @@
 #   OUT/identity_crl.pem    the identities revoked (--revoke NAME), valid a year: reissue it
 #   OUT/ca/                 the CAs' private keys and openssl databases: keep them off the hosts
 # An identity is ROLE:NAME, the role fixes what its permissions allow:
-#   site       publishes radreg/sites and radreg/plots, reads nothing
-#   registrar  reads radreg/sites, radreg/plots and radreg/status (its peers' for failover),
-#              publishes radreg/bias, radreg/target_bias and radreg/status
+#   site       publishes radreg/sites, radreg/plots and radreg/plot_batches, reads nothing
+#   registrar  reads radreg/sites, radreg/plots, radreg/plot_batches and radreg/status (its
+#              peers', for failover), publishes radreg/bias, radreg/target_bias and radreg/status
 #   display    reads radreg/bias and radreg/status, publishes nothing
 # Run again on the same OUT: the CAs and existing identities are kept, new ones are added.
 set -euo pipefail
@@ -197,9 +197,9 @@ for id in "${ids[@]}"; do
   from=$(date -u -d "$(openssl x509 -in "$dir/cert.pem" -noout -startdate | cut -d= -f2)" +%Y-%m-%dT%H:%M:%S)
   to=$(date -u -d "$(openssl x509 -in "$dir/cert.pem" -noout -enddate | cut -d= -f2)" +%Y-%m-%dT%H:%M:%S)
   case $role in
-    site) rules="<publish>$(topics_xml sites plots)</publish>" ;;
+    site) rules="<publish>$(topics_xml sites plots plot_batches)</publish>" ;;
     registrar) rules="<publish>$(topics_xml bias target_bias status)</publish>
-        <subscribe>$(topics_xml sites plots status)</subscribe>" ;;
+        <subscribe>$(topics_xml sites plots plot_batches status)</subscribe>" ;;
     display) rules="<subscribe>$(topics_xml bias status)</subscribe>" ;;
   esac
   cat >"$dir/permissions.xml" <<EOF

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <utility>
 
 namespace radreg::dds {
@@ -53,6 +54,48 @@ core::Plot to_core(const radreg::Plot& p) {
   c.elevation_rad = p.elevation_rad();
   c.incarnation = p.incarnation();
   return c;
+}
+
+void append_plots(const radreg::PlotBatch& batch, std::vector<core::Plot>& out) {
+  out.reserve(out.size() + batch.plots().size());
+  std::uint64_t sequence = batch.first_sequence_number();
+  for (const radreg::BatchedPlot& b : batch.plots()) {
+    core::Plot& c = out.emplace_back();
+    c.site_id = batch.site_id();
+    c.target_id = b.target_id();
+    c.stamp_ns = b.stamp_ns();
+    c.sequence = sequence++;  // unsigned: a hostile first number wraps, and is then stale
+    c.range_m = b.range_m();
+    c.azimuth_rad = b.azimuth_rad();
+    c.elevation_rad = b.elevation_rad();
+    c.incarnation = batch.incarnation();
+  }
+}
+
+radreg::PlotBatch to_wire_batch(std::span<const core::Plot> plots) {
+  if (plots.empty()) throw std::invalid_argument("a PlotBatch needs at least one plot");
+  const core::Plot& first = plots.front();
+  radreg::PlotBatch batch;
+  batch.site_id(first.site_id);
+  batch.incarnation(first.incarnation);
+  batch.first_sequence_number(first.sequence);
+  batch.plots().reserve(plots.size());
+  for (std::size_t k = 0; k < plots.size(); ++k) {
+    const core::Plot& c = plots[k];
+    if (c.site_id != first.site_id || c.incarnation != first.incarnation ||
+        c.sequence != first.sequence + k) {
+      throw std::invalid_argument("plot " + std::to_string(k) +
+                                  " of a PlotBatch is not the next of the same site and "
+                                  "incarnation");
+    }
+    radreg::BatchedPlot& b = batch.plots().emplace_back();
+    b.target_id(c.target_id);
+    b.stamp_ns(c.stamp_ns);
+    b.range_m(c.range_m);
+    b.azimuth_rad(c.azimuth_rad);
+    b.elevation_rad(c.elevation_rad);
+  }
+  return batch;
 }
 
 radreg::Plot to_wire(const core::Plot& c) {

@@ -2,6 +2,7 @@
 // Wire types (generated from idl/radreg.idl) <-> engine types.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,11 @@ namespace radreg::dds {
 
 core::Plot to_core(const radreg::Plot& p);
 radreg::Plot to_wire(const core::Plot& p);
+// A batch's plots appended to `out`, plot k with sequence first_sequence_number + k.
+void append_plots(const radreg::PlotBatch& batch, std::vector<core::Plot>& out);
+// Plots of one site and incarnation with consecutive sequence numbers as one batch (the site's
+// PlotBatcher makes them so); throws std::invalid_argument for any other.
+radreg::PlotBatch to_wire_batch(std::span<const core::Plot> plots);
 core::SiteDescriptor to_core(const radreg::SiteDescriptor& s);
 radreg::SiteDescriptor to_wire(const core::SiteDescriptor& s);
 

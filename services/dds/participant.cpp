@@ -158,6 +158,7 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
     throw DdsError("cannot create publisher/subscriber");
   sites_ = make_topic<radreg::SiteDescriptorPubSubType>(participant_, topic::kSites);
   plots_ = make_topic<radreg::PlotPubSubType>(participant_, topic::kPlots);
+  plot_batches_ = make_topic<radreg::PlotBatchPubSubType>(participant_, topic::kPlotBatches);
   bias_ = make_topic<radreg::BiasEstimatePubSubType>(participant_, topic::kBias);
   target_bias_ = make_topic<radreg::TargetBiasPubSubType>(participant_, topic::kTargetBias);
   status_ = make_topic<radreg::RegistrarStatusPubSubType>(participant_, topic::kStatus);

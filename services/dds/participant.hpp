@@ -37,6 +37,7 @@ class Participant {
 
   fdds::Topic* sites_topic() const { return sites_; }
   fdds::Topic* plots_topic() const { return plots_; }
+  fdds::Topic* plot_batches_topic() const { return plot_batches_; }
   fdds::Topic* bias_topic() const { return bias_; }
   fdds::Topic* target_bias_topic() const { return target_bias_; }
   fdds::Topic* status_topic() const { return status_; }
@@ -57,6 +58,7 @@ class Participant {
   fdds::Subscriber* subscriber_ = nullptr;
   fdds::Topic* sites_ = nullptr;
   fdds::Topic* plots_ = nullptr;
+  fdds::Topic* plot_batches_ = nullptr;
   fdds::Topic* bias_ = nullptr;
   fdds::Topic* target_bias_ = nullptr;
   fdds::Topic* status_ = nullptr;

@@ -60,6 +60,14 @@ fdds::DataReaderQos plots_reader_qos(int max_samples) {
   return q;
 }
 
+fdds::DataWriterQos plot_batches_writer_qos(int history_batches) {
+  return plots_writer_qos(history_batches);
+}
+
+fdds::DataReaderQos plot_batches_reader_qos(int max_batches) {
+  return plots_reader_qos(max_batches);
+}
+
 fdds::DataWriterQos sites_writer_qos() {
   return many_instances(
       writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1), 256);

@@ -12,6 +12,7 @@ namespace radreg::dds {
 namespace topic {
 inline constexpr const char* kSites = "radreg/sites";
 inline constexpr const char* kPlots = "radreg/plots";
+inline constexpr const char* kPlotBatches = "radreg/plot_batches";
 inline constexpr const char* kBias = "radreg/bias";
 inline constexpr const char* kTargetBias = "radreg/target_bias";
 inline constexpr const char* kStatus = "radreg/status";
@@ -25,6 +26,10 @@ namespace fdds = eprosima::fastdds::dds;
 fdds::DataWriterQos plots_writer_qos(int history_depth);
 // Keep-all, so that a slow reader pushes back on the writer instead of dropping.
 fdds::DataReaderQos plots_reader_qos(int max_samples);
+// Plot batches: the same as plots, counted in batches (a site keeps
+// ceil(history_depth / max_plots) of them).
+fdds::DataWriterQos plot_batches_writer_qos(int history_batches);
+fdds::DataReaderQos plot_batches_reader_qos(int max_batches);
 // Sites: reliable, transient-local, keep-last 1 per site.
 fdds::DataWriterQos sites_writer_qos();
 fdds::DataReaderQos sites_reader_qos();

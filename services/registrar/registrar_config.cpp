@@ -32,7 +32,8 @@ RegistrarServiceConfig parse_registrar_config(const config::YamlField& root) {
   c.dds = dds::parse_dds_settings(root);
   if (auto r = root.optional("registrar")) {
     r->only_keys({"id", "rank", "failover_timeout_s", "expected_sites", "startup_wait_s",
-                  "unknown_site_wait_s", "idle_flush_s", "plot_reader_depth", "checkpoint"});
+                  "unknown_site_wait_s", "idle_flush_s", "plot_reader_depth", "batch_reader_depth",
+                  "checkpoint"});
     if (auto f = r->optional("id")) c.id = f->text();
     if (auto f = r->optional("rank")) c.rank = static_cast<int>(f->integer_in(0, 1000));
     if (auto f = r->optional("failover_timeout_s"))
@@ -44,6 +45,8 @@ RegistrarServiceConfig parse_registrar_config(const config::YamlField& root) {
     if (auto f = r->optional("unknown_site_wait_s"))
       c.unknown_site_wait_s = seconds_in(*f, 0, 3600);
     if (auto f = r->optional("idle_flush_s")) c.idle_flush_s = seconds_in(*f, 0, 86400);
+    if (auto f = r->optional("batch_reader_depth"))
+      c.batch_reader_depth = static_cast<int>(f->integer_in(16, 1000000));
     if (auto f = r->optional("plot_reader_depth")) {
       c.plot_reader_depth = static_cast<int>(f->integer_in(1000, 10000000));
     }

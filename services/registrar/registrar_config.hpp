@@ -27,6 +27,7 @@ struct RegistrarServiceConfig {
   bool publish_target_bias = true;
   double status_period_s = 1.0;
   int plot_reader_depth = 100000;
+  int batch_reader_depth = 1024;  // PlotBatch samples (up to 4096 plots each)
   // Checkpoint (registrar.checkpoint): the engine's whole state written every period and at a
   // stop, restored at start. Empty file: off.
   std::string checkpoint_file;

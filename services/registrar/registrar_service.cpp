@@ -62,11 +62,24 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
   plots_reader_ =
       participant_->reader(participant_->plots_topic(),
                            dds::plots_reader_qos(config_.plot_reader_depth), listener_.get());
+  try {
+    batches_reader_ = participant_->reader(participant_->plot_batches_topic(),
+                                           dds::plot_batches_reader_qos(config_.batch_reader_depth),
+                                           listener_.get());
+  } catch (const dds::DdsError& e) {
+    // Permissions issued before batches existed: single plots still come.
+    if (!participant_->secure()) throw;
+    spdlog::warn(
+        "{}: plots in batches (radreg/plot_batches) will not be received; issue this "
+        "registrar's permissions again (deploy/security/make-pki.sh) to take them",
+        e.what());
+  }
 }
 
 RegistrarService::~RegistrarService() {
   // Stop the listeners before the queue they fill goes away.
   if (plots_reader_ != nullptr) plots_reader_->set_listener(nullptr);
+  if (batches_reader_ != nullptr) batches_reader_->set_listener(nullptr);
   if (sites_reader_ != nullptr) sites_reader_->set_listener(nullptr);
   participant_.reset();
 }
@@ -263,23 +276,38 @@ void RegistrarService::take_sites(std::int64_t now, std::vector<core::Plot>& rea
 // 0.31-0.52 vs 0.68-0.71.)
 bool RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& ready,
                                   std::int64_t& last_plot_ns) {
-  constexpr std::size_t kBatch = 4096;
-  radreg::Plot wire;
-  fdds::SampleInfo info;
-  std::size_t taken = 0;
-  while (taken < kBatch &&
-         plots_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    ++taken;
-    core::Plot plot = dds::to_core(wire);
+  // Per pass, up to this many plots from each topic: the loop's other work (sites, status,
+  // publication) is not starved by a backlog.
+  constexpr std::size_t kPlotsPerPass = 4096;
+  const auto offer = [&](const core::Plot& plot) {
     last_plot_ns = now;
     if (auto it = last_heard_ns_.find(plot.site_id); it != last_heard_ns_.end()) {
       it->second = now;
       silent_.erase(plot.site_id);
     }
     gate_.offer(plot, now, ready);
+  };
+  fdds::SampleInfo info;
+  radreg::Plot wire;
+  std::size_t single = 0;
+  while (single < kPlotsPerPass &&
+         plots_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    ++single;
+    offer(dds::to_core(wire));
   }
-  return taken == kBatch;
+  radreg::PlotBatch batch;
+  std::size_t batched = 0;
+  while (batches_reader_ != nullptr && batched < kPlotsPerPass &&
+         batches_reader_->take_next_sample(&batch, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    batch_plots_.clear();
+    dds::append_plots(batch, batch_plots_);
+    // An empty batch carries nothing to judge: it is not a plot, so no counter has it.
+    batched += std::max<std::size_t>(batch_plots_.size(), 1);
+    for (const core::Plot& plot : batch_plots_) offer(plot);
+  }
+  return single == kPlotsPerPass || batched >= kPlotsPerPass;
 }
 
 void RegistrarService::register_pending_sites(std::int64_t now) {
@@ -474,7 +502,10 @@ void RegistrarService::publish_status() {
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_->active_targets()));
   s.sites(static_cast<std::uint32_t>(registrar_->site_ids().size()));
-  s.queue_depth(plots_reader_->get_unread_count() + gate_.held());
+  // An unread batch counts once: its plots are known only when it is read.
+  s.queue_depth(plots_reader_->get_unread_count() +
+                (batches_reader_ != nullptr ? batches_reader_->get_unread_count() : 0) +
+                gate_.held());
   std::vector<std::uint64_t> depths;
   for (auto d : registrar_->queue_depths()) depths.push_back(d);
   s.worker_queue_depths(depths);

@@ -52,9 +52,12 @@ class RegistrarService : public app::Program {
   moodycamel::BlockingConcurrentQueue<int> wake_;
   std::unique_ptr<WakeListener> listener_;
   void take_sites(std::int64_t now, std::vector<core::Plot>& ready);
-  // Takes up to one batch of plots; true when the reader may hold more.
+  // Takes up to 4096 plots from radreg/plots and as many from radreg/plot_batches; true when a
+  // reader may hold more.
   bool take_plots(std::int64_t now, std::vector<core::Plot>& ready, std::int64_t& last_plot_ns);
   eprosima::fastdds::dds::DataReader* plots_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* batches_reader_ = nullptr;  // radreg/plot_batches
+  std::vector<core::Plot> batch_plots_;                           // one batch's, reused
   eprosima::fastdds::dds::DataReader* sites_reader_ = nullptr;
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* target_writer_ = nullptr;

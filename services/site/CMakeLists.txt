@@ -1,4 +1,5 @@
-add_library(radreg_site_program STATIC asterix_source.cpp plot_source.cpp site_program.cpp)
+add_library(radreg_site_program STATIC asterix_source.cpp plot_batcher.cpp plot_source.cpp
+  site_program.cpp)
 target_include_directories(radreg_site_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radreg_site_program PUBLIC radreg_dds radreg_sim radreg_asterix radreg_app)
 add_executable(radreg-site main.cpp)

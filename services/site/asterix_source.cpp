@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -199,26 +200,35 @@ class UdpSource : public PlotSource {
   UdpSource& operator=(const UdpSource&) = delete;
 
   // The next datagram's plots as they came (live: the radar paces them).
+  // Empty when no plot came within the wake period.
   std::optional<std::vector<core::Plot>> next() override {
     std::vector<core::Plot> plots;
-    std::vector<std::uint8_t> buffer(65536);
+    const auto until = std::chrono::steady_clock::now() + wake_period_;
     while (plots.empty()) {
       if (stop_ != nullptr && stop_->load()) return std::nullopt;
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          until - std::chrono::steady_clock::now());
+      if (left.count() <= 0) return plots;
       pollfd p{fd_, POLLIN, 0};
-      const int ready = ::poll(&p, 1, 100);
+      const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 100)));
       if (ready <= 0) continue;
-      const ssize_t n = ::recv(fd_, buffer.data(), buffer.size(), 0);
+      const ssize_t n = ::recv(fd_, buffer_.data(), buffer_.size(), 0);
       if (n <= 0) continue;
-      decoder_.datagram(asterix::Bytes(buffer.data(), static_cast<std::size_t>(n)), plots);
+      decoder_.datagram(asterix::Bytes(buffer_.data(), static_cast<std::size_t>(n)), plots);
     }
     for (core::Plot& p : plots) p.sequence = ++sequence_;  // in publication order, from 1
     return plots;
   }
   std::size_t size_hint() const override { return 0; }
   bool live() const override { return true; }
+  void set_wake_period(std::chrono::milliseconds period) override {
+    wake_period_ = std::max(period, std::chrono::milliseconds(1));
+  }
 
  private:
   Decoder decoder_;
+  std::vector<std::uint8_t> buffer_ = std::vector<std::uint8_t>(65536);
+  std::chrono::milliseconds wake_period_{100};
   const std::atomic<bool>* stop_;
   int fd_ = -1;
   std::uint64_t sequence_ = 0;

@@ -15,11 +15,12 @@ int main(int argc, char** argv) {
   namespace app = radreg::app;
   CLI::App cli{
       "radreg-site: announces a radar site and publishes its plots on DDS "
-      "(topics radreg/sites and radreg/plots)."};
+      "(topics radreg/sites, and radreg/plots or in batches radreg/plot_batches)."};
   std::string config_file;
   std::optional<int> domain;
   std::string speed;
   std::optional<int> run;
+  std::optional<int> batch;
   bool print_plots = false;
   cli.add_option("--config", config_file, "site configuration YAML (see deploy/config/site-a.yaml)")
       ->required()
@@ -28,6 +29,10 @@ int main(int argc, char** argv) {
   cli.add_option("--speed", speed, "times real time, or \"max\"; overrides site.speed");
   cli.add_option("--run", run, "Monte Carlo run to publish; overrides site.run")
       ->check(CLI::Range(0, 10000000));
+  cli.add_option("--batch", batch,
+                 "plots per DDS sample (1: each plot on radreg/plots; more: radreg/plot_batches); "
+                 "overrides site.batch.max_plots")
+      ->check(CLI::Range(1, site::BatchSettings::kMaxPlots));
   cli.add_flag("--print-plots", print_plots,
                "print the plots the site's source gives as plots.csv rows (k: the plot's "
                "sequence number) on stdout and exit, without DDS: to check an input, e.g. an "
@@ -38,6 +43,7 @@ int main(int argc, char** argv) {
     site::SiteConfig config = site::load_site_config(config_file);
     if (domain) config.dds.domain = *domain;
     if (run) config.run = *run;
+    if (batch) config.batch.max_plots = *batch;
     if (!speed.empty()) {
       try {
         config.speed = site::parse_speed(speed);

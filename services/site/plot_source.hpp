@@ -4,6 +4,7 @@
 // measured them.
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -17,8 +18,12 @@ namespace radreg::site {
 class PlotSource {
  public:
   virtual ~PlotSource() = default;
-  // The next group of plots sharing one stamp; nothing when the source is exhausted.
+  // The next group of plots sharing one stamp; nothing when the source is exhausted. A live
+  // source returns an empty group when no plot came within its wake period.
   virtual std::optional<std::vector<core::Plot>> next() = 0;
+  // Live sources: how long next() may wait for data before it returns an empty group, so that
+  // the caller can send a batch whose delay has run out (default 100 ms).
+  virtual void set_wake_period(std::chrono::milliseconds /*period*/) {}
   virtual std::size_t size_hint() const = 0;
   // The instant the source's stamps count from, when it has one (a scenario's start): sites
   // paced from it publish at their own scan times relative to each other. Else the first stamp.

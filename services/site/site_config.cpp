@@ -69,7 +69,7 @@ SiteConfig parse_site_config(const config::YamlField& root) {
   c.dds = dds::parse_dds_settings(root);
   const config::YamlField s = root["site"];
   s.only_keys({"id", "source", "scenario", "run", "seed", "csv", "asterix", "descriptor", "speed",
-               "history_depth", "linger_s"});
+               "history_depth", "linger_s", "batch"});
   c.id = s["id"].text();
   const std::string source = s["source"].one_of({"scenario", "csv", "asterix"});
   c.source = source == "csv"       ? SiteConfig::Source::csv
@@ -90,6 +90,13 @@ SiteConfig parse_site_config(const config::YamlField& root) {
   }
   if (auto f = s.optional("history_depth"))
     c.history_depth = static_cast<int>(f->integer_in(1, 10000000));
+  if (auto b = s.optional("batch")) {
+    b->only_keys({"max_plots", "max_delay_ms"});
+    if (auto f = b->optional("max_plots"))
+      c.batch.max_plots = static_cast<int>(f->integer_in(1, BatchSettings::kMaxPlots));
+    if (auto f = b->optional("max_delay_ms"))
+      c.batch.max_delay_ms = f->number_in(0, 10000, "0 to 10000 ms");
+  }
   if (auto f = s.optional("linger_s")) c.linger_s = f->number_in(0, 86400, "0 to 86400 s");
   if (auto d = s.optional("descriptor")) {
     d->only_keys(config::site_descriptor_keys());

@@ -12,6 +12,16 @@
 
 namespace radreg::site {
 
+// site.batch: plots per DDS sample on radreg/plot_batches. max_plots 1 publishes each plot as
+// a Plot on radreg/plots, as before batches existed.
+struct BatchSettings {
+  // 4096 plots are 160 KiB in one sample, which Fast DDS sends in fragments and repairs
+  // fragment by fragment; larger samples share no more of the cost per sample.
+  static constexpr int kMaxPlots = 4096;
+  int max_plots = 1;
+  double max_delay_ms = 20.0;  // a batch leaves this long after its first plot at the latest
+};
+
 struct SiteConfig {
   dds::DdsSettings dds;
   core::SiteId id;
@@ -22,8 +32,9 @@ struct SiteConfig {
   std::string csv;                    // plots.csv of radreg-sim --dump (source: csv)
   AsterixSettings asterix;            // source: asterix
   std::optional<core::SiteDescriptor> descriptor;  // overrides the scenario's
-  double speed = 1.0;  // x real time; 0 = as fast as the transport allows
-  int history_depth = 100000;
+  double speed = 1.0;          // x real time; 0 = as fast as the transport allows
+  int history_depth = 100000;  // in plots, also with batches (history_batches)
+  BatchSettings batch;
   double linger_s = 30.0;  // after the source ends: wait this long for delivery
 };
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <limits>
@@ -16,6 +17,7 @@
 
 #include "asterix_source.hpp"
 #include "dds/convert.hpp"
+#include "plot_batcher.hpp"
 #include "radreg/sim/csv_formats.hpp"
 
 namespace radreg::site {
@@ -27,8 +29,55 @@ SiteProgram::SiteProgram(SiteConfig config)
     : config_(std::move(config)), input_(open_site_input(config_, &stop_flag())) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-site " + config_.id);
   sites_ = participant_->writer(participant_->sites_topic(), dds::sites_writer_qos());
-  plots_ = participant_->writer(participant_->plots_topic(),
-                                dds::plots_writer_qos(config_.history_depth));
+  if (config_.batch.max_plots > 1) {
+    batches_ = participant_->writer(
+        participant_->plot_batches_topic(),
+        dds::plot_batches_writer_qos(history_batches(config_.history_depth, config_.batch)));
+    input_.source->set_wake_period(std::chrono::milliseconds(
+        std::max(1L, std::lround(std::ceil(config_.batch.max_delay_ms)))));
+  } else {
+    plots_ = participant_->writer(participant_->plots_topic(),
+                                  dds::plots_writer_qos(config_.history_depth));
+  }
+}
+
+void SiteProgram::publish(const core::Plot& plot) {
+  radreg::Plot wire = dds::to_wire(plot);
+  if (plots_->write(&wire)) {
+    ++written_;
+  } else {
+    ++failed_;
+  }
+}
+
+void SiteProgram::publish(const std::vector<core::Plot>& batch) {
+  if (batch.empty()) return;
+  radreg::PlotBatch wire = dds::to_wire_batch(batch);
+  if (batches_->write(&wire)) {
+    written_ += batch.size();
+    track_history(batch.size());
+  } else {
+    failed_ += batch.size();
+  }
+}
+
+void SiteProgram::track_history(std::size_t batch_plots) {
+  const auto kept = static_cast<std::size_t>(history_batches(config_.history_depth, config_.batch));
+  history_.push_back(batch_plots);
+  history_plots_ += batch_plots;
+  if (history_.size() > kept) {
+    history_plots_ -= history_.front();
+    history_.pop_front();
+  }
+  if (history_warned_ || history_.size() < kept ||
+      history_plots_ >= static_cast<std::size_t>(config_.history_depth))
+    return;
+  history_warned_ = true;
+  spdlog::warn(
+      "site {}: its history of {} batches holds only {} plots, not history_depth {}: batches "
+      "leave part-full after max_delay_ms {} (a slow radar). A registrar that restarts gets "
+      "fewer plots back; raise history_depth or max_delay_ms, or set max_plots 1",
+      config_.id, kept, history_plots_, config_.history_depth, config_.batch.max_delay_ms);
 }
 
 template <typename TimePoint>
@@ -55,54 +104,81 @@ int SiteProgram::run() {
   if (!sites_->write(&wire_site)) throw dds::DdsError("cannot write the SiteDescriptor");
   spdlog::info(
       "site {} on domain {}: {:.5f} deg, {:.5f} deg, {:.1f} m; incarnation {}; publishing up to "
-      "{} plots at {}",
+      "{} plots at {}, {}",
       config_.id, config_.dds.domain, d.lat_deg, d.lon_deg, d.height_m, incarnation,
       input_.source->size_hint(),
-      config_.speed > 0 ? fmt::format("{}x real time", config_.speed) : "max speed");
+      config_.speed > 0 ? fmt::format("{}x real time", config_.speed) : "max speed",
+      batches_ == nullptr
+          ? std::string("one per sample on radreg/plots")
+          : fmt::format("in batches of up to {} within {} ms on radreg/plot_batches (history {} "
+                        "batches)",
+                        config_.batch.max_plots, config_.batch.max_delay_ms,
+                        history_batches(config_.history_depth, config_.batch)));
 
-  std::uint64_t written = 0, failed = 0;
   // Paced from the source's time origin (a scenario's start), so that sites started together
   // publish at their own scan times and phases; a recording from its first stamp.
   std::optional<std::int64_t> first_stamp = input_.source->time_origin_ns();
   std::int64_t latest_stamp = std::numeric_limits<std::int64_t>::min();
   const Clock::time_point start = Clock::now();
   Clock::time_point last_report = start;
+  PlotBatcher batcher(config_.batch);
+  std::vector<std::vector<core::Plot>> full;
+  // A batch whose delay ran out leaves now.
+  const auto send_due = [&] {
+    if (auto due = batcher.deadline(); due && Clock::now() >= *due) publish(batcher.take());
+  };
   while (auto group = input_.source->next()) {
+    if (group->empty()) {  // a live source with nothing new
+      send_due();
+      continue;
+    }
     // A stamp jittered behind an earlier one goes out at once, never back in time.
     latest_stamp = std::max(latest_stamp, group->front().stamp_ns);
     const std::int64_t stamp = latest_stamp;
     if (!first_stamp) first_stamp = stamp;
     if (config_.speed > 0 && !input_.source->live()) {
-      const auto offset = std::chrono::nanoseconds(
-          static_cast<std::int64_t>(static_cast<double>(stamp - *first_stamp) / config_.speed));
-      if (!sleep_until(start + offset)) break;
+      const auto when =
+          start + std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::nanoseconds(static_cast<std::int64_t>(
+                          static_cast<double>(stamp - *first_stamp) / config_.speed)));
+      // The open batch may be due before this group's time.
+      if (auto due = batcher.deadline(); due && *due < when) {
+        if (!sleep_until(*due)) break;
+        publish(batcher.take());
+      }
+      if (!sleep_until(when)) break;
     } else if (stop_requested()) {
       break;
     }
+    const Clock::time_point now = Clock::now();
     for (core::Plot& p : *group) {
       p.incarnation = incarnation;
-      radreg::Plot wire = dds::to_wire(p);
-      if (plots_->write(&wire)) {
-        ++written;
+      if (batches_ == nullptr) {
+        publish(p);
       } else {
-        ++failed;
+        batcher.add(p, now, full);
       }
     }
+    for (const auto& batch : full) publish(batch);
+    full.clear();
+    if (config_.batch.max_delay_ms == 0) publish(batcher.take());
+    send_due();
     if (Clock::now() - last_report > std::chrono::seconds(5)) {
       last_report = Clock::now();
-      spdlog::info("site {}: {} plots published", config_.id, written);
+      spdlog::info("site {}: {} plots published", config_.id, written_);
       log_asterix();
     }
   }
+  publish(batcher.take());
   log_asterix();
   if (stop_requested()) {
-    spdlog::info("site {}: stopped after {} plots", config_.id, written);
+    spdlog::info("site {}: stopped after {} plots", config_.id, written_);
     return app::kOk;
   }
   spdlog::info(
       "site {}: source ended, {} plots published ({} failed); waiting up to {} s for delivery",
-      config_.id, written, failed, config_.linger_s);
-  return deliver(written, failed);
+      config_.id, written_, failed_, config_.linger_s);
+  return deliver(written_, failed_);
 }
 
 void SiteProgram::log_asterix() const {
@@ -122,7 +198,8 @@ void SiteProgram::log_asterix() const {
 
 // Deliver what was written: wait for a registrar, then for its acknowledgements.
 int SiteProgram::deliver(std::uint64_t written, std::uint64_t failed) {
-  if (!dds::wait_for_reader(plots_, config_.linger_s, &stop_flag()) ||
+  dds::fdds::DataWriter* plots = plot_writer();
+  if (!dds::wait_for_reader(plots, config_.linger_s, &stop_flag()) ||
       !dds::wait_for_reader(sites_, config_.linger_s, &stop_flag())) {
     if (stop_requested()) return app::kOk;
     spdlog::error("site {}: no registrar subscribed within {} s; {} plots undelivered", config_.id,
@@ -131,13 +208,13 @@ int SiteProgram::deliver(std::uint64_t written, std::uint64_t failed) {
   }
   const auto deadline = Clock::now() + std::chrono::duration<double>(config_.linger_s);
   // The descriptor too: a registrar that joined late has no use for plots of an unknown site.
-  for (auto* writer : {plots_, sites_}) {
+  for (auto* writer : {plots, sites_}) {
     while (writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 200'000'000)) !=
            ReturnCode_t::RETCODE_OK) {
       if (stop_requested()) return app::kOk;
       if (Clock::now() > deadline) {
         spdlog::error("site {}: {} not acknowledged within {} s", config_.id,
-                      writer == plots_ ? "plots" : "SiteDescriptor", config_.linger_s);
+                      writer == plots ? "plots" : "SiteDescriptor", config_.linger_s);
         return app::kRuntimeError;
       }
     }

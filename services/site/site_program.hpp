@@ -1,10 +1,13 @@
 #pragma once
 // radreg-site: runs beside a radar. Announces its SiteDescriptor on radreg/sites and publishes
-// its plots on radreg/plots, paced in (scaled) event time, then waits until a registrar has
-// acknowledged them.
+// its plots on radreg/plots (or in batches on radreg/plot_batches), paced in (scaled) event
+// time, then waits until a registrar has acknowledged them.
 
+#include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <memory>
+#include <vector>
 
 #include "dds/participant.hpp"
 #include "plot_source.hpp"
@@ -26,12 +29,23 @@ class SiteProgram : public app::Program {
   bool sleep_until(TimePoint when) const;
   int deliver(std::uint64_t written, std::uint64_t failed);
   void log_asterix() const;
+  // Writes one plot (max_plots 1) or one batch; counts them in written_ or failed_.
+  void publish(const core::Plot& plot);
+  void publish(const std::vector<core::Plot>& batch);
+  // Warns once when part-full batches keep the history below history_depth plots.
+  void track_history(std::size_t batch_plots);
+  dds::fdds::DataWriter* plot_writer() const { return batches_ != nullptr ? batches_ : plots_; }
 
   SiteConfig config_;
   SiteInput input_;
   std::unique_ptr<dds::Participant> participant_;
   dds::fdds::DataWriter* sites_ = nullptr;
-  dds::fdds::DataWriter* plots_ = nullptr;
+  dds::fdds::DataWriter* plots_ = nullptr;    // max_plots 1: radreg/plots
+  dds::fdds::DataWriter* batches_ = nullptr;  // else: radreg/plot_batches
+  std::uint64_t written_ = 0, failed_ = 0;    // plots
+  std::deque<std::size_t> history_;           // plots of the batches the history keeps
+  std::size_t history_plots_ = 0;
+  bool history_warned_ = false;
 };
 
 // radreg-site --print-plots: the site's input as plots.csv rows on stdout, and for ASTERIX

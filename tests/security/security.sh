@@ -106,7 +106,8 @@ topology() {  # topology NAME REGISTRAR_CFG SITE_A_CFG SITE_B_CFG
   capture "$WORK/$name.pcap"
   $in_ns "$BIN/radreg-site" --config "$3" --domain "$DOMAIN" --speed max --run $run >"$WORK/$name-a.log" 2>&1 &
   local a=$!
-  $in_ns "$BIN/radreg-site" --config "$4" --domain "$DOMAIN" --speed max --run $run >"$WORK/$name-b.log" 2>&1 ||
+  # Site B in batches (radreg/plot_batches), which the permissions must allow as well.
+  $in_ns "$BIN/radreg-site" --config "$4" --domain "$DOMAIN" --speed max --run $run --batch 16 >"$WORK/$name-b.log" 2>&1 ||
     fail "$name: site B: $(tail -3 "$WORK/$name-b.log")"
   wait $a || fail "$name: site A: $(tail -3 "$WORK/$name-a.log")"
   wait_status 30 "s['received'] == 800 and s['accepted'] == 800 and s['pairs'] == 400" ||

@@ -198,6 +198,28 @@ TEST_F(ConfigFiles, SiteMistakesAreNamedAtTheirKey) {
             std::string::npos);
 }
 
+TEST_F(ConfigFiles, SiteBatchesAreReadAndTheirMistakesNamed) {
+  const std::string head = "version: 1\nsite:\n  id: A\n  source: scenario\n  scenario: x.yaml\n";
+  const auto c = site::load_site_config(
+      write("b0.yaml", head + "  batch: {max_plots: 256, max_delay_ms: 5}\n"));
+  EXPECT_EQ(c.batch.max_plots, 256);
+  EXPECT_EQ(c.batch.max_delay_ms, 5.0);
+  const auto d = site::load_site_config(write("b1.yaml", head));
+  EXPECT_EQ(d.batch.max_plots, 1);  // a plot per sample on radreg/plots, as before batches
+  const auto load = [](const std::string& p) { site::load_site_config(p); };
+  EXPECT_NE(error_of(load, write("b2.yaml", head + "  batch: {max_plots: 5000}\n"))
+                .find("b2.yaml:6: site.batch.max_plots: value \"5000\" is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("b3.yaml", head + "  batch: {max_plots: 0}\n"))
+                .find("site.batch.max_plots: value \"0\" is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("b4.yaml", head + "  batch: {max_delay_ms: -1}\n"))
+                .find("site.batch.max_delay_ms: value \"-1\""),
+            std::string::npos);
+  EXPECT_NE(error_of(load, write("b5.yaml", head + "  batch: {size: 3}\n")).find("size"),
+            std::string::npos);
+}
+
 TEST(SiteSpeed, MaxOrAPositiveNumber) {
   EXPECT_EQ(site::parse_speed("max"), 0.0);
   EXPECT_EQ(site::parse_speed("3.5"), 3.5);

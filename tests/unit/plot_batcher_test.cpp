@@ -1,0 +1,122 @@
+#include "plot_batcher.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <vector>
+
+#include "dds/convert.hpp"
+
+namespace radreg::site {
+namespace {
+
+using Clock = PlotBatcher::Clock;
+using std::chrono::milliseconds;
+
+core::Plot plot(std::uint64_t sequence, std::uint64_t incarnation = 7) {
+  core::Plot p;
+  // Constructed, not assigned from a literal: GCC 12 at -O3 warns falsely (-Wrestrict) on that.
+  p.site_id = core::SiteId(1, 'A');
+  p.target_id = 100 + sequence;
+  p.stamp_ns = 1'000'000'000LL * static_cast<std::int64_t>(sequence);
+  p.sequence = sequence;
+  p.incarnation = incarnation;
+  p.range_m = 1000.0 + static_cast<double>(sequence);
+  p.azimuth_rad = 0.5;
+  p.elevation_rad = 0.01;
+  return p;
+}
+
+TEST(PlotBatcher, AFullBatchLeavesAtOnce) {
+  PlotBatcher b(BatchSettings{3, 50});
+  std::vector<std::vector<core::Plot>> ready;
+  const auto t = Clock::now();
+  for (std::uint64_t s = 1; s <= 7; ++s) b.add(plot(s), t, ready);
+  ASSERT_EQ(ready.size(), 2u);
+  EXPECT_EQ(ready[0].front().sequence, 1u);
+  EXPECT_EQ(ready[1].front().sequence, 4u);
+  EXPECT_EQ(ready[1].size(), 3u);
+  EXPECT_EQ(b.open_plots(), 1u);
+}
+
+TEST(PlotBatcher, TheDeadlineCountsFromTheBatchsFirstPlot) {
+  PlotBatcher b(BatchSettings{100, 20});
+  std::vector<std::vector<core::Plot>> ready;
+  EXPECT_FALSE(b.deadline().has_value());
+  const auto t = Clock::now();
+  b.add(plot(1), t, ready);
+  b.add(plot(2), t + milliseconds(15), ready);
+  ASSERT_TRUE(b.deadline().has_value());
+  EXPECT_EQ(*b.deadline(), t + milliseconds(20));
+  EXPECT_EQ(b.take().size(), 2u);
+  EXPECT_FALSE(b.deadline().has_value());
+  b.add(plot(3), t + milliseconds(30), ready);
+  EXPECT_EQ(*b.deadline(), t + milliseconds(50));
+}
+
+// Every batch must be "first sequence number + k": a gap or a new incarnation starts another.
+TEST(PlotBatcher, APlotThatDoesNotFollowStartsANewBatch) {
+  PlotBatcher b(BatchSettings{100, 20});
+  std::vector<std::vector<core::Plot>> ready;
+  const auto t = Clock::now();
+  b.add(plot(1), t, ready);
+  b.add(plot(2), t, ready);
+  b.add(plot(5), t, ready);     // gap
+  b.add(plot(1, 8), t, ready);  // the site's next incarnation
+  ASSERT_EQ(ready.size(), 2u);
+  EXPECT_EQ(ready[0].size(), 2u);
+  EXPECT_EQ(ready[1].size(), 1u);
+  EXPECT_EQ(ready[1].front().sequence, 5u);
+  for (const auto& batch : ready) EXPECT_NO_THROW(dds::to_wire_batch(batch));
+}
+
+TEST(PlotBatcher, HistoryInBatchesHoldsTheDepthInPlotsWhenFull) {
+  EXPECT_EQ(history_batches(100000, BatchSettings{1, 20}), 100000);
+  EXPECT_EQ(history_batches(100000, BatchSettings{256, 20}), 391);
+  EXPECT_EQ(history_batches(150, BatchSettings{256, 20}), 1);
+}
+
+TEST(PlotBatchWire, RoundTripKeepsEveryPlotAndNumbersThemFromTheFirst) {
+  std::vector<core::Plot> plots;
+  for (std::uint64_t s = 41; s <= 44; ++s) plots.push_back(plot(s));
+  const radreg::PlotBatch wire = dds::to_wire_batch(plots);
+  EXPECT_EQ(wire.first_sequence_number(), 41u);
+  EXPECT_EQ(wire.plots().size(), 4u);
+  std::vector<core::Plot> back{plot(1)};  // appended after what is there
+  dds::append_plots(wire, back);
+  ASSERT_EQ(back.size(), 5u);
+  for (std::size_t k = 0; k < plots.size(); ++k) {
+    const core::Plot& a = plots[k];
+    const core::Plot& b = back[k + 1];
+    EXPECT_EQ(a.site_id, b.site_id);
+    EXPECT_EQ(a.target_id, b.target_id);
+    EXPECT_EQ(a.stamp_ns, b.stamp_ns);
+    EXPECT_EQ(a.sequence, b.sequence);
+    EXPECT_EQ(a.incarnation, b.incarnation);
+    EXPECT_EQ(a.range_m, b.range_m);
+    EXPECT_EQ(a.azimuth_rad, b.azimuth_rad);
+    EXPECT_EQ(a.elevation_rad, b.elevation_rad);
+  }
+}
+
+TEST(PlotBatchWire, PlotsThatDoNotFollowAreRefused) {
+  EXPECT_THROW(dds::to_wire_batch(std::vector<core::Plot>{}), std::invalid_argument);
+  EXPECT_THROW(dds::to_wire_batch(std::vector<core::Plot>{plot(1), plot(3)}),
+               std::invalid_argument);
+  EXPECT_THROW(dds::to_wire_batch(std::vector<core::Plot>{plot(1), plot(2, 9)}),
+               std::invalid_argument);
+}
+
+// A hostile first sequence number wraps (unsigned) instead of overflowing: the engine then
+// refuses the wrapped plots as stale.
+TEST(PlotBatchWire, AFirstSequenceNumberAtTheTopWraps) {
+  radreg::PlotBatch wire = dds::to_wire_batch(std::vector<core::Plot>{plot(1), plot(2)});
+  wire.first_sequence_number(~0ULL);
+  std::vector<core::Plot> back;
+  dds::append_plots(wire, back);
+  EXPECT_EQ(back[0].sequence, ~0ULL);
+  EXPECT_EQ(back[1].sequence, 0u);
+}
+
+}  // namespace
+}  // namespace radreg::site
