@@ -8,7 +8,7 @@ add_dependencies(radreg-bench radreg-registrar)
 add_test(NAME bench.e2e.smoke
   COMMAND ${PROJECT_SOURCE_DIR}/tests/integration/with_domain.sh ${CMAKE_CURRENT_BINARY_DIR}/smoke
           $<TARGET_FILE:radreg-bench> e2e --json --plots 20000 --latency-seconds 0.5
-          --domain @DOMAIN@ --service-domain @DOMAIN2@)
+          --batch 1,64 --domain @DOMAIN@ --service-domain @DOMAIN2@)
 set_tests_properties(bench.e2e.smoke PROPERTIES LABELS integration TIMEOUT 120)
 # The same with --secure (label security): a broken secure path fails the tests too.
 add_test(NAME bench.e2e.secure_smoke

@@ -4,6 +4,9 @@
 //  (b) service: this process plays two sites, a radreg-registrar process runs the engine:
 //      plots/s processed with none lost, and the latency from a plot's write to the reception
 //      of the first BiasEstimate that includes it, at the same paced rate.
+// With --batch N[,N...] both send plots in PlotBatch samples of N (radreg/plot_batches; 1: one
+// Plot per sample on radreg/plots), each size measured raw and through the service in turn;
+// the throughput tests then send --plots x max(1, N/8) plots.
 // Prints one JSON object with --json. Run: build/release/bin/radreg-bench e2e --json
 // With --secure both again with DDS-Security (a PKI of deploy/security/make-pki.sh: the sites
 // as a site identity, the bias and status read by a display identity), in the same run, and
@@ -28,6 +31,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
@@ -78,6 +82,7 @@ struct Options {
   int window = 2000;
   int shm_mb = 16;
   int shm_queue = 8192;
+  std::vector<int> batches{1};  // plots per sample; 1: radreg/plots
   bool secure = false;
   std::optional<int> secure_domain, secure_service_domain;  // default: +2 of the plain ones
   // soak
@@ -140,38 +145,114 @@ void paced(double rate, double seconds, F&& write) {
   }
 }
 
+// Plots in each throughput test with batches of `batch`: enough samples to measure.
+int plots_for(const Options& o, int batch) { return o.plots * std::max(1, batch / 8); }
+
+// Writes plots one per sample (batch 1, radreg/plots) or in PlotBatch samples of `batch` plots
+// per site (radreg/plot_batches), as radreg-site does; counts the plots added.
+class PlotWriter {
+ public:
+  PlotWriter(fdds::DataWriter* writer, int batch) : writer_(writer), batch_(batch) {}
+  void add(radreg::Plot& p) {
+    ++plots_;
+    if (batch_ == 1) {
+      writer_->write(&p);
+      return;
+    }
+    radreg::PlotBatch& b = open_[p.site_id()];
+    if (b.plots().empty()) {
+      b.site_id(p.site_id());
+      b.incarnation(p.incarnation());
+      b.first_sequence_number(p.sequence_number());
+      b.plots().reserve(static_cast<std::size_t>(batch_));
+    }
+    radreg::BatchedPlot& x = b.plots().emplace_back();
+    x.target_id(p.target_id());
+    x.stamp_ns(p.stamp_ns());
+    x.range_m(p.range_m());
+    x.azimuth_rad(p.azimuth_rad());
+    x.elevation_rad(p.elevation_rad());
+    if (b.plots().size() == static_cast<std::size_t>(batch_)) send(b);
+  }
+  // Sends every part-full batch.
+  void flush() {
+    for (auto& [site, b] : open_) {
+      if (!b.plots().empty()) send(b);
+    }
+  }
+  // The end of a phase: what is open, then a sample whose (first) target is kEndOfPhase.
+  void mark_end(radreg::Plot& p) {
+    flush();
+    p.target_id(kEndOfPhase);
+    add(p);
+    flush();
+  }
+  std::uint64_t plots() const { return plots_; }
+
+ private:
+  void send(radreg::PlotBatch& b) {
+    writer_->write(&b);
+    b.plots().clear();
+  }
+  fdds::DataWriter* writer_;
+  int batch_;
+  std::map<std::string, radreg::PlotBatch> open_;
+  std::uint64_t plots_ = 0;
+};
+
+// The writer of plots or batches on `participant`, with a history of `plots`.
+fdds::DataWriter* plot_writer(rdds::Participant& participant, int batch, int plots) {
+  if (batch == 1)
+    return participant.writer(participant.plots_topic(), rdds::plots_writer_qos(plots + 10));
+  return participant.writer(participant.plot_batches_topic(),
+                            rdds::plot_batches_writer_qos(plots / batch + 10));
+}
+
 // The raw reader, in a child process forked before this one touches DDS: waits for `go` to
 // exist, counts phase 1, records latencies in phase 2, and writes
 // {last_receive_ns, received, latencies_us[]} to `out`.
-int raw_reader(const Options& o, int domain, const Pki* pki, const std::string& go,
+int raw_reader(const Options& o, int domain, const Pki* pki, int batch, const std::string& go,
                const std::string& out) {
   while (!std::filesystem::exists(go)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   rdds::Participant participant(settings(o, domain, pki, "registrar"), "radreg-bench raw reader");
   auto* reader =
-      participant.reader(participant.plots_topic(), rdds::plots_reader_qos(o.reader_depth));
+      batch == 1
+          ? participant.reader(participant.plots_topic(), rdds::plots_reader_qos(o.reader_depth))
+          : participant.reader(participant.plot_batches_topic(),
+                               rdds::plot_batches_reader_qos(o.reader_depth / batch + 16));
   std::uint64_t received = 0;
   std::int64_t last_ns = 0;
   std::vector<double> latencies;
   int phase = 1;
   radreg::Plot p;
+  radreg::PlotBatch b;
+  std::vector<std::pair<std::uint64_t, std::int64_t>> plots;  // (target, stamp)
   fdds::SampleInfo info;
-  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  const auto deadline = Clock::now() + std::chrono::seconds(120);
   while (phase <= 2 && Clock::now() < deadline) {
-    if (reader->take_next_sample(&p, &info) != ReturnCode_t::RETCODE_OK) {
+    plots.clear();
+    const auto rc =
+        batch == 1 ? reader->take_next_sample(&p, &info) : reader->take_next_sample(&b, &info);
+    if (rc != ReturnCode_t::RETCODE_OK) {
       std::this_thread::sleep_for(std::chrono::microseconds(50));
       continue;
     }
     if (!info.valid_data) continue;
     const std::int64_t now = wall_ns();
-    if (p.target_id() == kEndOfPhase) {
-      ++phase;
-      continue;
-    }
-    if (phase == 1) {
-      ++received;
-      last_ns = now;
+    if (batch == 1) {
+      plots.emplace_back(p.target_id(), p.stamp_ns());
     } else {
-      latencies.push_back(static_cast<double>(now - p.stamp_ns()) * 1e-3);
+      for (const auto& x : b.plots()) plots.emplace_back(x.target_id(), x.stamp_ns());
+    }
+    for (const auto& [target, stamp] : plots) {
+      if (target == kEndOfPhase) {
+        ++phase;
+      } else if (phase == 1) {
+        ++received;
+        last_ns = now;
+      } else {
+        latencies.push_back(static_cast<double>(now - stamp) * 1e-3);
+      }
     }
   }
   nlohmann::json j = {
@@ -250,19 +331,22 @@ struct RawReader {
   void go() const { std::ofstream(go_file) << "go\n"; }
 };
 
-RawReader fork_raw_reader(const Options& o, int domain, const Pki* pki,
+RawReader fork_raw_reader(const Options& o, int domain, const Pki* pki, int batch,
                           const std::filesystem::path& work, const std::string& name) {
   RawReader r{0, (work / (name + ".go")).string(), (work / (name + ".json")).string()};
   r.pid = fork();
-  if (r.pid == 0) _exit(raw_reader(o, domain, pki, r.go_file, r.out));
+  if (r.pid == 0) _exit(raw_reader(o, domain, pki, batch, r.go_file, r.out));
   return r;
 }
 
 // One measurement of (a) and (b); `lost` gets the service's plots lost.
-nlohmann::json measure(const Options& o, int raw_domain, int domain, const Pki* pki,
+nlohmann::json measure(const Options& o, int batch, int raw_domain, int domain, const Pki* pki,
                        const RawReader& raw, const std::filesystem::path& work,
                        const std::string& name, std::uint64_t& lost) {
   namespace fs = std::filesystem;
+  const int plots = plots_for(o, batch);
+  // At least 16 samples in flight between acknowledgements.
+  const int window = std::max(o.window, 16 * batch);
   const std::string& raw_out = raw.out;
   double raw_plots_per_s = 0, raw_p50 = 0, raw_p99 = 0;
   std::uint64_t raw_received = 0;
@@ -270,8 +354,8 @@ nlohmann::json measure(const Options& o, int raw_domain, int domain, const Pki* 
   const pid_t child = raw.pid;
   {
     rdds::Participant participant(settings(o, raw_domain, pki, "bench"), "radreg-bench raw writer");
-    auto* writer =
-        participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
+    auto* writer = plot_writer(participant, batch, plots);
+    PlotWriter out(writer, batch);
     if (!rdds::wait_for_reader(writer, 20, nullptr))
       throw std::runtime_error("raw reader did not match");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -280,25 +364,27 @@ nlohmann::json measure(const Options& o, int raw_domain, int domain, const Pki* 
     p.range_m(100000);
     p.azimuth_rad(1);
     p.elevation_rad(0.1);
+    std::uint64_t sequence = 0;
     const std::int64_t first = wall_ns();
-    for (int i = 0; i < o.plots; ++i) {
+    for (int i = 0; i < plots; ++i) {
       p.target_id(static_cast<std::uint64_t>(i % 100));
-      p.sequence_number(static_cast<std::uint64_t>(i + 1));
+      p.sequence_number(++sequence);
       p.stamp_ns(first + i);
-      writer->write(&p);
-      if ((i + 1) % o.window == 0)
+      out.add(p);
+      if ((i + 1) % window == 0)
         writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
     }
-    p.target_id(kEndOfPhase);
-    writer->write(&p);
+    p.sequence_number(++sequence);
+    out.mark_end(p);
     writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(30, 0));
     paced(o.rate, o.latency_s, [&](std::int64_t i) {
       p.target_id(static_cast<std::uint64_t>(i % 100));
+      p.sequence_number(++sequence);
       p.stamp_ns(wall_ns());
-      writer->write(&p);
+      out.add(p);
     });
-    p.target_id(kEndOfPhase);
-    writer->write(&p);
+    p.sequence_number(++sequence);
+    out.mark_end(p);
     writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(30, 0));
     int status = 0;
     waitpid(child, &status, 0);
@@ -317,13 +403,14 @@ nlohmann::json measure(const Options& o, int raw_domain, int domain, const Pki* 
   std::ofstream(config) << fmt::format(
       R"(version: 1
 dds: {{domain: {}, shm_segment_mb: {}, shm_port_queue: {}{}}}
-registrar: {{id: bench, expected_sites: [A, B], idle_flush_s: 5, plot_reader_depth: {}}}
+registrar: {{id: bench, expected_sites: [A, B], idle_flush_s: 5, plot_reader_depth: {},
+  batch_reader_depth: {}}}
 engine: {{estimator: relinearized, workers: 0, epoch_s: 0.01, pairing_tolerance_s: 0.001}}
 publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_period_s: 0.02}}
 )",
       domain, o.shm_mb, o.shm_queue,
       pki != nullptr ? ", security: " + pki->section("registrar") : std::string(),
-      std::max(o.plots + 10, 1000));
+      std::max(plots + 10, 1000), std::max(plots / batch + 10, 16));
   const std::string log = (work / (name + "-registrar.log")).string();
   const pid_t registrar = spawn_registrar(o, config.string(), log);
   double service_plots_per_s = 0, p50 = 0, p99 = 0;
@@ -334,8 +421,8 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
     rdds::Participant participant(settings(o, domain, pki, "bench"), "radreg-bench sites");
     rdds::Participant display(settings(o, domain, pki, "display"), "radreg-bench display");
     auto* sites = participant.writer(participant.sites_topic(), rdds::sites_writer_qos());
-    auto* writer =
-        participant.writer(participant.plots_topic(), rdds::plots_writer_qos(o.plots + 10));
+    auto* writer = plot_writer(participant, batch, plots);
+    PlotWriter out(writer, batch);
     auto* bias = display.reader(display.bias_topic(), rdds::bias_reader_qos(10000));
     auto* status = display.reader(display.status_topic(), rdds::status_reader_qos());
     const Geometry g = paper_geometry(o.scenario, 100);
@@ -346,18 +433,19 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
       for (int s = 0; s < 2; ++s) {
         fill_plot(p, g, s, static_cast<std::size_t>(target), static_cast<std::uint64_t>(target),
                   stamp, ++sequence[s]);
-        writer->write(&p);
+        out.add(p);
       }
     };
     // Throughput: event time runs 10 us per pair, so 10 ms epochs of 1000 pairs close as we go.
     const std::int64_t base = wall_ns() - 600'000'000'000LL;
     const std::int64_t first = wall_ns();
-    for (int i = 0; i < o.plots / 2; ++i) {
+    for (int i = 0; i < plots / 2; ++i) {
       write_pair(i % 100, base + 10'000LL * i);
-      if ((2 * i + 2) % o.window == 0)
+      if ((2 * i + 2) % window == 0)
         writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
     }
-    const std::uint64_t sent = static_cast<std::uint64_t>(o.plots / 2) * 2;
+    out.flush();
+    const std::uint64_t sent = static_cast<std::uint64_t>(plots / 2) * 2;
     radreg::RegistrarStatus st;
     fdds::SampleInfo info;
     std::int64_t done_ns = 0;
@@ -396,6 +484,7 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
       written.push_back(now);
       write_pair(static_cast<int>(i % 100), now);
     });
+    out.flush();
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     reading = false;
     receiver.join();
@@ -424,53 +513,97 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
           {"service_plots_per_s", service_plots_per_s},
           {"ratio", service_plots_per_s / raw_plots_per_s},
           {"plots_lost", lost},
-          {"plots", o.plots},
+          {"batch", batch},
+          {"plots", plots},
           {"latency_rate_plots_per_s", o.rate},
           {"latency_p50_us", p50},
           {"latency_p99_us", p99},
           {"raw_latency_p50_us", raw_p50},
           {"raw_latency_p99_us", raw_p99},
           {"epoch_s", 0.01},
-          {"note", "service latency includes waiting for the 10 ms epoch to close (event time)"}};
+          {"note",
+           "service latency includes waiting for the 10 ms epoch to close (event time); with "
+           "batches both latencies include waiting for the batch to fill"}};
+}
+
+// Plain (and with --secure, secure) measurements of one batch size.
+nlohmann::json measure_batch(const Options& o, int batch, const RawReader& plain_reader,
+                             const std::optional<RawReader>& secure_reader,
+                             const std::optional<Pki>& pki, const std::filesystem::path& work,
+                             std::uint64_t& lost) {
+  const int domain = o.service_domain.value_or(o.domain + 1);
+  const int secure_raw_domain = o.secure_domain.value_or(o.domain + 2);
+  const int secure_domain = o.secure_service_domain.value_or(domain + 2);
+  const std::string tag = fmt::format("batch{}-", batch);
+  std::uint64_t plain_lost = 0, secure_lost = 0;
+  nlohmann::json j =
+      measure(o, batch, o.domain, domain, nullptr, plain_reader, work, tag + "plain", plain_lost);
+  lost += plain_lost;
+  if (!pki) return j;
+  const nlohmann::json plain = j;
+  const nlohmann::json secure = measure(o, batch, secure_raw_domain, secure_domain, &*pki,
+                                        *secure_reader, work, tag + "secure", secure_lost);
+  lost += secure_lost;
+  const auto ratio = [&](const char* key) {
+    return secure[key].get<double>() / plain[key].get<double>();
+  };
+  return {{"batch", batch},
+          {"plain", plain},
+          {"secure", secure},
+          {"secure_over_plain",
+           {{"raw_plots_per_s", ratio("raw_plots_per_s")},
+            {"service_plots_per_s", ratio("service_plots_per_s")},
+            {"raw_latency_p50_us", ratio("raw_latency_p50_us")},
+            {"raw_latency_p99_us", ratio("raw_latency_p99_us")},
+            {"latency_p50_us", ratio("latency_p50_us")},
+            {"latency_p99_us", ratio("latency_p99_us")}}},
+          {"security",
+           "PKI-DH, Access-Permissions, AES-GCM-GMAC; governance of make-pki.sh (submessages "
+           "and payloads encrypted, RTPS protection NONE)"}};
 }
 
 int run_e2e(const Options& o) {
   namespace fs = std::filesystem;
   const fs::path work = fs::temp_directory_path() / fmt::format("radreg-bench-{}", getpid());
   fs::create_directories(work);
-  const int domain = o.service_domain.value_or(o.domain + 1);
-  // Both raw readers are forked now, before this process has DDS threads.
+  // Every raw reader is forked now, before this process has DDS threads; each joins its domain
+  // only when its measurement starts, so the batch sizes, measured in turn, share the domains.
   std::optional<Pki> pki;
   if (o.secure) pki = make_pki(work);
-  const RawReader plain_reader = fork_raw_reader(o, o.domain, nullptr, work, "plain-raw");
-  std::optional<RawReader> secure_reader;
   const int secure_raw_domain = o.secure_domain.value_or(o.domain + 2);
-  const int secure_domain = o.secure_service_domain.value_or(domain + 2);
-  if (pki) secure_reader = fork_raw_reader(o, secure_raw_domain, &*pki, work, "secure-raw");
-  std::uint64_t lost = 0, secure_lost = 0;
-  nlohmann::json j = measure(o, o.domain, domain, nullptr, plain_reader, work, "plain", lost);
-  if (pki) {
-    const nlohmann::json plain = j;
-    const nlohmann::json secure = measure(o, secure_raw_domain, secure_domain, &*pki,
-                                          *secure_reader, work, "secure", secure_lost);
-    const auto ratio = [&](const char* key) {
-      return secure[key].get<double>() / plain[key].get<double>();
-    };
-    j = {{"plain", plain},
-         {"secure", secure},
-         {"secure_over_plain",
-          {{"raw_plots_per_s", ratio("raw_plots_per_s")},
-           {"service_plots_per_s", ratio("service_plots_per_s")},
-           {"raw_latency_p50_us", ratio("raw_latency_p50_us")},
-           {"raw_latency_p99_us", ratio("raw_latency_p99_us")},
-           {"latency_p50_us", ratio("latency_p50_us")},
-           {"latency_p99_us", ratio("latency_p99_us")}}},
-         {"security",
-          "PKI-DH, Access-Permissions, AES-GCM-GMAC; governance of make-pki.sh (submessages "
-          "and payloads encrypted, RTPS protection NONE)"}};
+  std::vector<RawReader> plain_readers;
+  std::vector<std::optional<RawReader>> secure_readers;
+  for (int batch : o.batches) {
+    plain_readers.push_back(
+        fork_raw_reader(o, o.domain, nullptr, batch, work, fmt::format("plain-raw-{}", batch)));
+    secure_readers.emplace_back();
+    if (pki)
+      secure_readers.back() = fork_raw_reader(o, secure_raw_domain, &*pki, batch, work,
+                                              fmt::format("secure-raw-{}", batch));
+  }
+  std::uint64_t lost = 0;
+  nlohmann::json j;
+  if (o.batches.size() == 1) {
+    j = measure_batch(o, o.batches[0], plain_readers[0], secure_readers[0], pki, work, lost);
+  } else {
+    // One row per batch size: what the README's table shows.
+    nlohmann::json rows = nlohmann::json::array(), table = nlohmann::json::array();
+    for (std::size_t k = 0; k < o.batches.size(); ++k) {
+      if (k > 0) std::this_thread::sleep_for(std::chrono::seconds(1));  // the last one's leases
+      const nlohmann::json m =
+          measure_batch(o, o.batches[k], plain_readers[k], secure_readers[k], pki, work, lost);
+      const nlohmann::json& plain = pki ? m["plain"] : m;
+      table.push_back({{"batch", o.batches[k]},
+                       {"raw_plots_per_s", plain["raw_plots_per_s"]},
+                       {"service_plots_per_s", plain["service_plots_per_s"]},
+                       {"service_over_raw", plain["ratio"]},
+                       {"plots_lost", plain["plots_lost"]}});
+      rows.push_back(m);
+    }
+    j = {{"table", table}, {"measurements", rows}};
   }
   fmt::print("{}\n", o.json ? j.dump() : j.dump(2));
-  const bool ok = lost == 0 && secure_lost == 0;
+  const bool ok = lost == 0;
   if (ok) fs::remove_all(work);
   return ok ? 0 : 1;
 }
@@ -639,6 +772,13 @@ int main(int argc, char** argv) {
   e2e->add_option("--shm-queue", o.shm_queue, "shared-memory port queue (messages)")
       ->capture_default_str();
   e2e->add_option("--reader-depth", o.reader_depth, "raw reader history (samples)")
+      ->capture_default_str();
+  e2e->add_option("--batch", o.batches,
+                  "plots per DDS sample, one or more (e.g. 1,16,256): 1 sends Plot samples on "
+                  "radreg/plots, more PlotBatch samples on radreg/plot_batches; each size is "
+                  "measured raw and through the service, with --plots x max(1, N/8) plots")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 4096))
       ->capture_default_str();
   e2e->add_flag("--secure", o.secure, "measure again with DDS-Security and report secure / plain");
   e2e->add_option("--secure-domain", o.secure_domain,
