@@ -49,6 +49,8 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"evicted_targets", s.evicted_targets()},
           {"rank", s.rank()},
           {"publishing", s.publishing()},
+          {"close_to_publication_p50_us", s.close_to_publication_p50_us()},
+          {"close_to_publication_p99_us", s.close_to_publication_p99_us()},
           {"epochs_closed", s.epochs_closed()},
           {"active_targets", s.active_targets()},
           {"sites", s.sites()},

@@ -226,7 +226,9 @@ int RegistrarService::run() {
     if (idle_flush > 0 && plots_since_start && now - last_plot_ns >= idle_flush &&
         gate_.held() == 0 && registrar_->has_open_epochs()) {
       spdlog::info("no plot for {} s: closing the open epochs", config_.idle_flush_s);
+      engine_call_ns_ = now_ns();
       registrar_->flush();
+      engine_call_ns_.reset();
     }
     if (publishing_ && registrar_->latest() && policy_.due(now))
       publish_bias(*registrar_->latest());
@@ -403,7 +405,10 @@ void RegistrarService::check_silence(std::int64_t now) {
 
 void RegistrarService::submit(const core::Plot& plot) {
   const std::uint64_t restarts = registrar_->counters().site_restarts;
-  if (auto reason = registrar_->submit(plot)) log_rejection(plot, *reason);
+  engine_call_ns_ = now_ns();
+  const auto reason = registrar_->submit(plot);
+  engine_call_ns_.reset();
+  if (reason) log_rejection(plot, *reason);
   if (registrar_->counters().site_restarts != restarts) {
     const core::SiteRestart& r = *registrar_->last_site_restart();
     last_site_restart_ = fmt::format("site {}: incarnation {} after {}, from stamp_ns {}", r.site,
@@ -468,6 +473,8 @@ void RegistrarService::publish_bias(const core::EpochEstimate& e) {
   wire.published_ns(now);
   wire.registrar_id(config_.id);
   if (!bias_writer_->write(&wire)) spdlog::error("cannot write BiasEstimate {}", publications_);
+  if (engine_call_ns_)
+    close_to_publication_us_.add(static_cast<double>(now_ns() - *engine_call_ns_) * 1e-3);
   policy_.published(e, now);
 }
 
@@ -498,6 +505,8 @@ void RegistrarService::publish_status() {
   s.evicted_targets(c.evicted_targets);
   s.rank(static_cast<std::uint32_t>(config_.rank));
   s.publishing(publishing_);
+  s.close_to_publication_p50_us(close_to_publication_us_.percentile(0.5));
+  s.close_to_publication_p99_us(close_to_publication_us_.percentile(0.99));
   s.last_site_restart(last_site_restart_);
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_->active_targets()));

@@ -21,6 +21,7 @@
 #include "radreg/core/publication_policy.hpp"
 #include "radreg/core/registrar.hpp"
 #include "radreg/core/site_gate.hpp"
+#include "latency_window.hpp"
 #include "registrar_config.hpp"
 
 namespace radreg::registrar {
@@ -100,6 +101,10 @@ class RegistrarService : public app::Program {
   std::vector<core::SiteDescriptor> pending_sites_;
   void register_site(const core::SiteDescriptor& site, std::int64_t now);
   void register_pending_sites(std::int64_t now);
+  // When the current engine call (submit, flush) began, while one runs: an epoch it closes is
+  // published from inside it (on_estimate), and the latency is measured from here.
+  std::optional<std::int64_t> engine_call_ns_;
+  LatencyWindow close_to_publication_us_{1024};
   std::array<std::int64_t, core::kRejectReasonCount> last_logged_ns_{};
   std::array<std::uint64_t, core::kRejectReasonCount> unlogged_{};
 };
