@@ -1,4 +1,5 @@
-add_executable(radreg-bench e2e_bench.cpp)
+add_executable(radreg-bench e2e_bench.cpp bench_support.cpp capacity_bench.cpp
+  capacity_network.cpp)
 target_link_libraries(radreg-bench PRIVATE radreg_dds radreg_sim CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_definitions(radreg-bench PRIVATE RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -15,10 +15,8 @@
 // targets that come and go (ids replaced every --target-lifetime-s), reporting the
 // registrar's RSS over time and plots lost. Run: build/release/bin/radreg-bench soak --json
 
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -38,13 +36,14 @@
 #include <thread>
 #include <vector>
 
+#include "bench_support.hpp"
+#include "capacity_bench.hpp"
 #include "dds/convert.hpp"
 #include "dds/participant.hpp"
 #include "dds/security.hpp"
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/scenario_file.hpp"
 
-extern char** environ;
 
 namespace {
 
@@ -52,22 +51,11 @@ namespace core = radreg::core;
 namespace rdds = radreg::dds;
 namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
+using radreg::bench::percentile;
+using radreg::bench::rss_kib;
+using radreg::bench::wall_ns;
 
 constexpr radreg::core::TargetId kEndOfPhase = 0xFFFFFFFFFFFFFFFFULL;
-
-std::int64_t wall_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::min<double>(
-      static_cast<double>(v.size() - 1), std::round(p * static_cast<double>(v.size() - 1))));
-  return v[i];
-}
 
 struct Options {
   int domain = 90;
@@ -287,17 +275,7 @@ Geometry paper_geometry(const std::string& scenario_file, int targets) {
 }
 
 pid_t spawn_registrar(const Options& o, const std::string& config, const std::string& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::string config_arg = config;
-  std::vector<char*> args{const_cast<char*>(o.registrar.c_str()), const_cast<char*>("--config"),
-                          config_arg.data(), nullptr};
-  pid_t pid = 0;
-  if (posix_spawn(&pid, o.registrar.c_str(), &actions, nullptr, args.data(), environ) != 0)
-    throw std::runtime_error("cannot start " + o.registrar);
-  return pid;
+  return radreg::bench::spawn_registrar(o.registrar, config, log);
 }
 
 // Writes the sites' descriptors and waits for the registrar to match the plots writer.
@@ -608,16 +586,6 @@ int run_e2e(const Options& o) {
   return ok ? 0 : 1;
 }
 
-// The resident set of a process, in KiB (/proc/PID/status VmRSS).
-long rss_kib(pid_t pid) {
-  std::ifstream in(fmt::format("/proc/{}/status", pid));
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  }
-  return -1;
-}
-
 int run_soak(const Options& o) {
   namespace fs = std::filesystem;
   const fs::path work = fs::temp_directory_path() / fmt::format("radreg-soak-{}", getpid());
@@ -804,6 +772,32 @@ int main(int argc, char** argv) {
   soak->add_option("--scenario", o.scenario, "scenario whose first two sites the sites play")
       ->capture_default_str();
   soak->add_flag("--json", o.json, "one JSON object on stdout");
+  radreg::bench::CapacityOptions cap;
+  auto* capacity = cli.add_subcommand(
+      "capacity",
+      "whether one registrar keeps up with a simulated network in real time (N sites scanning "
+      "every 4-12 s, M targets each seen by 2-4 of them, plots in batches)");
+  capacity->add_option("--sites", cap.sites, "numbers of sites, e.g. 16,64")
+      ->delimiter(',')
+      ->check(CLI::Range(2, 256))
+      ->capture_default_str();
+  capacity->add_option("--targets", cap.targets, "numbers of targets, e.g. 1000,10000")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  capacity->add_option("--seconds", cap.seconds, "each network runs this long (real time)")
+      ->check(CLI::Range(5.0, 86400.0))
+      ->capture_default_str();
+  capacity->add_option("--warmup-s", cap.warmup_s, "CPU and RSS are measured from this time on")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
+  capacity->add_option("--workers", cap.workers, "the registrar's engine.workers")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  capacity->add_option("--domain", cap.domain, "DDS domain")->capture_default_str();
+  capacity->add_option("--registrar", cap.registrar,
+                       "radreg-registrar binary (default: next to this one)");
+  capacity->add_flag("--json", cap.json, "one JSON object on stdout");
   cli.require_subcommand(1);
   CLI11_PARSE(cli, argc, argv);
   // stdout is the JSON; the adapter's log (security, Fast DDS) goes to stderr, warnings up.
@@ -813,7 +807,13 @@ int main(int argc, char** argv) {
     o.registrar =
         (std::filesystem::canonical("/proc/self/exe").parent_path() / "radreg-registrar").string();
   }
+  if (cap.registrar.empty()) cap.registrar = o.registrar;
+  if (capacity->parsed() && cap.warmup_s >= cap.seconds) {
+    fmt::print(stderr, "radreg-bench capacity: --warmup-s must be below --seconds\n");
+    return 2;
+  }
   try {
+    if (capacity->parsed()) return radreg::bench::run_capacity(cap);
     return soak->parsed() ? run_soak(o) : run_e2e(o);
   } catch (const std::exception& e) {
     fmt::print(stderr, "radreg-bench: {}\n", e.what());

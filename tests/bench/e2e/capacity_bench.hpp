@@ -1,0 +1,24 @@
+#pragma once
+// radreg-bench capacity: whether one radreg-registrar keeps up with a simulated network in
+// real time (capacity_network.hpp), for each number of sites and targets asked for.
+
+#include <string>
+#include <vector>
+
+namespace radreg::bench {
+
+struct CapacityOptions {
+  std::vector<int> sites{16, 64};
+  std::vector<int> targets{1000, 10000};
+  double seconds = 60;   // each network runs this long
+  double warmup_s = 20;  // CPU and RSS are measured from here to the end
+  int workers = 2;       // the registrar's engine.workers
+  int domain = 94;
+  std::string registrar;
+  bool json = false;
+};
+
+// Prints one JSON object (a table row per network) on stdout; 0 when no plot was lost.
+int run_capacity(const CapacityOptions& o);
+
+}  // namespace radreg::bench
