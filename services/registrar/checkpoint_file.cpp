@@ -21,7 +21,8 @@ namespace radreg::registrar {
 namespace {
 
 constexpr std::string_view kMagic = "RADREGCK";
-constexpr std::uint64_t kFileFormat = 1;
+// 2: a target filter holds its information on the sites it touches only.
+constexpr std::uint64_t kFileFormat = 2;
 constexpr std::size_t kHeader = 8 + 3 * 8;
 
 void put(std::string& out, std::uint64_t v) { out.append(reinterpret_cast<const char*>(&v), 8); }

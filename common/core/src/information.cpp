@@ -1,6 +1,8 @@
 #include "radreg/core/information.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace radreg::core {
 
@@ -20,6 +22,54 @@ Information& Information::operator+=(const Information& other) {
   matrix += other.matrix;
   vector += other.vector;
   return *this;
+}
+
+void SiteInformation::add_to(Information& total) const {
+  const int k = static_cast<int>(slots_.size());
+  for (int a = 0; a < k; ++a) {
+    const int ra = 3 * slots_[static_cast<std::size_t>(a)];
+    for (int b = 0; b < k; ++b) {
+      total.matrix.block<3, 3>(ra, 3 * slots_[static_cast<std::size_t>(b)]) +=
+          matrix_.block<3, 3>(3 * a, 3 * b);
+    }
+    total.vector.segment<3>(ra) += vector_.segment<3>(3 * a);
+  }
+}
+
+int SiteInformation::index_of(int slot) const {
+  return static_cast<int>(std::lower_bound(slots_.begin(), slots_.end(), slot) - slots_.begin());
+}
+
+void SiteInformation::insert(int slot) {
+  const auto at = std::lower_bound(slots_.begin(), slots_.end(), slot);
+  if (at != slots_.end() && *at == slot) return;
+  const int p = 3 * static_cast<int>(at - slots_.begin());
+  const int n = static_cast<int>(vector_.size());
+  slots_.insert(at, slot);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n + 3, n + 3);
+  m.topLeftCorner(p, p) = matrix_.topLeftCorner(p, p);
+  m.topRightCorner(p, n - p) = matrix_.topRightCorner(p, n - p);
+  m.bottomLeftCorner(n - p, p) = matrix_.bottomLeftCorner(n - p, p);
+  m.bottomRightCorner(n - p, n - p) = matrix_.bottomRightCorner(n - p, n - p);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(n + 3);
+  v.head(p) = vector_.head(p);
+  v.tail(n - p) = vector_.tail(n - p);
+  matrix_ = std::move(m);
+  vector_ = std::move(v);
+}
+
+void SiteInformation::assign(std::vector<int> slots, Eigen::MatrixXd matrix,
+                             Eigen::VectorXd vector) {
+  const auto k = static_cast<Eigen::Index>(3 * slots.size());
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (slots[i] < 0 || (i > 0 && slots[i] <= slots[i - 1]))
+      throw std::invalid_argument("site slots not ascending and non-negative");
+  }
+  if (matrix.rows() != k || matrix.cols() != k || vector.size() != k)
+    throw std::invalid_argument("information of another shape than its slots'");
+  slots_ = std::move(slots);
+  matrix_ = std::move(matrix);
+  vector_ = std::move(vector);
 }
 
 Information Prior::information() const {

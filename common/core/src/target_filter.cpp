@@ -1,15 +1,15 @@
 #include "radreg/core/target_filter.hpp"
 
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "checkpoint_fields.hpp"
 
 namespace radreg::core {
 
 TargetFilter::TargetFilter(EstimatorKind kind, const Prior& prior) : kind_(kind) {
-  if (kind_ == EstimatorKind::relinearized) {
-    information_ = Information(static_cast<int>(prior.mean.size()));
-  } else {
+  if (kind_ == EstimatorKind::paper) {
     bias_ = prior.mean;
     covariance_ = prior.covariance();
   }
@@ -18,7 +18,7 @@ TargetFilter::TargetFilter(EstimatorKind kind, const Prior& prior) : kind_(kind)
 void TargetFilter::add_fusion_terms(Information& total) const {
   if (excluded_) return;
   if (kind_ == EstimatorKind::relinearized) {
-    total += information_;
+    information_.add_to(total);
     return;
   }
   // Eq. 10-11: P_i^-1 and P_i^-1 beta_i.
@@ -33,16 +33,14 @@ void TargetFilter::add_fusion_terms(Information& total) const {
 Estimate TargetFilter::estimate(const Prior& prior) const {
   if (kind_ == EstimatorKind::paper) return {bias_, covariance_};
   Information total = prior.information();
-  total += information_;
+  information_.add_to(total);
   return solve_information(total);
 }
 
 void TargetFilter::resize(const Prior& prior) {
   const int n = static_cast<int>(prior.mean.size());
-  if (kind_ == EstimatorKind::relinearized) {
-    information_.resize(n);
-    return;
-  }
+  // relinearized: the slots of the sites it touches stay what they are.
+  if (kind_ == EstimatorKind::relinearized) return;
   const int old = static_cast<int>(bias_.size());
   if (n == old) return;
   bias_.conservativeResize(n);
@@ -58,7 +56,10 @@ void TargetFilter::save(CheckpointWriter& w) const {
   w.boolean(excluded_);
   w.i64(co_observations_applied_);
   if (kind_ == EstimatorKind::relinearized) {
-    save_information(information_, w);
+    w.u64(information_.slots().size());
+    for (int slot : information_.slots()) w.u64(static_cast<std::uint64_t>(slot));
+    w.matrix(information_.matrix());
+    w.matrix(information_.vector());
   } else {
     w.matrix(bias_);
     w.matrix(covariance_);
@@ -73,7 +74,22 @@ void TargetFilter::load(CheckpointReader& r, int dim) {
   if (applied < 0 || applied > 1'000'000'000) r.fail("a negative or absurd co-observation count");
   co_observations_applied_ = static_cast<int>(applied);
   if (kind_ == EstimatorKind::relinearized) {
-    load_information(r, "the filter's information", information_, dim);
+    const std::uint64_t k = r.u64("the filter's site count");
+    if (k > static_cast<std::uint64_t>(dim / 3)) r.fail("a filter on more sites than registered");
+    std::vector<int> slots;
+    for (std::uint64_t i = 0; i < k; ++i) {
+      const std::uint64_t slot = r.u64("a filter's site slot");
+      if (slot >= static_cast<std::uint64_t>(dim / 3) ||
+          (!slots.empty() && slot <= static_cast<std::uint64_t>(slots.back())))
+        r.fail("a filter's site slots out of range or not ascending");
+      slots.push_back(static_cast<int>(slot));
+    }
+    Eigen::MatrixXd matrix;
+    Eigen::VectorXd vector;
+    const auto rows = static_cast<Eigen::Index>(3 * k);
+    read_matrix_of(r, "the filter's information", matrix, rows, rows);
+    read_matrix_of(r, "the filter's information", vector, rows, 1);
+    information_.assign(std::move(slots), std::move(matrix), std::move(vector));
   } else {
     read_matrix_of(r, "the filter's bias", bias_, dim, 1);
     read_matrix_of(r, "the filter's covariance", covariance_, dim, dim);

@@ -18,3 +18,9 @@ add_test(NAME bench.e2e.secure_smoke
           --rate 2000 --domain @DOMAIN@ --service-domain @DOMAIN2@ --secure-domain @DOMAIN3@
           --secure-service-domain @DOMAIN4@)
 set_tests_properties(bench.e2e.secure_smoke PROPERTIES LABELS security TIMEOUT 180)
+# A small network briefly: a broken capacity benchmark fails the tests.
+add_test(NAME bench.capacity.smoke
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/integration/with_domain.sh ${CMAKE_CURRENT_BINARY_DIR}/smoke
+          $<TARGET_FILE:radreg-bench> capacity --json --sites 4 --targets 200 --seconds 8
+          --warmup-s 3 --domain @DOMAIN@)
+set_tests_properties(bench.capacity.smoke PROPERTIES LABELS integration TIMEOUT 60)

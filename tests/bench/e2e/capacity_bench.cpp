@@ -34,9 +34,10 @@ double own_cpu_seconds() {
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-// One network of `sites` and `targets` for o.seconds through a registrar process.
+// One network of `sites` and `targets` for o.seconds through a registrar process (its log is
+// kept in `work` until the end).
 nlohmann::json measure(const CapacityOptions& o, int sites, int targets,
-                       const std::filesystem::path& work, std::uint64_t& lost) {
+                       const std::filesystem::path& work) {
   const std::string name = fmt::format("{}x{}", sites, targets);
   // Stamps begin 2 s from now: time to announce the sites and be matched.
   const std::int64_t start_ns = wall_ns() + 2'000'000'000;
@@ -153,7 +154,8 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
   kill(registrar, SIGINT);
   int st = 0;
   waitpid(registrar, &st, 0);
-  lost = sent - std::min(sent, accepted);
+  // Reliable and keep-all: a plot not accepted yet is queued, never dropped.
+  const std::uint64_t behind = sent - std::min(sent, accepted);
 
   // The estimate against the truth, in sds: a registrar that keeps up estimates sanely.
   double z2 = 0;
@@ -174,7 +176,7 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
   const double measured_s = o.seconds - o.warmup_s;
   const double plots_measured = static_cast<double>(accepted1 - accepted0);
   const double p99_us = last_status.close_to_publication_p99_us();
-  const bool keeps_up = lost == 0 && drain_s >= 0 && drain_s <= 5.0 && p99_us < 1e6 &&
+  const bool keeps_up = behind == 0 && drain_s >= 0 && drain_s <= 5.0 && p99_us < 1e6 &&
                         static_cast<double>(max_queue) < network.plots_per_s();
   return {{"sites", sites},
           {"targets", targets},
@@ -182,7 +184,7 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
           {"offered_plots_per_s", network.plots_per_s()},
           {"plots_sent", sent},
           {"plots_accepted", accepted},
-          {"plots_lost", lost},
+          {"plots_behind_after_20_s", behind},
           {"keeps_up", keeps_up},
           {"drain_s", drain_s},
           {"max_queue_depth_after_warmup", max_queue},
@@ -208,12 +210,9 @@ int run_capacity(const CapacityOptions& o) {
   const fs::path work = fs::temp_directory_path() / fmt::format("radreg-capacity-{}", getpid());
   fs::create_directories(work);
   nlohmann::json rows = nlohmann::json::array();
-  std::uint64_t lost_total = 0;
   for (int sites : o.sites) {
     for (int targets : o.targets) {
-      std::uint64_t lost = 0;
-      rows.push_back(measure(o, sites, targets, work, lost));
-      lost_total += lost;
+      rows.push_back(measure(o, sites, targets, work));
       fmt::print(stderr, "radreg-bench capacity: {}\n", rows.back().dump());
       std::this_thread::sleep_for(std::chrono::seconds(1));
     }
@@ -225,11 +224,11 @@ int run_capacity(const CapacityOptions& o) {
       {"workers", o.workers},
       {"note",
        "one machine: the registrar and this process (every site, plots in batches) share its "
-       "cores; keeps_up = no plot lost, drained within 5 s of the last, close-to-publication "
-       "p99 under one epoch (1 s), queues under 1 s of plots"}};
+       "cores; keeps_up = every plot accepted within 5 s of the last one sent, "
+       "close-to-publication p99 under one epoch (1 s), queues under 1 s of plots"}};
   fmt::print("{}\n", o.json ? j.dump() : j.dump(2));
-  if (lost_total == 0) fs::remove_all(work);
-  return lost_total == 0 ? 0 : 1;
+  fs::remove_all(work);
+  return 0;
 }
 
 }  // namespace radreg::bench

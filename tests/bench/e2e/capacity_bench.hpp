@@ -18,7 +18,8 @@ struct CapacityOptions {
   bool json = false;
 };
 
-// Prints one JSON object (a table row per network) on stdout; 0 when no plot was lost.
+// Prints one JSON object (a row per network) on stdout; 0 unless the run failed (a network
+// that is not kept up with is a result, not a failure).
 int run_capacity(const CapacityOptions& o);
 
 }  // namespace radreg::bench

@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <algorithm>
 #include <vector>
 
 #include "radreg/core/observation.hpp"
@@ -33,6 +34,45 @@ struct InformationTerm {
   Eigen::VectorXd vector;  // G^T R^-1 d
 };
 
+// One target's information, on the sites it touches only (slots ascending; matrix and vector
+// on those, 3k x 3k and 3k). A target seen by k of the network's N sites holds (3k)^2 numbers,
+// not (3N)^2, and adds only those to the fusion (eq. 10-11): with 64 sites and 10 000 targets
+// the dense form held 3 GB and summed 368 M numbers every epoch. Each entry gets the same
+// additions in the same order as in a dense sum, so the estimate is the same to the bit.
+class SiteInformation {
+ public:
+  // Adds a compact information on the sites `slots` (3k x 3k, 3k), times `sign`.
+  template <class Slots, class Matrix, class Vector>
+  void add(const Slots& slots, const Matrix& compact, const Vector& compact_vector,
+           double sign = 1.0) {
+    const int k = static_cast<int>(slots.size());
+    for (int a = 0; a < k; ++a) insert(slots[static_cast<std::size_t>(a)]);
+    for (int a = 0; a < k; ++a) {
+      const int ra = 3 * index_of(slots[static_cast<std::size_t>(a)]);
+      vector_.template segment<3>(ra) += sign * compact_vector.template segment<3>(3 * a);
+      for (int b = 0; b < k; ++b) {
+        matrix_.template block<3, 3>(ra, 3 * index_of(slots[static_cast<std::size_t>(b)])) +=
+            sign * compact.template block<3, 3>(3 * a, 3 * b);
+      }
+    }
+  }
+  // Adds it to a dense information over every site (whose slots it must hold).
+  void add_to(Information& total) const;
+  const std::vector<int>& slots() const { return slots_; }
+  const Eigen::MatrixXd& matrix() const { return matrix_; }
+  const Eigen::VectorXd& vector() const { return vector_; }
+  // Replaces the content (a checkpoint); slots ascending, shapes 3k. Throws
+  // std::invalid_argument otherwise.
+  void assign(std::vector<int> slots, Eigen::MatrixXd matrix, Eigen::VectorXd vector);
+
+ private:
+  int index_of(int slot) const;  // its position in slots_ (it is there)
+  void insert(int slot);         // with zero rows and columns, unless it is there
+  std::vector<int> slots_;
+  Eigen::MatrixXd matrix_;
+  Eigen::VectorXd vector_;
+};
+
 // Adds a compact (3k x 3k, 3k) information on the sites `slots` to info, times `sign`.
 template <class Slots, class Matrix, class Vector>
 void scatter_information(const Slots& slots, const Matrix& compact, const Vector& compact_vector,
@@ -51,6 +91,11 @@ void scatter_information(const Slots& slots, const Matrix& compact, const Vector
 inline void add_information_term(const InformationTerm& term, Information& info,
                                  double sign = 1.0) {
   scatter_information(term.slots, term.matrix, term.vector, info, sign);
+}
+
+inline void add_information_term(const InformationTerm& term, SiteInformation& info,
+                                 double sign = 1.0) {
+  info.add(term.slots, term.matrix, term.vector, sign);
 }
 
 // One co-observation's G^T R^-1 G and G^T R^-1 d on the sites it touches.
@@ -89,6 +134,14 @@ void add_co_observation(const CoObservation<K>& obs, Information& info, double s
   Eigen::Matrix<double, CoObservation<K>::kCols, 1> compact_vector;
   compact_information(obs, compact, compact_vector);
   scatter_information(obs.slots, compact, compact_vector, info, sign);
+}
+
+template <int K>
+void add_co_observation(const CoObservation<K>& obs, SiteInformation& info, double sign = 1.0) {
+  Eigen::Matrix<double, CoObservation<K>::kCols, CoObservation<K>::kCols> compact;
+  Eigen::Matrix<double, CoObservation<K>::kCols, 1> compact_vector;
+  compact_information(obs, compact, compact_vector);
+  info.add(obs.slots, compact, compact_vector, sign);
 }
 
 template <int K>

@@ -53,8 +53,8 @@ class TargetFilter {
   EstimatorKind kind_;
   bool excluded_ = false;
   int co_observations_applied_ = 0;
-  // relinearized
-  Information information_;
+  // relinearized: on the sites this target touches
+  SiteInformation information_;
   // paper
   Eigen::VectorXd bias_;
   Eigen::MatrixXd covariance_;
@@ -72,7 +72,7 @@ void TargetFilter::apply(const CoObservation<K>& obs) {
 
 inline void TargetFilter::apply(const GroupInformation& group) {
   ++co_observations_applied_;
-  scatter_information(group.slots, group.matrix, group.vector, information_);
+  information_.add(group.slots, group.matrix, group.vector);
 }
 
 inline void TargetFilter::apply(const InformationTerm& term) {
