@@ -21,9 +21,8 @@ class LatencyWindow {
   double percentile(double p) const {
     if (count_ == 0) return 0.0;
     std::vector<double> v(values_.begin(), values_.begin() + static_cast<std::ptrdiff_t>(count_));
-    const auto rank = static_cast<std::size_t>(
-        std::min<double>(static_cast<double>(count_ - 1),
-                         std::ceil(p * static_cast<double>(count_)) - 1.0));
+    const auto rank = static_cast<std::size_t>(std::min<double>(
+        static_cast<double>(count_ - 1), std::ceil(p * static_cast<double>(count_)) - 1.0));
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(rank), v.end());
     return v[rank];
   }

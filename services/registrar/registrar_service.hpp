@@ -16,12 +16,12 @@
 #include <vector>
 
 #include "dds/participant.hpp"
+#include "latency_window.hpp"
 #include "radreg.h"
 #include "radreg/app/program.hpp"
 #include "radreg/core/publication_policy.hpp"
 #include "radreg/core/registrar.hpp"
 #include "radreg/core/site_gate.hpp"
-#include "latency_window.hpp"
 #include "registrar_config.hpp"
 
 namespace radreg::registrar {

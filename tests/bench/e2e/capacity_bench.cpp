@@ -130,8 +130,8 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
       }
       if (now - last_progress >= 10'000'000'000LL) {
         last_progress = now;
-        fmt::print(stderr, "radreg-bench capacity {}: {:.0f} s, {} plots sent, {} accepted\n",
-                   name, static_cast<double>(now - start_ns) * 1e-9, sent, accepted);
+        fmt::print(stderr, "radreg-bench capacity {}: {:.0f} s, {} plots sent, {} accepted\n", name,
+                   static_cast<double>(now - start_ns) * 1e-9, sent, accepted);
       }
     }
     cpu1 = cpu_seconds(registrar);

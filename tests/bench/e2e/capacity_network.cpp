@@ -15,8 +15,7 @@ constexpr double kSigmaAngle_rad = 1e-3;
 
 }  // namespace
 
-CapacityNetwork::CapacityNetwork(int sites, int targets, std::int64_t start_ns,
-                                 std::uint64_t seed)
+CapacityNetwork::CapacityNetwork(int sites, int targets, std::int64_t start_ns, std::uint64_t seed)
     : start_ns_(start_ns), rng_(seed) {
   const core::SiteFrame centre(core::Geodetic{50.0 * core::kDegToRad, 10.0 * core::kDegToRad, 0});
   const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(sites))));
@@ -40,8 +39,8 @@ CapacityNetwork::CapacityNetwork(int sites, int targets, std::int64_t start_ns,
     const double period = std::round((4.0 + 8.0 * unit(rng_)) * 10.0) / 10.0;
     d.scan_period_s = period;
     descriptors_.push_back(d);
-    biases_.push_back({400.0 * (unit(rng_) - 0.5), 0.006 * (unit(rng_) - 0.5),
-                       0.006 * (unit(rng_) - 0.5)});
+    biases_.push_back(
+        {400.0 * (unit(rng_) - 0.5), 0.006 * (unit(rng_) - 0.5), 0.006 * (unit(rng_) - 0.5)});
     radars_.push_back(Radar{core::SiteFrame(g), period, period * unit(rng_), {}, 0, {}, 0});
   }
   std::uniform_int_distribution<int> seen_by(2, 4);
@@ -53,9 +52,9 @@ CapacityNetwork::CapacityNetwork(int sites, int targets, std::int64_t start_ns,
     g.height_m = 9000.0 + 3000.0 * unit(rng_);
     const double heading = 2.0 * std::numbers::pi * unit(rng_);
     const double speed = 200.0 + 60.0 * unit(rng_);
-    aircraft_.push_back(Aircraft{core::SiteFrame(g),
-                                 Eigen::Vector3d(speed * std::sin(heading),
-                                                 speed * std::cos(heading), 0.0)});
+    aircraft_.push_back(
+        Aircraft{core::SiteFrame(g),
+                 Eigen::Vector3d(speed * std::sin(heading), speed * std::cos(heading), 0.0)});
     // Its 2-4 nearest radars see it.
     std::vector<int> order(static_cast<std::size_t>(sites));
     for (int s = 0; s < sites; ++s) order[static_cast<std::size_t>(s)] = s;
@@ -101,9 +100,9 @@ void CapacityNetwork::generate_scan(std::size_t site) {
     p.target_id = static_cast<core::TargetId>(t + 1);
     p.stamp_ns = start_ns_ + std::llround(when * 1e9);
     p.range_m = truth[0] + b.range_m + kSigmaRange_m * normal_(rng_);
-    p.azimuth_rad = std::fmod(truth[1] + b.azimuth_rad + kSigmaAngle_rad * normal_(rng_) +
-                                  2.0 * std::numbers::pi,
-                              2.0 * std::numbers::pi);
+    p.azimuth_rad = std::fmod(
+        truth[1] + b.azimuth_rad + kSigmaAngle_rad * normal_(rng_) + 2.0 * std::numbers::pi,
+        2.0 * std::numbers::pi);
     p.elevation_rad = truth[2] + b.elevation_rad + kSigmaAngle_rad * normal_(rng_);
     p.incarnation = 1;
     scan.push_back(p);
@@ -119,8 +118,8 @@ void CapacityNetwork::plots_until(std::int64_t until_ns,
   for (std::size_t s = 0; s < radars_.size(); ++s) {
     Radar& r = radars_[s];
     // A scan is generated when it begins; its plots are given as their stamps come.
-    while (start_ns_ + std::llround((r.phase_s + static_cast<double>(r.next_scan) * r.period_s) *
-                                    1e9) <=
+    while (start_ns_ +
+               std::llround((r.phase_s + static_cast<double>(r.next_scan) * r.period_s) * 1e9) <=
            until_ns)
       generate_scan(s);
     std::size_t given = 0;

@@ -35,13 +35,13 @@ class CapacityNetwork {
     double period_s;
     double phase_s;
     std::vector<int> targets;
-    std::int64_t next_scan = 0;           // index of the next scan to generate
-    std::vector<core::Plot> pending;      // generated, stamped after what was given
+    std::int64_t next_scan = 0;       // index of the next scan to generate
+    std::vector<core::Plot> pending;  // generated, stamped after what was given
     std::uint64_t sequence = 0;
   };
   struct Aircraft {
-    core::SiteFrame start;       // its position at start, as a tangent frame
-    Eigen::Vector3d velocity;    // in that frame, m/s
+    core::SiteFrame start;     // its position at start, as a tangent frame
+    Eigen::Vector3d velocity;  // in that frame, m/s
     Eigen::Vector3d ecef_at(double t_s) const { return start.enu_to_ecef(velocity * t_s); }
   };
   void generate_scan(std::size_t site);

@@ -44,7 +44,6 @@
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/scenario_file.hpp"
 
-
 namespace {
 
 namespace core = radreg::core;
