@@ -69,8 +69,9 @@ void SiteProgram::track_history(std::size_t batch_plots) {
     history_plots_ -= history_.front();
     history_.pop_front();
   }
+  // A few part-full batches among full ones are no news: warned below 90 % of the depth.
   if (history_warned_ || history_.size() < kept ||
-      history_plots_ >= static_cast<std::size_t>(config_.history_depth))
+      10 * history_plots_ >= 9 * static_cast<std::size_t>(config_.history_depth))
     return;
   history_warned_ = true;
   spdlog::warn(
