@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include "radreg/core/observation.hpp"
@@ -46,12 +47,20 @@ class SiteInformation {
   void add(const Slots& slots, const Matrix& compact, const Vector& compact_vector,
            double sign = 1.0) {
     const int k = static_cast<int>(slots.size());
+    // Where each site's rows are, looked up once (co-observations involve a few sites).
+    std::array<int, 16> at{};
+    std::vector<int> more;
+    int* row = at.data();
+    if (k > static_cast<int>(at.size())) {
+      more.resize(static_cast<std::size_t>(k));
+      row = more.data();
+    }
     for (int a = 0; a < k; ++a) insert(slots[static_cast<std::size_t>(a)]);
+    for (int a = 0; a < k; ++a) row[a] = 3 * index_of(slots[static_cast<std::size_t>(a)]);
     for (int a = 0; a < k; ++a) {
-      const int ra = 3 * index_of(slots[static_cast<std::size_t>(a)]);
-      vector_.template segment<3>(ra) += sign * compact_vector.template segment<3>(3 * a);
+      vector_.template segment<3>(row[a]) += sign * compact_vector.template segment<3>(3 * a);
       for (int b = 0; b < k; ++b) {
-        matrix_.template block<3, 3>(ra, 3 * index_of(slots[static_cast<std::size_t>(b)])) +=
+        matrix_.template block<3, 3>(row[a], row[b]) +=
             sign * compact.template block<3, 3>(3 * a, 3 * b);
       }
     }
