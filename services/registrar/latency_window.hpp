@@ -26,7 +26,6 @@ class LatencyWindow {
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(rank), v.end());
     return v[rank];
   }
-  std::size_t size() const { return count_; }
 
  private:
   std::vector<double> values_;

@@ -212,7 +212,11 @@ int RegistrarService::run() {
     more = take_plots(now, ready, last_plot_ns);
     gate_.poll(now, ready);
     register_pending_sites(now);
+    // One clock reading for the pass, not one per plot: an epoch closed by any of these plots
+    // counts its latency from here.
+    if (!ready.empty()) engine_call_ns_ = now_ns();
     for (const core::Plot& p : ready) submit(p);
+    engine_call_ns_.reset();
     // Idle means no plot reached the engine: plots the site gate held and released just now
     // (a late site announced itself) are as new as any, or the idle flush would close the
     // epochs before the late site's own plots could join them.
@@ -405,10 +409,7 @@ void RegistrarService::check_silence(std::int64_t now) {
 
 void RegistrarService::submit(const core::Plot& plot) {
   const std::uint64_t restarts = registrar_->counters().site_restarts;
-  engine_call_ns_ = now_ns();
-  const auto reason = registrar_->submit(plot);
-  engine_call_ns_.reset();
-  if (reason) log_rejection(plot, *reason);
+  if (auto reason = registrar_->submit(plot)) log_rejection(plot, *reason);
   if (registrar_->counters().site_restarts != restarts) {
     const core::SiteRestart& r = *registrar_->last_site_restart();
     last_site_restart_ = fmt::format("site {}: incarnation {} after {}, from stamp_ns {}", r.site,

@@ -101,8 +101,9 @@ class RegistrarService : public app::Program {
   std::vector<core::SiteDescriptor> pending_sites_;
   void register_site(const core::SiteDescriptor& site, std::int64_t now);
   void register_pending_sites(std::int64_t now);
-  // When the current engine call (submit, flush) began, while one runs: an epoch it closes is
-  // published from inside it (on_estimate), and the latency is measured from here.
+  // When the current engine pass (the plots taken together, or the idle flush) began, while
+  // one runs: an epoch it closes is published from inside it (on_estimate), and the latency
+  // is measured from here.
   std::optional<std::int64_t> engine_call_ns_;
   LatencyWindow close_to_publication_us_{1024};
   std::array<std::int64_t, core::kRejectReasonCount> last_logged_ns_{};

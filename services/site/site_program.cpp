@@ -162,8 +162,7 @@ int SiteProgram::run() {
     }
     for (const auto& batch : full) publish(batch);
     full.clear();
-    if (config_.batch.max_delay_ms == 0) publish(batcher.take());
-    send_due();
+    send_due();  // with max_delay_ms 0 at once: each group of one stamp is a batch
     if (Clock::now() - last_report > std::chrono::seconds(5)) {
       last_report = Clock::now();
       spdlog::info("site {}: {} plots published", config_.id, written_);

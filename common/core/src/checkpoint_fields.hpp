@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "radreg/core/checkpoint.hpp"
 #include "radreg/core/information.hpp"
@@ -26,6 +28,34 @@ inline void save_information(const Information& info, CheckpointWriter& w) {
 inline void load_information(CheckpointReader& r, const char* what, Information& info, int dim) {
   read_matrix_of(r, what, info.matrix, dim, dim);
   read_matrix_of(r, what, info.vector, dim, 1);
+}
+
+inline void save_site_information(const SiteInformation& info, CheckpointWriter& w) {
+  w.u64(info.slots().size());
+  for (int slot : info.slots()) w.u64(static_cast<std::uint64_t>(slot));
+  w.matrix(info.matrix());
+  w.matrix(info.vector());
+}
+
+// On at most dim / 3 sites, their slots ascending and below dim / 3.
+inline void load_site_information(CheckpointReader& r, const char* what, SiteInformation& info,
+                                  int dim) {
+  const auto sites = static_cast<std::uint64_t>(dim / 3);
+  const std::uint64_t k = r.u64(what);
+  if (k > sites) r.fail(std::string(what) + ": on more sites than are registered");
+  std::vector<int> slots;
+  for (std::uint64_t i = 0; i < k; ++i) {
+    const std::uint64_t slot = r.u64(what);
+    if (slot >= sites || (!slots.empty() && slot <= static_cast<std::uint64_t>(slots.back())))
+      r.fail(std::string(what) + ": site slots out of range or not ascending");
+    slots.push_back(static_cast<int>(slot));
+  }
+  Eigen::MatrixXd matrix;
+  Eigen::VectorXd vector;
+  const auto rows = static_cast<Eigen::Index>(3 * k);
+  read_matrix_of(r, what, matrix, rows, rows);
+  read_matrix_of(r, what, vector, rows, 1);
+  info.assign(std::move(slots), std::move(matrix), std::move(vector));
 }
 
 inline void save_estimate(const Estimate& e, CheckpointWriter& w) {

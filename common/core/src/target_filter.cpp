@@ -1,8 +1,6 @@
 #include "radreg/core/target_filter.hpp"
 
 #include <stdexcept>
-#include <utility>
-#include <vector>
 
 #include "checkpoint_fields.hpp"
 
@@ -56,10 +54,7 @@ void TargetFilter::save(CheckpointWriter& w) const {
   w.boolean(excluded_);
   w.i64(co_observations_applied_);
   if (kind_ == EstimatorKind::relinearized) {
-    w.u64(information_.slots().size());
-    for (int slot : information_.slots()) w.u64(static_cast<std::uint64_t>(slot));
-    w.matrix(information_.matrix());
-    w.matrix(information_.vector());
+    save_site_information(information_, w);
   } else {
     w.matrix(bias_);
     w.matrix(covariance_);
@@ -74,22 +69,7 @@ void TargetFilter::load(CheckpointReader& r, int dim) {
   if (applied < 0 || applied > 1'000'000'000) r.fail("a negative or absurd co-observation count");
   co_observations_applied_ = static_cast<int>(applied);
   if (kind_ == EstimatorKind::relinearized) {
-    const std::uint64_t k = r.u64("the filter's site count");
-    if (k > static_cast<std::uint64_t>(dim / 3)) r.fail("a filter on more sites than registered");
-    std::vector<int> slots;
-    for (std::uint64_t i = 0; i < k; ++i) {
-      const std::uint64_t slot = r.u64("a filter's site slot");
-      if (slot >= static_cast<std::uint64_t>(dim / 3) ||
-          (!slots.empty() && slot <= static_cast<std::uint64_t>(slots.back())))
-        r.fail("a filter's site slots out of range or not ascending");
-      slots.push_back(static_cast<int>(slot));
-    }
-    Eigen::MatrixXd matrix;
-    Eigen::VectorXd vector;
-    const auto rows = static_cast<Eigen::Index>(3 * k);
-    read_matrix_of(r, "the filter's information", matrix, rows, rows);
-    read_matrix_of(r, "the filter's information", vector, rows, 1);
-    information_.assign(std::move(slots), std::move(matrix), std::move(vector));
+    load_site_information(r, "the filter's information", information_, dim);
   } else {
     read_matrix_of(r, "the filter's bias", bias_, dim, 1);
     read_matrix_of(r, "the filter's covariance", covariance_, dim, dim);

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 #include <signal.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -26,13 +25,6 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
-
-double own_cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 // One network of `sites` and `targets` for o.seconds through a registrar process (its log is
 // kept in `work` until the end).
@@ -124,7 +116,7 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
       if (!warm && now >= warm_ns) {
         warm = true;
         cpu0 = cpu_seconds(registrar);
-        own0 = own_cpu_seconds();
+        own0 = cpu_seconds(getpid());
         rss0 = rss_kib(registrar);
         accepted0 = accepted;
       }
@@ -135,7 +127,7 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
       }
     }
     cpu1 = cpu_seconds(registrar);
-    own1 = own_cpu_seconds();
+    own1 = cpu_seconds(getpid());
     rss1 = rss_kib(registrar);
     take();
     accepted1 = accepted;

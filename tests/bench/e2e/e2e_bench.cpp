@@ -136,35 +136,24 @@ void paced(double rate, double seconds, F&& write) {
 int plots_for(const Options& o, int batch) { return o.plots * std::max(1, batch / 8); }
 
 // Writes plots one per sample (batch 1, radreg/plots) or in PlotBatch samples of `batch` plots
-// per site (radreg/plot_batches), as radreg-site does; counts the plots added.
+// per site (radreg/plot_batches), as radreg-site does.
 class PlotWriter {
  public:
   PlotWriter(fdds::DataWriter* writer, int batch) : writer_(writer), batch_(batch) {}
   void add(radreg::Plot& p) {
-    ++plots_;
     if (batch_ == 1) {
       writer_->write(&p);
       return;
     }
-    radreg::PlotBatch& b = open_[p.site_id()];
-    if (b.plots().empty()) {
-      b.site_id(p.site_id());
-      b.incarnation(p.incarnation());
-      b.first_sequence_number(p.sequence_number());
-      b.plots().reserve(static_cast<std::size_t>(batch_));
-    }
-    radreg::BatchedPlot& x = b.plots().emplace_back();
-    x.target_id(p.target_id());
-    x.stamp_ns(p.stamp_ns());
-    x.range_m(p.range_m());
-    x.azimuth_rad(p.azimuth_rad());
-    x.elevation_rad(p.elevation_rad());
-    if (b.plots().size() == static_cast<std::size_t>(batch_)) send(b);
+    // As radreg-site does: the plots of a site, then one conversion of the batch.
+    std::vector<core::Plot>& b = open_[p.site_id()];
+    b.push_back(rdds::to_core(p));
+    if (b.size() == static_cast<std::size_t>(batch_)) send(b);
   }
   // Sends every part-full batch.
   void flush() {
     for (auto& [site, b] : open_) {
-      if (!b.plots().empty()) send(b);
+      if (!b.empty()) send(b);
     }
   }
   // The end of a phase: what is open, then a sample whose (first) target is kEndOfPhase.
@@ -174,17 +163,16 @@ class PlotWriter {
     add(p);
     flush();
   }
-  std::uint64_t plots() const { return plots_; }
 
  private:
-  void send(radreg::PlotBatch& b) {
+  void send(std::vector<core::Plot>& plots) {
+    radreg::PlotBatch b = rdds::to_wire_batch(plots);
     writer_->write(&b);
-    b.plots().clear();
+    plots.clear();
   }
   fdds::DataWriter* writer_;
   int batch_;
-  std::map<std::string, radreg::PlotBatch> open_;
-  std::uint64_t plots_ = 0;
+  std::map<std::string, std::vector<core::Plot>> open_;
 };
 
 // The writer of plots or batches on `participant`, with a history of `plots`.
