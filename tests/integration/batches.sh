@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Plots in batches (radreg/plot_batches) beside single plots (radreg/plots), on the 3-site
-# scenario: site A sends batches of up to 64 at full speed, B one plot per sample, C batches of
+# scenario: site A sends batches of up to 64, B one plot per sample, C batches of
 # up to 256, all paced at 5x real time (so C's batches leave part-full after max_delay_ms). The
 # registrar is killed with SIGKILL mid-run and restarted: it gets every plot again from the
 # sites' histories, batches included. Every plot accepted once, estimate equals radreg-sim's.
@@ -13,12 +13,7 @@ start a "$BIN/radreg-site" --config "$cfg/three-site-a.yaml" --domain "$DOMAIN" 
 start b "$BIN/radreg-site" --config "$cfg/three-site-b.yaml" --domain "$DOMAIN" --speed 5 --run 1 --batch 1
 start c "$BIN/radreg-site" --config "$cfg/three-site-c.yaml" --domain "$DOMAIN" --speed 5 --run 1 --batch 256
 wait_status 30 "s['accepted'] >= 100" || fail "the registrar never took plots"
-for s in a b c; do
-  pid=pid_$s
-  # A site that ended before the kill was acknowledged by the killed registrar: nothing of it
-  # would test the restart.
-  kill -0 "${!pid}" 2>/dev/null || fail "site $s ended before the registrar was killed (too slow a start)"
-done
+still_running a b c
 kill -KILL "$pid_registrar"
 wait "$pid_registrar" 2>/dev/null || true
 mv "$WORK/registrar.log" "$WORK/registrar-killed.log"

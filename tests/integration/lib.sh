@@ -45,6 +45,15 @@ start() {  # start NAME CMD...: runs in the background, output to $WORK/NAME.log
   pids+=($!)
   eval "pid_$name=$!"
 }
+# Fails unless every process named (as started with `start`) still runs: a site that ended
+# before its registrar was killed was acknowledged by it, and would test nothing of a restart.
+still_running() {  # still_running NAME...
+  local name pid
+  for name in "$@"; do
+    pid=pid_$name
+    kill -0 "${!pid}" 2>/dev/null || fail "$name ended before the registrar was killed (too slow a start)"
+  done
+}
 # Runs the registrar's status query until the python condition on `s` holds, or times out.
 wait_status() {  # wait_status TIMEOUT_S PY_CONDITION
   local deadline=$(( $(date +%s) + $1 ))

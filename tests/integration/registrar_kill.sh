@@ -8,9 +8,10 @@ source "$(dirname "$0")/lib.sh"
 segments() { ls /dev/shm 2>/dev/null | grep -c '^fastrtps_' || true; }
 start registrar "$BIN/radreg-registrar" --config "$TOP/tests/fixtures/registrar-relinearized.yaml" --domain "$DOMAIN"
 sleep 1
-start a "$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed 10 --run 2
-start b "$BIN/radreg-site" --config "$TOP/deploy/config/site-b.yaml" --domain "$DOMAIN" --speed 10 --run 2
+start a "$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed 4 --run 2
+start b "$BIN/radreg-site" --config "$TOP/deploy/config/site-b.yaml" --domain "$DOMAIN" --speed 4 --run 2
 wait_status 20 "s['accepted'] >= 100" || fail "the first registrar never took plots"
+still_running a b
 before=$(segments)
 kill -KILL "$pid_registrar"
 wait "$pid_registrar" 2>/dev/null || true
