@@ -19,6 +19,7 @@ add_executable(radreg-unit-tests
   unit/real_network_test.cpp
   unit/registrar_test.cpp
   unit/scenario_test.cpp
+  unit/shard_test.cpp
   unit/site_gate_test.cpp
 )
 target_link_libraries(radreg-unit-tests PRIVATE radreg_sim radreg_asterix GTest::gtest_main)

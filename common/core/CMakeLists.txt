@@ -12,6 +12,8 @@ add_library(radreg_core STATIC
   src/registrar_config.cpp
   src/aligned_unit.cpp
   src/fused_filter.cpp
+  src/fusion.cpp
+  src/fusion_node.cpp
   src/group_information.cpp
   src/shard.cpp
   src/shard_checkpoint.cpp

@@ -32,11 +32,9 @@ std::uint64_t RegistrarCounters::rejected_total() const {
   return n;
 }
 
-Registrar::Impl::Impl(const RegistrarConfig& config, Sink sink)
-    : config_(config), sink_(std::move(sink)) {
+Registrar::Impl::Impl(const RegistrarConfig& config, Sink sink, PartSink parts)
+    : config_(config), sink_(std::move(sink)), part_sink_(std::move(parts)), fusion_(config) {
   validate(config_);
-  if (config_.drift.drifts() || config_.change_detection.enabled)
-    fused_filter_ = std::make_unique<FusedFilter>(config_.drift, config_.change_detection);
   rebuild_prior();
   const int shard_count = std::max(1, config_.workers);
   for (int i = 0; i < shard_count; ++i) {
@@ -64,7 +62,9 @@ void Registrar::Impl::rebuild_prior() {
         prior_.variance.tail(n - old).asDiagonal();
   }
   site_co_observations_.resize(sites_.size(), 0);
-  if (fused_filter_) fused_filter_->resize(prior_);
+  own_site_co_observations_.resize(sites_.size(), 0);
+  if (own_information_) own_information_->resize(n);
+  fusion_.set_sites(site_ids());
   gate_threshold_by_rows_.assign(static_cast<std::size_t>(n) + 1, 0.0);
   for (int rows = 1; rows <= n; ++rows) {
     gate_threshold_by_rows_[static_cast<std::size_t>(rows)] =
@@ -157,6 +157,12 @@ std::optional<RejectReason> Registrar::Impl::submit(const Plot& plot) {
   if (!newest_stamp_ns_ || plot.stamp_ns > *newest_stamp_ns_) newest_stamp_ns_ = plot.stamp_ns;
   if (!first_stamp_ns_) first_stamp_ns_ = plot.stamp_ns;
   ++open_epochs_[epoch];
+  // Another shard's target: it counted for the clocks and epochs above, which every shard
+  // must share, and goes no further here.
+  if (!owns(plot.target_id)) {
+    close_ready_epochs();
+    return std::nullopt;
+  }
 
   PendingPlot pending{plot.stamp_ns, static_cast<int>(it->second), plot.sequence,
                       Eigen::Vector3d(plot.range_m, plot.azimuth_rad, plot.elevation_rad)};
@@ -195,21 +201,26 @@ void Registrar::Impl::close_ready_epochs() {
   const std::int64_t closable =
       floor_div(*mark - config_.pairing_tolerance_ns - config_.epoch_offset_ns, config_.epoch_ns) -
       1;
-  while (!open_epochs_.empty() && open_epochs_.begin()->first <= closable) {
+  if (!closable_through_ || closable > *closable_through_) closable_through_ = closable;
+  if (!next_epoch_ || closable + 1 > *next_epoch_) next_epoch_ = closable + 1;
+  close_allowed_epochs();
+}
+
+void Registrar::Impl::close_allowed_epochs() {
+  while (!awaiting_ && closable_through_ && !open_epochs_.empty() &&
+         open_epochs_.begin()->first <= *closable_through_) {
     const std::int64_t epoch = open_epochs_.begin()->first;
     open_epochs_.erase(open_epochs_.begin());
     close_epoch(epoch);
   }
-  if (!next_epoch_ || closable + 1 > *next_epoch_) next_epoch_ = closable + 1;
 }
 
 void Registrar::Impl::flush() {
-  while (!open_epochs_.empty()) {
-    const std::int64_t epoch = open_epochs_.begin()->first;
-    open_epochs_.erase(open_epochs_.begin());
-    close_epoch(epoch);
-    next_epoch_ = epoch + 1;
-  }
+  if (open_epochs_.empty()) return;
+  const std::int64_t last = open_epochs_.rbegin()->first;
+  if (!closable_through_ || last > *closable_through_) closable_through_ = last;
+  if (!next_epoch_ || last + 1 > *next_epoch_) next_epoch_ = last + 1;
+  close_allowed_epochs();
 }
 
 void Registrar::Impl::send_outbox(std::size_t shard) {
@@ -259,7 +270,7 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
     command.linearization_covariance = &linearization_covariance_;
     command.site_co_observations = &site_co_observations_;
     command.gate_threshold_by_rows = &gate_threshold_by_rows_;
-    command.consistency_generation = counters_.excluded_targets + counters_.bias_changes;
+    command.consistency_generation = consistency_generation_;
   }
   if (config_.estimator == EstimatorKind::relinearized && config_.change_detection.enabled) {
     command.linearization_covariance = &linearization_covariance_;
@@ -284,14 +295,19 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
 
   std::uint64_t co_observations = 0;
   std::uint64_t revoked = 0;
-  std::vector<TargetId> excluded;
-  std::vector<Eigen::Matrix3d> change_fisher;
-  std::vector<Eigen::Vector3d> change_score;
+  EpochInformation part;
+  part.shard_index = config_.shard_index;
+  part.shard_count = std::max(1, config_.shard_count);
+  part.epoch_index = epoch;
+  part.stamp_ns = command.epoch_end_ns;
+  part.previous_epoch = last_closed_;
+  part.sites = site_ids();
   if (command.change_evidence) {
-    change_fisher.assign(sites_.size(), Eigen::Matrix3d::Zero());
-    change_score.assign(sites_.size(), Eigen::Vector3d::Zero());
+    part.change_fisher.assign(sites_.size(), Eigen::Matrix3d::Zero());
+    part.change_score.assign(sites_.size(), Eigen::Vector3d::Zero());
   }
-  std::vector<TargetEstimate> updated;
+  std::vector<TargetId>& excluded = part.excluded_in_epoch;
+  std::vector<TargetEstimate>& updated = part.targets;
   // Evicted targets: their fusion terms join the retired sum in target order (the same for
   // every worker count), and they leave the fusion order (their filters are gone).
   std::vector<std::pair<TargetId, Information>*> evicted;
@@ -321,13 +337,14 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
     counters_.excluded_targets += r.excluded.size();
     excluded.insert(excluded.end(), r.excluded.begin(), r.excluded.end());
     for (std::size_t slot = 0; slot < r.site_co_observations.size(); ++slot) {
-      site_co_observations_[slot] = static_cast<std::uint64_t>(
-          static_cast<std::int64_t>(site_co_observations_[slot]) + r.site_co_observations[slot]);
+      own_site_co_observations_[slot] =
+          static_cast<std::uint64_t>(static_cast<std::int64_t>(own_site_co_observations_[slot]) +
+                                     r.site_co_observations[slot]);
     }
     counters_.unpaired_plots += r.unpaired_plots;
     for (std::size_t slot = 0; slot < r.change_fisher.size(); ++slot) {
-      change_fisher[slot] += r.change_fisher[slot];
-      change_score[slot] += r.change_score[slot];
+      part.change_fisher[slot] += r.change_fisher[slot];
+      part.change_score[slot] += r.change_score[slot];
     }
     for (const auto& entry : r.new_targets) {
       if (!was_evicted(entry.first)) fusion_order_.push_back(entry);
@@ -343,66 +360,79 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
                        fusion_order_.end(), by_id);
   }
   ++counters_.epochs_closed;
+  last_closed_ = epoch;
   // Taken back: they were counted as applied in the epochs that applied them.
   counters_.co_observations -= revoked;
-  if (co_observations == 0 && revoked == 0 && excluded.empty() && evicted_ids.empty()) return;
   counters_.co_observations += co_observations;
+  part.changed = co_observations != 0 || revoked != 0 || !excluded.empty() || !evicted_ids.empty();
+  const bool whole = config_.shard_count == 0;
+  if (!part.changed && whole) return;
 
-  // Eq. 10-11 in target order. relinearized counts the prior once (docs/design.md §4); paper sums
-  // every target's P_i^-1, its prior included, as printed.
-  const int n = prior_.mean.size();
-  EpochEstimate out;
-  if (fused_filter_) {
-    // Moving biases: the targets' information since the last epoch updates the filter, after
-    // the prediction over the time since then.
-    Information sum = retired_;
-    for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(sum);
-    const double dt_s =
-        static_cast<double>((filtered_epoch_ ? epoch - *filtered_epoch_ : 1) * config_.epoch_ns) *
-        1e-9;
-    filtered_epoch_ = epoch;
-    // A site is tested once the gate would act on it: before, the estimate's own error
-    // dominates every innovation.
-    std::vector<bool> testable(sites_.size());
-    for (std::size_t slot = 0; slot < sites_.size(); ++slot) {
-      testable[slot] = site_co_observations_[slot] >=
-                       static_cast<std::uint64_t>(config_.gate.after_co_observations);
-    }
-    for (const DetectedChange& c :
-         fused_filter_->update(sum, dt_s, change_fisher, change_score, testable)) {
-      out.bias_changes.push_back(
-          {sites_[static_cast<std::size_t>(c.slot)]->descriptor.site_id, c.statistic});
-    }
-    counters_.bias_changes += out.bias_changes.size();
-    out.fused = fused_filter_->estimate();
-  } else {
-    Information total =
-        config_.estimator == EstimatorKind::relinearized ? prior_information_ : Information(n);
-    total += retired_;
-    for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(total);
-    out.fused = solve_information(total);
-  }
-  out.epoch_index = epoch;
-  out.stamp_ns = command.epoch_end_ns;
-  out.sites = site_ids();
-  out.observability = site_observability(out.fused, prior_);
-  out.targets_used = static_cast<std::size_t>(
+  part.site_co_observations = own_site_co_observations_;
+  part.co_observations = counters_.co_observations;
+  part.co_observations_in_epoch = co_observations;
+  part.excluded_total = counters_.excluded_targets;
+  part.targets_used = static_cast<std::size_t>(
       std::count_if(fusion_order_.begin(), fusion_order_.end(),
                     [](const auto& entry) { return !entry.second->excluded(); }));
   std::sort(excluded.begin(), excluded.end());
-  out.excluded_targets = std::move(excluded);
-  out.co_observations_used = counters_.co_observations;
-  out.co_observations_in_epoch = co_observations;
   std::sort(updated.begin(), updated.end(), [](const TargetEstimate& a, const TargetEstimate& b) {
     return a.target_id < b.target_id;
   });
-  out.targets = std::move(updated);
-  if (config_.estimator == EstimatorKind::relinearized) {
-    linearization_ = out.fused.bias;
-    linearization_covariance_ = out.fused.covariance;
+  // This registrar's targets in target order (eq. 10-11 sums them; the fusion adds the parts).
+  if (part.changed || !own_information_) {
+    Information sum = retired_;
+    for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(sum);
+    own_information_ = std::move(sum);
   }
-  latest_ = out;
+  part.information = *own_information_;
+
+  if (!whole) {
+    awaiting_ = epoch;
+    if (part_sink_) part_sink_(part);
+    return;
+  }
+  const EpochInformation* parts[] = {&part};
+  std::optional<EpochEstimate> out = fusion_.fuse(epoch, command.epoch_end_ns, parts);
+  counters_.bias_changes = fusion_.bias_changes();
+  const FusedState state = fusion_.state(epoch);
+  site_co_observations_ = state.site_co_observations;
+  consistency_generation_ = state.consistency_generation;
+  if (!out) return;
+  if (config_.estimator == EstimatorKind::relinearized) {
+    linearization_ = out->fused.bias;
+    linearization_covariance_ = out->fused.covariance;
+  }
+  out->targets = std::move(part.targets);
+  latest_ = std::move(out);
   if (sink_) sink_(*latest_);
+}
+
+bool Registrar::Impl::apply_fused_state(const FusedState& state) {
+  if (!awaiting_ || state.epoch_index != *awaiting_) return false;
+  const std::vector<SiteId> ids = site_ids();
+  const std::size_t k = std::min(ids.size(), state.sites.size());
+  if (!std::equal(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(k), state.sites.begin()) ||
+      state.bias.size() != static_cast<Eigen::Index>(3 * state.sites.size()) ||
+      state.covariance.rows() != state.bias.size() ||
+      state.covariance.cols() != state.bias.size() ||
+      state.site_co_observations.size() != state.sites.size()) {
+    throw FusionProblem("the fused state of epoch " + std::to_string(state.epoch_index) +
+                        " does not fit this shard's sites: give every shard and the fusion node "
+                        "the same registrar.expected_sites");
+  }
+  // Sites this shard registered after the fusion last heard of them keep their prior.
+  const auto rows = static_cast<Eigen::Index>(3 * k);
+  if (config_.estimator == EstimatorKind::relinearized) {
+    linearization_.head(rows) = state.bias.head(rows);
+    linearization_covariance_.topLeftCorner(rows, rows) =
+        state.covariance.topLeftCorner(rows, rows);
+  }
+  std::copy_n(state.site_co_observations.begin(), k, site_co_observations_.begin());
+  consistency_generation_ = state.consistency_generation;
+  awaiting_.reset();
+  close_allowed_epochs();
+  return true;
 }
 
 std::vector<SiteId> Registrar::Impl::site_ids() const {
@@ -419,8 +449,8 @@ std::vector<std::size_t> Registrar::Impl::queue_depths() const {
   return d;
 }
 
-Registrar::Registrar(const RegistrarConfig& config, Sink sink)
-    : impl_(std::make_unique<Impl>(config, std::move(sink))) {}
+Registrar::Registrar(const RegistrarConfig& config, Sink sink, PartSink parts)
+    : impl_(std::make_unique<Impl>(config, std::move(sink), std::move(parts))) {}
 Registrar::~Registrar() = default;
 SiteRegistration Registrar::register_site(const SiteDescriptor& site) {
   return impl_->register_site(site);
@@ -440,7 +470,15 @@ std::size_t Registrar::active_targets() const {
                     [](const auto& entry) { return !entry.second->excluded(); }));
 }
 std::size_t Registrar::targets_held() const { return impl_->targets_held(); }
-bool Registrar::has_open_epochs() const { return !impl_->open_epochs_.empty(); }
+bool Registrar::has_open_epochs() const {
+  const auto& open = impl_->open_epochs_;
+  return !open.empty() &&
+         (!impl_->closable_through_ || open.rbegin()->first > *impl_->closable_through_);
+}
+bool Registrar::apply_fused_state(const FusedState& state) {
+  return impl_->apply_fused_state(state);
+}
+std::optional<std::int64_t> Registrar::awaited_epoch() const { return impl_->awaiting_; }
 std::vector<std::size_t> Registrar::queue_depths() const { return impl_->queue_depths(); }
 void Registrar::save(CheckpointWriter& w) { impl_->save(w); }
 void Registrar::restore(CheckpointReader& r) { impl_->restore(r); }

@@ -14,7 +14,7 @@
 namespace radreg::core {
 namespace {
 
-constexpr std::uint64_t kEngineFormat = 1;
+constexpr std::uint64_t kEngineFormat = 2;
 
 // Every engine setting the state depends on, as (name, value). Not the worker count: targets
 // are dealt to the shards again on restore, and the estimate does not depend on it.
@@ -50,6 +50,8 @@ std::vector<std::pair<std::string, double>> config_fields(const RegistrarConfig&
   add("change_detection.window_epochs", c.change_detection.window_epochs);
   add("change_detection.probability", c.change_detection.probability);
   bias("change_detection.reinflate_sd", c.change_detection.reinflate_sd);
+  add("shard_count", c.shard_count);
+  add("shard_index", c.shard_index);
   return f;
 }
 
@@ -223,9 +225,12 @@ void Registrar::Impl::save(CheckpointWriter& w) {
   w.matrix(linearization_covariance_);
   w.u64(site_co_observations_.size());
   for (auto n : site_co_observations_) w.u64(n);
-  w.boolean(fused_filter_ != nullptr);
-  if (fused_filter_) fused_filter_->save(w);
-  w.optional_i64(filtered_epoch_);
+  for (auto n : own_site_co_observations_) w.u64(n);
+  w.u64(consistency_generation_);
+  w.optional_i64(closable_through_);
+  w.optional_i64(awaiting_);
+  w.optional_i64(last_closed_);
+  fusion_.save(w);
 
   w.tag("targets");
   std::vector<std::pair<TargetId, const TargetState*>> targets;
@@ -320,10 +325,12 @@ void Registrar::Impl::restore(CheckpointReader& r) {
   if (r.count("the sites' co-observations") != sites_.size())
     r.fail("co-observation counts of another site count");
   for (auto& n : site_co_observations_) n = r.u64("a site's co-observations");
-  if (r.boolean("the fused filter's presence") != (fused_filter_ != nullptr))
-    r.fail("a fused filter where the config has none, or none where it has one");
-  if (fused_filter_) fused_filter_->load(r, dim);
-  filtered_epoch_ = r.optional_i64("the filtered epoch");
+  for (auto& n : own_site_co_observations_) n = r.u64("a site's own co-observations");
+  consistency_generation_ = r.u64("the consistency generation");
+  closable_through_ = r.optional_i64("the epochs allowed to close");
+  awaiting_ = r.optional_i64("the awaited fused state");
+  last_closed_ = r.optional_i64("the last closed epoch");
+  fusion_.load(r, static_cast<int>(sites_.size()));
 
   r.tag("targets");
   const std::size_t n_targets = r.count("the targets", 64);

@@ -72,6 +72,11 @@ std::vector<ConfigProblem> check(const RegistrarConfig& c) {
   std::vector<ConfigProblem> out;
   if (c.workers < 0 || c.workers > 256)
     out.push_back({{"workers"}, "must be in [0, 256] (0: on the calling thread)"});
+  if (c.shard_count < 0 || c.shard_count > 256)
+    out.push_back({{"shard_count"}, "must be in [0, 256] (0: a whole registrar)"});
+  else if (c.shard_count > 0 && (c.shard_index < 0 || c.shard_index >= c.shard_count))
+    out.push_back({{"shard_index", "shard_count"},
+                   "must be in [0, " + std::to_string(c.shard_count - 1) + "]"});
   duration_in(out, "epoch_ns", c.epoch_ns, 1e-3, 3600);
   // Any offset whose epochs hold representable stamps: a scenario puts it at its first stamp.
   duration_in(out, "epoch_offset_ns", c.epoch_offset_ns, -kMaxStampNs * 1e-9, kMaxStampNs * 1e-9);

@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "fused_filter.hpp"
 #include "radreg/core/checkpoint.hpp"
+#include "radreg/core/fusion.hpp"
 #include "radreg/core/registrar.hpp"
 #include "radreg/core/site_model.hpp"
 #include "shard.hpp"
@@ -28,12 +28,13 @@ inline constexpr std::size_t kPastIncarnations = 16;
 
 class Registrar::Impl {
  public:
-  Impl(const RegistrarConfig& config, Sink sink);
+  Impl(const RegistrarConfig& config, Sink sink, PartSink parts);
 
   SiteRegistration register_site(const SiteDescriptor& site);
   std::optional<RejectReason> submit(const Plot& plot);
   void flush();
   void mark_site_silent(const SiteId& id);
+  bool apply_fused_state(const FusedState& state);
   std::vector<SiteId> site_ids() const;
   std::vector<std::size_t> queue_depths() const;
   // registrar_checkpoint.cpp
@@ -49,6 +50,7 @@ class Registrar::Impl {
 
   RegistrarConfig config_;
   Sink sink_;
+  PartSink part_sink_;
   RegistrarCounters counters_;
   std::optional<EpochEstimate> latest_;
   std::optional<SiteRestart> last_site_restart_;
@@ -57,6 +59,11 @@ class Registrar::Impl {
   // Every target with a co-observation, sorted by id: the fixed order of the fusion sum.
   std::vector<std::pair<TargetId, const TargetFilter*>> fusion_order_;
   std::map<std::int64_t, std::uint64_t> open_epochs_;  // epoch -> plots queued in it
+  // Epochs up to this one may close (the watermark passed them, or a flush); a shard closes
+  // them one at a time, each after the FusedState of the one before.
+  std::optional<std::int64_t> closable_through_;
+  std::optional<std::int64_t> awaiting_;     // a shard: the epoch whose FusedState it waits for
+  std::optional<std::int64_t> last_closed_;  // the previous part's epoch
 
  private:
   struct SiteClock {
@@ -76,7 +83,12 @@ class Registrar::Impl {
   std::int64_t epoch_end(std::int64_t epoch) const;
   std::optional<std::int64_t> watermark() const;
   void close_ready_epochs();
+  void close_allowed_epochs();
   void close_epoch(std::int64_t epoch);
+  bool owns(TargetId target) const {
+    return config_.shard_count == 0 ||
+           registrar_shard_of(target, config_.shard_count) == config_.shard_index;
+  }
   void rebuild_prior();
   void wait_idle();
   void send_outbox(std::size_t shard);
@@ -100,11 +112,15 @@ class Registrar::Impl {
   // The gate's: the covariance of linearization_, every site's co-observations so far (by
   // slot), and the threshold by the rows of a co-observation.
   Eigen::MatrixXd linearization_covariance_;
-  std::vector<std::uint64_t> site_co_observations_;
+  std::vector<std::uint64_t> site_co_observations_;  // every shard's, from the fusion
+  std::uint64_t consistency_generation_ = 0;         // likewise
   std::vector<double> gate_threshold_by_rows_;
-  // With moving biases: the fused estimate as a filter, and the epoch it was last updated at.
-  std::unique_ptr<FusedFilter> fused_filter_;
-  std::optional<std::int64_t> filtered_epoch_;
+  // This registrar's own co-observations per site (a whole registrar: the same as above).
+  std::vector<std::uint64_t> own_site_co_observations_;
+  // A whole registrar's fusion of its one part (a shard's is in another process).
+  Fusion fusion_;
+  // A shard's information as of its last part: sent again for an epoch that changed nothing.
+  std::optional<Information> own_information_;
 };
 
 }  // namespace radreg::core

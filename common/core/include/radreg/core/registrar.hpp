@@ -57,6 +57,9 @@ struct EpochEstimate {
   std::vector<BiasChange> bias_changes;
 };
 
+struct EpochInformation;
+struct FusedState;
+
 struct RegistrarCounters {
   std::uint64_t received = 0;
   std::uint64_t accepted = 0;
@@ -86,9 +89,12 @@ struct SiteRestart {
 class Registrar {
  public:
   using Sink = std::function<void(const EpochEstimate&)>;
+  using PartSink = std::function<void(const EpochInformation&)>;
 
-  // Throws std::invalid_argument naming every bad field of the config.
-  Registrar(const RegistrarConfig& config, Sink sink);
+  // Throws std::invalid_argument naming every bad field of the config. A shard
+  // (config.shard_count > 0) gives each closed epoch's information to `parts` and calls no
+  // Sink: the fusion is elsewhere (fusion.hpp).
+  Registrar(const RegistrarConfig& config, Sink sink, PartSink parts = {});
   ~Registrar();
   Registrar(const Registrar&) = delete;
   Registrar& operator=(const Registrar&) = delete;
@@ -102,6 +108,13 @@ class Registrar {
   void flush();
   // The site stops holding the watermark until its next accepted plot (it fell silent).
   void mark_site_silent(const SiteId& id);
+  // A shard: after each closed epoch it waits for that epoch's FusedState before it closes the
+  // next (plots are taken meanwhile). Returns false for a state it does not wait for (another
+  // epoch: a duplicate, or one a restarted shard has passed); throws FusionProblem for one of
+  // other sites. The awaited state closes the epochs held since, as far as the next part.
+  bool apply_fused_state(const FusedState& state);
+  // A shard: the epoch whose FusedState it waits for.
+  std::optional<std::int64_t> awaited_epoch() const;
 
   const RegistrarCounters& counters() const;
   const std::optional<EpochEstimate>& latest() const;
@@ -109,6 +122,7 @@ class Registrar {
   std::vector<SiteId> site_ids() const;
   std::size_t active_targets() const;  // targets with a co-observation, not excluded
   std::size_t targets_held() const;    // targets in memory (not evicted), with or without one
+  // Epochs with plots that the watermark has not yet allowed to close (flush closes them).
   bool has_open_epochs() const;
   // Per worker: plots submitted and not yet in the worker's shard (empty when inline).
   std::vector<std::size_t> queue_depths() const;

@@ -43,6 +43,11 @@ struct RegistrarConfig {
   // Moving biases (drift.hpp); relinearized only.
   DriftSettings drift;
   ChangeDetectionSettings change_detection;
+  // 0: a whole registrar. N >= 1: shard shard_index of N, which judges every plot (the
+  // watermark needs every site's clock) and keeps the targets registrar_shard_of gives it
+  // (fusion.hpp); its epochs are fused elsewhere.
+  int shard_count = 0;
+  int shard_index = 0;
 };
 
 // One broken rule. `fields` names the members involved (as spelled in the struct, with a

@@ -1,0 +1,114 @@
+#include "radreg/core/fusion_node.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace radreg::core {
+
+FusionNode::FusionNode(const RegistrarConfig& config, int shards, EstimateSink estimates,
+                       StateSink states)
+    : config_(config),
+      shards_(shards),
+      estimates_(std::move(estimates)),
+      states_(std::move(states)),
+      fusion_(config),
+      last_(static_cast<std::size_t>(shards > 0 ? shards : 0)) {
+  validate(config_);
+  if (shards < 1 || shards > 256)
+    throw std::invalid_argument("the shard count " + std::to_string(shards) +
+                                " must be in [1, 256]");
+}
+
+FusionNode::PartOutcome FusionNode::add(const EpochInformation& part) {
+  if (part.shard_count != shards_ || part.shard_index < 0 || part.shard_index >= shards_) {
+    throw FusionProblem("a part of shard " + std::to_string(part.shard_index) + "/" +
+                        std::to_string(part.shard_count) + " reached a fusion of " +
+                        std::to_string(shards_) + " shards");
+  }
+  if (last_fused_ && part.epoch_index <= *last_fused_) {
+    ++counters_.duplicates;
+    return PartOutcome::past;
+  }
+  auto& slot = held_[part.epoch_index];
+  slot.resize(static_cast<std::size_t>(shards_));
+  auto& mine = slot[static_cast<std::size_t>(part.shard_index)];
+  if (mine) {
+    ++counters_.duplicates;
+    return PartOutcome::duplicate;
+  }
+  mine = part;
+  ++counters_.parts;
+  fuse_ready();
+  return PartOutcome::held;
+}
+
+const EpochInformation* FusionNode::next_part(int shard, std::int64_t epoch) const {
+  for (auto it = held_.upper_bound(epoch); it != held_.end(); ++it) {
+    const auto& p = it->second[static_cast<std::size_t>(shard)];
+    if (p) return &*p;
+  }
+  return nullptr;
+}
+
+void FusionNode::fuse_ready() {
+  while (!held_.empty()) {
+    const std::int64_t epoch = held_.begin()->first;
+    auto& slot = held_.begin()->second;
+    // A shard that did not close this epoch (its plots of it came late there, say) counts with
+    // what it held before: its latest part, nothing changed.
+    std::vector<EpochInformation> stand_ins;
+    stand_ins.reserve(static_cast<std::size_t>(shards_));
+    std::vector<const EpochInformation*> parts(static_cast<std::size_t>(shards_), nullptr);
+    std::int64_t stamp_ns = 0;
+    for (int i = 0; i < shards_; ++i) {
+      const auto& p = slot[static_cast<std::size_t>(i)];
+      if (p) {
+        parts[static_cast<std::size_t>(i)] = &*p;
+        stamp_ns = p->stamp_ns;
+        continue;
+      }
+      const EpochInformation* later = next_part(i, epoch);
+      if (later == nullptr || (later->previous_epoch && *later->previous_epoch >= epoch)) return;
+      EpochInformation stand_in;
+      if (last_[static_cast<std::size_t>(i)]) stand_in = *last_[static_cast<std::size_t>(i)];
+      stand_in.shard_index = i;
+      stand_in.epoch_index = epoch;
+      stand_in.changed = false;
+      stand_in.co_observations_in_epoch = 0;
+      stand_in.excluded_in_epoch.clear();
+      stand_in.change_fisher.clear();
+      stand_in.change_score.clear();
+      stand_ins.push_back(std::move(stand_in));
+      parts[static_cast<std::size_t>(i)] = &stand_ins.back();
+      ++counters_.skipped;
+    }
+    std::optional<EpochEstimate> out = fusion_.fuse(epoch, stamp_ns, parts);
+    for (int i = 0; i < shards_; ++i) {
+      auto& p = slot[static_cast<std::size_t>(i)];
+      if (p) last_[static_cast<std::size_t>(i)] = std::move(*p);
+    }
+    held_.erase(held_.begin());
+    last_fused_ = epoch;
+    ++counters_.epochs_fused;
+    if (out) {
+      latest_ = std::move(out);
+      if (estimates_) estimates_(*latest_);
+    }
+    if (states_) states_(fusion_.state(epoch));
+  }
+}
+
+std::optional<FusionNode::Waiting> FusionNode::waiting() const {
+  if (held_.empty()) return std::nullopt;
+  Waiting w;
+  w.epoch = held_.begin()->first;
+  for (int i = 0; i < shards_; ++i) {
+    if (held_.begin()->second[static_cast<std::size_t>(i)]) continue;
+    const EpochInformation* later = next_part(i, w.epoch);
+    if (later == nullptr || (later->previous_epoch && *later->previous_epoch >= w.epoch))
+      w.shards.push_back(i);
+  }
+  return w;
+}
+
+}  // namespace radreg::core
