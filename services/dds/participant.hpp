@@ -41,6 +41,8 @@ class Participant {
   fdds::Topic* bias_topic() const { return bias_; }
   fdds::Topic* target_bias_topic() const { return target_bias_; }
   fdds::Topic* status_topic() const { return status_; }
+  fdds::Topic* information_topic() const { return information_; }
+  fdds::Topic* fused_state_topic() const { return fused_state_; }
 
   fdds::DataWriter* writer(fdds::Topic* topic, fdds::DataWriterQos qos,
                            fdds::DataWriterListener* listener = nullptr);
@@ -62,6 +64,8 @@ class Participant {
   fdds::Topic* bias_ = nullptr;
   fdds::Topic* target_bias_ = nullptr;
   fdds::Topic* status_ = nullptr;
+  fdds::Topic* information_ = nullptr;
+  fdds::Topic* fused_state_ = nullptr;
   bool profiles_ = false;
 };
 

@@ -106,4 +106,25 @@ fdds::DataReaderQos status_reader_qos() {
       reader(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1), 64);
 }
 
+fdds::DataWriterQos information_writer_qos(int depth) {
+  // One instance per writer: its shard.
+  return many_instances(
+      writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, depth), 1);
+}
+
+fdds::DataReaderQos information_reader_qos(int depth) {
+  return many_instances(
+      reader(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, depth), 256);
+}
+
+fdds::DataWriterQos fused_state_writer_qos(int depth) {
+  return many_instances(
+      writer(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, depth), 1);
+}
+
+fdds::DataReaderQos fused_state_reader_qos(int depth) {
+  return many_instances(
+      reader(fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, depth), 1);
+}
+
 }  // namespace radreg::dds

@@ -16,6 +16,8 @@ inline constexpr const char* kPlotBatches = "radreg/plot_batches";
 inline constexpr const char* kBias = "radreg/bias";
 inline constexpr const char* kTargetBias = "radreg/target_bias";
 inline constexpr const char* kStatus = "radreg/status";
+inline constexpr const char* kInformation = "radreg/information";
+inline constexpr const char* kFusedState = "radreg/fused_state";
 }  // namespace topic
 
 namespace fdds = eprosima::fastdds::dds;
@@ -42,5 +44,12 @@ fdds::DataReaderQos target_bias_reader_qos();
 // Status: reliable, transient-local, keep-last 1 per registrar.
 fdds::DataWriterQos status_writer_qos();
 fdds::DataReaderQos status_reader_qos();
+// Shards: reliable, transient-local, keep-all up to `depth` per shard instance (a part is never
+// replaced before it is read: the fusion needs every epoch's); fused states likewise, one
+// instance. A restarted fusion node or shard finds the last `depth` of them.
+fdds::DataWriterQos information_writer_qos(int depth);
+fdds::DataReaderQos information_reader_qos(int depth);
+fdds::DataWriterQos fused_state_writer_qos(int depth);
+fdds::DataReaderQos fused_state_reader_qos(int depth);
 
 }  // namespace radreg::dds

@@ -290,5 +290,27 @@ TEST(FusionNode, AShardThatDidNotCloseAnEpochCountsWithWhatItHeld) {
   EXPECT_EQ(node.waiting()->shards, std::vector<int>{0});
 }
 
+TEST(FusionNode, AnEpochWhosePartWasLostIsCountedAndTheNextOneFused) {
+  RegistrarConfig cfg;
+  std::vector<std::int64_t> fused;
+  FusionNode node(cfg, 2, nullptr, [&](const FusedState& s) { fused.push_back(s.epoch_index); });
+  EpochInformation a;
+  a.shard_count = 2;
+  a.epoch_index = 5;
+  node.add(a);
+  EpochInformation b = a;
+  b.shard_index = 1;
+  b.epoch_index = 6;
+  b.previous_epoch = 5;  // shard 1 closed epoch 5, and its part of it never came
+  node.add(b);
+  EXPECT_TRUE(fused.empty());
+  EXPECT_EQ(node.counters().lost_epochs, 1u);
+  EXPECT_EQ(node.last_lost(), 5);
+  a.epoch_index = 6;
+  a.previous_epoch = 5;
+  node.add(a);
+  EXPECT_EQ(fused, std::vector<std::int64_t>{6});
+}
+
 }  // namespace
 }  // namespace radreg::core

@@ -60,6 +60,7 @@ void FusionNode::fuse_ready() {
     stand_ins.reserve(static_cast<std::size_t>(shards_));
     std::vector<const EpochInformation*> parts(static_cast<std::size_t>(shards_), nullptr);
     std::int64_t stamp_ns = 0;
+    bool lost = false;
     for (int i = 0; i < shards_; ++i) {
       const auto& p = slot[static_cast<std::size_t>(i)];
       if (p) {
@@ -68,7 +69,15 @@ void FusionNode::fuse_ready() {
         continue;
       }
       const EpochInformation* later = next_part(i, epoch);
-      if (later == nullptr || (later->previous_epoch && *later->previous_epoch >= epoch)) return;
+      if (later == nullptr) return;
+      if (later->previous_epoch && *later->previous_epoch >= epoch) {
+        // The shard closed this epoch, and its part came before the later one or not at all:
+        // a shard's parts arrive in order, so it was lost (a fusion node started after it
+        // left the shard's history). The parts being cumulative, the next epoch fused holds
+        // everything; this one is dropped, and counted.
+        lost = true;
+        continue;
+      }
       EpochInformation stand_in;
       if (last_[static_cast<std::size_t>(i)]) stand_in = *last_[static_cast<std::size_t>(i)];
       stand_in.shard_index = i;
@@ -81,6 +90,16 @@ void FusionNode::fuse_ready() {
       stand_ins.push_back(std::move(stand_in));
       parts[static_cast<std::size_t>(i)] = &stand_ins.back();
       ++counters_.skipped;
+    }
+    if (lost) {
+      for (int i = 0; i < shards_; ++i) {
+        auto& p = slot[static_cast<std::size_t>(i)];
+        if (p) last_[static_cast<std::size_t>(i)] = std::move(*p);
+      }
+      held_.erase(held_.begin());
+      last_lost_ = epoch;
+      ++counters_.lost_epochs;
+      continue;
     }
     std::optional<EpochEstimate> out = fusion_.fuse(epoch, stamp_ns, parts);
     for (int i = 0; i < shards_; ++i) {
@@ -104,9 +123,7 @@ std::optional<FusionNode::Waiting> FusionNode::waiting() const {
   w.epoch = held_.begin()->first;
   for (int i = 0; i < shards_; ++i) {
     if (held_.begin()->second[static_cast<std::size_t>(i)]) continue;
-    const EpochInformation* later = next_part(i, w.epoch);
-    if (later == nullptr || (later->previous_epoch && *later->previous_epoch >= w.epoch))
-      w.shards.push_back(i);
+    if (next_part(i, w.epoch) == nullptr) w.shards.push_back(i);
   }
   return w;
 }

@@ -3,7 +3,8 @@
 // each epoch, in any order and more than once, and fuses an epoch once every shard has given
 // its part of it, or shown that it did not close that epoch (its next part names an earlier
 // previous epoch). Epochs are fused in order; one missing shard holds them all, and waiting()
-// says which, so that it is reported and never silently dropped.
+// says which, so that it is reported and never silently dropped. An epoch whose part a shard
+// is known to have sent and that never came (the part after it did) is not fused, and counted.
 
 #include <cstdint>
 #include <functional>
@@ -45,10 +46,12 @@ class FusionNode {
     std::uint64_t duplicates = 0;  // duplicate or past
     std::uint64_t epochs_fused = 0;
     std::uint64_t skipped = 0;  // parts of a shard that did not close an epoch the others did
+    std::uint64_t lost_epochs = 0;  // not fused: a shard's part of it was lost (see fuse_ready)
   };
   const Counters& counters() const { return counters_; }
   const std::optional<EpochEstimate>& latest() const { return latest_; }
   std::optional<std::int64_t> last_fused() const { return last_fused_; }
+  std::optional<std::int64_t> last_lost() const { return last_lost_; }
   int shards() const { return shards_; }
 
  private:
@@ -64,6 +67,7 @@ class FusionNode {
   std::map<std::int64_t, std::vector<std::optional<EpochInformation>>> held_;
   std::vector<std::optional<EpochInformation>> last_;  // per shard, its latest part fused
   std::optional<std::int64_t> last_fused_;
+  std::optional<std::int64_t> last_lost_;
   std::optional<EpochEstimate> latest_;
   Counters counters_;
 };
