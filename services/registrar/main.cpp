@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dds/dds_config.hpp"
+#include "fusion_service.hpp"
 #include "radreg/app/program.hpp"
 #include "registrar_config.hpp"
 #include "registrar_service.hpp"
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   std::optional<std::string> id;
   std::optional<int> rank;
   std::optional<std::string> checkpoint;
+  std::optional<std::string> shard;
+  std::optional<int> fuse;
   cli.add_option("--config", config_file,
                  "registrar configuration YAML (see deploy/config/registrar.yaml)")
       ->required()
@@ -37,6 +40,27 @@ int main(int argc, char** argv) {
                  "checkpoint file, overrides registrar.checkpoint.file (on with its period, 10 s "
                  "by default): the state is written there every period and at a stop, and "
                  "restored from there at start");
+  auto* shard_option =
+      cli.add_option("--shard", shard,
+                     "I/N: run as shard I (0..N-1) of N: keep the targets hashed to I, publish "
+                     "each epoch's information on radreg/information and linearise at the "
+                     "fusion node's radreg/fused_state (id and checkpoint file get -shardI)")
+          ->check([](const std::string& v) -> std::string {
+            const auto slash = v.find('/');
+            try {
+              if (slash == std::string::npos) throw std::invalid_argument(v);
+              const int i = std::stoi(v.substr(0, slash));
+              const int n = std::stoi(v.substr(slash + 1));
+              if (n >= 1 && n <= 256 && i >= 0 && i < n) return "";
+            } catch (const std::exception&) {
+            }
+            return "--shard " + v + ": must be I/N with 1 <= N <= 256 and 0 <= I < N, e.g. 0/2";
+          });
+  cli.add_option("--fuse", fuse,
+                 "N: run as the fusion node of N shards: fuse their radreg/information and "
+                 "publish radreg/bias and radreg/fused_state")
+      ->check(CLI::Range(1, 256))
+      ->excludes(shard_option);
   app::CommonOptions common;
   app::add_common_options(cli, common);
   return app::run_main(cli, argc, argv, common, [&] {
@@ -45,7 +69,19 @@ int main(int argc, char** argv) {
     if (workers) config.engine.workers = *workers;
     if (id) config.id = *id;
     if (rank) config.rank = *rank;
+    if (shard) {
+      const auto slash = shard->find('/');
+      config.engine.shard_index = std::stoi(shard->substr(0, slash));
+      config.engine.shard_count = std::stoi(shard->substr(slash + 1));
+      const std::string suffix = "-shard" + std::to_string(config.engine.shard_index);
+      if (!id) config.id += suffix;
+      if (!checkpoint && !config.checkpoint_file.empty()) config.checkpoint_file += suffix;
+    }
     if (checkpoint) config.checkpoint_file = *checkpoint;
-    return std::make_unique<registrar::RegistrarService>(config);
+    if (fuse) {
+      config.fuse_shards = *fuse;
+      return std::unique_ptr<app::Program>(std::make_unique<registrar::FusionService>(config));
+    }
+    return std::unique_ptr<app::Program>(std::make_unique<registrar::RegistrarService>(config));
   });
 }

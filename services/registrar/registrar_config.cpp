@@ -33,7 +33,7 @@ RegistrarServiceConfig parse_registrar_config(const config::YamlField& root) {
   if (auto r = root.optional("registrar")) {
     r->only_keys({"id", "rank", "failover_timeout_s", "expected_sites", "startup_wait_s",
                   "unknown_site_wait_s", "idle_flush_s", "plot_reader_depth", "batch_reader_depth",
-                  "checkpoint"});
+                  "checkpoint", "shards"});
     if (auto f = r->optional("id")) c.id = f->text();
     if (auto f = r->optional("rank")) c.rank = static_cast<int>(f->integer_in(0, 1000));
     if (auto f = r->optional("failover_timeout_s"))
@@ -55,6 +55,12 @@ RegistrarServiceConfig parse_registrar_config(const config::YamlField& root) {
       c.checkpoint_file = (*cp)["file"].path_relative_to_file();
       if (c.checkpoint_file.empty()) (*cp)["file"].fail_value("must name a file");
       if (auto f = cp->optional("period_s")) c.checkpoint_period_s = seconds_in(*f, 0.1, 86400);
+    }
+    if (auto sh = r->optional("shards")) {
+      sh->only_keys({"state_history", "missing_report_s"});
+      if (auto f = sh->optional("state_history"))
+        c.state_history = static_cast<int>(f->integer_in(2, 10000));
+      if (auto f = sh->optional("missing_report_s")) c.missing_report_s = seconds_in(*f, 0.1, 3600);
     }
   }
   config::FieldMap where;

@@ -32,6 +32,14 @@ struct RegistrarServiceConfig {
   // stop, restored at start. Empty file: off.
   std::string checkpoint_file;
   double checkpoint_period_s = 10.0;
+  // Registrars in shards (registrar.shards; --shard I/N sets engine.shard_*, --fuse N this).
+  int fuse_shards = 0;  // N > 0: this process is the fusion node of N shards
+  // Parts and fused states kept by their writers for a process that starts late: at least the
+  // epochs in a checkpoint period (checkpoint.period_s / engine.epoch_s), with room.
+  int state_history = 64;
+  // An epoch held this long for a shard's part (fusion node), or a shard waiting this long
+  // for a fused state, is reported (log and radreg/status health).
+  double missing_report_s = 5.0;
 };
 
 // Throws config::ConfigError (file, key, line, value, what is allowed).

@@ -15,6 +15,7 @@
 
 #include "checkpoint_file.hpp"
 #include "dds/convert.hpp"
+#include "dds/fusion_convert.hpp"
 #include "radreg/app/version.hpp"
 #include "radreg/core/registrar_config.hpp"
 
@@ -50,13 +51,25 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
       site_timeout_ns_(config.engine.site_timeout_ns) {
   restore_checkpoint();
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
-  bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
+  listener_ = std::make_unique<WakeListener>(wake_);
+  if (shard()) {
+    publishing_ = false;
+    information_writer_ = participant_->writer(participant_->information_topic(),
+                                               dds::information_writer_qos(config_.state_history));
+    fused_state_reader_ =
+        participant_->reader(participant_->fused_state_topic(),
+                             dds::fused_state_reader_qos(config_.state_history), listener_.get());
+    // Restored while waiting: the fusion node may never have got that part (it ignores a
+    // duplicate).
+    if (const core::EpochInformation* part = registrar_->awaited_part()) on_part(*part);
+  } else {
+    bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
+  }
   target_writer_ =
       participant_->writer(participant_->target_bias_topic(), dds::target_bias_writer_qos());
   status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
   // No listener: polled every pass of the engine loop (it runs at least every 20 ms).
   status_reader_ = participant_->reader(participant_->status_topic(), dds::status_reader_qos());
-  listener_ = std::make_unique<WakeListener>(wake_);
   sites_reader_ =
       participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), listener_.get());
   plots_reader_ =
@@ -81,12 +94,16 @@ RegistrarService::~RegistrarService() {
   if (plots_reader_ != nullptr) plots_reader_->set_listener(nullptr);
   if (batches_reader_ != nullptr) batches_reader_->set_listener(nullptr);
   if (sites_reader_ != nullptr) sites_reader_->set_listener(nullptr);
+  if (fused_state_reader_ != nullptr) fused_state_reader_->set_listener(nullptr);
   participant_.reset();
 }
 
 std::unique_ptr<core::Registrar> RegistrarService::make_registrar() {
+  core::Registrar::PartSink parts;
+  if (shard()) parts = [this](const core::EpochInformation& p) { on_part(p); };
   return std::make_unique<core::Registrar>(
-      live_engine_config(config_.engine), [this](const core::EpochEstimate& e) { on_estimate(e); });
+      live_engine_config(config_.engine), [this](const core::EpochEstimate& e) { on_estimate(e); },
+      std::move(parts));
 }
 
 void RegistrarService::restore_checkpoint() {
@@ -181,10 +198,13 @@ void RegistrarService::stop() {
 
 int RegistrarService::run() {
   spdlog::info(
-      "registrar {} on domain {}: estimator {}, {} workers, epoch {} s, expecting sites [{}]",
-      config_.id, config_.dds.domain, core::to_string(config_.engine.estimator),
-      config_.engine.workers, static_cast<double>(config_.engine.epoch_ns) * 1e-9,
-      fmt::join(config_.expected_sites, ", "));
+      "registrar {} on domain {}{}: estimator {}, {} workers, epoch {} s, expecting sites [{}]",
+      config_.id, config_.dds.domain,
+      shard() ? fmt::format(", shard {} of {} (parts on radreg/information)",
+                            config_.engine.shard_index, config_.engine.shard_count)
+              : "",
+      core::to_string(config_.engine.estimator), config_.engine.workers,
+      static_cast<double>(config_.engine.epoch_ns) * 1e-9, fmt::join(config_.expected_sites, ", "));
   std::vector<int> wakes(256);
   std::vector<core::Plot> ready;
   std::int64_t last_plot_ns = now_ns();
@@ -217,6 +237,7 @@ int RegistrarService::run() {
     if (!ready.empty()) engine_call_ns_ = now_ns();
     for (const core::Plot& p : ready) submit(p);
     engine_call_ns_.reset();
+    if (shard()) take_fused_states(now);
     // Idle means no plot reached the engine: plots the site gate held and released just now
     // (a late site announced itself) are as new as any, or the idle flush would close the
     // epochs before the late site's own plots could join them.
@@ -378,6 +399,7 @@ std::optional<std::string> RegistrarService::preferred_peer(std::int64_t now) co
 }
 
 void RegistrarService::decide_publishing(std::int64_t now) {
+  if (shard()) return;  // the fusion node publishes radreg/bias
   const std::optional<std::string> preferred = preferred_peer(now);
   const bool publish = !preferred.has_value();
   if (publish == publishing_) return;
@@ -465,6 +487,81 @@ void RegistrarService::on_estimate(const core::EpochEstimate& e) {
   }
 }
 
+void RegistrarService::on_part(const core::EpochInformation& part) {
+  radreg::EpochInformation wire = dds::to_wire(part, config_.id);
+  if (!information_writer_->write(&wire))
+    spdlog::error("cannot write the EpochInformation of epoch {}", part.epoch_index);
+  ++parts_published_;
+  awaiting_since_ns_ = now_ns();
+  for (const core::TargetId t : part.excluded_in_epoch) {
+    spdlog::warn(
+        "target {} excluded from the fusion at epoch {}: its innovations are not those of "
+        "one target (a wrong or shared identity?)",
+        t, part.epoch_index);
+  }
+  if (config_.publish_target_bias) {
+    for (const auto& t : part.targets) {
+      radreg::TargetBias tw = dds::to_wire(t, part.sites, part.stamp_ns);
+      target_writer_->write(&tw);
+    }
+  }
+}
+
+void RegistrarService::take_fused_states(std::int64_t now) {
+  radreg::FusedState wire;
+  fdds::SampleInfo info;
+  while (fused_state_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    try {
+      core::FusedState state = dds::to_core(wire);
+      const std::int64_t epoch = state.epoch_index;
+      fused_states_.insert_or_assign(epoch, std::move(state));
+    } catch (const std::invalid_argument& e) {
+      spdlog::error("FusedState of epoch {} from {} refused: {}", wire.epoch_index(),
+                    wire.registrar_id(), e.what());
+    }
+  }
+  while (fused_states_.size() > static_cast<std::size_t>(config_.state_history))
+    fused_states_.erase(fused_states_.begin());
+  // Each state applied may close epochs and send the next part, whose state may be here
+  // already (a restarted shard going over its epochs again).
+  while (const auto awaited = registrar_->awaited_epoch()) {
+    const auto it = fused_states_.find(*awaited);
+    if (it == fused_states_.end()) break;
+    engine_call_ns_ = now_ns();
+    try {
+      registrar_->apply_fused_state(it->second);
+      fusion_problem_.clear();
+    } catch (const core::FusionProblem& e) {
+      if (fusion_problem_ != e.what()) spdlog::error("{}", e.what());
+      fusion_problem_ = e.what();
+      engine_call_ns_.reset();
+      break;
+    }
+    engine_call_ns_.reset();
+    if (reported_awaiting_ == *awaited) {
+      spdlog::info("the fused state of epoch {} came after {:.1f} s", *awaited,
+                   static_cast<double>(now - awaiting_since_ns_.value_or(now)) * 1e-9);
+      reported_awaiting_.reset();
+    }
+  }
+  const auto awaited = registrar_->awaited_epoch();
+  if (awaited && awaiting_since_ns_ && reported_awaiting_ != *awaited &&
+      now - *awaiting_since_ns_ >= std::llround(config_.missing_report_s * 1e9)) {
+    spdlog::warn(
+        "shard {} of {}: no fused state of epoch {} for {} s (is the fusion node, "
+        "radreg-registrar --fuse {}, running?); its next epochs wait",
+        config_.engine.shard_index, config_.engine.shard_count, *awaited, config_.missing_report_s,
+        config_.engine.shard_count);
+    reported_awaiting_ = *awaited;
+    publish_status();
+    if (const core::EpochInformation* part = registrar_->awaited_part()) {
+      radreg::EpochInformation again = dds::to_wire(*part, config_.id);
+      information_writer_->write(&again);
+    }
+  }
+}
+
 void RegistrarService::publish_bias(const core::EpochEstimate& e) {
   radreg::BiasEstimate wire =
       dds::to_wire(e, std::string(core::to_string(config_.engine.estimator)));
@@ -519,7 +616,7 @@ void RegistrarService::publish_status() {
   std::vector<std::uint64_t> depths;
   for (auto d : registrar_->queue_depths()) depths.push_back(d);
   s.worker_queue_depths(depths);
-  s.bias_publications(publications_);
+  s.bias_publications(shard() ? parts_published_ : publications_);
   s.health(health());
   status_writer_->write(&s);
 }
@@ -529,7 +626,15 @@ std::string RegistrarService::health() const {
   std::vector<std::string> reasons;
   if (gate_.overflowed() > 0) reasons.emplace_back("site gate overflowed");
   if (invalid_sites_ > 0) reasons.emplace_back("invalid SiteDescriptor received");
+  if (!fusion_problem_.empty()) reasons.push_back(fusion_problem_);
+  if (shard() && reported_awaiting_ && registrar_->awaited_epoch() == reported_awaiting_) {
+    reasons.push_back(
+        fmt::format("waiting {:.0f} s for the fused state of epoch {}",
+                    static_cast<double>(now_ns() - awaiting_since_ns_.value_or(now_ns())) * 1e-9,
+                    *reported_awaiting_));
+  }
   if (!reasons.empty()) return fmt::format("degraded: {}", fmt::join(reasons, "; "));
+  if (shard()) return registrar_->counters().epochs_closed > 0 ? "ok" : "waiting";
   return registrar_->latest() ? "ok" : "waiting";
 }
 

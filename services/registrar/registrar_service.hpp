@@ -19,6 +19,7 @@
 #include "latency_window.hpp"
 #include "radreg.h"
 #include "radreg/app/program.hpp"
+#include "radreg/core/fusion.hpp"
 #include "radreg/core/publication_policy.hpp"
 #include "radreg/core/registrar.hpp"
 #include "radreg/core/site_gate.hpp"
@@ -31,6 +32,8 @@ class RegistrarService : public app::Program {
   // Creates the participant, readers and writers; throws dds::DdsError.
   explicit RegistrarService(const RegistrarServiceConfig& config);
   ~RegistrarService() override;
+  // A shard (config.engine.shard_count > 0) publishes its parts on radreg/information and
+  // reads radreg/fused_state instead of publishing radreg/bias (docs/design.md §5).
   // Runs until stop(); returns kOk. Throws dds::DdsError on middleware failures.
   int run() override;
   void stop() override;
@@ -64,6 +67,19 @@ class RegistrarService : public app::Program {
   eprosima::fastdds::dds::DataWriter* target_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
+
+  // A shard: its parts out, the fusion node's states in, kept by epoch (the last
+  // state_history) so that a shard going over its epochs again after a restart finds them.
+  bool shard() const { return config_.engine.shard_count > 0; }
+  void on_part(const core::EpochInformation& part);
+  void take_fused_states(std::int64_t now);
+  eprosima::fastdds::dds::DataWriter* information_writer_ = nullptr;
+  eprosima::fastdds::dds::DataReader* fused_state_reader_ = nullptr;
+  std::map<std::int64_t, core::FusedState> fused_states_;
+  std::uint64_t parts_published_ = 0;
+  std::optional<std::int64_t> awaiting_since_ns_;  // wall clock
+  std::optional<std::int64_t> reported_awaiting_;  // the epoch reported as waited for
+  std::string fusion_problem_;                     // the last state refused, for health
 
   // Failover (docs/design.md §1): the other registrars on the domain, from radreg/status.
   struct Peer {

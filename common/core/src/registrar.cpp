@@ -390,6 +390,8 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
   if (!whole) {
     awaiting_ = epoch;
     if (part_sink_) part_sink_(part);
+    part.targets.clear();
+    awaited_part_ = std::move(part);
     return;
   }
   const EpochInformation* parts[] = {&part};
@@ -431,6 +433,7 @@ bool Registrar::Impl::apply_fused_state(const FusedState& state) {
   std::copy_n(state.site_co_observations.begin(), k, site_co_observations_.begin());
   consistency_generation_ = state.consistency_generation;
   awaiting_.reset();
+  awaited_part_.reset();
   close_allowed_epochs();
   return true;
 }
@@ -479,6 +482,9 @@ bool Registrar::apply_fused_state(const FusedState& state) {
   return impl_->apply_fused_state(state);
 }
 std::optional<std::int64_t> Registrar::awaited_epoch() const { return impl_->awaiting_; }
+const EpochInformation* Registrar::awaited_part() const {
+  return impl_->awaited_part_ ? &*impl_->awaited_part_ : nullptr;
+}
 std::vector<std::size_t> Registrar::queue_depths() const { return impl_->queue_depths(); }
 void Registrar::save(CheckpointWriter& w) { impl_->save(w); }
 void Registrar::restore(CheckpointReader& r) { impl_->restore(r); }

@@ -173,6 +173,59 @@ RegistrarCounters load_counters(CheckpointReader& r) {
   return c;
 }
 
+void save_part(const EpochInformation& p, CheckpointWriter& w) {
+  w.i64(p.shard_index);
+  w.i64(p.shard_count);
+  w.i64(p.epoch_index);
+  w.i64(p.stamp_ns);
+  w.optional_i64(p.previous_epoch);
+  w.u64(p.sites.size());
+  for (const auto& s : p.sites) w.text(s);
+  save_information(p.information, w);
+  for (auto n : p.site_co_observations) w.u64(n);
+  for (std::uint64_t v :
+       {p.co_observations, p.co_observations_in_epoch, p.excluded_total, p.targets_used})
+    w.u64(v);
+  w.boolean(p.changed);
+  w.u64(p.excluded_in_epoch.size());
+  for (TargetId t : p.excluded_in_epoch) w.u64(t);
+  w.u64(p.change_fisher.size());
+  for (std::size_t s = 0; s < p.change_fisher.size(); ++s) {
+    w.matrix(p.change_fisher[s]);
+    w.matrix(p.change_score[s]);
+  }
+}
+
+EpochInformation load_part(CheckpointReader& r, int dim) {
+  EpochInformation p;
+  p.shard_index = static_cast<int>(r.i64("the awaited part's shard"));
+  p.shard_count = static_cast<int>(r.i64("the awaited part's shard count"));
+  p.epoch_index = r.i64("the awaited part's epoch");
+  p.stamp_ns = r.i64("the awaited part's stamp");
+  p.previous_epoch = r.optional_i64("the awaited part's previous epoch");
+  p.sites.resize(r.count("the awaited part's sites"));
+  if (static_cast<int>(3 * p.sites.size()) != dim) r.fail("an awaited part of other sites");
+  for (auto& s : p.sites) s = r.text("the awaited part's site");
+  load_information(r, "the awaited part's information", p.information, dim);
+  p.site_co_observations.resize(p.sites.size());
+  for (auto& n : p.site_co_observations) n = r.u64("the awaited part's co-observations");
+  for (std::uint64_t* v :
+       {&p.co_observations, &p.co_observations_in_epoch, &p.excluded_total, &p.targets_used})
+    *v = r.u64("an awaited part's count");
+  p.changed = r.boolean("the awaited part's change");
+  p.excluded_in_epoch.resize(r.count("the awaited part's exclusions"));
+  for (TargetId& t : p.excluded_in_epoch) t = r.u64("an excluded target");
+  const std::size_t evidence = r.count("the awaited part's change evidence");
+  if (evidence != 0 && evidence != p.sites.size()) r.fail("change evidence of other sites");
+  p.change_fisher.resize(evidence);
+  p.change_score.resize(evidence);
+  for (std::size_t s = 0; s < evidence; ++s) {
+    read_matrix_of(r, "a site's change evidence", p.change_fisher[s], 3, 3);
+    read_matrix_of(r, "a site's change score", p.change_score[s], 3, 1);
+  }
+  return p;
+}
+
 }  // namespace
 
 void Registrar::Impl::save(CheckpointWriter& w) {
@@ -230,6 +283,8 @@ void Registrar::Impl::save(CheckpointWriter& w) {
   w.optional_i64(closable_through_);
   w.optional_i64(awaiting_);
   w.optional_i64(last_closed_);
+  w.boolean(awaited_part_.has_value());
+  if (awaited_part_) save_part(*awaited_part_, w);
   fusion_.save(w);
 
   w.tag("targets");
@@ -330,6 +385,9 @@ void Registrar::Impl::restore(CheckpointReader& r) {
   closable_through_ = r.optional_i64("the epochs allowed to close");
   awaiting_ = r.optional_i64("the awaited fused state");
   last_closed_ = r.optional_i64("the last closed epoch");
+  if (r.boolean("the awaited part's presence")) awaited_part_ = load_part(r, dim);
+  if (awaited_part_.has_value() != awaiting_.has_value())
+    r.fail("an awaited part without its epoch, or an epoch without its part");
   fusion_.load(r, static_cast<int>(sites_.size()));
 
   r.tag("targets");

@@ -64,6 +64,7 @@ class Registrar::Impl {
   std::optional<std::int64_t> closable_through_;
   std::optional<std::int64_t> awaiting_;     // a shard: the epoch whose FusedState it waits for
   std::optional<std::int64_t> last_closed_;  // the previous part's epoch
+  std::optional<EpochInformation> awaited_part_;
 
  private:
   struct SiteClock {

@@ -45,7 +45,7 @@ class FusionNode {
     std::uint64_t parts = 0;       // held
     std::uint64_t duplicates = 0;  // duplicate or past
     std::uint64_t epochs_fused = 0;
-    std::uint64_t skipped = 0;  // parts of a shard that did not close an epoch the others did
+    std::uint64_t skipped = 0;      // parts of a shard that did not close an epoch the others did
     std::uint64_t lost_epochs = 0;  // not fused: a shard's part of it was lost (see fuse_ready)
   };
   const Counters& counters() const { return counters_; }
@@ -53,6 +53,7 @@ class FusionNode {
   std::optional<std::int64_t> last_fused() const { return last_fused_; }
   std::optional<std::int64_t> last_lost() const { return last_lost_; }
   int shards() const { return shards_; }
+  std::uint64_t bias_changes() const { return fusion_.bias_changes(); }
 
  private:
   void fuse_ready();

@@ -113,8 +113,11 @@ class Registrar {
   // epoch: a duplicate, or one a restarted shard has passed); throws FusionProblem for one of
   // other sites. The awaited state closes the epochs held since, as far as the next part.
   bool apply_fused_state(const FusedState& state);
-  // A shard: the epoch whose FusedState it waits for.
+  // A shard: the epoch whose FusedState it waits for, and the part it sent for it (without its
+  // targets), kept in the checkpoint: a restarted shard sends it again, in case the fusion
+  // node never got it.
   std::optional<std::int64_t> awaited_epoch() const;
+  const EpochInformation* awaited_part() const;
 
   const RegistrarCounters& counters() const;
   const std::optional<EpochEstimate>& latest() const;

@@ -1,0 +1,227 @@
+#include "fusion_service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "dds/convert.hpp"
+#include "dds/fusion_convert.hpp"
+#include "radreg/app/version.hpp"
+
+namespace radreg::registrar {
+
+namespace fdds = eprosima::fastdds::dds;
+
+class FusionService::WakeListener : public fdds::DataReaderListener {
+ public:
+  explicit WakeListener(moodycamel::BlockingConcurrentQueue<int>& q) : queue_(q) {}
+  void on_data_available(fdds::DataReader* /*reader*/) override { queue_.enqueue(1); }
+
+ private:
+  moodycamel::BlockingConcurrentQueue<int>& queue_;
+};
+
+FusionService::FusionService(const RegistrarServiceConfig& config)
+    : config_(config),
+      node_(
+          config.engine, config.fuse_shards,
+          [this](const core::EpochEstimate& e) { on_estimate(e); },
+          [this](const core::FusedState& s) { on_state(s); }),
+      policy_(config.publication) {
+  participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
+  state_writer_ = participant_->writer(participant_->fused_state_topic(),
+                                       dds::fused_state_writer_qos(config_.state_history));
+  bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
+  status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
+  listener_ = std::make_unique<WakeListener>(wake_);
+  information_reader_ =
+      participant_->reader(participant_->information_topic(),
+                           dds::information_reader_qos(config_.state_history), listener_.get());
+}
+
+FusionService::~FusionService() {
+  if (information_reader_ != nullptr) information_reader_->set_listener(nullptr);
+  participant_.reset();
+}
+
+std::int64_t FusionService::now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+void FusionService::stop() {
+  Program::stop();
+  wake_.enqueue(1);
+}
+
+int FusionService::run() {
+  spdlog::info(
+      "registrar {} on domain {}: the fusion node of {} shards (parts from radreg/information), "
+      "estimator {}, epoch {} s",
+      config_.id, config_.dds.domain, config_.fuse_shards,
+      core::to_string(config_.engine.estimator),
+      static_cast<double>(config_.engine.epoch_ns) * 1e-9);
+  std::vector<int> wakes(256);
+  std::int64_t last_status_ns = 0;
+  const auto status_period = std::llround(config_.status_period_s * 1e9);
+  publish_status();
+  while (!stop_requested()) {
+    wake_.wait_dequeue_bulk_timed(wakes.begin(), wakes.size(), std::chrono::milliseconds(20));
+    while (wake_.try_dequeue_bulk(wakes.begin(), wakes.size()) > 0) {
+    }
+    pass_ns_ = now_ns();
+    take_parts();
+    pass_ns_.reset();
+    const std::int64_t now = now_ns();
+    report_waiting(now);
+    if (node_.latest() && policy_.due(now)) publish_bias(*node_.latest());
+    if (now - last_status_ns >= status_period) {
+      publish_status();
+      last_status_ns = now;
+    }
+  }
+  publish_status();
+  const auto& c = node_.counters();
+  spdlog::info("registrar {}: stopping; {} parts, {} epochs fused, {} bias publications",
+               config_.id, c.parts, c.epochs_fused, publications_);
+  return app::kOk;
+}
+
+void FusionService::take_parts() {
+  radreg::EpochInformation wire;
+  fdds::SampleInfo info;
+  while (information_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    try {
+      node_.add(dds::to_core(wire));
+      problem_.clear();
+    } catch (const std::invalid_argument& e) {
+      ++invalid_parts_;
+      spdlog::error("EpochInformation of epoch {} from {} (shard {}/{}) refused: {}",
+                    wire.epoch_index(), wire.registrar_id(), wire.shard_index(), wire.shard_count(),
+                    e.what());
+    } catch (const core::FusionProblem& e) {
+      ++invalid_parts_;
+      if (problem_ != e.what())
+        spdlog::error("EpochInformation from {} refused: {}", wire.registrar_id(), e.what());
+      problem_ = e.what();
+    }
+  }
+  if (node_.counters().lost_epochs != reported_lost_) {
+    spdlog::warn(
+        "epoch {} not fused: a shard's part of it was lost (it left the shard's history before "
+        "this fusion node read it); the next epoch holds everything, {} epochs so far",
+        node_.last_lost().value_or(0), node_.counters().lost_epochs);
+    reported_lost_ = node_.counters().lost_epochs;
+  }
+}
+
+void FusionService::report_waiting(std::int64_t now) {
+  const auto waiting = node_.waiting();
+  if (!waiting || waiting->shards.empty()) {
+    if (waiting_reported_) {
+      spdlog::info("epoch {} fused after {:.1f} s: every shard's part came", *waiting_epoch_,
+                   static_cast<double>(now - waiting_since_ns_) * 1e-9);
+    }
+    waiting_epoch_.reset();
+    waiting_reported_ = false;
+    waiting_text_.clear();
+    return;
+  }
+  if (waiting_epoch_ != waiting->epoch) {
+    waiting_epoch_ = waiting->epoch;
+    waiting_since_ns_ = now;
+    waiting_reported_ = false;
+  }
+  const double waited_s = static_cast<double>(now - waiting_since_ns_) * 1e-9;
+  if (waited_s < config_.missing_report_s) return;
+  waiting_text_ = fmt::format("epoch {} waits {:.0f} s for shard {} of {}", waiting->epoch,
+                              waited_s, fmt::join(waiting->shards, ", "), config_.fuse_shards);
+  if (!waiting_reported_) {
+    spdlog::warn(
+        "epoch {}: no part from shard {} of {} for {} s; its publication and every later one "
+        "wait (is radreg-registrar --shard {}/{} running?)",
+        waiting->epoch, fmt::join(waiting->shards, ", "), config_.fuse_shards,
+        config_.missing_report_s, waiting->shards.front(), config_.fuse_shards);
+    waiting_reported_ = true;
+    publish_status();
+  }
+}
+
+void FusionService::on_state(const core::FusedState& s) {
+  radreg::FusedState wire = dds::to_wire(s, config_.id);
+  if (!state_writer_->write(&wire))
+    spdlog::error("cannot write the FusedState of epoch {}", s.epoch_index);
+}
+
+void FusionService::on_estimate(const core::EpochEstimate& e) {
+  for (const auto& change : e.bias_changes) {
+    spdlog::warn("bias of site {} at epoch {}: a change was detected, GLR {:.1f}", change.site,
+                 e.epoch_index, change.statistic);
+  }
+  if (policy_.should_publish(e)) publish_bias(e);
+}
+
+void FusionService::publish_bias(const core::EpochEstimate& e) {
+  radreg::BiasEstimate wire =
+      dds::to_wire(e, std::string(core::to_string(config_.engine.estimator)));
+  wire.converged(policy_.converged(e));
+  wire.publication(++publications_);
+  const std::int64_t now = now_ns();
+  wire.published_ns(now);
+  wire.registrar_id(config_.id);
+  if (!bias_writer_->write(&wire)) spdlog::error("cannot write BiasEstimate {}", publications_);
+  if (pass_ns_) close_to_publication_us_.add(static_cast<double>(now_ns() - *pass_ns_) * 1e-3);
+  policy_.published(e, now);
+}
+
+std::string FusionService::health() const {
+  std::vector<std::string> reasons;
+  if (!problem_.empty()) reasons.push_back(problem_);
+  if (!waiting_text_.empty()) reasons.push_back(waiting_text_);
+  if (!reasons.empty()) return fmt::format("degraded: {}", fmt::join(reasons, "; "));
+  return node_.latest() ? "ok" : "waiting";
+}
+
+void FusionService::publish_status() {
+  const auto& c = node_.counters();
+  radreg::RegistrarStatus s;
+  s.registrar_id(config_.id);
+  s.version(radreg::kVersion);
+  s.estimator(std::string(core::to_string(config_.engine.estimator)));
+  s.published_ns(now_ns());
+  // What a fusion node receives are parts, not plots: the shards' own statuses count those.
+  s.received(c.parts + c.duplicates + invalid_parts_);
+  s.accepted(c.parts);
+  std::vector<radreg::RejectCount> rejected;
+  for (std::size_t r = 0; r < core::kRejectReasonCount; ++r) {
+    radreg::RejectCount rc;
+    rc.reason(std::string(core::to_string(static_cast<core::RejectReason>(r))));
+    rc.count(0);
+    rejected.push_back(rc);
+  }
+  s.rejected(rejected);
+  if (const auto& e = node_.latest()) {
+    s.pairs(e->co_observations_used);
+    s.active_targets(static_cast<std::uint32_t>(e->targets_used));
+    s.sites(static_cast<std::uint32_t>(e->sites.size()));
+  }
+  s.epochs_closed(c.epochs_fused);
+  s.bias_changes(node_.bias_changes());
+  s.queue_depth(information_reader_->get_unread_count());
+  s.bias_publications(publications_);
+  s.health(health());
+  s.publishing(true);
+  s.close_to_publication_p50_us(close_to_publication_us_.percentile(0.5));
+  s.close_to_publication_p99_us(close_to_publication_us_.percentile(0.99));
+  status_writer_->write(&s);
+}
+
+}  // namespace radreg::registrar

@@ -1,0 +1,68 @@
+#pragma once
+// radreg-registrar --fuse N: the fusion node of N registrar shards (docs/design.md §5). It
+// reads the shards' parts on radreg/information, fuses each epoch once every shard's part of
+// it is in (core::FusionNode), publishes the FusedState the shards linearise at on
+// radreg/fused_state and the estimate on radreg/bias, as one whole registrar does. One engine
+// thread; DDS threads only wake it.
+
+#include <concurrentqueue/blockingconcurrentqueue.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "dds/participant.hpp"
+#include "latency_window.hpp"
+#include "radreg.h"
+#include "radreg/app/program.hpp"
+#include "radreg/core/fusion_node.hpp"
+#include "radreg/core/publication_policy.hpp"
+#include "registrar_config.hpp"
+
+namespace radreg::registrar {
+
+class FusionService : public app::Program {
+ public:
+  // Throws dds::DdsError, or std::invalid_argument for a bad shard count.
+  explicit FusionService(const RegistrarServiceConfig& config);
+  ~FusionService() override;
+  int run() override;
+  void stop() override;
+
+ private:
+  class WakeListener;
+
+  void take_parts();
+  void report_waiting(std::int64_t now);
+  void on_estimate(const core::EpochEstimate& e);
+  void on_state(const core::FusedState& s);
+  void publish_bias(const core::EpochEstimate& e);
+  void publish_status();
+  std::string health() const;
+  static std::int64_t now_ns();
+
+  RegistrarServiceConfig config_;
+  std::unique_ptr<dds::Participant> participant_;
+  moodycamel::BlockingConcurrentQueue<int> wake_;
+  std::unique_ptr<WakeListener> listener_;
+  eprosima::fastdds::dds::DataReader* information_reader_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
+  core::FusionNode node_;
+  core::PublicationPolicy policy_;
+  std::uint64_t publications_ = 0;
+  std::uint64_t invalid_parts_ = 0;
+  std::string problem_;  // the last part refused, for health
+  // The oldest epoch held for a missing shard: since when (wall clock), and whether reported.
+  std::optional<std::int64_t> waiting_epoch_;
+  std::int64_t waiting_since_ns_ = 0;
+  bool waiting_reported_ = false;
+  std::string waiting_text_;
+  std::uint64_t reported_lost_ = 0;
+  std::optional<std::int64_t> pass_ns_;  // the current pass began (latency of a publication)
+  LatencyWindow close_to_publication_us_{1024};
+};
+
+}  // namespace radreg::registrar
