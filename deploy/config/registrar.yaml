@@ -40,6 +40,11 @@ registrar:
   # checkpoint:              # the engine's whole state, written atomically every period_s and
   #   file: radreg.ckpt      # at a stop, restored at start (relative to this file; --checkpoint
   #   period_s: 10           # overrides the file). Off when absent (the default). README.
+  shards:                    # registrars in shards (--shard I/N, --fuse N; README), else unused
+    state_history: 64        # epochs of parts and fused states their writers keep for a shard
+                             # or fusion node that restarts: above checkpoint period / epoch
+    missing_report_s: 5      # an epoch held this long for a missing shard's part (or a shard
+                             # waiting this long for a fused state) is logged and in health
 
 engine:
   estimator: relinearized    # relinearized (default) or paper (the method exactly as printed)

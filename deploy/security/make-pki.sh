@@ -12,7 +12,9 @@
 # An identity is ROLE:NAME, the role fixes what its permissions allow:
 #   site       publishes radreg/sites, radreg/plots and radreg/plot_batches, reads nothing
 #   registrar  reads radreg/sites, radreg/plots, radreg/plot_batches and radreg/status (its
-#              peers', for failover), publishes radreg/bias, radreg/target_bias and radreg/status
+#              peers', for failover), publishes radreg/bias, radreg/target_bias and radreg/status;
+#              as a shard or fusion node (--shard, --fuse) publishes and reads
+#              radreg/information and radreg/fused_state
 #   display    reads radreg/bias and radreg/status, publishes nothing
 # Run again on the same OUT: the CAs and existing identities are kept, new ones are added.
 set -euo pipefail
@@ -198,8 +200,8 @@ for id in "${ids[@]}"; do
   to=$(date -u -d "$(openssl x509 -in "$dir/cert.pem" -noout -enddate | cut -d= -f2)" +%Y-%m-%dT%H:%M:%S)
   case $role in
     site) rules="<publish>$(topics_xml sites plots plot_batches)</publish>" ;;
-    registrar) rules="<publish>$(topics_xml bias target_bias status)</publish>
-        <subscribe>$(topics_xml sites plots plot_batches status)</subscribe>" ;;
+    registrar) rules="<publish>$(topics_xml bias target_bias status information fused_state)</publish>
+        <subscribe>$(topics_xml sites plots plot_batches status information fused_state)</subscribe>" ;;
     display) rules="<subscribe>$(topics_xml bias status)</subscribe>" ;;
   esac
   cat >"$dir/permissions.xml" <<EOF

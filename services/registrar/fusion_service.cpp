@@ -68,6 +68,12 @@ int FusionService::run() {
       config_.id, config_.dds.domain, config_.fuse_shards,
       core::to_string(config_.engine.estimator),
       static_cast<double>(config_.engine.epoch_ns) * 1e-9);
+  if (!config_.checkpoint_file.empty()) {
+    spdlog::info(
+        "the fusion node keeps no checkpoint ({} is not used): restarted, it is rebuilt from the "
+        "parts the shards' writers keep",
+        config_.checkpoint_file);
+  }
   std::vector<int> wakes(256);
   std::int64_t last_status_ns = 0;
   const auto status_period = std::llround(config_.status_period_s * 1e9);

@@ -60,6 +60,8 @@ TEST_F(ConfigFiles, ShippedRegistrarConfigHoldsWhatItDocuments) {
   EXPECT_EQ(c.failover_timeout_s, defaults.failover_timeout_s);
   EXPECT_EQ(c.startup_wait_s, defaults.startup_wait_s);
   EXPECT_EQ(c.idle_flush_s, defaults.idle_flush_s);
+  EXPECT_EQ(c.state_history, defaults.state_history);
+  EXPECT_EQ(c.missing_report_s, defaults.missing_report_s);
   EXPECT_EQ(c.publication.change_fraction, defaults.publication.change_fraction);
   EXPECT_EQ(c.publication.period_ns, defaults.publication.period_ns);
   EXPECT_DOUBLE_EQ(c.engine.prior_sd.range_m, engine_defaults.prior_sd.range_m);
@@ -130,6 +132,13 @@ TEST_F(ConfigFiles, RegistrarMistakesAreNamedAtTheirKey) {
       error_of(load, write("r11.yaml", "version: 1\nregistrar:\n  checkpoint: {period_s: 5}\n"))
           .find("r11.yaml:3: registrar.checkpoint: missing required key 'file'"),
       std::string::npos);
+  EXPECT_NE(
+      error_of(load, write("r12.yaml", "version: 1\nregistrar:\n  shards: {state_history: 1}\n"))
+          .find("r12.yaml:3: registrar.shards.state_history: value \"1\" is out of range"),
+      std::string::npos);
+  EXPECT_NE(error_of(load, write("r13.yaml", "version: 1\nregistrar:\n  shards: {missing: 1}\n"))
+                .find("unknown key 'missing'"),
+            std::string::npos);
   EXPECT_NE(error_of(load, write("r4.yaml", "version: 1\nengin: {}\n"))
                 .find("r4.yaml:2: engin: unknown key 'engin'"),
             std::string::npos);

@@ -22,5 +22,5 @@ set_tests_properties(bench.e2e.secure_smoke PROPERTIES LABELS security TIMEOUT 1
 add_test(NAME bench.capacity.smoke
   COMMAND ${PROJECT_SOURCE_DIR}/tests/integration/with_domain.sh ${CMAKE_CURRENT_BINARY_DIR}/smoke
           $<TARGET_FILE:radreg-bench> capacity --json --sites 4 --targets 200 --seconds 8
-          --warmup-s 3 --domain @DOMAIN@)
-set_tests_properties(bench.capacity.smoke PROPERTIES LABELS integration TIMEOUT 60)
+          --warmup-s 3 --shards 0,2 --domain @DOMAIN@)
+set_tests_properties(bench.capacity.smoke PROPERTIES LABELS integration TIMEOUT 120)

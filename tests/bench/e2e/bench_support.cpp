@@ -29,15 +29,18 @@ double percentile(std::vector<double> v, double p) {
   return v[i];
 }
 
-pid_t spawn_registrar(const std::string& program, const std::string& config,
-                      const std::string& log) {
+pid_t spawn_registrar(const std::string& program, const std::string& config, const std::string& log,
+                      const std::vector<std::string>& extra) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   std::string program_arg = program, config_arg = config;
   std::string flag = "--config";
-  std::vector<char*> args{program_arg.data(), flag.data(), config_arg.data(), nullptr};
+  std::vector<std::string> more = extra;
+  std::vector<char*> args{program_arg.data(), flag.data(), config_arg.data()};
+  for (std::string& a : more) args.push_back(a.data());
+  args.push_back(nullptr);
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);

@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -28,9 +29,10 @@ using Clock = std::chrono::steady_clock;
 
 // One network of `sites` and `targets` for o.seconds through a registrar process (its log is
 // kept in `work` until the end).
-nlohmann::json measure(const CapacityOptions& o, int sites, int targets,
+nlohmann::json measure(const CapacityOptions& o, int sites, int targets, int shards,
                        const std::filesystem::path& work) {
-  const std::string name = fmt::format("{}x{}", sites, targets);
+  const std::string name = shards > 0 ? fmt::format("{}x{}-{}shards", sites, targets, shards)
+                                      : fmt::format("{}x{}", sites, targets);
   // Stamps begin 2 s from now: time to announce the sites and be matched.
   const std::int64_t start_ns = wall_ns() + 2'000'000'000;
   CapacityNetwork network(sites, targets, start_ns);
@@ -46,14 +48,36 @@ engine: {{estimator: relinearized, workers: {}, epoch_s: 1, target_timeout_s: 30
 publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_period_s: 0.5}}
 )",
       o.domain, fmt::join(ids, ", "), o.workers);
-  const std::string log = (work / (name + "-registrar.log")).string();
-  const pid_t registrar = spawn_registrar(o.registrar, config.string(), log);
+  // One whole registrar, or the fusion node first and then its shards; their CPU is read
+  // per process.
+  std::vector<pid_t> processes;
+  std::vector<std::string> roles;
+  if (shards == 0) {
+    processes.push_back(
+        spawn_registrar(o.registrar, config.string(), (work / (name + "-registrar.log")).string()));
+    roles.emplace_back("registrar");
+  } else {
+    processes.push_back(spawn_registrar(o.registrar, config.string(),
+                                        (work / (name + "-fusion.log")).string(),
+                                        {"--fuse", std::to_string(shards)}));
+    roles.emplace_back("fusion");
+    for (int i = 0; i < shards; ++i) {
+      processes.push_back(spawn_registrar(o.registrar, config.string(),
+                                          (work / fmt::format("{}-shard{}.log", name, i)).string(),
+                                          {"--shard", fmt::format("{}/{}", i, shards)}));
+      roles.push_back(fmt::format("shard{}", i));
+    }
+  }
+  const pid_t registrar = processes.front();
 
   dds::DdsSettings settings;
   settings.domain = o.domain;
   settings.shm_segment_bytes = 16u << 20;
   settings.shm_port_queue = 8192;
   std::uint64_t sent = 0, accepted = 0, estimates = 0;
+  // Per registrar id: its latest accepted count (every shard takes every plot).
+  std::map<std::string, std::uint64_t> accepted_by;
+  std::vector<double> cpu_start(processes.size(), 0.0), cpu_end(processes.size(), 0.0);
   std::uint64_t max_queue = 0;
   double cpu0 = 0, cpu1 = 0, own0 = 0, own1 = 0, drain_s = -1;
   long rss0 = -1, rss1 = -1;
@@ -79,8 +103,15 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
       radreg::RegistrarStatus s;
       while (status->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
-        last_status = s;
-        accepted = s.accepted();
+        const bool takes_plots = shards == 0 || s.registrar_id() != "capacity";
+        if (!takes_plots || shards == 0) last_status = s;
+        if (takes_plots) {
+          accepted_by[s.registrar_id()] = s.accepted();
+          if (accepted_by.size() == static_cast<std::size_t>(std::max(1, shards))) {
+            accepted = accepted_by.begin()->second;
+            for (const auto& [id, n] : accepted_by) accepted = std::min(accepted, n);
+          }
+        }
         // In the steady state: at the start the site gate holds plots until every site's
         // descriptor came, which is no backlog.
         if (!warm) continue;
@@ -115,7 +146,11 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
       take();
       if (!warm && now >= warm_ns) {
         warm = true;
-        cpu0 = cpu_seconds(registrar);
+        cpu0 = 0;
+        for (std::size_t i = 0; i < processes.size(); ++i) {
+          cpu_start[i] = cpu_seconds(processes[i]);
+          cpu0 += cpu_start[i];
+        }
         own0 = cpu_seconds(getpid());
         rss0 = rss_kib(registrar);
         accepted0 = accepted;
@@ -126,7 +161,11 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
                    static_cast<double>(now - start_ns) * 1e-9, sent, accepted);
       }
     }
-    cpu1 = cpu_seconds(registrar);
+    cpu1 = 0;
+    for (std::size_t i = 0; i < processes.size(); ++i) {
+      cpu_end[i] = cpu_seconds(processes[i]);
+      cpu1 += cpu_end[i];
+    }
     own1 = cpu_seconds(getpid());
     rss1 = rss_kib(registrar);
     take();
@@ -143,9 +182,11 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
     }
     batch_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
   }
-  kill(registrar, SIGINT);
-  int st = 0;
-  waitpid(registrar, &st, 0);
+  for (const pid_t p : processes) kill(p, SIGINT);
+  for (const pid_t p : processes) {
+    int st = 0;
+    waitpid(p, &st, 0);
+  }
   // Reliable and keep-all: a plot not accepted yet is queued, never dropped.
   const std::uint64_t behind = sent - std::min(sent, accepted);
 
@@ -170,8 +211,28 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
   const double p99_us = last_status.close_to_publication_p99_us();
   const bool keeps_up = behind == 0 && drain_s >= 0 && drain_s <= 5.0 && p99_us < 1e6 &&
                         static_cast<double>(max_queue) < network.plots_per_s();
+  nlohmann::json per_process = nlohmann::json::array();
+  double shard_cpu_max = 0, shard_cpu_sum = 0;
+  for (std::size_t i = 0; i < processes.size(); ++i) {
+    const double cpu = cpu_end[i] - cpu_start[i];
+    per_process.push_back(
+        {{"role", roles[i]},
+         {"cpu_fraction", cpu / measured_s},
+         {"cpu_us_per_plot", plots_measured > 0 ? cpu / plots_measured * 1e6 : std::nan("")}});
+    if (roles[i] != "fusion") {
+      shard_cpu_max = std::max(shard_cpu_max, cpu);
+      shard_cpu_sum += cpu;
+    }
+  }
+  const double takers = static_cast<double>(std::max(1, shards));
   return {{"sites", sites},
           {"targets", targets},
+          {"shards", shards},
+          {"processes", per_process},
+          {"cpu_us_per_plot_per_shard_mean",
+           plots_measured > 0 ? shard_cpu_sum / takers / plots_measured * 1e6 : std::nan("")},
+          {"cpu_us_per_plot_per_shard_max",
+           plots_measured > 0 ? shard_cpu_max / plots_measured * 1e6 : std::nan("")},
           {"sites_per_target", network.sites_per_target()},
           {"offered_plots_per_s", network.plots_per_s()},
           {"plots_sent", sent},
@@ -204,9 +265,11 @@ int run_capacity(const CapacityOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
   for (int sites : o.sites) {
     for (int targets : o.targets) {
-      rows.push_back(measure(o, sites, targets, work));
-      fmt::print(stderr, "radreg-bench capacity: {}\n", rows.back().dump());
-      std::this_thread::sleep_for(std::chrono::seconds(1));
+      for (int shards : o.shards) {
+        rows.push_back(measure(o, sites, targets, shards, work));
+        fmt::print(stderr, "radreg-bench capacity: {}\n", rows.back().dump());
+        std::this_thread::sleep_for(std::chrono::seconds(1));
+      }
     }
   }
   const nlohmann::json j = {

@@ -1,6 +1,7 @@
 #pragma once
 // radreg-bench capacity: whether one radreg-registrar keeps up with a simulated network in
-// real time (capacity_network.hpp), for each number of sites and targets asked for.
+// real time (capacity_network.hpp), for each number of sites and targets asked for; or N
+// registrars in shards with their fusion node, each process's CPU measured.
 
 #include <string>
 #include <vector>
@@ -13,6 +14,9 @@ struct CapacityOptions {
   double seconds = 60;   // each network runs this long
   double warmup_s = 20;  // CPU and RSS are measured from here to the end
   int workers = 2;       // the registrar's engine.workers
+  // 0: one whole registrar; N: N shard registrars and their fusion node (docs/design.md §1,
+  // registrars in shards).
+  std::vector<int> shards{0};
   int domain = 94;
   std::string registrar;
   bool json = false;

@@ -781,6 +781,13 @@ int main(int argc, char** argv) {
   capacity->add_option("--workers", cap.workers, "the registrar's engine.workers")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
+  capacity
+      ->add_option("--shards", cap.shards,
+                   "registrar layouts, e.g. 0,2,4: 0 = one whole registrar, N = N shard "
+                   "registrars (--shard I/N) and their fusion node (--fuse N)")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
   capacity->add_option("--domain", cap.domain, "DDS domain")->capture_default_str();
   capacity->add_option("--registrar", cap.registrar,
                        "radreg-registrar binary (default: next to this one)");

@@ -1,5 +1,5 @@
 #pragma once
-// The fusion node of registrars in shards (docs/design.md §5): it takes each shard's part of
+// The fusion node of registrars in shards (docs/design.md §1, registrars in shards): it takes each shard's part of
 // each epoch, in any order and more than once, and fuses an epoch once every shard has given
 // its part of it, or shown that it did not close that epoch (its next part names an earlier
 // previous epoch). Epochs are fused in order; one missing shard holds them all, and waiting()
