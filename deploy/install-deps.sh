@@ -15,11 +15,16 @@ packages=(
   libcli11-dev nlohmann-json3-dev libconcurrentqueue-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev iproute2 procps python3
+  # radreg-web: HTTP, the page's charts and map; its browser test (Chromium, puppeteer-core)
+  libcpp-httplib-dev libjs-chart.js libjs-leaflet chromium
   # ASTERIX checked against Wireshark's dissector; fuzzing (clang with libFuzzer)
   tshark clang libclang-rt-14-dev
   # figures
   gnuplot-nox
 )
+
+# npm for the browser test's puppeteer-core: Debian's, unless a node with its own npm is there.
+if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
 
 # With arguments: those packages instead (deploy/docker/install-docker.sh).
 if [ $# -gt 0 ]; then packages=("$@"); fi

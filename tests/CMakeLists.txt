@@ -95,6 +95,11 @@ radreg_integration(drift drift.sh)
 radreg_integration(site_restart site_restart.sh)
 radreg_integration(registrar_kill registrar_kill.sh)
 radreg_integration(batches batches.sh)
+# The web view in headless Chromium (label web): puppeteer-core is installed once into the build.
+add_test(NAME web.page
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/web.sh ${RADREG_BIN} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/it-web ${CMAKE_BINARY_DIR}/web-node)
+set_tests_properties(web.page PROPERTIES LABELS web TIMEOUT 300)
 radreg_integration(shards.2 shards.sh 2 plain)
 radreg_integration(shards.4 shards.sh 4 plain)
 radreg_integration(shards.kill shards.sh 2 kill)

@@ -15,7 +15,8 @@
 #              peers', for failover), publishes radreg/bias, radreg/target_bias and radreg/status;
 #              as a shard or fusion node (--shard, --fuse) publishes and reads
 #              radreg/information and radreg/fused_state
-#   display    reads radreg/bias and radreg/status, publishes nothing
+#   display    reads radreg/bias, radreg/status, radreg/sites and radreg/target_bias (radreg-web's
+#              map), publishes nothing
 # Run again on the same OUT: the CAs and existing identities are kept, new ones are added.
 set -euo pipefail
 
@@ -202,7 +203,7 @@ for id in "${ids[@]}"; do
     site) rules="<publish>$(topics_xml sites plots plot_batches)</publish>" ;;
     registrar) rules="<publish>$(topics_xml bias target_bias status information fused_state)</publish>
         <subscribe>$(topics_xml sites plots plot_batches status information fused_state)</subscribe>" ;;
-    display) rules="<subscribe>$(topics_xml bias status)</subscribe>" ;;
+    display) rules="<subscribe>$(topics_xml bias status sites target_bias)</subscribe>" ;;
   esac
   cat >"$dir/permissions.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>

@@ -20,9 +20,11 @@ target_link_libraries(radreg_types PUBLIC fastrtps fastcdr)
 add_library(radreg_dds STATIC
   convert.cpp
   fusion_convert.cpp
+  wire_json.cpp
   participant.cpp
   qos.cpp
 )
 target_include_directories(radreg_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(radreg_dds PUBLIC radreg_core radreg_config radreg_types
+  nlohmann_json::nlohmann_json
   radreg_service_config CLI11::CLI11 PRIVATE spdlog::spdlog)

@@ -13,13 +13,14 @@
 #include <utility>
 #include <vector>
 
-#include "bias_json.hpp"
+#include "dds/wire_json.hpp"
 #include "dds/dds_config.hpp"
 #include "radreg.h"
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/csv_formats.hpp"
 
 namespace radreg::monitor {
+using dds::to_json;
 
 using Clock = std::chrono::steady_clock;
 

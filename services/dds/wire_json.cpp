@@ -1,6 +1,6 @@
-#include "bias_json.hpp"
+#include "dds/wire_json.hpp"
 
-namespace radreg::monitor {
+namespace radreg::dds {
 
 nlohmann::json to_json(const radreg::BiasEstimate& b) {
   nlohmann::json sites = nlohmann::json::array();
@@ -60,4 +60,16 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"health", s.health()}};
 }
 
-}  // namespace radreg::monitor
+nlohmann::json to_json(const radreg::SiteDescriptor& d) {
+  return {{"site_id", d.site_id()},
+          {"lat_deg", d.lat_deg()},
+          {"lon_deg", d.lon_deg()},
+          {"height_m", d.height_m()},
+          {"sigma_range_m", d.sigma_range_m()},
+          {"sigma_azimuth_rad", d.sigma_azimuth_rad()},
+          {"sigma_elevation_rad", d.sigma_elevation_rad()},
+          {"scan_period_s", d.scan_period_s()},
+          {"incarnation", d.incarnation()}};
+}
+
+}  // namespace radreg::dds

@@ -1,0 +1,11 @@
+# Writes OUT, a C++ file holding the page's files (in DIR) as string literals.
+file(READ ${DIR}/index.html html)
+file(READ ${DIR}/app.js js)
+file(READ ${DIR}/style.css css)
+foreach(part html js css)
+  string(FIND "${${part}}" ")radreg_page\"" bad)
+  if(NOT bad EQUAL -1)
+    message(FATAL_ERROR "${DIR}: a page file holds the literal's delimiter")
+  endif()
+endforeach()
+file(WRITE ${OUT} "// Generated from services/web/page/ by embed_page.cmake.\n#include \"web_page.hpp\"\n\nnamespace radreg::web::page {\n\nconst std::string_view kIndexHtml = R\"radreg_page(${html})radreg_page\";\nconst std::string_view kAppJs = R\"radreg_page(${js})radreg_page\";\nconst std::string_view kStyleCss = R\"radreg_page(${css})radreg_page\";\n\n}  // namespace radreg::web::page\n")

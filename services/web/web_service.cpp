@@ -1,0 +1,219 @@
+#include "web_service.hpp"
+
+#include <httplib.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "dds/qos.hpp"
+#include "dds/wire_json.hpp"
+#include "radreg.h"
+#include "web_page.hpp"
+
+namespace radreg::web {
+
+namespace fdds = eprosima::fastdds::dds;
+
+class WebService::WakeListener : public fdds::DataReaderListener {
+ public:
+  explicit WakeListener(moodycamel::BlockingConcurrentQueue<int>& q) : queue_(q) {}
+  void on_data_available(fdds::DataReader* /*reader*/) override { queue_.enqueue(1); }
+
+ private:
+  moodycamel::BlockingConcurrentQueue<int>& queue_;
+};
+
+std::int64_t WebService::now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+WebService::WebService(const WebConfig& config)
+    : config_(config), state_(static_cast<std::size_t>(config.history_epochs)) {
+  participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-web");
+  listener_ = std::make_unique<WakeListener>(wake_);
+  bias_reader_ =
+      participant_->reader(participant_->bias_topic(), dds::bias_reader_qos(16), listener_.get());
+  status_reader_ =
+      participant_->reader(participant_->status_topic(), dds::status_reader_qos(), listener_.get());
+  // The map's sites and the per-target counter are worth having, not needing: a display
+  // identity whose permissions lack them still serves the estimate.
+  try {
+    sites_reader_ =
+        participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), listener_.get());
+    target_reader_ = participant_->reader(participant_->target_bias_topic(),
+                                          dds::target_bias_reader_qos(), listener_.get());
+  } catch (const dds::DdsError& e) {
+    if (!participant_->secure()) throw;
+    spdlog::warn("{}: the map will have no sites (this identity may not read radreg/sites)",
+                 e.what());
+  }
+  server_ = std::make_unique<httplib::Server>();
+  // Each live page holds a thread while it is open: the pool has room for every stream
+  // allowed and for the ordinary requests beside them.
+  const int threads = config_.max_streams + 8;
+  server_->new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  server_->set_read_timeout(5, 0);
+  server_->set_write_timeout(5, 0);
+  server_->set_keep_alive_timeout(5);
+  server_->set_payload_max_length(64 * 1024);
+  routes();
+  const auto [address, port] = split_listen(config_.listen);
+  if (!server_->bind_to_port(address, port)) {
+    throw std::runtime_error("cannot listen on " + config_.listen +
+                             " (in use, or not an address of this host)");
+  }
+}
+
+WebService::~WebService() {
+  stop();
+  if (http_thread_.joinable()) http_thread_.join();
+  for (auto* r : {bias_reader_, status_reader_, sites_reader_, target_reader_})
+    if (r != nullptr) r->set_listener(nullptr);
+  participant_.reset();
+}
+
+void WebService::stop() {
+  Program::stop();
+  stopping_ = true;
+  if (server_) server_->stop();
+  wake_.enqueue(1);
+}
+
+void WebService::routes() {
+  auto& s = *server_;
+  const auto json = [](httplib::Response& res, const nlohmann::json& j) {
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(j.dump(), "application/json");
+  };
+  s.Get("/", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(std::string(page::kIndexHtml), "text/html; charset=utf-8");
+  });
+  s.Get("/app.js", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(std::string(page::kAppJs), "text/javascript; charset=utf-8");
+  });
+  s.Get("/style.css", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(std::string(page::kStyleCss), "text/css; charset=utf-8");
+  });
+  s.Get("/api/bias", [this, json](const httplib::Request&, httplib::Response& res) {
+    const nlohmann::json b = state_.bias();
+    if (b.is_null()) {
+      res.status = 404;
+      json(res, {{"error", "no BiasEstimate received yet"}});
+      return;
+    }
+    json(res, b);
+  });
+  s.Get("/api/history", [this, json](const httplib::Request&, httplib::Response& res) {
+    json(res, state_.history());
+  });
+  s.Get("/api/overview", [this, json](const httplib::Request&, httplib::Response& res) {
+    nlohmann::json o = state_.overview(now_ns());
+    o["no_data_after_s"] = config_.no_data_after_s;
+    o["coverage_radius_km"] = config_.coverage_radius_km;
+    json(res, o);
+  });
+  s.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_content(state_.metrics(now_ns(), streams_.load()),
+                    "text/plain; version=0.0.4; charset=utf-8");
+  });
+  // Server-Sent Events: an "update" event whenever something came (at most every 100 ms),
+  // and a comment every 2 s so that a dead connection is noticed.
+  s.Get("/api/events", [this](const httplib::Request&, httplib::Response& res) {
+    if (streams_.fetch_add(1) >= config_.max_streams) {
+      streams_.fetch_sub(1);
+      res.status = 503;
+      res.set_header("Retry-After", "5");
+      res.set_content("too many live pages open (web.max_streams)\n", "text/plain");
+      return;
+    }
+    res.set_header("Cache-Control", "no-store");
+    auto seen = std::make_shared<std::uint64_t>(0);
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [this, seen](std::size_t /*offset*/, httplib::DataSink& sink) {
+          if (stopping_) return false;
+          const std::uint64_t v = state_.wait_change(*seen, 2000);
+          std::string msg;
+          if (v != *seen) {
+            *seen = v;
+            msg = "event: update\ndata: " + std::to_string(v) + "\n\n";
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+          } else {
+            msg = ": keep-alive\n\n";
+          }
+          return sink.write(msg.data(), msg.size());
+        },
+        [this](bool /*success*/) { streams_.fetch_sub(1); });
+  });
+  if (!s.set_mount_point("/js", config_.javascript_dir)) {
+    spdlog::warn("web.javascript_dir {}: not a directory; the page's charts and map will not load",
+                 config_.javascript_dir);
+  }
+  s.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;  // the route said why itself
+    const char* what = res.status == 404   ? "no such path"
+                       : res.status == 400 ? "bad request"
+                       : res.status == 413 ? "request too large"
+                       : res.status == 414 ? "request URI too long"
+                                           : "request refused";
+    const nlohmann::json j = {{"error", what}, {"status", res.status}, {"path", req.path}};
+    res.set_content(j.dump(), "application/json");
+  });
+}
+
+void WebService::take_samples() {
+  fdds::SampleInfo info;
+  const std::int64_t now = now_ns();
+  radreg::BiasEstimate bias;
+  while (bias_reader_->take_next_sample(&bias, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) state_.put_bias(dds::to_json(bias), now);
+  }
+  radreg::RegistrarStatus status;
+  while (status_reader_->take_next_sample(&status, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) {
+      state_.put_status(dds::to_json(status), now);
+      continue;
+    }
+    radreg::RegistrarStatus key;
+    if (status_reader_->get_key_value(&key, info.instance_handle) == ReturnCode_t::RETCODE_OK)
+      state_.status_gone(key.registrar_id());
+  }
+  radreg::SiteDescriptor site;
+  while (sites_reader_ != nullptr &&
+         sites_reader_->take_next_sample(&site, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) state_.put_site(dds::to_json(site));
+  }
+  radreg::TargetBias target;
+  while (target_reader_ != nullptr &&
+         target_reader_->take_next_sample(&target, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) state_.put_target_update(now);
+  }
+}
+
+int WebService::run() {
+  spdlog::info("radreg-web on domain {}: http://{}/ (API /api/bias, /api/history, /metrics)",
+               config_.dds.domain, config_.listen);
+  http_thread_ = std::thread([this] {
+    if (!server_->listen_after_bind()) {
+      if (!stopping_) spdlog::error("the HTTP server on {} stopped", config_.listen);
+    }
+  });
+  std::vector<int> wakes(64);
+  while (!stop_requested()) {
+    wake_.wait_dequeue_bulk_timed(wakes.begin(), wakes.size(), std::chrono::milliseconds(200));
+    while (wake_.try_dequeue_bulk(wakes.begin(), wakes.size()) > 0) {
+    }
+    take_samples();
+  }
+  server_->stop();
+  if (http_thread_.joinable()) http_thread_.join();
+  spdlog::info("radreg-web: stopping");
+  return app::kOk;
+}
+
+}  // namespace radreg::web

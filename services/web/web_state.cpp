@@ -1,0 +1,243 @@
+#include "web_state.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace radreg::web {
+namespace {
+
+constexpr std::size_t kChangesKept = 200;
+
+// A label value in the text format: backslash, double quote and line feed escaped.
+std::string label(const std::string& v) {
+  std::string out;
+  for (char c : v) {
+    if (c == '\\' || c == '"') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string number(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "+Inf" : "-Inf";
+  return fmt::format("{}", v);
+}
+
+class Exposition {
+ public:
+  // One metric family: its help, type, and samples (labels, value).
+  void family(const std::string& name, const std::string& type, const std::string& help) {
+    text_ += fmt::format("# HELP {} {}\n# TYPE {} {}\n", name, help, name, type);
+    name_ = name;
+  }
+  void sample(const std::vector<std::pair<std::string, std::string>>& labels, double v) {
+    text_ += name_;
+    if (!labels.empty()) {
+      text_ += '{';
+      for (std::size_t i = 0; i < labels.size(); ++i) {
+        text_ += fmt::format("{}{}=\"{}\"", i ? "," : "", labels[i].first, label(labels[i].second));
+      }
+      text_ += '}';
+    }
+    text_ += ' ' + number(v) + '\n';
+  }
+  std::string text() && { return std::move(text_); }
+
+ private:
+  std::string text_;
+  std::string name_;
+};
+
+}  // namespace
+
+void WebState::changed() {
+  ++version_;
+  cv_.notify_all();
+}
+
+void WebState::put_bias(const nlohmann::json& bias, std::int64_t now_ns) {
+  nlohmann::json entry = bias;
+  entry.erase("covariance");
+  entry["received_ns"] = now_ns;
+  std::lock_guard lock(mutex_);
+  bias_ = bias;
+  bias_received_ns_ = now_ns;
+  // A republished epoch (the periodic publication) replaces its entry.
+  if (!history_.empty() && history_.back()["epoch_index"] == entry["epoch_index"] &&
+      history_.back()["registrar_id"] == entry["registrar_id"]) {
+    history_.back() = std::move(entry);
+  } else {
+    history_.push_back(std::move(entry));
+    while (history_.size() > history_epochs_) history_.pop_front();
+  }
+  changed();
+}
+
+void WebState::put_status(const nlohmann::json& status, std::int64_t now_ns) {
+  std::lock_guard lock(mutex_);
+  const std::string id = status.value("registrar_id", "");
+  auto& kept = statuses_[id];
+  for (const char* key : {"last_bias_change", "last_site_restart"}) {
+    const std::string now_text = status.value(key, "");
+    const std::string before = kept.is_null() ? "" : kept.value(key, "");
+    if (!now_text.empty() && now_text != before) {
+      changes_.push_back(
+          {{"registrar_id", id},
+           {"kind", std::string(key) == "last_bias_change" ? "bias change" : "site restart"},
+           {"text", now_text},
+           {"received_ns", now_ns}});
+      while (changes_.size() > kChangesKept) changes_.pop_front();
+    }
+  }
+  kept = status;
+  kept["received_ns"] = now_ns;
+  kept["alive"] = true;
+  changed();
+}
+
+void WebState::status_gone(const std::string& registrar_id) {
+  std::lock_guard lock(mutex_);
+  auto it = statuses_.find(registrar_id);
+  if (it == statuses_.end()) return;
+  it->second["alive"] = false;
+  changed();
+}
+
+void WebState::put_site(const nlohmann::json& descriptor) {
+  std::lock_guard lock(mutex_);
+  sites_[descriptor.value("site_id", "")] = descriptor;
+  changed();
+}
+
+void WebState::put_target_update(std::int64_t /*now_ns*/) {
+  std::lock_guard lock(mutex_);
+  ++target_updates_;
+}
+
+nlohmann::json WebState::bias() const {
+  std::lock_guard lock(mutex_);
+  return bias_;
+}
+
+nlohmann::json WebState::history() const {
+  std::lock_guard lock(mutex_);
+  nlohmann::json estimates = nlohmann::json::array();
+  for (const auto& e : history_) estimates.push_back(e);
+  nlohmann::json changes = nlohmann::json::array();
+  for (const auto& c : changes_) changes.push_back(c);
+  return {{"estimates", estimates}, {"changes", changes}, {"kept", history_epochs_}};
+}
+
+nlohmann::json WebState::overview(std::int64_t now_ns) const {
+  std::lock_guard lock(mutex_);
+  nlohmann::json registrars = nlohmann::json::object();
+  nlohmann::json publishing = nullptr;
+  for (const auto& [id, s] : statuses_) {
+    registrars[id] = s;
+    if (s.value("publishing", false) && s.value("alive", false)) publishing = id;
+  }
+  if (bias_.is_object()) publishing = bias_.value("registrar_id", "");
+  nlohmann::json sites = nlohmann::json::array();
+  for (const auto& [id, d] : sites_) sites.push_back(d);
+  return {{"now_ns", now_ns},
+          {"bias_received_ns", bias_received_ns_ > 0 ? nlohmann::json(bias_received_ns_) : nullptr},
+          {"registrars", registrars},
+          {"sites", sites},
+          {"target_updates", target_updates_},
+          {"publishing", publishing},
+          {"version", version_}};
+}
+
+std::uint64_t WebState::version() const {
+  std::lock_guard lock(mutex_);
+  return version_;
+}
+
+std::uint64_t WebState::wait_change(std::uint64_t seen, int timeout_ms) const {
+  std::unique_lock lock(mutex_);
+  cv_.wait_for(lock, std::chrono::milliseconds(timeout_ms), [&] { return version_ != seen; });
+  return version_;
+}
+
+std::string WebState::metrics(std::int64_t now_ns, int streams) const {
+  std::lock_guard lock(mutex_);
+  Exposition x;
+  using Labels = std::vector<std::pair<std::string, std::string>>;
+  const auto per_registrar = [&](const std::string& name, const std::string& type,
+                                 const std::string& help, const char* field) {
+    x.family(name, type, help);
+    for (const auto& [id, s] : statuses_) {
+      if (s.contains(field) && s[field].is_number())
+        x.sample({{"registrar", id}}, s[field].get<double>());
+    }
+  };
+  per_registrar("radreg_plots_received_total", "counter",
+                "Plots the registrar took from the topics.", "received");
+  per_registrar("radreg_plots_accepted_total", "counter", "Plots the engine accepted.", "accepted");
+  x.family("radreg_plots_rejected_total", "counter", "Plots rejected, by reason.");
+  for (const auto& [id, s] : statuses_) {
+    if (!s.contains("rejected")) continue;
+    for (const auto& [reason, n] : s["rejected"].items())
+      x.sample({{"registrar", id}, {"reason", reason}}, n.get<double>());
+  }
+  per_registrar("radreg_pairs_total", "counter", "Co-observations (of 2 or more sites) applied.",
+                "pairs");
+  per_registrar("radreg_unpaired_plots_total", "counter",
+                "Plots no other site saw within the tolerance.", "unpaired_plots");
+  per_registrar("radreg_gated_total", "counter", "Co-observations the chi-square gate refused.",
+                "gated");
+  per_registrar("radreg_epochs_closed_total", "counter", "Epochs closed (a fusion node: fused).",
+                "epochs_closed");
+  per_registrar("radreg_bias_publications_total", "counter",
+                "BiasEstimate publications (a shard: parts).", "bias_publications");
+  per_registrar("radreg_queue_depth", "gauge", "Plots received and not yet taken by the engine.",
+                "queue_depth");
+  per_registrar("radreg_active_targets", "gauge", "Targets with a co-observation, not excluded.",
+                "active_targets");
+  per_registrar("radreg_sites", "gauge", "Sites registered.", "sites");
+  per_registrar("radreg_close_to_publication_p99_microseconds", "gauge",
+                "Epoch close to publication, p99, in microseconds.", "close_to_publication_p99_us");
+  x.family("radreg_registrar_publishing", "gauge", "1 while this registrar publishes radreg/bias.");
+  for (const auto& [id, s] : statuses_)
+    x.sample({{"registrar", id}}, s.value("publishing", false) && s.value("alive", false) ? 1 : 0);
+  x.family("radreg_registrar_status_age_seconds", "gauge", "Time since its last status.");
+  for (const auto& [id, s] : statuses_)
+    x.sample({{"registrar", id}},
+             static_cast<double>(now_ns - s.value("received_ns", now_ns)) * 1e-9);
+  x.family("radreg_bias", "gauge", "Fused bias estimate per site (metres, radians).");
+  const bool have = bias_.is_object() && bias_.contains("sites");
+  if (have) {
+    for (const auto& s : bias_["sites"]) {
+      for (const char* c : {"range_m", "azimuth_rad", "elevation_rad"})
+        x.sample({{"site", s.value("site_id", "")}, {"component", c}}, s[c].get<double>());
+    }
+  }
+  x.family("radreg_bias_sd", "gauge",
+           "Standard deviation of the fused bias per site (metres, radians).");
+  if (have) {
+    for (const auto& s : bias_["sites"]) {
+      for (const char* c : {"range_m", "azimuth_rad", "elevation_rad"})
+        x.sample({{"site", s.value("site_id", "")}, {"component", c}},
+                 s[std::string("sd_") + c].get<double>());
+    }
+  }
+  x.family("radreg_bias_age_seconds", "gauge", "Time since the last BiasEstimate came.");
+  if (bias_received_ns_ > 0)
+    x.sample(Labels{}, static_cast<double>(now_ns - bias_received_ns_) * 1e-9);
+  x.family("radreg_bias_converged", "gauge", "1 when the registrar says the estimate converged.");
+  if (have) x.sample(Labels{}, bias_.value("converged", false) ? 1 : 0);
+  x.family("radreg_web_streams", "gauge", "Live pages (Server-Sent Events) served now.");
+  x.sample(Labels{}, streams);
+  return std::move(x).text();
+}
+
+}  // namespace radreg::web

@@ -1,0 +1,59 @@
+#pragma once
+// What radreg-web knows, shared between the DDS side (one thread puts) and the HTTP side (any
+// number of threads read): the latest estimate, a bounded history of them, every registrar's
+// latest status, the sites' descriptors. Puts and reads hold a mutex for a copy only, so a slow
+// or stalled HTTP client never holds the DDS side back.
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+namespace radreg::web {
+
+class WebState {
+ public:
+  explicit WebState(std::size_t history_epochs) : history_epochs_(history_epochs) {}
+
+  // `bias`: a BiasEstimate as dds::to_json gives it; now: wall clock, ns.
+  void put_bias(const nlohmann::json& bias, std::int64_t now_ns);
+  void put_status(const nlohmann::json& status, std::int64_t now_ns);
+  void status_gone(const std::string& registrar_id);  // its writer left
+  void put_site(const nlohmann::json& descriptor);
+  void put_target_update(std::int64_t now_ns);
+
+  // The latest BiasEstimate as published (null before one came).
+  nlohmann::json bias() const;
+  // {"estimates": [...oldest first, without covariance], "changes": [...], "kept": N}
+  nlohmann::json history() const;
+  // {"now_ns", "bias_received_ns", "registrars": {id: status + "received_ns"}, "sites": [...],
+  // "target_updates", "publishing": id or null}
+  nlohmann::json overview(std::int64_t now_ns) const;
+  // Prometheus text exposition format 0.0.4.
+  std::string metrics(std::int64_t now_ns, int streams) const;
+
+  // Counts every put; wait_change returns once it differs from `seen` or after `timeout_ms`.
+  std::uint64_t version() const;
+  std::uint64_t wait_change(std::uint64_t seen, int timeout_ms) const;
+
+ private:
+  void changed();
+
+  std::size_t history_epochs_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable cv_;
+  std::uint64_t version_ = 0;
+  nlohmann::json bias_;
+  std::int64_t bias_received_ns_ = 0;
+  std::deque<nlohmann::json> history_;
+  std::deque<nlohmann::json> changes_;  // bias changes and site restarts the statuses reported
+  std::map<std::string, nlohmann::json> statuses_;
+  std::map<std::string, nlohmann::json> sites_;
+  std::uint64_t target_updates_ = 0;
+};
+
+}  // namespace radreg::web

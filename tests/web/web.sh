@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# radreg-web with the demo topology (registrar, sites A and B of zhang2013 at 2x), in headless
+# Chromium (page_test.mjs): no console error, both sites with /api/bias's values (and
+# radreg-monitor's), each new estimate on the page within 2 s, "no data for N s" once the
+# registrar stops; /metrics parses as Prometheus text; bad requests get a clear status and a
+# crowd of clients never stalls the DDS side. The screenshots are left in WORK.
+#   web.sh BIN TOP WORK NODE_DIR   (NODE_DIR: where puppeteer-core is installed, once)
+BIN=$1 TOP=$2 WORK=$3 NODE_DIR=$4
+rm -rf "$WORK" && mkdir -p "$WORK"
+source "$TOP/tests/integration/lib.sh"
+command -v chromium >/dev/null || fail "chromium is not installed (deploy/install-deps.sh)"
+if [ ! -d "$NODE_DIR/node_modules/puppeteer-core" ]; then
+  mkdir -p "$NODE_DIR"
+  npm install --prefix "$NODE_DIR" --no-audit --no-fund --loglevel=error puppeteer-core@24.43.1 >&2 ||
+    fail "npm could not install puppeteer-core"
+fi
+export NODE_PATH=$NODE_DIR/node_modules
+# The test's module is run from NODE_DIR so that its import finds puppeteer-core there.
+cp "$TOP/tests/web/page_test.mjs" "$NODE_DIR/page_test.mjs"
+port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+url=http://127.0.0.1:$port
+cat >"$WORK/web.yaml" <<YAML
+version: 1
+web: {listen: "127.0.0.1:$port", no_data_after_s: 3, max_streams: 8}
+YAML
+start web "$BIN/radreg-web" --config "$WORK/web.yaml" --domain "$DOMAIN"
+start registrar "$BIN/radreg-registrar" --config "$TOP/tests/fixtures/registrar-relinearized.yaml" --domain "$DOMAIN"
+start a "$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed 2 --run 1
+start b "$BIN/radreg-site" --config "$TOP/deploy/config/site-b.yaml" --domain "$DOMAIN" --speed 2 --run 1
+for _ in $(seq 1 50); do curl -sf "$url/api/overview" >/dev/null && break; sleep 0.2; done
+curl -sf "$url/api/overview" >/dev/null || fail "radreg-web does not answer: $(tail -3 "$WORK/web.log")"
+
+# The page, live.
+node "$NODE_DIR/page_test.mjs" live "$url" "$WORK" >"$WORK/live.json" || fail "live page: $(cat "$WORK/live.json")"
+python3 -c "import json; j = json.load(open('$WORK/live.json')); assert j['sites'] == ['A', 'B'], j" ||
+  fail "the page does not show sites A and B"
+echo "live: $(cat "$WORK/live.json")"
+
+# Bad requests, while the registrar publishes.
+code=$(curl -s -o "$WORK/nope.json" -w '%{http_code}' "$url/no/such/path")
+[ "$code" = 404 ] && grep -q '"no such path"' "$WORK/nope.json" || fail "unknown path: $code $(cat "$WORK/nope.json")"
+python3 -c "print('X-Huge: ' + 'a' * 100000)" >"$WORK/huge-header.txt"
+code=$(curl -s -o /dev/null -w '%{http_code}' -H @"$WORK/huge-header.txt" "$url/api/bias")
+[ "$code" = 400 ] || [ "$code" = 431 ] || fail "a 100 kB header got $code"
+code=$(curl -s -o /dev/null -w '%{http_code}' "$url/api/bias?$(python3 -c "print('q=' + 'b' * 20000)")")
+[ "$code" = 414 ] || [ "$code" = 400 ] || fail "a 20 kB URI got $code"
+code=$(curl -s -o /dev/null -w '%{http_code}' -X POST -d 'x=1' "$url/api/bias")
+[ "$code" = 404 ] || [ "$code" = 405 ] || fail "a POST got $code (radreg-web only reads)"
+python3 "$TOP/tests/web/flood.py" 127.0.0.1 "$port" 200 12 >"$WORK/flood.json" ||
+  fail "flood: $(cat "$WORK/flood.json")"
+echo "flood: $(cat "$WORK/flood.json")"
+
+for s in a b; do
+  pid=pid_$s
+  wait "${!pid}" || fail "site $s: $(tail -5 "$WORK/$s.log")"
+done
+# The final estimate: the registrar's idle flush closes the last epochs; then nothing changes.
+wait_status 30 "s['accepted'] == 800 and s['epochs_closed'] >= 100" || fail "the registrar did not take every plot"
+sleep 4
+node "$NODE_DIR/page_test.mjs" final "$url" "$WORK" >"$WORK/final.json" || fail "final page: $(cat "$WORK/final.json")"
+curl -sf "$url/api/bias" >"$WORK/api-bias.json" || fail "no /api/bias"
+"$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/monitor.json" || fail "no BiasEstimate from the monitor"
+python3 - "$WORK/api-bias.json" "$WORK/monitor.json" <<'PY' || fail "/api/bias and radreg-monitor --once --json differ"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+# The same estimate; the registrar republishes it every bias_period_s, so the publication
+# count and time may be the next one's.
+same = {k for k in a if k not in ("publication", "published_ns")}
+assert set(a) == set(b), (set(a) ^ set(b))
+diff = {k: (a[k], b[k]) for k in same if a[k] != b[k]}
+assert not diff, diff
+print(f"/api/bias equals radreg-monitor --once --json ({len(same)} fields, epoch {a['epoch_index']})")
+PY
+echo "final: $(cat "$WORK/final.json")"
+curl -sf "$url/metrics" >"$WORK/metrics.txt" || fail "no /metrics"
+python3 "$TOP/tests/web/metrics_check.py" "$WORK/metrics.txt" A B || fail "/metrics"
+
+# The registrar stops: the page says for how long there has been no data.
+kill -TERM "$pid_registrar"
+wait "$pid_registrar" || fail "the registrar did not stop cleanly"
+node "$NODE_DIR/page_test.mjs" nodata "$url" "$WORK" >"$WORK/nodata.json" || fail "no-data page: $(cat "$WORK/nodata.json")"
+echo "nodata: $(cat "$WORK/nodata.json")"
+kill -TERM "$pid_web"
+wait "$pid_web" || fail "radreg-web did not stop cleanly"
+echo "ok (screenshots: $WORK/radreg-web.png, $WORK/radreg-web-nodata.png)"
