@@ -3,7 +3,9 @@
 # paper's scenario: a registrar, sites A and B publishing Monte Carlo run 0 at 3.5x real time
 # (100 s of radar data in about 30 s), and a monitor showing the fused bias converging. Ends with
 # the estimate +- sd against the scenario's true bias, stops everything it started, exits 0.
+# While it runs, the web view (radreg-web) is at http://127.0.0.1:8080/.
 #   RADREG_DOMAIN=N   DDS domain to use (default 42)
+#   RADREG_WEB=A:P    the web view's address (default 127.0.0.1:8080; "off": none)
 #   --secure          the same with DDS-Security: a demo PKI is made under build/demo/pki by
 #                     deploy/security/make-pki.sh, every process gets its own identity
 set -euo pipefail
@@ -13,13 +15,14 @@ secure=0
 for arg in "$@"; do
   case $arg in
     --secure) secure=1 ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run-demo.sh: unknown argument $arg (--secure or nothing)" >&2; exit 2 ;;
   esac
 done
 bash deploy/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)" --target radreg-registrar radreg-site radreg-monitor
+cmake --build --preset release -j "$(nproc)" --target radreg-registrar radreg-site radreg-monitor \
+  radreg-web
 
 bin=build/release/bin
 domain=${RADREG_DOMAIN:-42}
@@ -59,6 +62,18 @@ trap cleanup EXIT
 echo "==> registrar, sites A and B, monitor on DDS domain $domain$([ $secure -eq 1 ] && echo ", DDS-Security") (logs in $logs)"
 $bin/radreg-registrar --config "$registrar_cfg" --domain "$domain" >"$logs/registrar.log" 2>&1 &
 pids+=($!)
+web=${RADREG_WEB:-127.0.0.1:8080}
+if [ "$web" != off ]; then
+  $bin/radreg-web "${monitor_opts[@]}" --domain "$domain" --listen "$web" >"$logs/web.log" 2>&1 &
+  web_pid=$!
+  pids+=($web_pid)
+  sleep 0.5
+  if kill -0 "$web_pid" 2>/dev/null; then
+    echo "==> web view: http://$web/ (until the demo ends)"
+  else
+    echo "==> no web view: $(tail -1 "$logs/web.log") (RADREG_WEB=ADDRESS:PORT chooses another)"
+  fi
+fi
 $bin/radreg-monitor "${monitor_opts[@]}" --domain "$domain" --every 5 &
 pids+=($!)
 monitor_pid=$!

@@ -30,7 +30,8 @@ WebConfig load_web_config(const std::string& path) {
 
 WebConfig parse_web_config(const config::YamlField& root) {
   root.only_keys({"version", "dds", "web"});
-  root["version"].integer_in(1, 1);
+  // Optional here: a display's config of the monitor (dds: only) serves as well.
+  if (auto v = root.optional("version")) v->integer_in(1, 1);
   WebConfig c;
   c.dds = dds::parse_dds_settings(root);
   if (auto w = root.optional("web")) {
