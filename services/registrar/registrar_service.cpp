@@ -59,9 +59,6 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
     fused_state_reader_ =
         participant_->reader(participant_->fused_state_topic(),
                              dds::fused_state_reader_qos(config_.state_history), listener_.get());
-    // Restored while waiting: the fusion node may never have got that part (it ignores a
-    // duplicate).
-    if (const core::EpochInformation* part = registrar_->awaited_part()) on_part(*part);
   } else {
     bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
   }
@@ -218,6 +215,11 @@ int RegistrarService::run() {
   const auto idle_flush = std::llround(config_.idle_flush_s * 1e9);
   const auto checkpoint_period = std::llround(config_.checkpoint_period_s * 1e9);
   last_checkpoint_ns_ = now_ns();
+  // Restored while waiting: the fusion node may never have got that part (it drops a
+  // duplicate).
+  if (shard()) {
+    if (const core::EpochInformation* part = registrar_->awaited_part()) on_part(*part);
+  }
   publish_status();
   bool more = false;
   while (!stop_requested()) {
