@@ -135,7 +135,7 @@ add_test(NAME compose.topology
           ${CMAKE_CURRENT_BINARY_DIR}/compose-topology)
 set_tests_properties(compose.topology PROPERTIES LABELS compose TIMEOUT 1800 RUN_SERIAL TRUE
   SKIP_RETURN_CODE 77)
-foreach(program registrar site site-lingering monitor sim sim-dump)
+foreach(program registrar site site-lingering monitor shard fusion web sim sim-dump)
   foreach(signal INT TERM)
     radreg_integration(signal.${program}.${signal} signals.sh ${program} ${signal})
   endforeach()

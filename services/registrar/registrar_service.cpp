@@ -205,6 +205,7 @@ int RegistrarService::run() {
   std::vector<int> wakes(256);
   std::vector<core::Plot> ready;
   std::int64_t last_plot_ns = now_ns();
+  std::int64_t last_pass_ns = last_plot_ns;
   // The idle flush ends a stream: it waits for the first plot of this process's life. A
   // registrar restored from its checkpoint holds open epochs at once, and its sites may take
   // longer than idle_flush_s to be discovered (seconds under load); flushing then made their
@@ -229,6 +230,11 @@ int RegistrarService::run() {
     while (wake_.try_dequeue_bulk(wakes.begin(), wakes.size()) > 0) {
     }
     const std::int64_t now = now_ns();
+    // A pass long after the one before (the process was stopped or starved): plots may be
+    // waiting in the middleware, so that time is not idleness. A shard stopped for 8 s
+    // flushed its open epochs at once on waking, and its plots of them came late.
+    if (now - last_pass_ns > idle_flush / 2) last_plot_ns = now;
+    last_pass_ns = now;
     ready.clear();
     take_sites(now, ready);
     more = take_plots(now, ready, last_plot_ns);

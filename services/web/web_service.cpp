@@ -80,6 +80,7 @@ WebService::~WebService() {
 void WebService::stop() {
   Program::stop();
   stopping_ = true;
+  state_.close();  // live streams end at once
   if (server_) server_->stop();
   wake_.enqueue(1);
 }

@@ -164,8 +164,15 @@ std::uint64_t WebState::version() const {
 
 std::uint64_t WebState::wait_change(std::uint64_t seen, int timeout_ms) const {
   std::unique_lock lock(mutex_);
-  cv_.wait_for(lock, std::chrono::milliseconds(timeout_ms), [&] { return version_ != seen; });
+  cv_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
+               [&] { return closed_ || version_ != seen; });
   return version_;
+}
+
+void WebState::close() {
+  std::lock_guard lock(mutex_);
+  closed_ = true;
+  cv_.notify_all();
 }
 
 std::string WebState::metrics(std::int64_t now_ns, int streams) const {

@@ -39,6 +39,8 @@ class WebState {
   // Counts every put; wait_change returns once it differs from `seen` or after `timeout_ms`.
   std::uint64_t version() const;
   std::uint64_t wait_change(std::uint64_t seen, int timeout_ms) const;
+  // Every wait_change returns now and at once from now on (the service stops).
+  void close();
 
  private:
   void changed();
@@ -47,6 +49,7 @@ class WebState {
   mutable std::mutex mutex_;
   mutable std::condition_variable cv_;
   std::uint64_t version_ = 0;
+  bool closed_ = false;
   nlohmann::json bias_;
   std::int64_t bias_received_ns_ = 0;
   std::deque<nlohmann::json> history_;

@@ -2,7 +2,8 @@
 # One executable, one signal: SIGINT or SIGTERM gives a clean exit, code 0, within 2 s.
 #   signals.sh BIN TOP WORK NAME SIGNAL
 # NAME: registrar, site (publishing), site-lingering (source ended, waiting for a registrar),
-# monitor, sim and sim-dump (a long Monte Carlo, without and with --dump: exit 130, since it
+# monitor, shard and fusion (radreg-registrar --shard 1/2, --fuse 2), web (with a live page
+# open), sim and sim-dump (a long Monte Carlo, without and with --dump: exit 130, since it
 # has no result, saying what it wrote).
 BIN=$1 TOP=$2 WORK=$3 NAME=$4 SIG=$5
 rm -rf "$WORK" && mkdir -p "$WORK"
@@ -13,6 +14,11 @@ case $NAME in
   site) cmd=("$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed 1) ;;
   site-lingering) cmd=("$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed max) ;;
   monitor) cmd=("$BIN/radreg-monitor" --domain "$DOMAIN") ;;
+  shard) cmd=("$BIN/radreg-registrar" --config "$TOP/tests/fixtures/registrar-relinearized.yaml" --domain "$DOMAIN" --shard 1/2) ;;
+  fusion) cmd=("$BIN/radreg-registrar" --config "$TOP/tests/fixtures/registrar-relinearized.yaml" --domain "$DOMAIN" --fuse 2) ;;
+  web)
+    port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+    cmd=("$BIN/radreg-web" --domain "$DOMAIN" --listen "127.0.0.1:$port") ;;
   sim) cmd=("$BIN/radreg-sim" --scenario "$TOP/deploy/scenarios/zhang2013.yaml" --runs 10000000 --threads 1 --no-figures --out "$WORK/sim"); want=130 ;;
   sim-dump) cmd=("$BIN/radreg-sim" --scenario "$TOP/deploy/scenarios/zhang2013.yaml" --runs 10000000 --threads 1 --no-figures --dump --out "$WORK/sim"); want=130 ;;
   *) fail "unknown executable $NAME" ;;
@@ -22,6 +28,12 @@ pid=$!
 pids+=($pid)
 sleep 1.5
 kill -0 $pid 2>/dev/null || fail "$NAME exited before $SIG: $(cat "$WORK/out.log")"
+if [ "$NAME" = web ]; then
+  # A live page open: its stream must not hold the stop.
+  curl -sN "http://127.0.0.1:$port/api/events" >"$WORK/events.txt" 2>&1 &
+  pids+=($!)
+  sleep 0.5
+fi
 t0=$(date +%s%N)
 kill -"$SIG" $pid
 code=0
