@@ -60,6 +60,14 @@ fdds::DataReaderQos plots_reader_qos(int max_samples) {
   return q;
 }
 
+fdds::DataReaderQos plots_display_reader_qos(int depth) {
+  auto q = reader(fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, depth);
+  q.resource_limits().max_instances = 1;
+  q.resource_limits().max_samples = depth;
+  q.resource_limits().max_samples_per_instance = depth;
+  return q;
+}
+
 fdds::DataWriterQos plot_batches_writer_qos(int history_batches) {
   return plots_writer_qos(history_batches);
 }

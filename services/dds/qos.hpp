@@ -28,6 +28,9 @@ namespace fdds = eprosima::fastdds::dds;
 fdds::DataWriterQos plots_writer_qos(int history_depth);
 // Keep-all, so that a slow reader pushes back on the writer instead of dropping.
 fdds::DataReaderQos plots_reader_qos(int max_samples);
+// A display's view of plots (radreg-web's map): best effort, volatile, keep-last `depth`, so
+// that it never holds a site's writer back; at high rates it sees a sample of the plots.
+fdds::DataReaderQos plots_display_reader_qos(int depth);
 // Plot batches: the same as plots, counted in batches (a site keeps
 // ceil(history_depth / max_plots) of them).
 fdds::DataWriterQos plot_batches_writer_qos(int history_batches);

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <stdexcept>
 #include <vector>
@@ -47,10 +48,17 @@ WebService::WebService(const WebConfig& config)
         participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), listener_.get());
     target_reader_ = participant_->reader(participant_->target_bias_topic(),
                                           dds::target_bias_reader_qos(), listener_.get());
+    // No listener: read with the rest, at most every 200 ms.
+    plots_reader_ =
+        participant_->reader(participant_->plots_topic(), dds::plots_display_reader_qos(4096));
+    batches_reader_ = participant_->reader(participant_->plot_batches_topic(),
+                                           dds::plots_display_reader_qos(256));
   } catch (const dds::DdsError& e) {
     if (!participant_->secure()) throw;
-    spdlog::warn("{}: the map will have no sites (this identity may not read radreg/sites)",
-                 e.what());
+    spdlog::warn(
+        "{}: the map will lack sites or targets (this identity may not read radreg/sites, "
+        "radreg/plots)",
+        e.what());
   }
   server_ = std::make_unique<httplib::Server>();
   // Each live page holds a thread while it is open: the pool has room for every stream
@@ -117,6 +125,9 @@ void WebService::routes() {
     o["no_data_after_s"] = config_.no_data_after_s;
     o["coverage_radius_km"] = config_.coverage_radius_km;
     json(res, o);
+  });
+  s.Get("/api/targets", [this, json](const httplib::Request&, httplib::Response& res) {
+    json(res, state_.targets(now_ns()));
   });
   s.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(state_.metrics(now_ns(), streams_.load()),
@@ -187,13 +198,51 @@ void WebService::take_samples() {
   radreg::SiteDescriptor site;
   while (sites_reader_ != nullptr &&
          sites_reader_->take_next_sample(&site, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) state_.put_site(dds::to_json(site));
+    if (!info.valid_data) continue;
+    state_.put_site(dds::to_json(site));
+    // Where its plots are on the map; a descriptor that is not a place is left off it.
+    if (std::isfinite(site.lat_deg()) && std::isfinite(site.lon_deg()) &&
+        std::abs(site.lat_deg()) <= 90 && std::isfinite(site.height_m())) {
+      frames_.insert_or_assign(
+          site.site_id(),
+          core::SiteFrame(core::Geodetic{site.lat_deg() * M_PI / 180.0,
+                                         site.lon_deg() * M_PI / 180.0, site.height_m()}));
+    }
   }
   radreg::TargetBias target;
   while (target_reader_ != nullptr &&
          target_reader_->take_next_sample(&target, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) state_.put_target_update(now);
+    if (!info.valid_data) continue;
+    state_.put_target_update(now);
+    state_.put_target_used(target.target_id(), now);
   }
+  radreg::Plot plot;
+  while (plots_reader_ != nullptr &&
+         plots_reader_->take_next_sample(&plot, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data)
+      place(plot.site_id(), plot.target_id(), plot.range_m(), plot.azimuth_rad(),
+            plot.elevation_rad(), now);
+  }
+  radreg::PlotBatch batch;
+  while (batches_reader_ != nullptr &&
+         batches_reader_->take_next_sample(&batch, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    for (const auto& p : batch.plots())
+      place(batch.site_id(), p.target_id(), p.range_m(), p.azimuth_rad(), p.elevation_rad(), now);
+  }
+}
+
+void WebService::place(const std::string& site, std::uint64_t target, double range_m,
+                       double azimuth_rad, double elevation_rad, std::int64_t now) {
+  // One position per target and second is all a map shows.
+  constexpr std::int64_t kPeriodNs = 1'000'000'000;
+  const auto frame = frames_.find(site);
+  if (frame == frames_.end() || !std::isfinite(range_m) || !std::isfinite(azimuth_rad) ||
+      !std::isfinite(elevation_rad) || range_m <= 0 || !state_.position_due(target, now, kPeriodNs))
+    return;
+  const core::Geodetic g = core::ecef_to_geodetic(frame->second.enu_to_ecef(
+      core::polar_to_enu(Eigen::Vector3d(range_m, azimuth_rad, elevation_rad))));
+  state_.put_target_position(target, g.lat_rad * 180.0 / M_PI, g.lon_rad * 180.0 / M_PI, site, now);
 }
 
 int WebService::run() {

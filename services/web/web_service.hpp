@@ -6,12 +6,14 @@
 #include <concurrentqueue/blockingconcurrentqueue.h>
 
 #include <atomic>
+#include <map>
 #include <memory>
 #include <string>
 #include <thread>
 
 #include "dds/participant.hpp"
 #include "radreg/app/program.hpp"
+#include "radreg/core/geodesy.hpp"
 #include "web_config.hpp"
 #include "web_state.hpp"
 
@@ -45,6 +47,12 @@ class WebService : public app::Program {
   eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* sites_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* target_reader_ = nullptr;
+  // The map's targets: plots (a best-effort sample of them) placed with their site's frame.
+  eprosima::fastdds::dds::DataReader* plots_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* batches_reader_ = nullptr;
+  std::map<std::string, core::SiteFrame> frames_;
+  void place(const std::string& site, std::uint64_t target, double range_m, double azimuth_rad,
+             double elevation_rad, std::int64_t now);
   std::unique_ptr<httplib::Server> server_;
   std::thread http_thread_;
   std::atomic<int> streams_{0};

@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <vector>
 
 namespace radreg::web {
 namespace {
@@ -121,6 +123,65 @@ void WebState::put_site(const nlohmann::json& descriptor) {
 void WebState::put_target_update(std::int64_t /*now_ns*/) {
   std::lock_guard lock(mutex_);
   ++target_updates_;
+}
+
+void WebState::expire_targets(std::int64_t now_ns) {
+  if (targets_.size() < kTargetsKept) return;
+  std::erase_if(targets_, [&](const auto& entry) {
+    const auto& t = entry.second;
+    return now_ns - std::max(t.position_ns, t.used_ns) > kTargetExpiryNs;
+  });
+  // Still full: the oldest half goes.
+  if (targets_.size() >= kTargetsKept) {
+    std::vector<std::int64_t> seen;
+    for (const auto& [id, t] : targets_) seen.push_back(std::max(t.position_ns, t.used_ns));
+    std::nth_element(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(seen.size() / 2),
+                     seen.end());
+    const std::int64_t median = seen[seen.size() / 2];
+    std::erase_if(targets_, [&](const auto& entry) {
+      return std::max(entry.second.position_ns, entry.second.used_ns) < median;
+    });
+  }
+}
+
+void WebState::put_target_position(std::uint64_t target, double lat_deg, double lon_deg,
+                                   const std::string& site, std::int64_t now_ns) {
+  std::lock_guard lock(mutex_);
+  expire_targets(now_ns);
+  TargetSeen& t = targets_[target];
+  t.lat_deg = lat_deg;
+  t.lon_deg = lon_deg;
+  t.site = site;
+  t.position_ns = now_ns;
+}
+
+void WebState::put_target_used(std::uint64_t target, std::int64_t now_ns) {
+  std::lock_guard lock(mutex_);
+  expire_targets(now_ns);
+  targets_[target].used_ns = now_ns;
+}
+
+bool WebState::position_due(std::uint64_t target, std::int64_t now_ns,
+                            std::int64_t period_ns) const {
+  std::lock_guard lock(mutex_);
+  const auto it = targets_.find(target);
+  return it == targets_.end() || it->second.position_ns == 0 ||
+         now_ns - it->second.position_ns >= period_ns;
+}
+
+nlohmann::json WebState::targets(std::int64_t now_ns) const {
+  std::lock_guard lock(mutex_);
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [id, t] : targets_) {
+    if (t.position_ns == 0 || now_ns - t.position_ns > kTargetExpiryNs) continue;
+    out.push_back({{"target_id", std::to_string(id)},
+                   {"lat_deg", t.lat_deg},
+                   {"lon_deg", t.lon_deg},
+                   {"site_id", t.site},
+                   {"age_s", static_cast<double>(now_ns - t.position_ns) * 1e-9},
+                   {"used", t.used_ns != 0 && now_ns - t.used_ns <= kTargetExpiryNs}});
+  }
+  return out;
 }
 
 nlohmann::json WebState::bias() const {

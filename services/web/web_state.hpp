@@ -25,6 +25,20 @@ class WebState {
   void status_gone(const std::string& registrar_id);  // its writer left
   void put_site(const nlohmann::json& descriptor);
   void put_target_update(std::int64_t now_ns);
+  // The map's targets: where a plot put it (a site's measurement, not corrected for bias), and
+  // the targets with a co-observation (radreg/target_bias). Targets not seen for
+  // kTargetExpiryNs leave the map; at most kTargetsKept are held.
+  void put_target_position(std::uint64_t target, double lat_deg, double lon_deg,
+                           const std::string& site, std::int64_t now_ns);
+  void put_target_used(std::uint64_t target, std::int64_t now_ns);
+  // Whether a position of this target is older than `period_ns` (or none): plots between are
+  // not converted.
+  bool position_due(std::uint64_t target, std::int64_t now_ns, std::int64_t period_ns) const;
+  // [{"target_id": "…" (a string: JavaScript's numbers hold 53 bits), lat_deg, lon_deg,
+  // site_id, age_s, used}]
+  nlohmann::json targets(std::int64_t now_ns) const;
+  static constexpr std::int64_t kTargetExpiryNs = 60'000'000'000;
+  static constexpr std::size_t kTargetsKept = 20000;
 
   // The latest BiasEstimate as published (null before one came).
   nlohmann::json bias() const;
@@ -57,6 +71,15 @@ class WebState {
   std::map<std::string, nlohmann::json> statuses_;
   std::map<std::string, nlohmann::json> sites_;
   std::uint64_t target_updates_ = 0;
+  struct TargetSeen {
+    double lat_deg = 0.0;
+    double lon_deg = 0.0;
+    std::string site;
+    std::int64_t position_ns = 0;  // wall clock
+    std::int64_t used_ns = 0;      // its last TargetBias; 0: none
+  };
+  std::map<std::uint64_t, TargetSeen> targets_;
+  void expire_targets(std::int64_t now_ns);
 };
 
 }  // namespace radreg::web

@@ -79,6 +79,11 @@ try {
       }
     }
     result.values_compared = compared;
+    // The map: every target of the run placed, those with co-observations drawn as used.
+    await page.waitForFunction(() => window.radreg.targetsShown > 0 && window.radreg.targetsUsed > 0,
+                               { timeout: 8000 })
+      .catch(() => fail("the map shows no target used"));
+    result.targets_on_map = await page.evaluate(() => [window.radreg.targetsShown, window.radreg.targetsUsed]);
     result.publication = bias.publication;
     fs.writeFileSync(path.join(out, "page-bias.json"), JSON.stringify(bias));
   } else if (mode === "nodata") {

@@ -72,6 +72,17 @@ assert not diff, diff
 print(f"/api/bias equals radreg-monitor --once --json ({len(same)} fields, epoch {a['epoch_index']})")
 PY
 echo "final: $(cat "$WORK/final.json")"
+curl -sf "$url/api/targets" >"$WORK/targets.json" || fail "no /api/targets"
+python3 - "$WORK/targets.json" <<'PY' || fail "/api/targets"
+import json, sys
+t = json.load(open(sys.argv[1]))
+# zhang2013's 4 targets fly within ~150 km of site A (68.92 N, 137.25 W).
+assert len(t) == 4, f"{len(t)} targets on the map, the scenario has 4"
+for x in t:
+    assert 67 < x["lat_deg"] < 71 and -142 < x["lon_deg"] < -132, x
+    assert x["used"], f"target {x['target_id']} not marked as used"
+print(f"/api/targets: {len(t)} targets placed where the scenario flies them, all used")
+PY
 curl -sf "$url/metrics" >"$WORK/metrics.txt" || fail "no /metrics"
 python3 "$TOP/tests/web/metrics_check.py" "$WORK/metrics.txt" A B || fail "/metrics"
 

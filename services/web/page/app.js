@@ -4,7 +4,8 @@
 
 const state = { bias: null, history: [], overview: null, fetchedAt: 0, selected: null,
                 charts: {}, map: null, mapLayers: null, mapSites: "" };
-window.radreg = { epoch: null, publication: null, renderedAt: 0, noData: false };
+window.radreg = { epoch: null, publication: null, renderedAt: 0, noData: false,
+                  targetsShown: 0, targetsUsed: 0 };
 
 const mrad = (rad) => rad * 1000;
 const utc = (ns) => new Date(ns / 1e6).toISOString().replace("T", " ").replace(/\.\d+Z$/, "Z");
@@ -21,8 +22,10 @@ async function refresh() {
   try {
     const overview = await getJson("/api/overview");
     // Before the first estimate /api/bias answers 404, which a browser logs as an error.
-    const [bias, history] = await Promise.all(
-      [overview.bias_received_ns === null ? null : getJson("/api/bias"), getJson("/api/history")]);
+    const [bias, history, targets] = await Promise.all(
+      [overview.bias_received_ns === null ? null : getJson("/api/bias"), getJson("/api/history"),
+       getJson("/api/targets")]);
+    state.targets = targets;
     state.overview = overview;
     state.bias = bias;
     state.history = history.estimates;
@@ -147,6 +150,21 @@ function renderMap() {
     state.mapLayers = L.layerGroup().addTo(state.map);
     state.map.setView([0, 0], 2);
   }
+  // The targets: where their latest plot put them; filled when their co-observations are used.
+  if (!state.targetLayer) state.targetLayer = L.layerGroup().addTo(state.map);
+  state.targetLayer.clearLayers();
+  let used = 0;
+  for (const t of state.targets || []) {
+    if (t.used) used++;
+    L.circleMarker([t.lat_deg, t.lon_deg], { radius: 3, weight: 1, color: t.used ? "#1d4ed8" : "#6b7280",
+                                             fillOpacity: t.used ? 0.9 : 0 })
+      .bindTooltip(`target ${t.target_id} (seen by ${t.site_id} ${t.age_s.toFixed(0)} s ago)${t.used ? ", used" : ""}`)
+      .addTo(state.targetLayer);
+  }
+  window.radreg.targetsShown = (state.targets || []).length;
+  window.radreg.targetsUsed = used;
+  document.getElementById("map-legend").textContent =
+    `${sites.length} sites, ${window.radreg.targetsShown} targets (${used} used: filled)`;
   if (key === state.mapSites) return;
   state.mapSites = key;
   state.mapLayers.clearLayers();
