@@ -37,7 +37,7 @@ std::vector<EpochEstimate> whole_run(const Scenario& sc, const RegistrarConfig& 
 // N shards and a fusion node; what one sends reaches the other when deliver() is called.
 class ShardedNetwork {
  public:
-  ShardedNetwork(const Scenario& sc, const RegistrarConfig& cfg, int n) : sc_(sc), cfg_(cfg) {
+  ShardedNetwork(const Scenario& sc, const RegistrarConfig& cfg, int n) : cfg_(cfg) {
     node_ = std::make_unique<FusionNode>(
         cfg, n, [this](const EpochEstimate& e) { epochs.push_back(e); },
         [this](const FusedState& s) { states_.push_back(s); });
@@ -115,7 +115,6 @@ class ShardedNetwork {
   std::vector<EpochEstimate> epochs;
 
  private:
-  const Scenario& sc_;
   RegistrarConfig cfg_;
   std::unique_ptr<FusionNode> node_;
   std::vector<std::unique_ptr<Registrar>> shards_;
