@@ -162,8 +162,7 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
   bias_ = make_topic<radreg::BiasEstimatePubSubType>(participant_, topic::kBias);
   target_bias_ = make_topic<radreg::TargetBiasPubSubType>(participant_, topic::kTargetBias);
   status_ = make_topic<radreg::RegistrarStatusPubSubType>(participant_, topic::kStatus);
-  information_ =
-      make_topic<radreg::EpochInformationPubSubType>(participant_, topic::kInformation);
+  information_ = make_topic<radreg::EpochInformationPubSubType>(participant_, topic::kInformation);
   fused_state_ = make_topic<radreg::FusedStatePubSubType>(participant_, topic::kFusedState);
 }
 

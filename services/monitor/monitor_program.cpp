@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "dds/wire_json.hpp"
 #include "dds/dds_config.hpp"
+#include "dds/wire_json.hpp"
 #include "radreg.h"
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/csv_formats.hpp"

@@ -1,7 +1,7 @@
 #pragma once
-// radreg-registrar --fuse N: the fusion node of N registrar shards (docs/design.md §1, registrars in shards). It
-// reads the shards' parts on radreg/information, fuses each epoch once every shard's part of
-// it is in (core::FusionNode), publishes the FusedState the shards linearise at on
+// radreg-registrar --fuse N: the fusion node of N registrar shards (docs/design.md §1, registrars
+// in shards). It reads the shards' parts on radreg/information, fuses each epoch once every shard's
+// part of it is in (core::FusionNode), publishes the FusedState the shards linearise at on
 // radreg/fused_state and the estimate on radreg/bias, as one whole registrar does. One engine
 // thread; DDS threads only wake it.
 

@@ -33,8 +33,8 @@ class RegistrarService : public app::Program {
   explicit RegistrarService(const RegistrarServiceConfig& config);
   ~RegistrarService() override;
   // A shard (config.engine.shard_count > 0) publishes its parts on radreg/information and
-  // reads radreg/fused_state instead of publishing radreg/bias (docs/design.md §1, registrars in shards).
-  // Runs until stop(); returns kOk. Throws dds::DdsError on middleware failures.
+  // reads radreg/fused_state instead of publishing radreg/bias (docs/design.md §1, registrars in
+  // shards). Runs until stop(); returns kOk. Throws dds::DdsError on middleware failures.
   int run() override;
   void stop() override;
 

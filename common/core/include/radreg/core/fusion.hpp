@@ -1,9 +1,9 @@
 #pragma once
 // Eq. 10-11 as a step of its own, so that one registrar or several in shards use the same code
-// (docs/design.md §1, registrars in shards). Information from different targets adds: a shard holding some targets
-// sums their information into an EpochInformation; the Fusion adds the parts of one epoch in
-// shard order, adds the prior once, and gives the estimate and the FusedState every shard
-// linearises its next epoch at. One whole registrar is the case of one part.
+// (docs/design.md §1, registrars in shards). Information from different targets adds: a shard
+// holding some targets sums their information into an EpochInformation; the Fusion adds the parts
+// of one epoch in shard order, adds the prior once, and gives the estimate and the FusedState every
+// shard linearises its next epoch at. One whole registrar is the case of one part.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -1,10 +1,11 @@
 #pragma once
-// The fusion node of registrars in shards (docs/design.md §1, registrars in shards): it takes each shard's part of
-// each epoch, in any order and more than once, and fuses an epoch once every shard has given
-// its part of it, or shown that it did not close that epoch (its next part names an earlier
-// previous epoch). Epochs are fused in order; one missing shard holds them all, and waiting()
-// says which, so that it is reported and never silently dropped. An epoch whose part a shard
-// is known to have sent and that never came (the part after it did) is not fused, and counted.
+// The fusion node of registrars in shards (docs/design.md §1, registrars in shards): it takes each
+// shard's part of each epoch, in any order and more than once, and fuses an epoch once every shard
+// has given its part of it, or shown that it did not close that epoch (its next part names an
+// earlier previous epoch). Epochs are fused in order; one missing shard holds them all, and
+// waiting() says which, so that it is reported and never silently dropped. An epoch whose part a
+// shard is known to have sent and that never came (the part after it did) is not fused, and
+// counted.
 
 #include <cstdint>
 #include <functional>
