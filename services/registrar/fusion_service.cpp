@@ -18,15 +18,6 @@ namespace radreg::registrar {
 
 namespace fdds = eprosima::fastdds::dds;
 
-class FusionService::WakeListener : public fdds::DataReaderListener {
- public:
-  explicit WakeListener(moodycamel::BlockingConcurrentQueue<int>& q) : queue_(q) {}
-  void on_data_available(fdds::DataReader* /*reader*/) override { queue_.enqueue(1); }
-
- private:
-  moodycamel::BlockingConcurrentQueue<int>& queue_;
-};
-
 FusionService::FusionService(const RegistrarServiceConfig& config)
     : config_(config),
       node_(
@@ -39,7 +30,7 @@ FusionService::FusionService(const RegistrarServiceConfig& config)
                                        dds::fused_state_writer_qos(config_.state_history));
   bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
   status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
-  listener_ = std::make_unique<WakeListener>(wake_);
+  listener_ = std::make_unique<dds::WakeListener>(wake_);
   information_reader_ =
       participant_->reader(participant_->information_topic(),
                            dds::information_reader_qos(config_.state_history), listener_.get());

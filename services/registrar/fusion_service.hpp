@@ -13,6 +13,7 @@
 #include <string>
 
 #include "dds/participant.hpp"
+#include "dds/wake_listener.hpp"
 #include "latency_window.hpp"
 #include "radreg.h"
 #include "radreg/app/program.hpp"
@@ -31,8 +32,6 @@ class FusionService : public app::Program {
   void stop() override;
 
  private:
-  class WakeListener;
-
   void take_parts();
   void report_waiting(std::int64_t now);
   void on_estimate(const core::EpochEstimate& e);
@@ -45,7 +44,7 @@ class FusionService : public app::Program {
   RegistrarServiceConfig config_;
   std::unique_ptr<dds::Participant> participant_;
   moodycamel::BlockingConcurrentQueue<int> wake_;
-  std::unique_ptr<WakeListener> listener_;
+  std::unique_ptr<dds::WakeListener> listener_;
   eprosima::fastdds::dds::DataReader* information_reader_ = nullptr;
   eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;

@@ -23,16 +23,6 @@ namespace radreg::registrar {
 
 namespace fdds = eprosima::fastdds::dds;
 
-// DDS threads: post a wake-up, nothing else.
-class RegistrarService::WakeListener : public fdds::DataReaderListener {
- public:
-  explicit WakeListener(moodycamel::BlockingConcurrentQueue<int>& q) : queue_(q) {}
-  void on_data_available(fdds::DataReader* /*reader*/) override { queue_.enqueue(1); }
-
- private:
-  moodycamel::BlockingConcurrentQueue<int>& queue_;
-};
-
 namespace {
 // The live service decides that a site fell silent on the wall clock (plots arriving), not on
 // event time: a site replaying at full speed may be far ahead of another in event time.
@@ -51,7 +41,7 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
       site_timeout_ns_(config.engine.site_timeout_ns) {
   restore_checkpoint();
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
-  listener_ = std::make_unique<WakeListener>(wake_);
+  listener_ = std::make_unique<dds::WakeListener>(wake_);
   if (shard()) {
     publishing_ = false;
     information_writer_ = participant_->writer(participant_->information_topic(),

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dds/participant.hpp"
+#include "dds/wake_listener.hpp"
 #include "latency_window.hpp"
 #include "radreg.h"
 #include "radreg/app/program.hpp"
@@ -39,8 +40,6 @@ class RegistrarService : public app::Program {
   void stop() override;
 
  private:
-  class WakeListener;
-
   void on_estimate(const core::EpochEstimate& e);
   std::string health() const;
   void publish_bias(const core::EpochEstimate& e);
@@ -54,7 +53,7 @@ class RegistrarService : public app::Program {
   // DDS threads only post a wake-up here; the engine thread takes the samples itself, so one
   // thread takes from each reader (order kept) and a missed callback costs at most one poll.
   moodycamel::BlockingConcurrentQueue<int> wake_;
-  std::unique_ptr<WakeListener> listener_;
+  std::unique_ptr<dds::WakeListener> listener_;
   void take_sites(std::int64_t now, std::vector<core::Plot>& ready);
   // Takes up to 4096 plots from radreg/plots and as many from radreg/plot_batches; true when a
   // reader may hold more.

@@ -18,15 +18,6 @@ namespace radreg::web {
 
 namespace fdds = eprosima::fastdds::dds;
 
-class WebService::WakeListener : public fdds::DataReaderListener {
- public:
-  explicit WakeListener(moodycamel::BlockingConcurrentQueue<int>& q) : queue_(q) {}
-  void on_data_available(fdds::DataReader* /*reader*/) override { queue_.enqueue(1); }
-
- private:
-  moodycamel::BlockingConcurrentQueue<int>& queue_;
-};
-
 std::int64_t WebService::now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
@@ -36,7 +27,7 @@ std::int64_t WebService::now_ns() {
 WebService::WebService(const WebConfig& config)
     : config_(config), state_(static_cast<std::size_t>(config.history_epochs)) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-web");
-  listener_ = std::make_unique<WakeListener>(wake_);
+  listener_ = std::make_unique<dds::WakeListener>(wake_);
   bias_reader_ =
       participant_->reader(participant_->bias_topic(), dds::bias_reader_qos(16), listener_.get());
   status_reader_ =

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "dds/participant.hpp"
+#include "dds/wake_listener.hpp"
 #include "radreg/app/program.hpp"
 #include "radreg/core/geodesy.hpp"
 #include "web_config.hpp"
@@ -33,7 +34,6 @@ class WebService : public app::Program {
   void stop() override;
 
  private:
-  class WakeListener;
   void routes();
   void take_samples();
   static std::int64_t now_ns();
@@ -42,7 +42,7 @@ class WebService : public app::Program {
   WebState state_;
   std::unique_ptr<dds::Participant> participant_;
   moodycamel::BlockingConcurrentQueue<int> wake_;
-  std::unique_ptr<WakeListener> listener_;
+  std::unique_ptr<dds::WakeListener> listener_;
   eprosima::fastdds::dds::DataReader* bias_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* sites_reader_ = nullptr;
