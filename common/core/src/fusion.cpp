@@ -43,19 +43,9 @@ void Fusion::set_sites(const std::vector<SiteId>& sites) {
   if (built_ && sites.size() == sites_.size()) return;
   built_ = true;
   sites_ = sites;
-  const int n = static_cast<int>(sites_.size()) * kBiasPerSite;
   prior_ = make_prior(config_.prior_mean, config_.prior_sd, static_cast<int>(sites_.size()));
   prior_information_ = prior_.information();
-  const int old = static_cast<int>(bias_.size());
-  // A new site knows only its prior, uncorrelated with the others.
-  bias_.conservativeResize(n);
-  if (n > old) bias_.tail(n - old) = prior_.mean.tail(n - old);
-  covariance_.conservativeResize(n, n);
-  if (n > old) {
-    covariance_.rightCols(n - old).setZero();
-    covariance_.bottomRows(n - old).setZero();
-    covariance_.bottomRightCorner(n - old, n - old) = prior_.variance.tail(n - old).asDiagonal();
-  }
+  grow_with_prior(bias_, covariance_, prior_);
   site_co_observations_.resize(sites_.size(), 0);
   if (fused_filter_) fused_filter_->resize(prior_);
 }

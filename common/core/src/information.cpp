@@ -102,4 +102,16 @@ Estimate solve_information(const Information& total) {
   return e;
 }
 
+void grow_with_prior(Eigen::VectorXd& mean, Eigen::MatrixXd& covariance, const Prior& prior) {
+  const auto n = prior.mean.size();
+  const auto old = mean.size();
+  mean.conservativeResize(n);
+  covariance.conservativeResize(n, n);
+  if (n <= old) return;
+  mean.tail(n - old) = prior.mean.tail(n - old);
+  covariance.rightCols(n - old).setZero();
+  covariance.bottomRows(n - old).setZero();
+  covariance.bottomRightCorner(n - old, n - old) = prior.variance.tail(n - old).asDiagonal();
+}
+
 }  // namespace radreg::core

@@ -50,17 +50,7 @@ void Registrar::Impl::rebuild_prior() {
   prior_ = make_prior(config_.prior_mean, config_.prior_sd, static_cast<int>(sites_.size()));
   prior_information_ = prior_.information();
   retired_.resize(n);
-  const int old = static_cast<int>(linearization_.size());
-  linearization_.conservativeResize(n);
-  if (n > old) linearization_.tail(n - old) = prior_.mean.tail(n - old);
-  // A new site knows only its prior, uncorrelated with the others.
-  linearization_covariance_.conservativeResize(n, n);
-  if (n > old) {
-    linearization_covariance_.rightCols(n - old).setZero();
-    linearization_covariance_.bottomRows(n - old).setZero();
-    linearization_covariance_.bottomRightCorner(n - old, n - old) =
-        prior_.variance.tail(n - old).asDiagonal();
-  }
+  grow_with_prior(linearization_, linearization_covariance_, prior_);
   site_co_observations_.resize(sites_.size(), 0);
   own_site_co_observations_.resize(sites_.size(), 0);
   if (own_information_) own_information_->resize(n);
@@ -380,12 +370,15 @@ void Registrar::Impl::close_epoch(std::int64_t epoch) {
     return a.target_id < b.target_id;
   });
   // This registrar's targets in target order (eq. 10-11 sums them; the fusion adds the parts).
+  // A whole registrar reaches here only when the epoch changed something; a shard sends its
+  // part every epoch, the sum kept from the last change when nothing did.
   if (part.changed || !own_information_) {
-    Information sum = retired_;
-    for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(sum);
-    own_information_ = std::move(sum);
+    part.information = retired_;
+    for (const auto& [id, filter] : fusion_order_) filter->add_fusion_terms(part.information);
+    if (!whole) own_information_ = part.information;
+  } else {
+    part.information = *own_information_;
   }
-  part.information = *own_information_;
 
   if (!whole) {
     awaiting_ = epoch;

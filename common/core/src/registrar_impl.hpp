@@ -120,7 +120,8 @@ class Registrar::Impl {
   std::vector<std::uint64_t> own_site_co_observations_;
   // A whole registrar's fusion of its one part (a shard's is in another process).
   Fusion fusion_;
-  // A shard's information as of its last part: sent again for an epoch that changed nothing.
+  // A shard's information as of its last change: sent again for an epoch that changed nothing
+  // (a whole registrar sums only when something changed, and keeps none).
   std::optional<Information> own_information_;
 };
 

@@ -172,6 +172,10 @@ struct Prior {
 // The same beta0 and sd for each of `sites` sites.
 Prior make_prior(const SiteBias& mean, const SiteBias& sd, int sites);
 
+// An estimate (mean, covariance) grown to the prior's dimension: a newly registered site knows
+// only its prior, uncorrelated with the others.
+void grow_with_prior(Eigen::VectorXd& mean, Eigen::MatrixXd& covariance, const Prior& prior);
+
 // Solves (info + prior) for the estimate and its covariance. Throws if not positive definite.
 struct Estimate {
   Eigen::VectorXd bias;
