@@ -22,6 +22,7 @@ add_library(radreg_dds STATIC
   fusion_convert.cpp
   wire_json.cpp
   participant.cpp
+  participant_id.cpp
   qos.cpp
 )
 target_include_directories(radreg_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,5 +1,7 @@
 #include "dds/participant.hpp"
 
+#include <unistd.h>
+
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -15,12 +17,14 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <string_view>
 #include <thread>
 #include <utility>
 #include <vector>
 
+#include "dds/participant_id.hpp"
 #include "radregPubSubTypes.h"
 
 namespace radreg::dds {
@@ -75,6 +79,21 @@ fdds::Topic* make_topic(fdds::DomainParticipant* participant, const char* name) 
   return topic;
 }
 
+// A participant id of our choosing unless the QoS profiles fix one (participant_id.hpp says why).
+void take_participant_id(fdds::DomainParticipantQos& pqos, int domain) {
+  static std::mutex mutex;
+  static std::set<int> taken;
+  std::lock_guard lock(mutex);
+  int& id = pqos.wire_protocol().participant_id;
+  if (id < 0) {
+    id = choose_participant_id(domain, static_cast<std::uint32_t>(::getpid()), taken,
+                               shared_memory_port_exists);
+  }
+  taken.insert(id);
+  spdlog::info("DDS participant id {} on domain {} (unicast ports {} and {}, or the next free)", id,
+               domain, metatraffic_unicast_port(domain, id), user_unicast_port(domain, id));
+}
+
 }  // namespace
 
 // Which peers authenticated and which were refused: the one trace of a stranger on a secure
@@ -119,6 +138,7 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
   fdds::DomainParticipantQos pqos = fdds::PARTICIPANT_QOS_DEFAULT;
   if (profiles_) factory->get_participant_qos_from_profile("radreg.participant", pqos);
   pqos.name(name);
+  take_participant_id(pqos, settings.domain);
   if (settings.udp_only) {
     pqos.transport().use_builtin_transports = false;
     pqos.transport().user_transports.push_back(

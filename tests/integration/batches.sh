@@ -3,7 +3,8 @@
 # scenario: site A sends batches of up to 64, B one plot per sample, C batches of
 # up to 256, all paced at 5x real time (so C's batches leave part-full after max_delay_ms). The
 # registrar is killed with SIGKILL mid-run and restarted: it gets every plot again from the
-# sites' histories, batches included. Every plot accepted once, estimate equals radreg-sim's.
+# sites' histories, batches included, on ports other than the killed one's. Every plot accepted
+# once, estimate equals radreg-sim's.
 BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
@@ -20,8 +21,9 @@ mv "$WORK/registrar.log" "$WORK/registrar-killed.log"
 start registrar "$BIN/radreg-registrar" --config "$cfg/three-site-registrar.yaml" --domain "$DOMAIN"
 for s in a b c; do
   pid=pid_$s
-  wait "${!pid}" || fail "site $s: $(tail -5 "$WORK/$s.log")"
+  wait "${!pid}" || fail "site $s: $(tail -5 "$WORK/$s.log"); registrar: $(tail -3 "$WORK/registrar.log")"
 done
+expect_other_ports "$WORK/registrar-killed.log" "$WORK/registrar.log"
 grep -q "in batches of up to 64 within 20 ms on radreg/plot_batches" "$WORK/a.log" || fail "site A did not batch"
 grep -q "one per sample on radreg/plots" "$WORK/b.log" || fail "site B did not send single plots"
 total=$(cat "$WORK"/[abc].log | grep -o 'source ended, [0-9]* plots published' | awk '{s += $3} END {print s}')

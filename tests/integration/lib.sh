@@ -17,6 +17,17 @@ cleanup() {
 }
 trap cleanup EXIT
 
+# The DDS participant id a service logged at start ("DDS participant id N").
+participant_id() { grep -o 'DDS participant id [0-9]*' "$1" | head -1 | awk '{print $4}'; }
+# A process restarted after SIGKILL must not take the killed one's ports: Fast DDS 2.9 would reset
+# them unknown to the peers still writing there (services/dds/participant_id.hpp).
+expect_other_ports() {
+  local killed restarted
+  killed=$(participant_id "$1") restarted=$(participant_id "$2")
+  [ -n "$killed" ] && [ -n "$restarted" ] || fail "no participant id logged in $1 or $2"
+  [ "$killed" != "$restarted" ] || fail "the restarted process took the killed one's participant id $killed"
+}
+
 # Every test run on this machine (any clone, any build, ctest -j) takes a domain nobody else
 # holds: an flock on one file per domain, held by this shell (and inherited by what it starts)
 # until it exits. Two runs on one fixed domain would talk to each other.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A registrar killed with SIGKILL mid-run leaves its shared-memory segments in /dev/shm; a new
-# registrar started on the same machine and domain is not hindered by them: it gets every plot
-# again from the sites' transient-local history and its estimate equals radreg-sim's.
+# registrar started on the same machine and domain is not hindered by them: it takes other ports
+# (services/dds/participant_id.hpp), gets every plot again from the sites' transient-local
+# history and its estimate equals radreg-sim's.
 BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
@@ -19,6 +20,7 @@ echo "registrar killed with SIGKILL after $(python3 -c "import json; print(json.
 mv "$WORK/registrar.log" "$WORK/registrar-killed.log"
 start registrar "$BIN/radreg-registrar" --config "$TOP/tests/fixtures/registrar-relinearized.yaml" --domain "$DOMAIN"
 wait "$pid_a" || fail "site A: $(cat "$WORK/a.log")"
+expect_other_ports "$WORK/registrar-killed.log" "$WORK/registrar.log"
 wait "$pid_b" || fail "site B: $(cat "$WORK/b.log")"
 wait_status 30 "s['received'] == 800 and s['accepted'] == 800 and s['pairs'] == 400" ||
   fail "the restarted registrar did not get every plot: $(tail -5 "$WORK/registrar.log")"

@@ -55,6 +55,7 @@ compare_with_sim "$TOP/deploy/scenarios/three-site.yaml" 1 relinearized
 case $MODE in
   kill)
     grep -q "checkpoint .* restored" "$WORK/shard1.log" || fail "shard 1 did not restore its checkpoint"
+    expect_other_ports "$WORK/shard1-killed.log" "$WORK/shard1.log"
     ;;
   stop)
     grep -q "no part from shard 1 of $N for 3 s" "$WORK/fusion.log" ||
