@@ -1,5 +1,5 @@
-add_library(radreg_registrar_program STATIC checkpoint_file.cpp fusion_service.cpp
-  registrar_service.cpp)
+add_library(radreg_registrar_program STATIC bias_publisher.cpp checkpoint_file.cpp
+  fusion_service.cpp registrar_service.cpp)
 target_include_directories(radreg_registrar_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radreg_registrar_program PUBLIC radreg_dds radreg_app)
 add_executable(radreg-registrar main.cpp)

@@ -24,11 +24,11 @@ FusionService::FusionService(const RegistrarServiceConfig& config)
           config.engine, config.fuse_shards,
           [this](const core::EpochEstimate& e) { on_estimate(e); },
           [this](const core::FusedState& s) { on_state(s); }),
-      policy_(config.publication) {
+      bias_(config.publication, config.id, std::string(core::to_string(config.engine.estimator))) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
   state_writer_ = participant_->writer(participant_->fused_state_topic(),
                                        dds::fused_state_writer_qos(config_.state_history));
-  bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
+  bias_.set_writer(participant_->writer(participant_->bias_topic(), dds::bias_writer_qos()));
   status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
   listener_ = std::make_unique<dds::WakeListener>(wake_);
   information_reader_ =
@@ -78,7 +78,7 @@ int FusionService::run() {
     pass_ns_.reset();
     const std::int64_t now = now_ns();
     report_waiting(now);
-    if (node_.latest() && policy_.due(now)) publish_bias(*node_.latest());
+    if (node_.latest()) bias_.refresh(*node_.latest(), now, pass_ns_);
     if (now - last_status_ns >= status_period) {
       publish_status();
       last_status_ns = now;
@@ -87,7 +87,7 @@ int FusionService::run() {
   publish_status();
   const auto& c = node_.counters();
   spdlog::info("registrar {}: stopping; {} parts, {} epochs fused, {} bias publications",
-               config_.id, c.parts, c.epochs_fused, publications_);
+               config_.id, c.parts, c.epochs_fused, bias_.publications());
   return app::kOk;
 }
 
@@ -163,20 +163,7 @@ void FusionService::on_estimate(const core::EpochEstimate& e) {
     spdlog::warn("bias of site {} at epoch {}: a change was detected, GLR {:.1f}", change.site,
                  e.epoch_index, change.statistic);
   }
-  if (policy_.should_publish(e)) publish_bias(e);
-}
-
-void FusionService::publish_bias(const core::EpochEstimate& e) {
-  radreg::BiasEstimate wire =
-      dds::to_wire(e, std::string(core::to_string(config_.engine.estimator)));
-  wire.converged(policy_.converged(e));
-  wire.publication(++publications_);
-  const std::int64_t now = now_ns();
-  wire.published_ns(now);
-  wire.registrar_id(config_.id);
-  if (!bias_writer_->write(&wire)) spdlog::error("cannot write BiasEstimate {}", publications_);
-  if (pass_ns_) close_to_publication_us_.add(static_cast<double>(now_ns() - *pass_ns_) * 1e-3);
-  policy_.published(e, now);
+  bias_.offer(e, pass_ns_);
 }
 
 std::string FusionService::health() const {
@@ -213,11 +200,11 @@ void FusionService::publish_status() {
   s.epochs_closed(c.epochs_fused);
   s.bias_changes(node_.bias_changes());
   s.queue_depth(information_reader_->get_unread_count());
-  s.bias_publications(publications_);
+  s.bias_publications(bias_.publications());
   s.health(health());
   s.publishing(true);
-  s.close_to_publication_p50_us(close_to_publication_us_.percentile(0.5));
-  s.close_to_publication_p99_us(close_to_publication_us_.percentile(0.99));
+  s.close_to_publication_p50_us(bias_.latency_percentile_us(0.5));
+  s.close_to_publication_p99_us(bias_.latency_percentile_us(0.99));
   status_writer_->write(&s);
 }
 

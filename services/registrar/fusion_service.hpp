@@ -12,13 +12,12 @@
 #include <optional>
 #include <string>
 
+#include "bias_publisher.hpp"
 #include "dds/participant.hpp"
 #include "dds/wake_listener.hpp"
-#include "latency_window.hpp"
 #include "radreg.h"
 #include "radreg/app/program.hpp"
 #include "radreg/core/fusion_node.hpp"
-#include "radreg/core/publication_policy.hpp"
 #include "registrar_config.hpp"
 
 namespace radreg::registrar {
@@ -36,7 +35,6 @@ class FusionService : public app::Program {
   void report_waiting(std::int64_t now);
   void on_estimate(const core::EpochEstimate& e);
   void on_state(const core::FusedState& s);
-  void publish_bias(const core::EpochEstimate& e);
   void publish_status();
   std::string health() const;
   static std::int64_t now_ns();
@@ -47,11 +45,9 @@ class FusionService : public app::Program {
   std::unique_ptr<dds::WakeListener> listener_;
   eprosima::fastdds::dds::DataReader* information_reader_ = nullptr;
   eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
   core::FusionNode node_;
-  core::PublicationPolicy policy_;
-  std::uint64_t publications_ = 0;
+  BiasPublisher bias_;
   std::uint64_t invalid_parts_ = 0;
   std::string problem_;  // the last part refused, for health
   // The oldest epoch held for a missing shard: since when (wall clock), and whether reported.
@@ -61,7 +57,6 @@ class FusionService : public app::Program {
   std::string waiting_text_;
   std::uint64_t reported_lost_ = 0;
   std::optional<std::int64_t> pass_ns_;  // the current pass began (latency of a publication)
-  LatencyWindow close_to_publication_us_{1024};
 };
 
 }  // namespace radreg::registrar

@@ -37,7 +37,7 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
       registrar_(make_registrar()),
       gate_(config.expected_sites, std::llround(config.startup_wait_s * 1e9),
             std::llround(config.unknown_site_wait_s * 1e9), 1'000'000),
-      policy_(config.publication),
+      bias_(config.publication, config.id, std::string(core::to_string(config.engine.estimator))),
       site_timeout_ns_(config.engine.site_timeout_ns) {
   restore_checkpoint();
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
@@ -50,7 +50,7 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
         participant_->reader(participant_->fused_state_topic(),
                              dds::fused_state_reader_qos(config_.state_history), listener_.get());
   } else {
-    bias_writer_ = participant_->writer(participant_->bias_topic(), dds::bias_writer_qos());
+    bias_.set_writer(participant_->writer(participant_->bias_topic(), dds::bias_writer_qos()));
   }
   target_writer_ =
       participant_->writer(participant_->target_bias_topic(), dds::target_bias_writer_qos());
@@ -107,7 +107,7 @@ void RegistrarService::restore_checkpoint() {
     core::CheckpointReader r(*payload);
     r.tag("radreg registrar service");
     const std::string id = r.text("the registrar id");
-    publications_ = r.u64("the bias publications");
+    bias_.set_publications(r.u64("the bias publications"));
     last_bias_change_ = r.text("the last bias change");
     last_site_restart_ = r.text("the last site restart");
     invalid_sites_ = r.u64("the invalid site descriptors");
@@ -135,7 +135,7 @@ void RegistrarService::restore_checkpoint() {
   }
   // Nothing of it is kept: a fresh engine and fresh counters, never a mix of two states.
   registrar_ = make_registrar();
-  publications_ = 0;
+  bias_.set_publications(0);
   last_bias_change_.clear();
   last_site_restart_.clear();
   invalid_sites_ = 0;
@@ -153,7 +153,7 @@ void RegistrarService::write_checkpoint() {
   core::CheckpointWriter w;
   w.tag("radreg registrar service");
   w.text(config_.id);
-  w.u64(publications_);
+  w.u64(bias_.publications());
   w.text(last_bias_change_);
   w.text(last_site_restart_);
   w.u64(invalid_sites_);
@@ -253,8 +253,8 @@ int RegistrarService::run() {
       registrar_->flush();
       engine_call_ns_.reset();
     }
-    if (publishing_ && registrar_->latest() && policy_.due(now))
-      publish_bias(*registrar_->latest());
+    if (publishing_ && registrar_->latest())
+      bias_.refresh(*registrar_->latest(), now, engine_call_ns_);
     if (now - last_status_ns >= status_period) {
       publish_status();
       last_status_ns = now;
@@ -408,7 +408,7 @@ void RegistrarService::decide_publishing(std::int64_t now) {
         "heard from for {} s",
         config_.id, config_.rank, config_.failover_timeout_s);
     // Displays get the current estimate at once, not at the next change or period.
-    if (registrar_->latest()) publish_bias(*registrar_->latest());
+    if (registrar_->latest()) bias_.publish(*registrar_->latest(), std::nullopt);
   } else {
     spdlog::warn("registrar {} (rank {}) stands by: registrar {} (rank {}) publishes radreg/bias",
                  config_.id, config_.rank, *preferred, peers_.at(*preferred).rank);
@@ -476,7 +476,7 @@ void RegistrarService::on_estimate(const core::EpochEstimate& e) {
   }
   if (!e.bias_changes.empty()) publish_status();
   if (!publishing_) return;  // a standby computes everything and publishes nothing
-  if (policy_.should_publish(e)) publish_bias(e);
+  bias_.offer(e, engine_call_ns_);
   if (config_.publish_target_bias) {
     for (const auto& t : e.targets) {
       radreg::TargetBias wire = dds::to_wire(t, e.sites, e.stamp_ns);
@@ -560,20 +560,6 @@ void RegistrarService::take_fused_states(std::int64_t now) {
   }
 }
 
-void RegistrarService::publish_bias(const core::EpochEstimate& e) {
-  radreg::BiasEstimate wire =
-      dds::to_wire(e, std::string(core::to_string(config_.engine.estimator)));
-  wire.converged(policy_.converged(e));
-  wire.publication(++publications_);
-  const std::int64_t now = now_ns();
-  wire.published_ns(now);
-  wire.registrar_id(config_.id);
-  if (!bias_writer_->write(&wire)) spdlog::error("cannot write BiasEstimate {}", publications_);
-  if (engine_call_ns_)
-    close_to_publication_us_.add(static_cast<double>(now_ns() - *engine_call_ns_) * 1e-3);
-  policy_.published(e, now);
-}
-
 void RegistrarService::publish_status() {
   const auto& c = registrar_->counters();
   radreg::RegistrarStatus s;
@@ -601,8 +587,8 @@ void RegistrarService::publish_status() {
   s.evicted_targets(c.evicted_targets);
   s.rank(static_cast<std::uint32_t>(config_.rank));
   s.publishing(publishing_);
-  s.close_to_publication_p50_us(close_to_publication_us_.percentile(0.5));
-  s.close_to_publication_p99_us(close_to_publication_us_.percentile(0.99));
+  s.close_to_publication_p50_us(bias_.latency_percentile_us(0.5));
+  s.close_to_publication_p99_us(bias_.latency_percentile_us(0.99));
   s.last_site_restart(last_site_restart_);
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_->active_targets()));
@@ -614,7 +600,7 @@ void RegistrarService::publish_status() {
   std::vector<std::uint64_t> depths;
   for (auto d : registrar_->queue_depths()) depths.push_back(d);
   s.worker_queue_depths(depths);
-  s.bias_publications(shard() ? parts_published_ : publications_);
+  s.bias_publications(shard() ? parts_published_ : bias_.publications());
   s.health(health());
   status_writer_->write(&s);
 }

@@ -15,13 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "bias_publisher.hpp"
 #include "dds/participant.hpp"
 #include "dds/wake_listener.hpp"
-#include "latency_window.hpp"
 #include "radreg.h"
 #include "radreg/app/program.hpp"
 #include "radreg/core/fusion.hpp"
-#include "radreg/core/publication_policy.hpp"
 #include "radreg/core/registrar.hpp"
 #include "radreg/core/site_gate.hpp"
 #include "registrar_config.hpp"
@@ -42,7 +41,6 @@ class RegistrarService : public app::Program {
  private:
   void on_estimate(const core::EpochEstimate& e);
   std::string health() const;
-  void publish_bias(const core::EpochEstimate& e);
   void publish_status();
   void submit(const core::Plot& plot);
   void log_rejection(const core::Plot& plot, core::RejectReason reason);
@@ -62,7 +60,6 @@ class RegistrarService : public app::Program {
   eprosima::fastdds::dds::DataReader* batches_reader_ = nullptr;  // radreg/plot_batches
   std::vector<core::Plot> batch_plots_;                           // one batch's, reused
   eprosima::fastdds::dds::DataReader* sites_reader_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* target_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
@@ -102,8 +99,7 @@ class RegistrarService : public app::Program {
   void write_checkpoint();
   std::int64_t last_checkpoint_ns_ = 0;
   core::SiteGate gate_;
-  core::PublicationPolicy policy_;
-  std::uint64_t publications_ = 0;
+  BiasPublisher bias_;  // writes nothing in a shard
   std::uint64_t invalid_sites_ = 0;
   std::int64_t site_timeout_ns_ = 0;                    // wall clock
   std::map<core::SiteId, std::int64_t> last_heard_ns_;  // wall clock, per registered site
@@ -120,7 +116,6 @@ class RegistrarService : public app::Program {
   // one runs: an epoch it closes is published from inside it (on_estimate), and the latency
   // is measured from here.
   std::optional<std::int64_t> engine_call_ns_;
-  LatencyWindow close_to_publication_us_{1024};
   std::array<std::int64_t, core::kRejectReasonCount> last_logged_ns_{};
   std::array<std::uint64_t, core::kRejectReasonCount> unlogged_{};
 };
