@@ -4,22 +4,12 @@
 
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <utility>
 
 #include "dds/convert.hpp"
+#include "radreg/app/wall_clock.hpp"
 
 namespace radreg::registrar {
-namespace {
-
-std::int64_t wall_clock_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
-}  // namespace
-
 BiasPublisher::BiasPublisher(const core::PublicationSettings& policy, std::string registrar_id,
                              std::string estimator)
     : policy_(policy), registrar_id_(std::move(registrar_id)), estimator_(std::move(estimator)) {}
@@ -38,11 +28,11 @@ void BiasPublisher::publish(const core::EpochEstimate& e, std::optional<std::int
   radreg::BiasEstimate wire = dds::to_wire(e, estimator_);
   wire.converged(policy_.converged(e));
   wire.publication(++publications_);
-  const std::int64_t now = wall_clock_ns();
+  const std::int64_t now = app::wall_clock_ns();
   wire.published_ns(now);
   wire.registrar_id(registrar_id_);
   if (!writer_->write(&wire)) spdlog::error("cannot write BiasEstimate {}", publications_);
-  if (call_ns) latency_us_.add(static_cast<double>(wall_clock_ns() - *call_ns) * 1e-3);
+  if (call_ns) latency_us_.add(static_cast<double>(app::wall_clock_ns() - *call_ns) * 1e-3);
   policy_.published(e, now);
 }
 

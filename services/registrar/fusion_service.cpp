@@ -1,4 +1,5 @@
 #include "fusion_service.hpp"
+#include "radreg/app/wall_clock.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -41,12 +42,6 @@ FusionService::~FusionService() {
   participant_.reset();
 }
 
-std::int64_t FusionService::now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 void FusionService::stop() {
   Program::stop();
   wake_.enqueue(1);
@@ -73,10 +68,10 @@ int FusionService::run() {
     wake_.wait_dequeue_bulk_timed(wakes.begin(), wakes.size(), std::chrono::milliseconds(20));
     while (wake_.try_dequeue_bulk(wakes.begin(), wakes.size()) > 0) {
     }
-    pass_ns_ = now_ns();
+    pass_ns_ = app::wall_clock_ns();
     take_parts();
     pass_ns_.reset();
-    const std::int64_t now = now_ns();
+    const std::int64_t now = app::wall_clock_ns();
     report_waiting(now);
     if (node_.latest()) bias_.refresh(*node_.latest(), now, pass_ns_);
     if (now - last_status_ns >= status_period) {
@@ -180,7 +175,7 @@ void FusionService::publish_status() {
   s.registrar_id(config_.id);
   s.version(radreg::kVersion);
   s.estimator(std::string(core::to_string(config_.engine.estimator)));
-  s.published_ns(now_ns());
+  s.published_ns(app::wall_clock_ns());
   // What a fusion node receives are parts, not plots: the shards' own statuses count those.
   s.received(c.parts + c.duplicates + invalid_parts_);
   s.accepted(c.parts);

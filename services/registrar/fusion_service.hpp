@@ -37,7 +37,6 @@ class FusionService : public app::Program {
   void on_state(const core::FusedState& s);
   void publish_status();
   std::string health() const;
-  static std::int64_t now_ns();
 
   RegistrarServiceConfig config_;
   std::unique_ptr<dds::Participant> participant_;

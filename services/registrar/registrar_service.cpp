@@ -1,4 +1,5 @@
 #include "registrar_service.hpp"
+#include "radreg/app/wall_clock.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -113,7 +114,7 @@ void RegistrarService::restore_checkpoint() {
     invalid_sites_ = r.u64("the invalid site descriptors");
     registrar_->restore(r);
     if (!r.at_end()) r.fail("bytes after the end of the state");
-    const std::int64_t now = now_ns();
+    const std::int64_t now = app::wall_clock_ns();
     std::vector<core::Plot> none;
     for (const core::SiteId& site : registrar_->site_ids()) {
       gate_.site_registered(site, now, none);
@@ -172,12 +173,6 @@ void RegistrarService::write_checkpoint() {
                     .count());
 }
 
-std::int64_t RegistrarService::now_ns() const {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 void RegistrarService::stop() {
   Program::stop();
   wake_.enqueue(1);
@@ -194,7 +189,7 @@ int RegistrarService::run() {
       static_cast<double>(config_.engine.epoch_ns) * 1e-9, fmt::join(config_.expected_sites, ", "));
   std::vector<int> wakes(256);
   std::vector<core::Plot> ready;
-  std::int64_t last_plot_ns = now_ns();
+  std::int64_t last_plot_ns = app::wall_clock_ns();
   std::int64_t last_pass_ns = last_plot_ns;
   // The idle flush ends a stream: it waits for the first plot of this process's life. A
   // registrar restored from its checkpoint holds open epochs at once, and its sites may take
@@ -205,7 +200,7 @@ int RegistrarService::run() {
   const auto status_period = std::llround(config_.status_period_s * 1e9);
   const auto idle_flush = std::llround(config_.idle_flush_s * 1e9);
   const auto checkpoint_period = std::llround(config_.checkpoint_period_s * 1e9);
-  last_checkpoint_ns_ = now_ns();
+  last_checkpoint_ns_ = app::wall_clock_ns();
   // Restored while waiting: the fusion node may never have got that part (it drops a
   // duplicate).
   if (shard()) {
@@ -219,7 +214,7 @@ int RegistrarService::run() {
       wake_.wait_dequeue_bulk_timed(wakes.begin(), wakes.size(), std::chrono::milliseconds(20));
     while (wake_.try_dequeue_bulk(wakes.begin(), wakes.size()) > 0) {
     }
-    const std::int64_t now = now_ns();
+    const std::int64_t now = app::wall_clock_ns();
     // A pass long after the one before (the process was stopped or starved): plots may be
     // waiting in the middleware, so that time is not idleness. A shard stopped for 8 s
     // flushed its open epochs at once on waking, and its plots of them came late.
@@ -232,7 +227,7 @@ int RegistrarService::run() {
     register_pending_sites(now);
     // One clock reading for the pass, not one per plot: an epoch closed by any of these plots
     // counts its latency from here.
-    if (!ready.empty()) engine_call_ns_ = now_ns();
+    if (!ready.empty()) engine_call_ns_ = app::wall_clock_ns();
     for (const core::Plot& p : ready) submit(p);
     engine_call_ns_.reset();
     if (shard()) take_fused_states(now);
@@ -249,7 +244,7 @@ int RegistrarService::run() {
     if (idle_flush > 0 && plots_since_start && now - last_plot_ns >= idle_flush &&
         gate_.held() == 0 && registrar_->has_open_epochs()) {
       spdlog::info("no plot for {} s: closing the open epochs", config_.idle_flush_s);
-      engine_call_ns_ = now_ns();
+      engine_call_ns_ = app::wall_clock_ns();
       registrar_->flush();
       engine_call_ns_.reset();
     }
@@ -445,7 +440,7 @@ void RegistrarService::submit(const core::Plot& plot) {
 void RegistrarService::log_rejection(const core::Plot& plot, core::RejectReason reason) {
   // At most once per reason per second, with the count of those not logged.
   const auto r = static_cast<std::size_t>(reason);
-  const std::int64_t now = now_ns();
+  const std::int64_t now = app::wall_clock_ns();
   if (now - last_logged_ns_[r] < 1'000'000'000) {
     ++unlogged_[r];
     return;
@@ -490,7 +485,7 @@ void RegistrarService::on_part(const core::EpochInformation& part) {
   if (!information_writer_->write(&wire))
     spdlog::error("cannot write the EpochInformation of epoch {}", part.epoch_index);
   ++parts_published_;
-  awaiting_since_ns_ = now_ns();
+  awaiting_since_ns_ = app::wall_clock_ns();
   for (const core::TargetId t : part.excluded_in_epoch) {
     spdlog::warn(
         "target {} excluded from the fusion at epoch {}: its innovations are not those of "
@@ -526,7 +521,7 @@ void RegistrarService::take_fused_states(std::int64_t now) {
   while (const auto awaited = registrar_->awaited_epoch()) {
     const auto it = fused_states_.find(*awaited);
     if (it == fused_states_.end()) break;
-    engine_call_ns_ = now_ns();
+    engine_call_ns_ = app::wall_clock_ns();
     try {
       registrar_->apply_fused_state(it->second);
       fusion_problem_.clear();
@@ -566,7 +561,7 @@ void RegistrarService::publish_status() {
   s.registrar_id(config_.id);
   s.version(radreg::kVersion);
   s.estimator(std::string(core::to_string(config_.engine.estimator)));
-  s.published_ns(now_ns());
+  s.published_ns(app::wall_clock_ns());
   s.received(c.received);
   s.accepted(c.accepted);
   std::vector<radreg::RejectCount> rejected;
@@ -614,7 +609,9 @@ std::string RegistrarService::health() const {
   if (shard() && reported_awaiting_ && registrar_->awaited_epoch() == reported_awaiting_) {
     reasons.push_back(
         fmt::format("waiting {:.0f} s for the fused state of epoch {}",
-                    static_cast<double>(now_ns() - awaiting_since_ns_.value_or(now_ns())) * 1e-9,
+                    static_cast<double>(app::wall_clock_ns() -
+                                        awaiting_since_ns_.value_or(app::wall_clock_ns())) *
+                        1e-9,
                     *reported_awaiting_));
   }
   if (!reasons.empty()) return fmt::format("degraded: {}", fmt::join(reasons, "; "));

@@ -44,7 +44,6 @@ class RegistrarService : public app::Program {
   void publish_status();
   void submit(const core::Plot& plot);
   void log_rejection(const core::Plot& plot, core::RejectReason reason);
-  std::int64_t now_ns() const;
 
   RegistrarServiceConfig config_;
   std::unique_ptr<dds::Participant> participant_;

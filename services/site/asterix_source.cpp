@@ -1,4 +1,5 @@
 #include "asterix_source.hpp"
+#include "radreg/app/wall_clock.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -88,12 +89,7 @@ class Decoder {
   std::optional<double> last_north_s_;
 };
 
-std::int64_t today_ns() {
-  const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                       std::chrono::system_clock::now().time_since_epoch())
-                       .count();
-  return asterix::utc_day_ns(now);
-}
+std::int64_t today_ns() { return asterix::utc_day_ns(app::wall_clock_ns()); }
 
 // Plots in groups of one stamp, in time order.
 std::vector<std::vector<core::Plot>> group_by_stamp(std::vector<core::Plot> plots) {

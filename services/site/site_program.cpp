@@ -1,4 +1,5 @@
 #include "site_program.hpp"
+#include "radreg/app/wall_clock.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -96,10 +97,7 @@ int SiteProgram::run() {
   // This start's incarnation: its wall-clock time, larger than any before it on a sane clock.
   // A registrar that has this site's plots of an earlier start then knows that the sequence
   // numbers start again (and that plots of that start still in flight are stale).
-  const auto incarnation =
-      static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                     std::chrono::system_clock::now().time_since_epoch())
-                                     .count());
+  const auto incarnation = static_cast<std::uint64_t>(app::wall_clock_ns());
   d.incarnation = incarnation;
   radreg::SiteDescriptor wire_site = dds::to_wire(d);
   if (!sites_->write(&wire_site)) throw dds::DdsError("cannot write the SiteDescriptor");

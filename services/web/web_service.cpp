@@ -1,4 +1,5 @@
 #include "web_service.hpp"
+#include "radreg/app/wall_clock.hpp"
 
 #include <httplib.h>
 #include <spdlog/spdlog.h>
@@ -17,12 +18,6 @@
 namespace radreg::web {
 
 namespace fdds = eprosima::fastdds::dds;
-
-std::int64_t WebService::now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 WebService::WebService(const WebConfig& config)
     : config_(config), state_(static_cast<std::size_t>(config.history_epochs)) {
@@ -112,16 +107,16 @@ void WebService::routes() {
     json(res, state_.history());
   });
   s.Get("/api/overview", [this, json](const httplib::Request&, httplib::Response& res) {
-    nlohmann::json o = state_.overview(now_ns());
+    nlohmann::json o = state_.overview(app::wall_clock_ns());
     o["no_data_after_s"] = config_.no_data_after_s;
     o["coverage_radius_km"] = config_.coverage_radius_km;
     json(res, o);
   });
   s.Get("/api/targets", [this, json](const httplib::Request&, httplib::Response& res) {
-    json(res, state_.targets(now_ns()));
+    json(res, state_.targets(app::wall_clock_ns()));
   });
   s.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(state_.metrics(now_ns(), streams_.load()),
+    res.set_content(state_.metrics(app::wall_clock_ns(), streams_.load()),
                     "text/plain; version=0.0.4; charset=utf-8");
   });
   // Server-Sent Events: an "update" event whenever something came (at most every 100 ms),
@@ -171,7 +166,7 @@ void WebService::routes() {
 
 void WebService::take_samples() {
   fdds::SampleInfo info;
-  const std::int64_t now = now_ns();
+  const std::int64_t now = app::wall_clock_ns();
   radreg::BiasEstimate bias;
   while (bias_reader_->take_next_sample(&bias, &info) == ReturnCode_t::RETCODE_OK) {
     if (info.valid_data) state_.put_bias(dds::to_json(bias), now);

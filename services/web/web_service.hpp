@@ -36,7 +36,6 @@ class WebService : public app::Program {
  private:
   void routes();
   void take_samples();
-  static std::int64_t now_ns();
 
   WebConfig config_;
   WebState state_;
