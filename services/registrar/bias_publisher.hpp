@@ -8,12 +8,16 @@
 #include <optional>
 #include <string>
 
+#include "latency_histogram.hpp"
 #include "latency_window.hpp"
 #include "radreg/core/publication_policy.hpp"
 #include "radreg/core/registrar.hpp"
 
 namespace eprosima::fastdds::dds {
 class DataWriter;
+}
+namespace radreg {
+class RegistrarStatus;
 }
 
 namespace radreg::registrar {
@@ -36,7 +40,8 @@ class BiasPublisher {
   std::uint64_t publications() const { return publications_; }
   // The count a checkpoint held, so that publication numbers go on across a restart.
   void set_publications(std::uint64_t n) { publications_ = n; }
-  double latency_percentile_us(double p) const { return latency_us_.percentile(p); }
+  // The close-to-publication fields of radreg/status: the window's p50 and p99, the histogram.
+  void report_latency(radreg::RegistrarStatus& status) const;
 
  private:
   core::PublicationPolicy policy_;
@@ -45,6 +50,7 @@ class BiasPublisher {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::uint64_t publications_ = 0;
   LatencyWindow latency_us_{1024};
+  LatencyHistogram latency_s_;
 };
 
 }  // namespace radreg::registrar

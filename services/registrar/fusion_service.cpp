@@ -198,8 +198,7 @@ void FusionService::publish_status() {
   s.bias_publications(bias_.publications());
   s.health(health());
   s.publishing(true);
-  s.close_to_publication_p50_us(bias_.latency_percentile_us(0.5));
-  s.close_to_publication_p99_us(bias_.latency_percentile_us(0.99));
+  bias_.report_latency(s);
   status_writer_->write(&s);
 }
 

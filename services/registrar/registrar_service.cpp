@@ -582,8 +582,7 @@ void RegistrarService::publish_status() {
   s.evicted_targets(c.evicted_targets);
   s.rank(static_cast<std::uint32_t>(config_.rank));
   s.publishing(publishing_);
-  s.close_to_publication_p50_us(bias_.latency_percentile_us(0.5));
-  s.close_to_publication_p99_us(bias_.latency_percentile_us(0.99));
+  bias_.report_latency(s);
   s.last_site_restart(last_site_restart_);
   s.epochs_closed(c.epochs_closed);
   s.active_targets(static_cast<std::uint32_t>(registrar_->active_targets()));

@@ -1,9 +1,11 @@
 #include "web_service.hpp"
+#include "radreg/app/version.hpp"
 #include "radreg/app/wall_clock.hpp"
 
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -14,6 +16,7 @@
 #include "dds/wire_json.hpp"
 #include "radreg.h"
 #include "web_page.hpp"
+#include "web_query.hpp"
 
 namespace radreg::web {
 
@@ -79,12 +82,65 @@ void WebService::stop() {
   wake_.enqueue(1);
 }
 
+namespace {
+
+// The paths radreg-web serves (besides the mount point /js/): another method on one of them is
+// a 405, on anything else a 404.
+constexpr const char* kPaths[] = {"/",
+                                  "/app.js",
+                                  "/style.css",
+                                  "/api/bias",
+                                  "/api/history",
+                                  "/api/overview",
+                                  "/api/targets",
+                                  "/api/events",
+                                  "/metrics"};
+
+bool served(const std::string& path) {
+  if (path.rfind("/js/", 0) == 0) return true;
+  for (const char* p : kPaths)
+    if (path == p) return true;
+  return false;
+}
+
+void refuse(httplib::Response& res, int status, const std::string& why) {
+  res.status = status;
+  res.set_header("Cache-Control", "no-store");
+  res.set_content(nlohmann::json{{"error", why}, {"status", status}}.dump(), "application/json");
+}
+
+}  // namespace
+
 void WebService::routes() {
   auto& s = *server_;
   const auto json = [](httplib::Response& res, const nlohmann::json& j) {
     res.set_header("Cache-Control", "no-store");
     res.set_content(j.dump(), "application/json");
   };
+  // Every GET (and HEAD, which cpp-httplib routes to the GET handlers) is checked for
+  // parameters its path does not take before it is served.
+  s.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (req.method != "GET" && req.method != "HEAD") {
+      // Answered here, before any body is read: the same answer whatever the body.
+      if (!served(req.path)) {
+        refuse(res, 404, "no such path");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      res.set_header("Allow", "GET, HEAD");
+      refuse(res, 405, req.method + " " + req.path + ": radreg-web only reads (GET, HEAD)");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (req.path == "/api/history" || req.path.rfind("/js/", 0) == 0)
+      return httplib::Server::HandlerResponse::Unhandled;  // checked by their handlers
+    if (!served(req.path)) return httplib::Server::HandlerResponse::Unhandled;
+    try {
+      check_parameters(req.params, req.path, {});
+    } catch (const QueryError& e) {
+      refuse(res, 400, e.what());
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
   s.Get("/", [](const httplib::Request&, httplib::Response& res) {
     res.set_content(std::string(page::kIndexHtml), "text/html; charset=utf-8");
   });
@@ -103,8 +159,26 @@ void WebService::routes() {
     }
     json(res, b);
   });
-  s.Get("/api/history", [this, json](const httplib::Request&, httplib::Response& res) {
-    json(res, state_.history());
+  s.Get("/api/history", [this, json](const httplib::Request& req, httplib::Response& res) {
+    HistoryQuery q;
+    try {
+      q = parse_history_query(req.params);
+    } catch (const QueryError& e) {
+      refuse(res, 400, e.what());
+      return;
+    }
+    if (q.site) {
+      const auto ids = state_.site_ids();
+      if (std::find(ids.begin(), ids.end(), *q.site) == ids.end()) {
+        std::string known;
+        for (const auto& id : ids) known += (known.empty() ? "" : ", ") + id;
+        refuse(res, 400,
+               "/api/history: no site '" + *q.site +
+                   "' (known: " + (known.empty() ? "none yet" : known) + ")");
+        return;
+      }
+    }
+    json(res, state_.history(q.site, q.limit));
   });
   s.Get("/api/overview", [this, json](const httplib::Request&, httplib::Response& res) {
     nlohmann::json o = state_.overview(app::wall_clock_ns());
@@ -116,7 +190,7 @@ void WebService::routes() {
     json(res, state_.targets(app::wall_clock_ns()));
   });
   s.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(state_.metrics(app::wall_clock_ns(), streams_.load()),
+    res.set_content(state_.metrics(streams_.load(), radreg::kVersion),
                     "text/plain; version=0.0.4; charset=utf-8");
   });
   // Server-Sent Events: an "update" event whenever something came (at most every 100 ms),

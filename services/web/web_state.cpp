@@ -42,7 +42,13 @@ class Exposition {
     name_ = name;
   }
   void sample(const std::vector<std::pair<std::string, std::string>>& labels, double v) {
+    sample("", labels, v);
+  }
+  // A sample of the family under a suffixed name (a histogram's _bucket, _sum, _count).
+  void sample(const char* suffix, const std::vector<std::pair<std::string, std::string>>& labels,
+              double v) {
     text_ += name_;
+    text_ += suffix;
     if (!labels.empty()) {
       text_ += '{';
       for (std::size_t i = 0; i < labels.size(); ++i) {
@@ -189,10 +195,26 @@ nlohmann::json WebState::bias() const {
   return bias_;
 }
 
-nlohmann::json WebState::history() const {
+nlohmann::json WebState::history(const std::optional<std::string>& site,
+                                 std::optional<std::size_t> limit) const {
   std::lock_guard lock(mutex_);
   nlohmann::json estimates = nlohmann::json::array();
-  for (const auto& e : history_) estimates.push_back(e);
+  for (const auto& e : history_) {
+    if (!site) {
+      estimates.push_back(e);
+      continue;
+    }
+    nlohmann::json one = e;
+    nlohmann::json sites = nlohmann::json::array();
+    for (const auto& s : e.value("sites", nlohmann::json::array()))
+      if (s.value("site_id", "") == *site) sites.push_back(s);
+    if (sites.empty()) continue;
+    one["sites"] = std::move(sites);
+    estimates.push_back(std::move(one));
+  }
+  if (limit && estimates.size() > *limit)
+    estimates.erase(estimates.begin(),
+                    estimates.begin() + static_cast<std::ptrdiff_t>(estimates.size() - *limit));
   nlohmann::json changes = nlohmann::json::array();
   for (const auto& c : changes_) changes.push_back(c);
   return {{"estimates", estimates}, {"changes", changes}, {"kept", history_epochs_}};
@@ -218,6 +240,18 @@ nlohmann::json WebState::overview(std::int64_t now_ns) const {
           {"version", version_}};
 }
 
+std::vector<std::string> WebState::site_ids() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> ids;
+  for (const auto& [id, d] : sites_) ids.push_back(id);
+  if (bias_.is_object())
+    for (const auto& s : bias_.value("sites", nlohmann::json::array()))
+      ids.push_back(s.value("site_id", ""));
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
 std::uint64_t WebState::version() const {
   std::lock_guard lock(mutex_);
   return version_;
@@ -236,7 +270,7 @@ void WebState::close() {
   cv_.notify_all();
 }
 
-std::string WebState::metrics(std::int64_t now_ns, int streams) const {
+std::string WebState::metrics(int streams, const std::string& version) const {
   std::lock_guard lock(mutex_);
   Exposition x;
   using Labels = std::vector<std::pair<std::string, std::string>>;
@@ -248,6 +282,8 @@ std::string WebState::metrics(std::int64_t now_ns, int streams) const {
         x.sample({{"registrar", id}}, s[field].get<double>());
     }
   };
+  x.family("radreg_build_info", "gauge", "radreg-web's build: always 1, the version a label.");
+  x.sample({{"version", version}}, 1);
   per_registrar("radreg_plots_received_total", "counter",
                 "Plots the registrar took from the topics.", "received");
   per_registrar("radreg_plots_accepted_total", "counter", "Plots the engine accepted.", "accepted");
@@ -267,40 +303,77 @@ std::string WebState::metrics(std::int64_t now_ns, int streams) const {
                 "epochs_closed");
   per_registrar("radreg_bias_publications_total", "counter",
                 "BiasEstimate publications (a shard: parts).", "bias_publications");
+  per_registrar("radreg_bias_changes_total", "counter", "Site bias changes detected.",
+                "bias_changes");
+  per_registrar("radreg_site_restarts_total", "counter",
+                "New incarnations of sites already heard from.", "site_restarts");
   per_registrar("radreg_queue_depth", "gauge", "Plots received and not yet taken by the engine.",
                 "queue_depth");
   per_registrar("radreg_active_targets", "gauge", "Targets with a co-observation, not excluded.",
                 "active_targets");
   per_registrar("radreg_sites", "gauge", "Sites registered.", "sites");
-  per_registrar("radreg_close_to_publication_p99_microseconds", "gauge",
-                "Epoch close to publication, p99, in microseconds.", "close_to_publication_p99_us");
+  // The registrar's own histogram, cumulative since it started (radreg/status).
+  x.family("radreg_close_to_publication_seconds", "histogram",
+           "From the engine pass that closed an epoch to the write of its BiasEstimate.");
+  for (const auto& [id, s] : statuses_) {
+    const auto h = s.find("close_to_publication_histogram");
+    if (h == s.end() || !h->is_object()) continue;
+    const auto& le = (*h)["le_s"];
+    const auto& cumulative = (*h)["cumulative"];
+    if (!le.is_array() || !cumulative.is_array() || le.size() != cumulative.size() || le.empty())
+      continue;  // a registrar older than the histogram
+    for (std::size_t i = 0; i < le.size(); ++i)
+      x.sample("_bucket", {{"registrar", id}, {"le", number(le[i].get<double>())}},
+               cumulative[i].get<double>());
+    x.sample("_bucket", {{"registrar", id}, {"le", "+Inf"}}, (*h)["count"].get<double>());
+    x.sample("_sum", {{"registrar", id}}, (*h)["sum_s"].get<double>());
+    x.sample("_count", {{"registrar", id}}, (*h)["count"].get<double>());
+  }
   x.family("radreg_registrar_publishing", "gauge", "1 while this registrar publishes radreg/bias.");
   for (const auto& [id, s] : statuses_)
     x.sample({{"registrar", id}}, s.value("publishing", false) && s.value("alive", false) ? 1 : 0);
-  x.family("radreg_registrar_status_age_seconds", "gauge", "Time since its last status.");
+  x.family("radreg_registrar_status_timestamp_seconds", "gauge",
+           "When radreg-web received this registrar's latest status (Unix time).");
   for (const auto& [id, s] : statuses_)
-    x.sample({{"registrar", id}},
-             static_cast<double>(now_ns - s.value("received_ns", now_ns)) * 1e-9);
-  x.family("radreg_bias", "gauge", "Fused bias estimate per site (metres, radians).");
+    x.sample({{"registrar", id}}, static_cast<double>(s.value("received_ns", 0LL)) * 1e-9);
+  // The estimate: one family per component, so that no family mixes metres and radians.
   const bool have = bias_.is_object() && bias_.contains("sites");
-  if (have) {
-    for (const auto& s : bias_["sites"]) {
-      for (const char* c : {"range_m", "azimuth_rad", "elevation_rad"})
-        x.sample({{"site", s.value("site_id", "")}, {"component", c}}, s[c].get<double>());
+  struct Component {
+    const char* field;
+    const char* family;
+    const char* unit;
+  };
+  constexpr Component kComponents[] = {{"range_m", "range", "meters"},
+                                       {"azimuth_rad", "azimuth", "radians"},
+                                       {"elevation_rad", "elevation", "radians"}};
+  for (const bool sd : {false, true}) {
+    for (const auto& c : kComponents) {
+      x.family(fmt::format("radreg_bias_{}{}_{}", c.family, sd ? "_sd" : "", c.unit), "gauge",
+               fmt::format("{} of the fused {} bias per site, in {}.",
+                           sd ? "Standard deviation" : "Value", c.family, c.unit));
+      if (!have) continue;
+      for (const auto& s : bias_["sites"]) {
+        const std::string key = sd ? std::string("sd_") + c.field : std::string(c.field);
+        if (s.contains(key) && s[key].is_number())
+          x.sample({{"site", s.value("site_id", "")}}, s[key].get<double>());
+      }
     }
   }
-  x.family("radreg_bias_sd", "gauge",
-           "Standard deviation of the fused bias per site (metres, radians).");
+  x.family("radreg_bias_information_ratio", "gauge",
+           "Smallest eigenvalue of the data's information about the site relative to its "
+           "prior's (observability).");
   if (have) {
-    for (const auto& s : bias_["sites"]) {
-      for (const char* c : {"range_m", "azimuth_rad", "elevation_rad"})
-        x.sample({{"site", s.value("site_id", "")}, {"component", c}},
-                 s[std::string("sd_") + c].get<double>());
-    }
+    for (const auto& s : bias_["sites"])
+      if (s.contains("information_ratio") && s["information_ratio"].is_number())
+        x.sample({{"site", s.value("site_id", "")}}, s["information_ratio"].get<double>());
   }
-  x.family("radreg_bias_age_seconds", "gauge", "Time since the last BiasEstimate came.");
-  if (bias_received_ns_ > 0)
-    x.sample(Labels{}, static_cast<double>(now_ns - bias_received_ns_) * 1e-9);
+  x.family("radreg_bias_received_timestamp_seconds", "gauge",
+           "When radreg-web received the latest BiasEstimate (Unix time).");
+  if (bias_received_ns_ > 0) x.sample(Labels{}, static_cast<double>(bias_received_ns_) * 1e-9);
+  x.family("radreg_bias_epoch_end_timestamp_seconds", "gauge",
+           "Event time at the end of the latest estimate's epoch (the radars' clock).");
+  if (have && bias_.contains("stamp_ns") && bias_["stamp_ns"].is_number())
+    x.sample(Labels{}, bias_["stamp_ns"].get<double>() * 1e-9);
   x.family("radreg_bias_converged", "gauge", "1 when the registrar says the estimate converged.");
   if (have) x.sample(Labels{}, bias_.value("converged", false) ? 1 : 0);
   x.family("radreg_web_streams", "gauge", "Live pages (Server-Sent Events) served now.");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace radreg::web {
 
@@ -42,13 +43,20 @@ class WebState {
 
   // The latest BiasEstimate as published (null before one came).
   nlohmann::json bias() const;
-  // {"estimates": [...oldest first, without covariance], "changes": [...], "kept": N}
-  nlohmann::json history() const;
+  // {"estimates": [...oldest first, without covariance], "changes": [...], "kept": N}; with
+  // `site`, each estimate holds that site's entry only (estimates without it are left out);
+  // with `limit`, only the newest `limit` estimates.
+  nlohmann::json history(const std::optional<std::string>& site = std::nullopt,
+                         std::optional<std::size_t> limit = std::nullopt) const;
+  // The sites that a descriptor or the latest estimate named, in id order.
+  std::vector<std::string> site_ids() const;
   // {"now_ns", "bias_received_ns", "registrars": {id: status + "received_ns"}, "sites": [...],
   // "target_updates", "publishing": id or null}
   nlohmann::json overview(std::int64_t now_ns) const;
-  // Prometheus text exposition format 0.0.4.
-  std::string metrics(std::int64_t now_ns, int streams) const;
+  // Prometheus text exposition format 0.0.4, by its naming conventions: base units (seconds,
+  // metres, radians) named in the family, one unit per family, event times as
+  // `…_timestamp_seconds` (Unix time), `radreg_build_info`. `version`: this build's.
+  std::string metrics(int streams, const std::string& version) const;
 
   // Counts every put; wait_change returns once it differs from `seen` or after `timeout_ms`.
   std::uint64_t version() const;

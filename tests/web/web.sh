@@ -2,8 +2,9 @@
 # radreg-web with the demo topology (registrar, sites A and B of zhang2013 at 2x), in headless
 # Chromium (page_test.mjs): no console error, both sites with /api/bias's values (and
 # radreg-monitor's), each new estimate on the page within 2 s, "no data for N s" once the
-# registrar stops; /metrics parses as Prometheus text; bad requests get a clear status and a
-# crowd of clients never stalls the DDS side. The screenshots are left in WORK.
+# registrar stops; /metrics parses as Prometheus text and `promtool check metrics` finds
+# nothing; bad requests (methods, parameters, sizes) get a clear status and a crowd of clients
+# never stalls the DDS side. The screenshots are left in WORK.
 #   web.sh BIN TOP WORK NODE_DIR   (NODE_DIR: where puppeteer-core is installed, once)
 BIN=$1 TOP=$2 WORK=$3 NODE_DIR=$4
 rm -rf "$WORK" && mkdir -p "$WORK"
@@ -44,8 +45,42 @@ code=$(curl -s -o /dev/null -w '%{http_code}' -H @"$WORK/huge-header.txt" "$url/
 [ "$code" = 400 ] || [ "$code" = 431 ] || fail "a 100 kB header got $code"
 code=$(curl -s -o /dev/null -w '%{http_code}' "$url/api/bias?$(python3 -c "print('q=' + 'b' * 20000)")")
 [ "$code" = 414 ] || [ "$code" = 400 ] || fail "a 20 kB URI got $code"
-code=$(curl -s -o /dev/null -w '%{http_code}' -X POST -d 'x=1' "$url/api/bias")
-[ "$code" = 404 ] || [ "$code" = 405 ] || fail "a POST got $code (radreg-web only reads)"
+# Only GET and HEAD: any other method on a path served is 405 with Allow, on another path 404.
+for method in POST PUT DELETE PATCH OPTIONS; do
+  code=$(curl -s -D "$WORK/405.headers" -o "$WORK/405.json" -w '%{http_code}' -X "$method" -d 'x=1' "$url/api/bias")
+  [ "$code" = 405 ] && grep -qi '^Allow: GET, HEAD' "$WORK/405.headers" ||
+    fail "$method /api/bias got $code $(cat "$WORK/405.headers" "$WORK/405.json")"
+done
+for body in "" "-d x=1"; do
+  code=$(curl -s -o /dev/null -w '%{http_code}' -X POST $body "$url/no/such/path")
+  [ "$code" = 404 ] || fail "POST /no/such/path ${body:+with a body }got $code"
+  code=$(curl -s -o /dev/null -w '%{http_code}' -X POST $body "$url/api/history")
+  [ "$code" = 405 ] || fail "POST /api/history ${body:+with a body }got $code"
+done
+code=$(curl -s -o /dev/null -w '%{http_code}' -I "$url/api/bias")
+[ "$code" = 200 ] || fail "HEAD /api/bias got $code"
+# Every parameter checked: what the path does not take, a site nobody reported, a bad number.
+refused() {  # refused QUERY TEXT: 400 whose error names TEXT
+  local code
+  code=$(curl -s -o "$WORK/400.json" -w '%{http_code}' "$url$1")
+  [ "$code" = 400 ] && grep -qF "$2" "$WORK/400.json" || fail "$1 got $code $(cat "$WORK/400.json"), not 400 naming $2"
+}
+refused "/api/history?site=nonexistent" "no site 'nonexistent'"
+refused "/api/history?site=%zz" "no site '%zz'"
+refused "/api/history?limit=abc" "'limit' is 'abc'"
+refused "/api/history?limit=0" "'limit' is '0'"
+refused "/api/history?sites=A" "no parameter 'sites'"
+refused "/api/bias?x=1" "/api/bias takes no parameter 'x'"
+refused "/metrics?format=json" "no parameter 'format'"
+curl -sf "$url/api/history?site=A&limit=3" >"$WORK/history-a.json" || fail "/api/history?site=A&limit=3"
+python3 - "$WORK/history-a.json" <<'PY' || fail "/api/history?site=A&limit=3: $(cat "$WORK/history-a.json")"
+import json, sys
+e = json.load(open(sys.argv[1]))["estimates"]
+assert len(e) == 3, f"{len(e)} estimates, asked for 3"
+assert all([s["site_id"] for s in x["sites"]] == ["A"] for x in e), "another site's entries"
+assert e[0]["epoch_index"] < e[1]["epoch_index"] < e[2]["epoch_index"], "not the newest, oldest first"
+print(f"/api/history?site=A&limit=3: epochs {[x['epoch_index'] for x in e]}, site A only")
+PY
 python3 "$TOP/tests/web/flood.py" 127.0.0.1 "$port" 200 12 >"$WORK/flood.json" ||
   fail "flood: $(cat "$WORK/flood.json")"
 echo "flood: $(cat "$WORK/flood.json")"
@@ -85,6 +120,17 @@ print(f"/api/targets: {len(t)} targets placed where the scenario flies them, all
 PY
 curl -sf "$url/metrics" >"$WORK/metrics.txt" || fail "no /metrics"
 python3 "$TOP/tests/web/metrics_check.py" "$WORK/metrics.txt" A B || fail "/metrics"
+promtool=$(command -v promtool || true)
+if [ -z "$promtool" ]; then  # Debian's, unpacked into the build tree: no service installed
+  promtool=$NODE_DIR/promtool/usr/bin/promtool
+  if [ ! -x "$promtool" ]; then
+    (mkdir -p "$NODE_DIR/promtool" && cd "$NODE_DIR/promtool" && apt-get download prometheus >&2 &&
+      dpkg-deb -x prometheus_*.deb . && rm -f prometheus_*.deb) || fail "cannot unpack Debian's promtool (apt-get download prometheus)"
+  fi
+fi
+"$promtool" check metrics <"$WORK/metrics.txt" >"$WORK/promtool.txt" 2>&1 ||
+  fail "promtool check metrics: $(cat "$WORK/promtool.txt")"
+echo "promtool check metrics: clean"
 
 # The registrar stops: the page says for how long there has been no data.
 kill -TERM "$pid_registrar"

@@ -1,5 +1,6 @@
 // radreg-web's page: the latest estimate, its history and the registrars' health, from the
-// JSON API; "update" events on /api/events say when to read again. Every time shown is UTC.
+// JSON API; "update" events on /api/events say when to read again. Wall-clock times are UTC;
+// an epoch's time is event time, the radars' clock, shown as UTC only when it is a date.
 "use strict";
 
 const state = { bias: null, history: [], overview: null, fetchedAt: 0, selected: null,
@@ -9,6 +10,12 @@ window.radreg = { epoch: null, publication: null, renderedAt: 0, noData: false,
 
 const mrad = (rad) => rad * 1000;
 const utc = (ns) => new Date(ns / 1e6).toISOString().replace("T", " ").replace(/\.\d+Z$/, "Z");
+// Event time: a simulation or replay counts from 0, a live radar stamps UTC. Before 2000 it is
+// no date: seconds since the run's start.
+const kYear2000Ns = 946684800e9;
+const isDate = (ns) => ns >= kYear2000Ns;
+const eventTime = (ns) => isDate(ns) ? utc(ns) : `t = ${(ns / 1e9).toFixed(1)} s`;
+const eventTick = (ns) => isDate(ns) ? utc(ns).slice(11, 19) : (ns / 1e9).toFixed(0);
 const fmt = (v, digits) => Number.isFinite(v) ? v.toFixed(digits) : "–";
 
 async function getJson(path) {
@@ -90,7 +97,7 @@ function renderSites() {
     tr.addEventListener("click", () => { state.selected = tr.dataset.site; render(); });
   }
   document.getElementById("converged").textContent =
-    `${b.converged ? "Converged" : "Not converged yet"}: epoch ${b.epoch_index} (ends ${utc(b.stamp_ns)}), ` +
+    `${b.converged ? "Converged" : "Not converged yet"}: epoch ${b.epoch_index} (event time ${eventTime(b.stamp_ns)} at its end), ` +
     `${b.targets_used} targets, ${b.pairs_used} co-observations, estimator ${b.estimator}.`;
   document.getElementById("epoch").textContent = `epoch ${b.epoch_index} · publication ${b.publication} · ${b.registrar_id}`;
   window.radreg.epoch = b.epoch_index;
@@ -104,6 +111,8 @@ const components = [
 ];
 
 function makeChart(c) {
+  // Readable on a control-room screen: Chart.js's 12 px default is too small.
+  Chart.defaults.font.size = 14;
   const ctx = document.getElementById("chart-" + c.key);
   return new Chart(ctx, {
     type: "line",
@@ -114,7 +123,8 @@ function makeChart(c) {
     ] },
     options: { animation: false, responsive: true, maintainAspectRatio: false,
                plugins: { legend: { display: false }, title: { display: true, text: `${c.key} bias (${c.unit}), ± 2 sd` } },
-               scales: { x: { ticks: { maxTicksLimit: 6 } } } },
+               scales: { x: { ticks: { maxTicksLimit: 6 }, title: { display: true, text: "event time" } },
+                         y: { title: { display: true, text: c.unit } } } },
   });
 }
 
@@ -128,10 +138,12 @@ function renderCharts() {
     for (const e of state.history) {
       const s = e.sites.find((x) => x.site_id === state.selected);
       if (!s) continue;
-      labels.push(utc(e.stamp_ns).slice(11, 19));
+      labels.push(eventTick(e.stamp_ns));
+      state.eventIsDate = isDate(e.stamp_ns);
       const v = s[c.field] * c.scale, sd = s[c.sd] * c.scale;
       hi.push(v + 2 * sd); mid.push(v); lo.push(v - 2 * sd);
     }
+    chart.options.scales.x.title.text = state.eventIsDate ? "event time (UTC)" : "event time (s from the start)";
     chart.data.labels = labels;
     chart.data.datasets[0].data = hi;
     chart.data.datasets[1].data = mid;
