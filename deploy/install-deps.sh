@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Installs every Debian package radreg needs to build, test and draw its figures.
+# Installs the Debian packages radreg needs, for what is about to run:
+#   install-deps.sh build   to build every target (libraries, executables, tests, benchmarks)
+#   install-deps.sh demo    build + what the demo runs (the web view's chart.js and leaflet)
+#   install-deps.sh sim     build + gnuplot (run-sim-demo.sh draws the paper's figures)
+#   install-deps.sh [test]  everything the tests use (the default)
+#   install-deps.sh PKG...  those packages (deploy/docker/install-docker.sh)
 # Non-interactive and idempotent: when everything is present it only checks and exits.
 set -euo pipefail
 
-packages=(
-  # build
-  build-essential cmake ninja-build pkg-config git clang-format
+build=(
+  build-essential cmake ninja-build pkg-config git
   # middleware and its code generator
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # DDS-Security: its files checked (OpenSSL, tinyxml2), certificates made (openssl)
@@ -13,21 +17,38 @@ packages=(
   # engine libraries
   libeigen3-dev libgeographiclib-dev libspdlog-dev libfmt-dev libyaml-cpp-dev
   libcli11-dev nlohmann-json3-dev libconcurrentqueue-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev iproute2 procps python3
-  # radreg-web: HTTP, the page's charts and map; its browser test (Chromium, puppeteer-core)
-  libcpp-httplib-dev libjs-chart.js libjs-leaflet chromium
+  # radreg-web's HTTP server
+  libcpp-httplib-dev
+  # the tests and benchmarks are targets of every build
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+demo=(
+  # radreg-web's page: charts and map, served from the machine; the demo's scripts
+  libjs-chart.js libjs-leaflet procps
+)
+sim=(gnuplot-nox)
+test=(
+  clang-format iproute2 procps python3
+  # radreg-web's browser test (Chromium, puppeteer-core)
+  libjs-chart.js libjs-leaflet chromium
   # ASTERIX checked against Wireshark's dissector; fuzzing (clang with libFuzzer)
   tshark clang libclang-rt-14-dev
   # figures
   gnuplot-nox
 )
 
-# npm for the browser test's puppeteer-core: Debian's, unless a node with its own npm is there.
-if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
-
-# With arguments: those packages instead (deploy/docker/install-docker.sh).
-if [ $# -gt 0 ]; then packages=("$@"); fi
+profile=${1:-test}
+case $profile in
+  build) packages=("${build[@]}") ;;
+  demo) packages=("${build[@]}" "${demo[@]}") ;;
+  sim) packages=("${build[@]}" "${sim[@]}") ;;
+  test)
+    packages=("${build[@]}" "${test[@]}")
+    # npm for the browser test's puppeteer-core: Debian's, unless a node with its own npm is there.
+    if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
+    ;;
+  *) packages=("$@") ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
@@ -37,7 +58,7 @@ for p in "${packages[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
+  echo "install-deps ($profile): all ${#packages[@]} packages present"
   exit 0
 fi
 

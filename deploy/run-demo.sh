@@ -19,7 +19,7 @@ for arg in "$@"; do
     *) echo "run-demo.sh: unknown argument $arg (--secure or nothing)" >&2; exit 2 ;;
   esac
 done
-bash deploy/install-deps.sh
+bash deploy/install-deps.sh demo
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)" --target radreg-registrar radreg-site radreg-monitor \
   radreg-web

@@ -4,7 +4,7 @@
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$top"
-bash deploy/install-deps.sh
+bash deploy/install-deps.sh sim
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)" --target radreg-sim
 out=${OUT:-$top/build/demo}

@@ -30,6 +30,10 @@ gtest_discover_tests(radreg-unit-tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 add_test(NAME layers.includes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_layers.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers.includes PROPERTIES LABELS unit)
+# Every docs/… path, design.md § and Markdown link in the code and the docs resolves.
+add_test(NAME docs.references
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_references.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.references PROPERTIES LABELS unit)
 
 add_executable(radreg-accuracy-tests accuracy/accuracy_test.cpp)
 target_link_libraries(radreg-accuracy-tests PRIVATE radreg_sim GTest::gtest_main fmt::fmt)

@@ -13,7 +13,7 @@ start=$(date +%s)
 step() { printf '\n==> %s (%ss)\n' "$*" "$(( $(date +%s) - start ))"; }
 
 step "dependencies"
-bash deploy/install-deps.sh
+bash deploy/install-deps.sh test
 # The compose label's: a Docker engine, Compose and mmdebstrap (for the base image).
 if [ -z "${LABELS:-}" ] || [[ compose =~ ${LABELS} ]]; then bash deploy/docker/install-docker.sh; fi
 

@@ -4,7 +4,7 @@ version: 1
 
 dds:
   domain: 0                  # DDS domain id, 0..232 (--domain overrides)
-  # security:                # DDS-Security (README); every file relative to this one, e.g.
+  # security:                # DDS-Security (docs/security.md); every file relative to this one, e.g.
   #                           # as run-demo.sh --secure makes them (make-pki.sh build/demo/pki)
   #   identity_ca: ../../build/demo/pki/identity_ca.pem
   #   certificate: ../../build/demo/pki/A/cert.pem
@@ -33,14 +33,14 @@ site:
                              # height is taken on the datum of the site's height_m
   descriptor:                # (example) where the radar stands and how noisy it is (or
     lat_deg: 68.92           # `scenario:` naming a scenario with a site of this id); the
-    lon_deg: -137.25         # sds published add CAT048's quantisation (README)
+    lon_deg: -137.25         # sds published add CAT048's quantisation (docs/asterix.md)
     height_m: 50.93
     sigma_range_m: 400
     sigma_azimuth_deg: 0.1
     sigma_elevation_deg: 0.1
     scan_period_s: 4
   history_depth: 100000      # plots kept for a registrar that joins or reconnects late
-  # batch:                   # plots per DDS sample (README "Batches"); max_plots 1 (the
+  # batch:                   # plots per DDS sample (docs/service.md); max_plots 1 (the
   #   max_plots: 256         # default): each plot a Plot on radreg/plots; more: batches on
   #   max_delay_ms: 20       # radreg/plot_batches, leaving full or this long after their first
                              # plot. --batch N overrides max_plots

@@ -10,7 +10,7 @@ dds:
   # shm_segment_mb: 16       # shared-memory segment; Fast DDS's 512 KiB drops plot bursts
   # shm_port_queue: 8192     # shared-memory port queue, messages
   # qos_profiles: ../qos/radreg-qos.xml
-  # security:                # DDS-Security (README); every file relative to this one, e.g.
+  # security:                # DDS-Security (docs/security.md); every file relative to this one, e.g.
   #                           # as run-demo.sh --secure makes them (make-pki.sh build/demo/pki)
   #   identity_ca: ../../build/demo/pki/identity_ca.pem
   #   certificate: ../../build/demo/pki/A/cert.pem
@@ -36,7 +36,7 @@ site:
   history_depth: 100000      # plots kept for a registrar that joins or reconnects late:
                              # depth >= plot rate x the longest registrar absence to bridge
                              # (the paper's site: 4 plots/s, so 100000 covers ~7 hours)
-  # batch:                   # plots per DDS sample (README "Batches"); max_plots 1 (the
+  # batch:                   # plots per DDS sample (docs/service.md); max_plots 1 (the
   #   max_plots: 256         # default): each plot a Plot on radreg/plots; more: batches on
   #   max_delay_ms: 20       # radreg/plot_batches, leaving full or this long after their first
                              # plot. --batch N overrides max_plots

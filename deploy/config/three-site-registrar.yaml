@@ -10,7 +10,7 @@ dds:
   # qos_profiles: ../qos/radreg-qos.xml   # Fast DDS XML profiles overriding the code's QoS;
   #                                       # relative to this file. Default: none, or the file
   #                                       # named by FASTRTPS_DEFAULT_PROFILES_FILE.
-  # security:                # DDS-Security (README); every file relative to this one, e.g.
+  # security:                # DDS-Security (docs/security.md); every file relative to this one, e.g.
   #                           # as run-demo.sh --secure makes them (make-pki.sh build/demo/pki)
   #   identity_ca: ../../build/demo/pki/identity_ca.pem
   #   certificate: ../../build/demo/pki/registrar/cert.pem
@@ -37,7 +37,7 @@ engine:
   estimator: relinearized    # relinearized (default) or paper (the method exactly as printed)
   workers: 0                 # engine worker threads; 0 = on the engine thread. The estimate is
                              # the same for every value; for two-site co-observations on a few
-                             # cores, 0 is the fastest (README, "Measured").
+                             # cores, 0 is the fastest (docs/measurements.md).
   epoch_s: 1                 # event-time window; its co-observations are applied together
   epoch_offset_s: -0.5       # (example) epoch e covers [offset + e*epoch, offset + (e+1)*epoch):
                              # -0.5 centres the epochs on whole seconds, as radreg-sim does for

@@ -6,7 +6,7 @@ FROM debian:12 AS build
 WORKDIR /src
 # The packages first, in a layer of their own: a change of the sources does not fetch them again.
 COPY deploy/install-deps.sh deploy/
-RUN bash deploy/install-deps.sh
+RUN bash deploy/install-deps.sh build
 COPY . .
 RUN cmake --preset release \
  && cmake --build --preset release \

@@ -5,7 +5,7 @@ target_link_libraries(radreg-bench PRIVATE radreg_dds radreg_sim CLI11::CLI11 fm
 target_compile_definitions(radreg-bench PRIVATE RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(radreg-bench radreg-registrar)
 # A short pass so that a broken e2e benchmark fails the tests; the figures come from the default
-# run (see the README).
+# run (docs/measurements.md).
 add_test(NAME bench.e2e.smoke
   COMMAND ${PROJECT_SOURCE_DIR}/tests/integration/with_domain.sh ${CMAKE_CURRENT_BINARY_DIR}/smoke
           $<TARGET_FILE:radreg-bench> e2e --json --plots 20000 --latency-seconds 0.5

@@ -551,7 +551,7 @@ int run_e2e(const Options& o) {
   if (o.batches.size() == 1) {
     j = measure_batch(o, o.batches[0], plain_readers[0], secure_readers[0], pki, work, lost);
   } else {
-    // One row per batch size: what the README's table shows.
+    // One row per batch size: what the table of docs/measurements.md shows.
     nlohmann::json rows = nlohmann::json::array(), table = nlohmann::json::array();
     for (std::size_t k = 0; k < o.batches.size(); ++k) {
       if (k > 0) std::this_thread::sleep_for(std::chrono::seconds(1));  // the last one's leases

@@ -51,7 +51,7 @@ struct RadarSource {
   std::uint8_t sac = 0;
   std::uint8_t sic = 0;
   core::SiteId site_id;
-  double site_height_m = 0.0;  // the datum of I048/110 (README: ASTERIX input)
+  double site_height_m = 0.0;  // the datum of I048/110 (docs/asterix.md)
   EarthModel earth_model = EarthModel::four_thirds;
   // UTC midnight (ns since the epoch) of the day the first report belongs to.
   std::int64_t first_day_ns = 0;

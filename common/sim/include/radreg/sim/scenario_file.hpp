@@ -1,5 +1,5 @@
 #pragma once
-// Scenario files (YAML schema version 1; the keys are listed in the README). Every error
+// Scenario files (YAML schema version 1; the keys are listed in docs/simulator.md). Every error
 // names the file, the line, the key path, the value and what is allowed.
 
 #include <string>
