@@ -8,9 +8,18 @@ WORKDIR /src
 COPY deploy/install-deps.sh deploy/
 RUN bash deploy/install-deps.sh build
 COPY . .
-RUN cmake --preset release \
- && cmake --build --preset release \
-      --target radreg-registrar radreg-site radreg-monitor radreg-sim
+# RADREG_PREBUILT=1: the executables come from prebuilt/ in the build context instead (the
+# compose test's, from the release build it has just tested on this same Debian 12); the rest
+# of the image is the same.
+ARG RADREG_PREBUILT=
+RUN if [ -n "$RADREG_PREBUILT" ]; then \
+      install -D -t build/release/bin prebuilt/radreg-registrar prebuilt/radreg-site \
+        prebuilt/radreg-monitor prebuilt/radreg-sim; \
+    else \
+      cmake --preset release \
+      && cmake --build --preset release \
+           --target radreg-registrar radreg-site radreg-monitor radreg-sim; \
+    fi
 # The runtime stage installs exactly the Debian packages that own the libraries the
 # executables load, as the dynamic linker resolves them here.
 RUN set -e; cd build/release/bin; \

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # ctest -L compose: the shipped compose topology (deploy/docker/compose.yaml: registrar, sites A
-# and B, monitor) in real containers. Builds the image from this tree (multi-stage, non-root),
+# and B, monitor) in real containers. Builds the image of deploy/docker/Dockerfile (multi-stage,
+# non-root) with the executables of the release build under test (RADREG_PREBUILT), and
 # runs the paper's run 0 with the sites at 5x real time, kills the registrar's container with
 # SIGKILL mid-run once it has written its first checkpoint (every 10 s) and starts it again:
 # it restores the checkpoint from its volume and the sites' history gives it the rest. Every
@@ -58,8 +59,19 @@ teardown() {
 trap 'teardown; cleanup' EXIT
 
 "$TOP/deploy/docker/make-base-image.sh" || fail "no debian:12 base image"
-echo "building the image with ${compose[*]} ($(elapsed))"
-dc build >"$WORK/build.log" 2>&1 || { tail -20 "$WORK/build.log"; fail "the image did not build"; }
+# The image of deploy/docker/Dockerfile, with the executables of the release build under test
+# (RADREG_PREBUILT): compiling them again in the build stage would take 6 minutes of these 2
+# cores and test nothing the release build has not. The context is the tree's files as git
+# sees them (tracked and new, not ignored), as `docker build` of the repository would send.
+context=$WORK/context
+mkdir -p "$context/prebuilt"
+(cd "$TOP" && git ls-files -z --cached --others --exclude-standard |
+  xargs -0 cp --parents -t "$context" 2>/dev/null) || fail "cannot copy the tree into $context"
+cp "$BIN"/radreg-registrar "$BIN"/radreg-site "$BIN"/radreg-monitor "$BIN"/radreg-sim "$context/prebuilt/"
+echo "building the image from $BIN's executables ($(elapsed))"
+docker build --network host -f "$context/deploy/docker/Dockerfile" --build-arg RADREG_PREBUILT=1 \
+  -t radreg:latest "$context" >"$WORK/build.log" 2>&1 ||
+  { tail -20 "$WORK/build.log"; fail "the image did not build"; }
 size=$(docker image inspect -f '{{.Size}}' radreg:latest)
 echo "image radreg:latest built: $(awk -v s="$size" 'BEGIN {printf "%.0f MB", s / 1e6}') ($(elapsed))"
 
