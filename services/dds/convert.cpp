@@ -32,16 +32,16 @@ std::vector<radreg::SiteBias> site_biases(
   return out;
 }
 
+}  // namespace
+
 std::vector<double> row_major(const Eigen::MatrixXd& m) {
   std::vector<double> out;
   out.reserve(static_cast<std::size_t>(m.size()));
-  for (int r = 0; r < m.rows(); ++r) {
-    for (int c = 0; c < m.cols(); ++c) out.push_back(m(r, c));
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c) out.push_back(m(r, c));
   }
   return out;
 }
-
-}  // namespace
 
 core::Plot to_core(const radreg::Plot& p) {
   core::Plot c;

@@ -12,6 +12,9 @@
 
 namespace radreg::dds {
 
+// A matrix as the wire's row-major sequence<double>.
+std::vector<double> row_major(const Eigen::MatrixXd& m);
+
 core::Plot to_core(const radreg::Plot& p);
 radreg::Plot to_wire(const core::Plot& p);
 // A batch's plots appended to `out`, plot k with sequence first_sequence_number + k.

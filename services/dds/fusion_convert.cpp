@@ -1,20 +1,13 @@
 #include "dds/fusion_convert.hpp"
 
+#include "dds/convert.hpp"
+
 #include <cstddef>
 #include <stdexcept>
 #include <vector>
 
 namespace radreg::dds {
 namespace {
-
-std::vector<double> row_major(const Eigen::MatrixXd& m) {
-  std::vector<double> out;
-  out.reserve(static_cast<std::size_t>(m.size()));
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    for (Eigen::Index c = 0; c < m.cols(); ++c) out.push_back(m(r, c));
-  }
-  return out;
-}
 
 void expect_size(const char* what, std::size_t size, std::size_t expected, std::size_t sites) {
   if (size != expected) {

@@ -1,5 +1,7 @@
 #include "radreg/asterix/cat034.hpp"
 
+#include "item_fields.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -8,22 +10,13 @@ namespace radreg::asterix {
 namespace {
 
 using Kind = ItemRule::Kind;
-ItemRule fixed(std::size_t n) { return {Kind::fixed, n, {}}; }
+using item::be;
+using item::bytes_of;
+using item::fixed;
 
-constexpr std::size_t kFrn010 = 1, kFrn000 = 2, kFrn030 = 3, kFrn020 = 4, kFrn041 = 5;
+// FRNs of the items radreg uses, named by item.
+constexpr std::size_t kI034_010 = 1, kI034_000 = 2, kI034_030 = 3, kI034_020 = 4, kI034_041 = 5;
 constexpr double kTurn = 6.283185307179586;
-
-std::uint32_t be(Bytes b, std::size_t at, std::size_t n) {
-  std::uint32_t v = 0;
-  for (std::size_t i = 0; i < n; ++i) v = (v << 8) | b[at + i];
-  return v;
-}
-
-std::vector<std::uint8_t> bytes_of(std::uint32_t v, std::size_t n) {
-  std::vector<std::uint8_t> out;
-  for (std::size_t i = n; i-- > 0;) out.push_back(static_cast<std::uint8_t>((v >> (8 * i)) & 0xff));
-  return out;
-}
 
 std::uint32_t quantise(double value, double lsb, double max_counts, const char* what) {
   const double q = std::nearbyint(value / lsb);
@@ -60,33 +53,33 @@ const Uap& cat034_uap() {
 
 Cat034Message read_cat034(const Record& record) {
   Cat034Message m;
-  if (Bytes b = record.item(kFrn010); !b.empty()) {
+  if (Bytes b = record.item(kI034_010); !b.empty()) {
     m.sac = b[0];
     m.sic = b[1];
   }
-  if (Bytes b = record.item(kFrn000); !b.empty()) m.type = b[0];
-  if (Bytes b = record.item(kFrn030); !b.empty())
+  if (Bytes b = record.item(kI034_000); !b.empty()) m.type = b[0];
+  if (Bytes b = record.item(kI034_030); !b.empty())
     m.time_of_day_s = static_cast<double>(be(b, 0, 3)) / 128.0;
-  if (Bytes b = record.item(kFrn020); !b.empty())
+  if (Bytes b = record.item(kI034_020); !b.empty())
     m.sector_rad = static_cast<double>(b[0]) * kTurn / 256.0;
-  if (Bytes b = record.item(kFrn041); !b.empty())
+  if (Bytes b = record.item(kI034_041); !b.empty())
     m.rotation_period_s = static_cast<double>(be(b, 0, 2)) / 128.0;
   return m;
 }
 
 std::vector<std::uint8_t> write_cat034(const Cat034Message& m) {
   RecordWriter w;
-  w.add(kFrn010, bytes_of((static_cast<std::uint32_t>(m.sac) << 8) | m.sic, 2));
-  w.add(kFrn000, bytes_of(m.type, 1));
+  w.add(kI034_010, bytes_of((static_cast<std::uint32_t>(m.sac) << 8) | m.sic, 2));
+  w.add(kI034_000, bytes_of(m.type, 1));
   if (m.time_of_day_s)
-    w.add(kFrn030,
+    w.add(kI034_030,
           bytes_of(quantise(*m.time_of_day_s, 1.0 / 128, 86400.0 * 128 - 1, "time of day (s)"), 3));
   if (m.sector_rad) {
     const double s = std::fmod(std::fmod(*m.sector_rad, kTurn) + kTurn, kTurn);
-    w.add(kFrn020, bytes_of(quantise(s, kTurn / 256, 256, "sector") & 0xff, 1));
+    w.add(kI034_020, bytes_of(quantise(s, kTurn / 256, 256, "sector") & 0xff, 1));
   }
   if (m.rotation_period_s)
-    w.add(kFrn041,
+    w.add(kI034_041,
           bytes_of(quantise(*m.rotation_period_s, 1.0 / 128, 65535, "rotation period (s)"), 2));
   return w.finish();
 }

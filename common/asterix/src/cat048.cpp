@@ -1,5 +1,7 @@
 #include "radreg/asterix/cat048.hpp"
 
+#include "item_fields.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -8,23 +10,16 @@ namespace radreg::asterix {
 namespace {
 
 using Kind = ItemRule::Kind;
-ItemRule fixed(std::size_t n) { return {Kind::fixed, n, {}}; }
-ItemRule extended(std::size_t n) { return {Kind::extended, n, {}}; }
-ItemRule repetitive(std::size_t n) { return {Kind::repetitive, n, {}}; }
-ItemRule explicit_length() { return {Kind::explicit_length, 0, {}}; }
+using item::be;
+using item::explicit_length;
+using item::extended;
+using item::fixed;
+using item::put;
+using item::repetitive;
 
-// FRNs of the items radreg uses.
-constexpr std::size_t kFrn010 = 1, kFrn140 = 2, kFrn020 = 3, kFrn040 = 4, kFrn220 = 8, kFrn110 = 19;
-
-std::uint32_t be(Bytes b, std::size_t at, std::size_t n) {
-  std::uint32_t v = 0;
-  for (std::size_t i = 0; i < n; ++i) v = (v << 8) | b[at + i];
-  return v;
-}
-
-void put(std::vector<std::uint8_t>& out, std::uint32_t v, std::size_t n) {
-  for (std::size_t i = n; i-- > 0;) out.push_back(static_cast<std::uint8_t>((v >> (8 * i)) & 0xff));
-}
+// FRNs of the items radreg uses, named by item.
+constexpr std::size_t kI048_010 = 1, kI048_140 = 2, kI048_020 = 3, kI048_040 = 4, kI048_220 = 8,
+                      kI048_110 = 19;
 
 long long quantise(double value, double lsb, long long lo, long long hi, const char* what) {
   const double q = std::nearbyint(value / lsb);
@@ -73,23 +68,23 @@ const Uap& cat048_uap() {
 
 Cat048Report read_cat048(const Record& record) {
   Cat048Report r;
-  if (Bytes b = record.item(kFrn010); !b.empty()) {
+  if (Bytes b = record.item(kI048_010); !b.empty()) {
     r.sac = b[0];
     r.sic = b[1];
   }
-  if (Bytes b = record.item(kFrn140); !b.empty())
+  if (Bytes b = record.item(kI048_140); !b.empty())
     r.time_of_day_s = static_cast<double>(be(b, 0, 3)) * kTimeLsbS;
-  if (Bytes b = record.item(kFrn020); !b.empty()) {
+  if (Bytes b = record.item(kI048_020); !b.empty()) {
     r.detection_type = static_cast<std::uint8_t>(b[0] >> 5);
     r.simulated = (b[0] & 0x10) != 0;
     if (b.size() >= 2) r.test = (b[1] & 0x80) != 0;
   }
-  if (Bytes b = record.item(kFrn040); !b.empty()) {
+  if (Bytes b = record.item(kI048_040); !b.empty()) {
     r.range_m = static_cast<double>(be(b, 0, 2)) * kRangeLsbM;
     r.azimuth_rad = static_cast<double>(be(b, 2, 2)) * kAzimuthLsbRad;
   }
-  if (Bytes b = record.item(kFrn220); !b.empty()) r.aircraft_address = be(b, 0, 3);
-  if (Bytes b = record.item(kFrn110); !b.empty()) {
+  if (Bytes b = record.item(kI048_220); !b.empty()) r.aircraft_address = be(b, 0, 3);
+  if (Bytes b = record.item(kI048_110); !b.empty()) {
     // 14 bits, two's complement.
     std::int32_t h = static_cast<std::int32_t>(be(b, 0, 2) & 0x3fff);
     if ((h & 0x2000) != 0) h -= 0x4000;
@@ -107,19 +102,19 @@ std::vector<std::uint8_t> write_cat048(const Cat048Report& r) {
   };
   put(item, r.sac, 1);
   put(item, r.sic, 1);
-  add(kFrn010);
+  add(kI048_010);
   if (r.time_of_day_s) {
     put(item,
         static_cast<std::uint32_t>(
             quantise(*r.time_of_day_s, kTimeLsbS, 0, 86400 * 128 - 1, "time of day (s)")),
         3);
-    add(kFrn140);
+    add(kI048_140);
   }
   const bool extension = r.test;
   item.push_back(static_cast<std::uint8_t>(((r.detection_type & 0x07) << 5) |
                                            (r.simulated ? 0x10 : 0) | (extension ? 0x01 : 0)));
   if (extension) item.push_back(0x80);
-  add(kFrn020);
+  add(kI048_020);
   if (r.range_m || r.azimuth_rad) {
     if (!r.range_m || !r.azimuth_rad)
       throw std::invalid_argument("I048/040 needs both range and azimuth");
@@ -130,19 +125,19 @@ std::vector<std::uint8_t> write_cat048(const Cat048Report& r) {
     const double az = std::fmod(std::fmod(*r.azimuth_rad, turn) + turn, turn);
     put(item,
         static_cast<std::uint32_t>(quantise(az, kAzimuthLsbRad, 0, 65536, "azimuth")) & 0xffff, 2);
-    add(kFrn040);
+    add(kI048_040);
   }
   if (r.aircraft_address) {
     if (*r.aircraft_address > 0xffffff)
       throw std::out_of_range("aircraft address " + std::to_string(*r.aircraft_address) +
                               " is beyond 24 bits");
     put(item, *r.aircraft_address, 3);
-    add(kFrn220);
+    add(kI048_220);
   }
   if (r.height_m) {
     const long long h = quantise(*r.height_m, kHeightLsbM, -8192, 8191, "height (m)");
     put(item, static_cast<std::uint32_t>(h) & 0x3fff, 2);
-    add(kFrn110);
+    add(kI048_110);
   }
   return w.finish();
 }
