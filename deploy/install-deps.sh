@@ -29,6 +29,8 @@ demo=(
 sim=(gnuplot-nox)
 test=(
   clang-format iproute2 procps python3
+  # the forwarding check's test (deploy/docker/host-forwarding.sh)
+  iptables iputils-ping
   # radreg-web's browser test (Chromium, puppeteer-core)
   libjs-chart.js libjs-leaflet chromium
   # ASTERIX checked against Wireshark's dissector; fuzzing (clang with libFuzzer)

@@ -119,6 +119,9 @@ set_tests_properties(integration.asterix_udp PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(integration.asterix_tshark PROPERTIES SKIP_RETURN_CODE 77)
 radreg_integration(netns netns.sh)
 set_tests_properties(integration.netns PROPERTIES SKIP_RETURN_CODE 77)
+# deploy/docker/host-forwarding.sh on a namespace whose FORWARD policy is DROP.
+radreg_integration(forward_policy forward_policy.sh)
+set_tests_properties(integration.forward_policy PROPERTIES SKIP_RETURN_CODE 77)
 # Links cut for 30 s each in network namespaces (label multihost, ~3 minutes).
 add_test(NAME multihost.link_cuts
   COMMAND ${RADREG_IT}/link_cuts.sh ${RADREG_BIN} ${PROJECT_SOURCE_DIR}

@@ -16,7 +16,13 @@ dockerd --bip 198.51.100.1/26 --default-address-pool base=198.51.100.64/26,size=
   --iptables=false --ip-masq=false --pidfile /run/radreg-dockerd.pid >"$log" 2>&1 &
 pid=$!
 for _ in $(seq 60); do
-  if docker info >/dev/null 2>&1; then echo "$pid"; exit 0; fi
+  if docker info >/dev/null 2>&1; then
+    # Without its own rules the engine's bridges depend on the host's FORWARD chain: say at
+    # once if it drops their traffic, and what to do (deploy/docker/host-forwarding.sh).
+    "$(dirname "${BASH_SOURCE[0]}")/host-forwarding.sh" check || true
+    echo "$pid"
+    exit 0
+  fi
   kill -0 "$pid" 2>/dev/null || break
   sleep 0.5
 done

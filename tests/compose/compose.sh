@@ -32,6 +32,15 @@ engine_pid=$("$TOP/deploy/docker/start-dockerd.sh" "$WORK/dockerd.log") ||
 [ -n "$engine_pid" ] && echo "started a Docker engine (pid $engine_pid); it is stopped at the end"
 
 project=radregtest$$
+# A host left by a Docker engine with its defaults drops forwarded traffic, and this engine
+# (--iptables=false) adds no rule: let the test's own subnet through, and take the rule back.
+subnet=198.51.100.208/28 forward_tag=radreg-compose-$project allowed=0
+if ! "$TOP/deploy/docker/host-forwarding.sh" check 2>"$WORK/forwarding.txt"; then
+  cat "$WORK/forwarding.txt" >&2
+  "$TOP/deploy/docker/host-forwarding.sh" allow "$subnet" "$forward_tag" ||
+    fail "this host drops forwarded traffic and no rule for $subnet could be added (see above)"
+  allowed=1
+fi
 # The test's own: the sites faster, and the bridge pinned inside 198.51.100.0/24 whichever
 # engine runs (one started here would choose from there anyway).
 cat >"$WORK/override.yaml" <<YAML
@@ -43,11 +52,12 @@ services:
 networks:
   radar:
     ipam:
-      config: [{subnet: 198.51.100.208/28}]
+      config: [{subnet: $subnet}]
 YAML
 dc() { "${compose[@]}" -p "$project" -f "$TOP/deploy/docker/compose.yaml" -f "$WORK/override.yaml" "$@"; }
 teardown() {
   dc down -v --remove-orphans >"$WORK/down.log" 2>&1 || true
+  [ "$allowed" -eq 0 ] || "$TOP/deploy/docker/host-forwarding.sh" revoke "$subnet" "$forward_tag" || true
   if [ -n "${engine_pid:-}" ]; then
     kill -TERM "$engine_pid" 2>/dev/null || true
     for _ in $(seq 100); do kill -0 "$engine_pid" 2>/dev/null || break; sleep 0.2; done
