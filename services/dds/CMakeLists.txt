@@ -19,6 +19,7 @@ target_link_libraries(radreg_types PUBLIC fastrtps fastcdr)
 # radreg_service_config's).
 add_library(radreg_dds STATIC
   convert.cpp
+  endpoints.cpp
   fusion_convert.cpp
   wire_json.cpp
   participant.cpp

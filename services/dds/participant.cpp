@@ -226,6 +226,34 @@ fdds::DataReader* Participant::reader(fdds::Topic* topic, fdds::DataReaderQos qo
   return r;
 }
 
+template <class T>
+Reader<T> Participant::open_reader(const fdds::DataReaderQos& qos, WakeListener* listener) {
+  return Reader<T>(reader(topic_of<T>(), qos, listener));
+}
+
+template <class T>
+Writer<T> Participant::open_writer(const fdds::DataWriterQos& qos) {
+  return Writer<T>(writer(topic_of<T>(), qos));
+}
+
+// The topic of each IDL type (qos.hpp's topic names), and its reader and writer.
+#define RADREG_TOPIC(T, member)                                                              \
+  template <>                                                                                \
+  fdds::Topic* Participant::topic_of<T>() const {                                            \
+    return member;                                                                           \
+  }                                                                                          \
+  template Reader<T> Participant::open_reader<T>(const fdds::DataReaderQos&, WakeListener*); \
+  template Writer<T> Participant::open_writer<T>(const fdds::DataWriterQos&);
+RADREG_TOPIC(radreg::SiteDescriptor, sites_)
+RADREG_TOPIC(radreg::Plot, plots_)
+RADREG_TOPIC(radreg::PlotBatch, plot_batches_)
+RADREG_TOPIC(radreg::BiasEstimate, bias_)
+RADREG_TOPIC(radreg::TargetBias, target_bias_)
+RADREG_TOPIC(radreg::RegistrarStatus, status_)
+RADREG_TOPIC(radreg::EpochInformation, information_)
+RADREG_TOPIC(radreg::FusedState, fused_state_)
+#undef RADREG_TOPIC
+
 bool wait_for_reader(fdds::DataWriter* writer, double timeout_s, const std::atomic<bool>* stop) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   for (;;) {

@@ -18,7 +18,9 @@
 #include <string>
 
 #include "dds/dds_settings.hpp"
+#include "dds/endpoints.hpp"
 #include "dds/qos.hpp"
+#include "dds/wake_listener.hpp"
 
 namespace radreg::dds {
 
@@ -44,11 +46,22 @@ class Participant {
   fdds::Topic* information_topic() const { return information_; }
   fdds::Topic* fused_state_topic() const { return fused_state_; }
 
+  // The typed reader or writer of T's topic (one topic per IDL type), with `qos` unless an XML
+  // profile overrides it; a listener only wakes (the service takes the samples itself). Throws
+  // DdsError naming the topic when it cannot be made (permissions, QoS).
+  template <class T>
+  Reader<T> open_reader(const fdds::DataReaderQos& qos, WakeListener* listener = nullptr);
+  template <class T>
+  Writer<T> open_writer(const fdds::DataWriterQos& qos);
+
+  // The raw entities: for services/dds/ and the benchmarks that measure Fast DDS itself.
   fdds::DataWriter* writer(fdds::Topic* topic, fdds::DataWriterQos qos,
                            fdds::DataWriterListener* listener = nullptr);
   fdds::DataReader* reader(fdds::Topic* topic, fdds::DataReaderQos qos,
                            fdds::DataReaderListener* listener = nullptr);
   fdds::DomainParticipant* get() const { return participant_; }
+  template <class T>
+  fdds::Topic* topic_of() const;
   // With DDS-Security: only then is there an authentication log.
   bool secure() const { return authentication_log_ != nullptr; }
 

@@ -7,8 +7,6 @@
 #include <chrono>
 #include <cstdint>
 #include <exception>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <mutex>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -23,32 +21,6 @@ namespace radreg::monitor {
 using dds::to_json;
 
 using Clock = std::chrono::steady_clock;
-
-// The latest sample of a topic, filled from a DDS thread and read from the main one.
-template <typename T>
-class MonitorProgram::Latest : public dds::fdds::DataReaderListener {
- public:
-  void on_data_available(dds::fdds::DataReader* reader) override {
-    T sample;
-    dds::fdds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      std::lock_guard lock(mutex_);
-      value_ = sample;
-      ++count_;
-    }
-  }
-  std::optional<T> get(std::uint64_t* count = nullptr) const {
-    std::lock_guard lock(mutex_);
-    if (count != nullptr) *count = count_;
-    return value_;
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::optional<T> value_;
-  std::uint64_t count_ = 0;
-};
 
 namespace {
 
@@ -143,19 +115,25 @@ MonitorProgram::MonitorProgram(MonitorOptions options, const dds::DdsSettings& s
       settings_(settings),
       truth_(std::move(truth)),
       participant_(std::make_unique<dds::Participant>(settings, "radreg-monitor")),
-      bias_(std::make_unique<Latest<radreg::BiasEstimate>>()),
-      status_(std::make_unique<Latest<radreg::RegistrarStatus>>()) {
-  bias_reader_ =
-      participant_->reader(participant_->bias_topic(), dds::bias_reader_qos(1), bias_.get());
-  status_reader_ =
-      participant_->reader(participant_->status_topic(), dds::status_reader_qos(), status_.get());
+      bias_reader_(participant_->open_reader<radreg::BiasEstimate>(dds::bias_reader_qos(1))),
+      status_reader_(participant_->open_reader<radreg::RegistrarStatus>(dds::status_reader_qos())) {
 }
 
 MonitorProgram::~MonitorProgram() {
-  // Stop the listeners before what they fill goes away.
-  if (bias_reader_ != nullptr) bias_reader_->set_listener(nullptr);
-  if (status_reader_ != nullptr) status_reader_->set_listener(nullptr);
+  bias_reader_ = {};
+  status_reader_ = {};
   participant_.reset();
+}
+
+void MonitorProgram::take_samples() {
+  bias_reader_.take([this](const radreg::BiasEstimate& b) {
+    bias_ = b;
+    ++bias_count_;
+  });
+  status_reader_.take([this](const radreg::RegistrarStatus& s) {
+    status_ = s;
+    ++status_count_;
+  });
 }
 
 int MonitorProgram::run() {
@@ -164,10 +142,11 @@ int MonitorProgram::run() {
   std::uint64_t shown = 0;
   auto last_draw = Clock::now() - std::chrono::hours(1);
   while (!stop_requested()) {
-    std::uint64_t count = 0;
-    const auto latest = bias_->get(&count);
+    take_samples();
+    const std::uint64_t count = bias_count_;
+    const auto& latest = bias_;
     if (options_.once && options_.status) {
-      if (const auto s = status_->get()) {
+      if (const auto& s = status_) {
         print(to_json(*s).dump() + "\n");
         return app::kOk;
       }
@@ -181,7 +160,7 @@ int MonitorProgram::run() {
         if (options_.json) {
           print(to_json(*latest).dump() + "\n");
         } else {
-          print(bias_table(*latest, status_->get()) +
+          print(bias_table(*latest, status_) +
                 (truth_ ? truth_table(*latest, *truth_) : std::string()));
         }
         return app::kOk;
@@ -192,8 +171,8 @@ int MonitorProgram::run() {
         return app::kTimeout;
       }
     } else if (options_.status) {
-      std::uint64_t status_count = 0;
-      const auto s = status_->get(&status_count);
+      const std::uint64_t status_count = status_count_;
+      const auto& s = status_;
       if (s && status_count != shown &&
           Clock::now() - last_draw >= std::chrono::duration<double>(options_.every_s)) {
         shown = status_count;
@@ -207,7 +186,7 @@ int MonitorProgram::run() {
       if (options_.json) {
         print(to_json(*latest).dump() + "\n");
       } else {
-        print((tty ? "\033[H\033[2J" : "") + bias_table(*latest, status_->get()) +
+        print((tty ? "\033[H\033[2J" : "") + bias_table(*latest, status_) +
               (truth_ ? truth_table(*latest, *truth_) : std::string()));
       }
     }

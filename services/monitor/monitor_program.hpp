@@ -38,17 +38,19 @@ class MonitorProgram : public app::Program {
   int run() override;
 
  private:
-  template <typename T>
-  class Latest;
+  // The latest sample of each topic, taken by the main loop (every 20 ms), and how many came.
+  void take_samples();
 
   MonitorOptions options_;
   dds::DdsSettings settings_;
   std::optional<sim::Scenario> truth_;
   std::unique_ptr<dds::Participant> participant_;
-  std::unique_ptr<Latest<radreg::BiasEstimate>> bias_;
-  std::unique_ptr<Latest<radreg::RegistrarStatus>> status_;
-  dds::fdds::DataReader* bias_reader_ = nullptr;
-  dds::fdds::DataReader* status_reader_ = nullptr;
+  dds::Reader<radreg::BiasEstimate> bias_reader_;
+  dds::Reader<radreg::RegistrarStatus> status_reader_;
+  std::optional<radreg::BiasEstimate> bias_;
+  std::uint64_t bias_count_ = 0;
+  std::optional<radreg::RegistrarStatus> status_;
+  std::uint64_t status_count_ = 0;
 };
 
 }  // namespace radreg::monitor

@@ -1,7 +1,5 @@
 #include "bias_publisher.hpp"
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
-
 #include <spdlog/spdlog.h>
 
 #include <utility>
@@ -25,14 +23,14 @@ void BiasPublisher::refresh(const core::EpochEstimate& latest, std::int64_t now_
 }
 
 void BiasPublisher::publish(const core::EpochEstimate& e, std::optional<std::int64_t> call_ns) {
-  if (writer_ == nullptr) return;
+  if (!writer_) return;
   radreg::BiasEstimate wire = dds::to_wire(e, estimator_);
   wire.converged(policy_.converged(e));
   wire.publication(++publications_);
   const std::int64_t now = app::wall_clock_ns();
   wire.published_ns(now);
   wire.registrar_id(registrar_id_);
-  if (!writer_->write(&wire)) spdlog::error("cannot write BiasEstimate {}", publications_);
+  if (!writer_.write(wire)) spdlog::error("cannot write BiasEstimate {}", publications_);
   if (call_ns) {
     const double latency_s = static_cast<double>(app::wall_clock_ns() - *call_ns) * 1e-9;
     latency_us_.add(latency_s * 1e6);

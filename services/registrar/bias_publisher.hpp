@@ -7,18 +7,18 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 
+#include "dds/endpoints.hpp"
 #include "latency_histogram.hpp"
 #include "latency_window.hpp"
 #include "radreg/core/publication_policy.hpp"
 #include "radreg/core/registrar.hpp"
 
-namespace eprosima::fastdds::dds {
-class DataWriter;
-}
 namespace radreg {
+class BiasEstimate;
 class RegistrarStatus;
-}
+}  // namespace radreg
 
 namespace radreg::registrar {
 
@@ -27,7 +27,7 @@ class BiasPublisher {
   BiasPublisher(const core::PublicationSettings& policy, std::string registrar_id,
                 std::string estimator);
   // Where to write; none (a shard, or before the participant exists): nothing is written.
-  void set_writer(eprosima::fastdds::dds::DataWriter* writer) { writer_ = writer; }
+  void set_writer(dds::Writer<radreg::BiasEstimate> writer) { writer_ = std::move(writer); }
 
   // A new estimate, from an engine call that began at `call_ns`: published if the policy says so.
   void offer(const core::EpochEstimate& e, std::optional<std::int64_t> call_ns);
@@ -47,7 +47,7 @@ class BiasPublisher {
   core::PublicationPolicy policy_;
   std::string registrar_id_;
   std::string estimator_;
-  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  dds::Writer<radreg::BiasEstimate> writer_;
   std::uint64_t publications_ = 0;
   LatencyWindow latency_us_{1024};
   LatencyHistogram latency_s_;

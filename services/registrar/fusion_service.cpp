@@ -9,15 +9,11 @@
 #include <utility>
 #include <vector>
 
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include "dds/convert.hpp"
 #include "dds/fusion_convert.hpp"
 #include "radreg/app/version.hpp"
 
 namespace radreg::registrar {
-
-namespace fdds = eprosima::fastdds::dds;
 
 FusionService::FusionService(const RegistrarServiceConfig& config)
     : config_(config),
@@ -27,18 +23,17 @@ FusionService::FusionService(const RegistrarServiceConfig& config)
           [this](const core::FusedState& s) { on_state(s); }),
       bias_(config.publication, config.id, std::string(core::to_string(config.engine.estimator))) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
-  state_writer_ = participant_->writer(participant_->fused_state_topic(),
-                                       dds::fused_state_writer_qos(config_.state_history));
-  bias_.set_writer(participant_->writer(participant_->bias_topic(), dds::bias_writer_qos()));
-  status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
+  state_writer_ = participant_->open_writer<radreg::FusedState>(
+      dds::fused_state_writer_qos(config_.state_history));
+  bias_.set_writer(participant_->open_writer<radreg::BiasEstimate>(dds::bias_writer_qos()));
+  status_writer_ = participant_->open_writer<radreg::RegistrarStatus>(dds::status_writer_qos());
   listener_ = std::make_unique<dds::WakeListener>(wake_);
-  information_reader_ =
-      participant_->reader(participant_->information_topic(),
-                           dds::information_reader_qos(config_.state_history), listener_.get());
+  information_reader_ = participant_->open_reader<radreg::EpochInformation>(
+      dds::information_reader_qos(config_.state_history), listener_.get());
 }
 
 FusionService::~FusionService() {
-  if (information_reader_ != nullptr) information_reader_->set_listener(nullptr);
+  information_reader_ = {};  // its listener detached before the queue it fills goes away
   participant_.reset();
 }
 
@@ -87,10 +82,7 @@ int FusionService::run() {
 }
 
 void FusionService::take_parts() {
-  radreg::EpochInformation wire;
-  fdds::SampleInfo info;
-  while (information_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
+  information_reader_.take([&](const radreg::EpochInformation& wire) {
     try {
       node_.add(dds::to_core(wire));
       problem_.clear();
@@ -105,7 +97,7 @@ void FusionService::take_parts() {
         spdlog::error("EpochInformation from {} refused: {}", wire.registrar_id(), e.what());
       problem_ = e.what();
     }
-  }
+  });
   if (node_.counters().lost_epochs != reported_lost_) {
     spdlog::warn(
         "epoch {} not fused: a shard's part of it was lost (it left the shard's history before "
@@ -149,7 +141,7 @@ void FusionService::report_waiting(std::int64_t now) {
 
 void FusionService::on_state(const core::FusedState& s) {
   radreg::FusedState wire = dds::to_wire(s, config_.id);
-  if (!state_writer_->write(&wire))
+  if (!state_writer_.write(wire))
     spdlog::error("cannot write the FusedState of epoch {}", s.epoch_index);
 }
 
@@ -194,12 +186,12 @@ void FusionService::publish_status() {
   }
   s.epochs_closed(c.epochs_fused);
   s.bias_changes(node_.bias_changes());
-  s.queue_depth(information_reader_->get_unread_count());
+  s.queue_depth(information_reader_.unread());
   s.bias_publications(bias_.publications());
   s.health(health());
   s.publishing(true);
   bias_.report_latency(s);
-  status_writer_->write(&s);
+  status_writer_.write(s);
 }
 
 }  // namespace radreg::registrar

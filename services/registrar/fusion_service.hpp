@@ -42,9 +42,9 @@ class FusionService : public app::Program {
   std::unique_ptr<dds::Participant> participant_;
   moodycamel::BlockingConcurrentQueue<int> wake_;
   std::unique_ptr<dds::WakeListener> listener_;
-  eprosima::fastdds::dds::DataReader* information_reader_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
+  dds::Reader<radreg::EpochInformation> information_reader_;
+  dds::Writer<radreg::FusedState> state_writer_;
+  dds::Writer<radreg::RegistrarStatus> status_writer_;
   core::FusionNode node_;
   BiasPublisher bias_;
   std::uint64_t invalid_parts_ = 0;

@@ -12,8 +12,6 @@
 #include <utility>
 #include <vector>
 
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include "checkpoint_file.hpp"
 #include "dds/convert.hpp"
 #include "dds/fusion_convert.hpp"
@@ -21,8 +19,6 @@
 #include "radreg/core/registrar_config.hpp"
 
 namespace radreg::registrar {
-
-namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 // The live service decides that a site fell silent on the wall clock (plots arriving), not on
@@ -45,28 +41,24 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
   listener_ = std::make_unique<dds::WakeListener>(wake_);
   if (shard()) {
     publishing_ = false;
-    information_writer_ = participant_->writer(participant_->information_topic(),
-                                               dds::information_writer_qos(config_.state_history));
-    fused_state_reader_ =
-        participant_->reader(participant_->fused_state_topic(),
-                             dds::fused_state_reader_qos(config_.state_history), listener_.get());
+    information_writer_ = participant_->open_writer<radreg::EpochInformation>(
+        dds::information_writer_qos(config_.state_history));
+    fused_state_reader_ = participant_->open_reader<radreg::FusedState>(
+        dds::fused_state_reader_qos(config_.state_history), listener_.get());
   } else {
-    bias_.set_writer(participant_->writer(participant_->bias_topic(), dds::bias_writer_qos()));
+    bias_.set_writer(participant_->open_writer<radreg::BiasEstimate>(dds::bias_writer_qos()));
   }
-  target_writer_ =
-      participant_->writer(participant_->target_bias_topic(), dds::target_bias_writer_qos());
-  status_writer_ = participant_->writer(participant_->status_topic(), dds::status_writer_qos());
+  target_writer_ = participant_->open_writer<radreg::TargetBias>(dds::target_bias_writer_qos());
+  status_writer_ = participant_->open_writer<radreg::RegistrarStatus>(dds::status_writer_qos());
   // No listener: polled every pass of the engine loop (it runs at least every 20 ms).
-  status_reader_ = participant_->reader(participant_->status_topic(), dds::status_reader_qos());
+  status_reader_ = participant_->open_reader<radreg::RegistrarStatus>(dds::status_reader_qos());
   sites_reader_ =
-      participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), listener_.get());
-  plots_reader_ =
-      participant_->reader(participant_->plots_topic(),
-                           dds::plots_reader_qos(config_.plot_reader_depth), listener_.get());
+      participant_->open_reader<radreg::SiteDescriptor>(dds::sites_reader_qos(), listener_.get());
+  plots_reader_ = participant_->open_reader<radreg::Plot>(
+      dds::plots_reader_qos(config_.plot_reader_depth), listener_.get());
   try {
-    batches_reader_ = participant_->reader(participant_->plot_batches_topic(),
-                                           dds::plot_batches_reader_qos(config_.batch_reader_depth),
-                                           listener_.get());
+    batches_reader_ = participant_->open_reader<radreg::PlotBatch>(
+        dds::plot_batches_reader_qos(config_.batch_reader_depth), listener_.get());
   } catch (const dds::DdsError& e) {
     // Permissions issued before batches existed: single plots still come.
     if (!participant_->secure()) throw;
@@ -78,11 +70,12 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
 }
 
 RegistrarService::~RegistrarService() {
-  // Stop the listeners before the queue they fill goes away.
-  if (plots_reader_ != nullptr) plots_reader_->set_listener(nullptr);
-  if (batches_reader_ != nullptr) batches_reader_->set_listener(nullptr);
-  if (sites_reader_ != nullptr) sites_reader_->set_listener(nullptr);
-  if (fused_state_reader_ != nullptr) fused_state_reader_->set_listener(nullptr);
+  // The listeners stop before the queue they fill goes away: the readers detach them.
+  plots_reader_ = {};
+  batches_reader_ = {};
+  sites_reader_ = {};
+  fused_state_reader_ = {};
+  status_reader_ = {};
   participant_.reset();
 }
 
@@ -269,17 +262,14 @@ int RegistrarService::run() {
 }
 
 void RegistrarService::take_sites(std::int64_t now, std::vector<core::Plot>& ready) {
-  radreg::SiteDescriptor wire;
-  fdds::SampleInfo info;
-  while (sites_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
+  sites_reader_.take([&](const radreg::SiteDescriptor& wire) {
     const core::SiteDescriptor site = dds::to_core(wire);
     try {
       core::validate(site);
     } catch (const std::invalid_argument& err) {
       ++invalid_sites_;
       spdlog::warn("SiteDescriptor rejected: {}", err.what());
-      continue;
+      return;
     }
     if (gate_.open()) {
       register_site(site, now);
@@ -289,11 +279,9 @@ void RegistrarService::take_sites(std::int64_t now, std::vector<core::Plot>& rea
     }
     gate_.site_registered(site.site_id, now, ready);
     register_pending_sites(now);
-  }
+  });
 }
 
-// (A loaned take() of 4096 at once measured slower here than take_next_sample: e2e ratio
-// 0.31-0.52 vs 0.68-0.71.)
 bool RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& ready,
                                   std::int64_t& last_plot_ns) {
   // Per pass, up to this many plots from each topic: the loop's other work (sites, status,
@@ -307,25 +295,17 @@ bool RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& rea
     }
     gate_.offer(plot, now, ready);
   };
-  fdds::SampleInfo info;
-  radreg::Plot wire;
-  std::size_t single = 0;
-  while (single < kPlotsPerPass &&
-         plots_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    ++single;
-    offer(dds::to_core(wire));
-  }
-  radreg::PlotBatch batch;
+  const std::size_t single = plots_reader_.take(
+      [&](const radreg::Plot& wire) { offer(dds::to_core(wire)); }, {}, kPlotsPerPass);
   std::size_t batched = 0;
-  while (batches_reader_ != nullptr && batched < kPlotsPerPass &&
-         batches_reader_->take_next_sample(&batch, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
+  const auto unpack = [&](const radreg::PlotBatch& batch) {
     batch_plots_.clear();
     dds::append_plots(batch, batch_plots_);
     // An empty batch carries nothing to judge: it is not a plot, so no counter has it.
     batched += std::max<std::size_t>(batch_plots_.size(), 1);
     for (const core::Plot& plot : batch_plots_) offer(plot);
+  };
+  while (batched < kPlotsPerPass && batches_reader_.take(unpack, {}, 1) == 1) {
   }
   return single == kPlotsPerPass || batched >= kPlotsPerPass;
 }
@@ -354,25 +334,19 @@ void RegistrarService::register_site(const core::SiteDescriptor& site, std::int6
 }
 
 void RegistrarService::take_peer_status(std::int64_t now) {
-  radreg::RegistrarStatus s;
-  fdds::SampleInfo info;
-  while (status_reader_->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) {
-      // The instance lost its writer (the registrar stopped, or its participant's lease ran
-      // out): which one is known only from the instance handle.
-      for (auto& [id, peer] : peers_) {
-        radreg::RegistrarStatus key;
-        key.registrar_id(id);
-        if (status_reader_->lookup_instance(&key) == info.instance_handle) peer.alive = false;
-      }
-      continue;
-    }
-    if (s.registrar_id() == config_.id) continue;  // our own status
-    Peer& peer = peers_[s.registrar_id()];
-    peer.rank = s.rank();
-    peer.heard_ns = now;
-    peer.alive = true;
-  }
+  status_reader_.take(
+      [&](const radreg::RegistrarStatus& s) {
+        if (s.registrar_id() == config_.id) return;  // our own status
+        Peer& peer = peers_[s.registrar_id()];
+        peer.rank = s.rank();
+        peer.heard_ns = now;
+        peer.alive = true;
+      },
+      // The instance lost its writer (the registrar stopped, or its participant's lease ran out).
+      [&](const radreg::RegistrarStatus& key) {
+        if (const auto it = peers_.find(key.registrar_id()); it != peers_.end())
+          it->second.alive = false;
+      });
 }
 
 std::optional<std::string> RegistrarService::preferred_peer(std::int64_t now) const {
@@ -475,14 +449,14 @@ void RegistrarService::on_estimate(const core::EpochEstimate& e) {
   if (config_.publish_target_bias) {
     for (const auto& t : e.targets) {
       radreg::TargetBias wire = dds::to_wire(t, e.sites, e.stamp_ns);
-      target_writer_->write(&wire);
+      target_writer_.write(wire);
     }
   }
 }
 
 void RegistrarService::on_part(const core::EpochInformation& part) {
   radreg::EpochInformation wire = dds::to_wire(part, config_.id);
-  if (!information_writer_->write(&wire))
+  if (!information_writer_.write(wire))
     spdlog::error("cannot write the EpochInformation of epoch {}", part.epoch_index);
   ++parts_published_;
   awaiting_since_ns_ = app::wall_clock_ns();
@@ -495,16 +469,13 @@ void RegistrarService::on_part(const core::EpochInformation& part) {
   if (config_.publish_target_bias) {
     for (const auto& t : part.targets) {
       radreg::TargetBias tw = dds::to_wire(t, part.sites, part.stamp_ns);
-      target_writer_->write(&tw);
+      target_writer_.write(tw);
     }
   }
 }
 
 void RegistrarService::take_fused_states(std::int64_t now) {
-  radreg::FusedState wire;
-  fdds::SampleInfo info;
-  while (fused_state_reader_->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
+  fused_state_reader_.take([&](const radreg::FusedState& wire) {
     try {
       core::FusedState state = dds::to_core(wire);
       const std::int64_t epoch = state.epoch_index;
@@ -513,7 +484,7 @@ void RegistrarService::take_fused_states(std::int64_t now) {
       spdlog::error("FusedState of epoch {} from {} refused: {}", wire.epoch_index(),
                     wire.registrar_id(), e.what());
     }
-  }
+  });
   while (fused_states_.size() > static_cast<std::size_t>(config_.state_history))
     fused_states_.erase(fused_states_.begin());
   // Each state applied may close epochs and send the next part, whose state may be here
@@ -550,7 +521,7 @@ void RegistrarService::take_fused_states(std::int64_t now) {
     publish_status();
     if (const core::EpochInformation* part = registrar_->awaited_part()) {
       radreg::EpochInformation again = dds::to_wire(*part, config_.id);
-      information_writer_->write(&again);
+      information_writer_.write(again);
     }
   }
 }
@@ -588,15 +559,13 @@ void RegistrarService::publish_status() {
   s.active_targets(static_cast<std::uint32_t>(registrar_->active_targets()));
   s.sites(static_cast<std::uint32_t>(registrar_->site_ids().size()));
   // An unread batch counts once: its plots are known only when it is read.
-  s.queue_depth(plots_reader_->get_unread_count() +
-                (batches_reader_ != nullptr ? batches_reader_->get_unread_count() : 0) +
-                gate_.held());
+  s.queue_depth(plots_reader_.unread() + batches_reader_.unread() + gate_.held());
   std::vector<std::uint64_t> depths;
   for (auto d : registrar_->queue_depths()) depths.push_back(d);
   s.worker_queue_depths(depths);
   s.bias_publications(shard() ? parts_published_ : bias_.publications());
   s.health(health());
-  status_writer_->write(&s);
+  status_writer_.write(s);
 }
 
 // "waiting" (no estimate yet), "ok", or "degraded: " with every reason that holds.

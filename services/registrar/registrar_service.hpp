@@ -55,21 +55,21 @@ class RegistrarService : public app::Program {
   // Takes up to 4096 plots from radreg/plots and as many from radreg/plot_batches; true when a
   // reader may hold more.
   bool take_plots(std::int64_t now, std::vector<core::Plot>& ready, std::int64_t& last_plot_ns);
-  eprosima::fastdds::dds::DataReader* plots_reader_ = nullptr;
-  eprosima::fastdds::dds::DataReader* batches_reader_ = nullptr;  // radreg/plot_batches
-  std::vector<core::Plot> batch_plots_;                           // one batch's, reused
-  eprosima::fastdds::dds::DataReader* sites_reader_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* target_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
-  eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
+  dds::Reader<radreg::Plot> plots_reader_;
+  dds::Reader<radreg::PlotBatch> batches_reader_;
+  std::vector<core::Plot> batch_plots_;  // one batch's, reused
+  dds::Reader<radreg::SiteDescriptor> sites_reader_;
+  dds::Writer<radreg::TargetBias> target_writer_;
+  dds::Writer<radreg::RegistrarStatus> status_writer_;
+  dds::Reader<radreg::RegistrarStatus> status_reader_;
 
   // A shard: its parts out, the fusion node's states in, kept by epoch (the last
   // state_history) so that a shard going over its epochs again after a restart finds them.
   bool shard() const { return config_.engine.shard_count > 0; }
   void on_part(const core::EpochInformation& part);
   void take_fused_states(std::int64_t now);
-  eprosima::fastdds::dds::DataWriter* information_writer_ = nullptr;
-  eprosima::fastdds::dds::DataReader* fused_state_reader_ = nullptr;
+  dds::Writer<radreg::EpochInformation> information_writer_;
+  dds::Reader<radreg::FusedState> fused_state_reader_;
   std::map<std::int64_t, core::FusedState> fused_states_;
   std::uint64_t parts_published_ = 0;
   std::optional<std::int64_t> awaiting_since_ns_;  // wall clock

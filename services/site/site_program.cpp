@@ -29,22 +29,20 @@ using Clock = std::chrono::steady_clock;
 SiteProgram::SiteProgram(SiteConfig config)
     : config_(std::move(config)), input_(open_site_input(config_, &stop_flag())) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-site " + config_.id);
-  sites_ = participant_->writer(participant_->sites_topic(), dds::sites_writer_qos());
+  sites_ = participant_->open_writer<radreg::SiteDescriptor>(dds::sites_writer_qos());
   if (config_.batch.max_plots > 1) {
-    batches_ = participant_->writer(
-        participant_->plot_batches_topic(),
+    batches_ = participant_->open_writer<radreg::PlotBatch>(
         dds::plot_batches_writer_qos(history_batches(config_.history_depth, config_.batch)));
     input_.source->set_wake_period(std::chrono::milliseconds(
         std::max(1L, std::lround(std::ceil(config_.batch.max_delay_ms)))));
   } else {
-    plots_ = participant_->writer(participant_->plots_topic(),
-                                  dds::plots_writer_qos(config_.history_depth));
+    plots_ = participant_->open_writer<radreg::Plot>(dds::plots_writer_qos(config_.history_depth));
   }
 }
 
 void SiteProgram::publish(const core::Plot& plot) {
   radreg::Plot wire = dds::to_wire(plot);
-  if (plots_->write(&wire)) {
+  if (plots_.write(wire)) {
     ++written_;
   } else {
     ++failed_;
@@ -54,7 +52,7 @@ void SiteProgram::publish(const core::Plot& plot) {
 void SiteProgram::publish(const std::vector<core::Plot>& batch) {
   if (batch.empty()) return;
   radreg::PlotBatch wire = dds::to_wire_batch(batch);
-  if (batches_->write(&wire)) {
+  if (batches_.write(wire)) {
     written_ += batch.size();
     track_history(batch.size());
   } else {
@@ -100,14 +98,14 @@ int SiteProgram::run() {
   const auto incarnation = static_cast<std::uint64_t>(app::wall_clock_ns());
   d.incarnation = incarnation;
   radreg::SiteDescriptor wire_site = dds::to_wire(d);
-  if (!sites_->write(&wire_site)) throw dds::DdsError("cannot write the SiteDescriptor");
+  if (!sites_.write(wire_site)) throw dds::DdsError("cannot write the SiteDescriptor");
   spdlog::info(
       "site {} on domain {}: {:.5f} deg, {:.5f} deg, {:.1f} m; incarnation {}; publishing up to "
       "{} plots at {}, {}",
       config_.id, config_.dds.domain, d.lat_deg, d.lon_deg, d.height_m, incarnation,
       input_.source->size_hint(),
       config_.speed > 0 ? fmt::format("{}x real time", config_.speed) : "max speed",
-      batches_ == nullptr
+      !batches_
           ? std::string("one per sample on radreg/plots")
           : fmt::format("in batches of up to {} within {} ms on radreg/plot_batches (history {} "
                         "batches)",
@@ -152,7 +150,7 @@ int SiteProgram::run() {
     const Clock::time_point now = Clock::now();
     for (core::Plot& p : *group) {
       p.incarnation = incarnation;
-      if (batches_ == nullptr) {
+      if (!batches_) {
         publish(p);
       } else {
         batcher.add(p, now, full);
@@ -196,26 +194,36 @@ void SiteProgram::log_asterix() const {
 
 // Deliver what was written: wait for a registrar, then for its acknowledgements.
 int SiteProgram::deliver(std::uint64_t written, std::uint64_t failed) {
-  dds::fdds::DataWriter* plots = plot_writer();
-  if (!dds::wait_for_reader(plots, config_.linger_s, &stop_flag()) ||
-      !dds::wait_for_reader(sites_, config_.linger_s, &stop_flag())) {
+  const bool batched = static_cast<bool>(batches_);
+  const bool matched = (batched ? batches_.wait_for_reader(config_.linger_s, &stop_flag())
+                                : plots_.wait_for_reader(config_.linger_s, &stop_flag())) &&
+                       sites_.wait_for_reader(config_.linger_s, &stop_flag());
+  if (!matched) {
     if (stop_requested()) return app::kOk;
     spdlog::error("site {}: no registrar subscribed within {} s; {} plots undelivered", config_.id,
                   config_.linger_s, written);
     return app::kRuntimeError;
   }
   const auto deadline = Clock::now() + std::chrono::duration<double>(config_.linger_s);
-  // The descriptor too: a registrar that joined late has no use for plots of an unknown site.
-  for (auto* writer : {plots, sites_}) {
-    while (writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 200'000'000)) !=
-           ReturnCode_t::RETCODE_OK) {
-      if (stop_requested()) return app::kOk;
-      if (Clock::now() > deadline) {
-        spdlog::error("site {}: {} not acknowledged within {} s", config_.id,
-                      writer == plots ? "plots" : "SiteDescriptor", config_.linger_s);
-        return app::kRuntimeError;
-      }
+  // 0 acknowledged, 1 stopped, 2 past the deadline.
+  const auto acknowledged = [&](const auto& writer) {
+    while (!writer.wait_for_acknowledgments(0.2)) {
+      if (stop_requested()) return 1;
+      if (Clock::now() > deadline) return 2;
     }
+    return 0;
+  };
+  const char* what = "plots";
+  int outcome = batched ? acknowledged(batches_) : acknowledged(plots_);
+  // The descriptor too: a registrar that joined late has no use for plots of an unknown site.
+  if (outcome == 0) {
+    what = "SiteDescriptor";
+    outcome = acknowledged(sites_);
+  }
+  if (outcome == 1) return app::kOk;
+  if (outcome == 2) {
+    spdlog::error("site {}: {} not acknowledged within {} s", config_.id, what, config_.linger_s);
+    return app::kRuntimeError;
   }
   spdlog::info("site {}: all {} plots delivered", config_.id, written);
   return failed == 0 ? app::kOk : app::kRuntimeError;

@@ -11,6 +11,7 @@
 
 #include "dds/participant.hpp"
 #include "plot_source.hpp"
+#include "radreg.h"
 #include "radreg/app/program.hpp"
 #include "site_config.hpp"
 
@@ -34,16 +35,15 @@ class SiteProgram : public app::Program {
   void publish(const std::vector<core::Plot>& batch);
   // Warns once when part-full batches keep the history below history_depth plots.
   void track_history(std::size_t batch_plots);
-  dds::fdds::DataWriter* plot_writer() const { return batches_ != nullptr ? batches_ : plots_; }
 
   SiteConfig config_;
   SiteInput input_;
   std::unique_ptr<dds::Participant> participant_;
-  dds::fdds::DataWriter* sites_ = nullptr;
-  dds::fdds::DataWriter* plots_ = nullptr;    // max_plots 1: radreg/plots
-  dds::fdds::DataWriter* batches_ = nullptr;  // else: radreg/plot_batches
-  std::uint64_t written_ = 0, failed_ = 0;    // plots
-  std::deque<std::size_t> history_;           // plots of the batches the history keeps
+  dds::Writer<radreg::SiteDescriptor> sites_;
+  dds::Writer<radreg::Plot> plots_;         // max_plots 1: radreg/plots
+  dds::Writer<radreg::PlotBatch> batches_;  // else: radreg/plot_batches
+  std::uint64_t written_ = 0, failed_ = 0;  // plots
+  std::deque<std::size_t> history_;         // plots of the batches the history keeps
   std::size_t history_plots_ = 0;
   bool history_warned_ = false;
 };

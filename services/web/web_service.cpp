@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <stdexcept>
 #include <vector>
 
@@ -20,28 +19,25 @@
 
 namespace radreg::web {
 
-namespace fdds = eprosima::fastdds::dds;
-
 WebService::WebService(const WebConfig& config)
     : config_(config), state_(static_cast<std::size_t>(config.history_epochs)) {
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-web");
   listener_ = std::make_unique<dds::WakeListener>(wake_);
   bias_reader_ =
-      participant_->reader(participant_->bias_topic(), dds::bias_reader_qos(16), listener_.get());
+      participant_->open_reader<radreg::BiasEstimate>(dds::bias_reader_qos(16), listener_.get());
   status_reader_ =
-      participant_->reader(participant_->status_topic(), dds::status_reader_qos(), listener_.get());
+      participant_->open_reader<radreg::RegistrarStatus>(dds::status_reader_qos(), listener_.get());
   // The map's sites and the per-target counter are worth having, not needing: a display
   // identity whose permissions lack them still serves the estimate.
   try {
     sites_reader_ =
-        participant_->reader(participant_->sites_topic(), dds::sites_reader_qos(), listener_.get());
-    target_reader_ = participant_->reader(participant_->target_bias_topic(),
-                                          dds::target_bias_reader_qos(), listener_.get());
+        participant_->open_reader<radreg::SiteDescriptor>(dds::sites_reader_qos(), listener_.get());
+    target_reader_ = participant_->open_reader<radreg::TargetBias>(dds::target_bias_reader_qos(),
+                                                                   listener_.get());
     // No listener: read with the rest, at most every 200 ms.
-    plots_reader_ =
-        participant_->reader(participant_->plots_topic(), dds::plots_display_reader_qos(4096));
-    batches_reader_ = participant_->reader(participant_->plot_batches_topic(),
-                                           dds::plots_display_reader_qos(256));
+    plots_reader_ = participant_->open_reader<radreg::Plot>(dds::plots_display_reader_qos(4096));
+    batches_reader_ =
+        participant_->open_reader<radreg::PlotBatch>(dds::plots_display_reader_qos(256));
   } catch (const dds::DdsError& e) {
     if (!participant_->secure()) throw;
     spdlog::warn(
@@ -69,8 +65,11 @@ WebService::WebService(const WebConfig& config)
 WebService::~WebService() {
   stop();
   if (http_thread_.joinable()) http_thread_.join();
-  for (auto* r : {bias_reader_, status_reader_, sites_reader_, target_reader_})
-    if (r != nullptr) r->set_listener(nullptr);
+  // The listeners detached before the queue they fill goes away.
+  bias_reader_ = {};
+  status_reader_ = {};
+  sites_reader_ = {};
+  target_reader_ = {};
   participant_.reset();
 }
 
@@ -239,26 +238,13 @@ void WebService::routes() {
 }
 
 void WebService::take_samples() {
-  fdds::SampleInfo info;
   const std::int64_t now = app::wall_clock_ns();
-  radreg::BiasEstimate bias;
-  while (bias_reader_->take_next_sample(&bias, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) state_.put_bias(dds::to_json(bias), now);
-  }
-  radreg::RegistrarStatus status;
-  while (status_reader_->take_next_sample(&status, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) {
-      state_.put_status(dds::to_json(status), now);
-      continue;
-    }
-    radreg::RegistrarStatus key;
-    if (status_reader_->get_key_value(&key, info.instance_handle) == ReturnCode_t::RETCODE_OK)
-      state_.status_gone(key.registrar_id());
-  }
-  radreg::SiteDescriptor site;
-  while (sites_reader_ != nullptr &&
-         sites_reader_->take_next_sample(&site, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
+  bias_reader_.take(
+      [&](const radreg::BiasEstimate& bias) { state_.put_bias(dds::to_json(bias), now); });
+  status_reader_.take(
+      [&](const radreg::RegistrarStatus& status) { state_.put_status(dds::to_json(status), now); },
+      [&](const radreg::RegistrarStatus& key) { state_.status_gone(key.registrar_id()); });
+  sites_reader_.take([&](const radreg::SiteDescriptor& site) {
     state_.put_site(dds::to_json(site));
     // Where its plots are on the map; a descriptor that is not a place is left off it.
     if (std::isfinite(site.lat_deg()) && std::isfinite(site.lon_deg()) &&
@@ -268,28 +254,19 @@ void WebService::take_samples() {
           core::SiteFrame(core::Geodetic{site.lat_deg() * M_PI / 180.0,
                                          site.lon_deg() * M_PI / 180.0, site.height_m()}));
     }
-  }
-  radreg::TargetBias target;
-  while (target_reader_ != nullptr &&
-         target_reader_->take_next_sample(&target, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
+  });
+  target_reader_.take([&](const radreg::TargetBias& target) {
     state_.put_target_update(now);
     state_.put_target_used(target.target_id(), now);
-  }
-  radreg::Plot plot;
-  while (plots_reader_ != nullptr &&
-         plots_reader_->take_next_sample(&plot, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data)
-      place(plot.site_id(), plot.target_id(), plot.range_m(), plot.azimuth_rad(),
-            plot.elevation_rad(), now);
-  }
-  radreg::PlotBatch batch;
-  while (batches_reader_ != nullptr &&
-         batches_reader_->take_next_sample(&batch, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
+  });
+  plots_reader_.take([&](const radreg::Plot& plot) {
+    place(plot.site_id(), plot.target_id(), plot.range_m(), plot.azimuth_rad(),
+          plot.elevation_rad(), now);
+  });
+  batches_reader_.take([&](const radreg::PlotBatch& batch) {
     for (const auto& p : batch.plots())
       place(batch.site_id(), p.target_id(), p.range_m(), p.azimuth_rad(), p.elevation_rad(), now);
-  }
+  });
 }
 
 void WebService::place(const std::string& site, std::uint64_t target, double range_m,

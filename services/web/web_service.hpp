@@ -13,6 +13,7 @@
 
 #include "dds/participant.hpp"
 #include "dds/wake_listener.hpp"
+#include "radreg.h"
 #include "radreg/app/program.hpp"
 #include "radreg/core/geodesy.hpp"
 #include "web_config.hpp"
@@ -42,13 +43,13 @@ class WebService : public app::Program {
   std::unique_ptr<dds::Participant> participant_;
   moodycamel::BlockingConcurrentQueue<int> wake_;
   std::unique_ptr<dds::WakeListener> listener_;
-  eprosima::fastdds::dds::DataReader* bias_reader_ = nullptr;
-  eprosima::fastdds::dds::DataReader* status_reader_ = nullptr;
-  eprosima::fastdds::dds::DataReader* sites_reader_ = nullptr;
-  eprosima::fastdds::dds::DataReader* target_reader_ = nullptr;
+  dds::Reader<radreg::BiasEstimate> bias_reader_;
+  dds::Reader<radreg::RegistrarStatus> status_reader_;
+  dds::Reader<radreg::SiteDescriptor> sites_reader_;
+  dds::Reader<radreg::TargetBias> target_reader_;
   // The map's targets: plots (a best-effort sample of them) placed with their site's frame.
-  eprosima::fastdds::dds::DataReader* plots_reader_ = nullptr;
-  eprosima::fastdds::dds::DataReader* batches_reader_ = nullptr;
+  dds::Reader<radreg::Plot> plots_reader_;
+  dds::Reader<radreg::PlotBatch> batches_reader_;
   std::map<std::string, core::SiteFrame> frames_;
   void place(const std::string& site, std::uint64_t target, double range_m, double azimuth_rad,
              double elevation_rad, std::int64_t now);

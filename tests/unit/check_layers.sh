@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The layers of common/ as includes: each library's sources include only the libraries below it
-# and their own dependencies. Fails naming the file and the include that crosses a layer.
+# and their own dependencies; and Fast DDS in services/dds/ alone. Fails naming the file and
+# the include or use that crosses a layer.
 #   check_layers.sh SOURCE_DIR
 set -euo pipefail
 top=$1
@@ -23,5 +24,14 @@ check asterix "yaml-cpp/|CLI/|spdlog/|fmt/|nlohmann/|radreg/(config|sim|app)/|$d
 check config "CLI/|spdlog/|radreg/(sim|app)/|$dds" "(YAML reading) may use only core and yaml-cpp"
 check sim "CLI/|spdlog/|radreg/app/|$dds" "(simulation) may not use the app layer or DDS"
 check app "radreg/sim/|$dds" "(executable plumbing) may not use sim or DDS"
-[ $status -eq 0 ] && echo "layers ok: core < asterix, core < config < sim, config < app; no DDS in common/"
+# services/: Fast DDS only in its adapter. The others hold dds::Reader<T> and dds::Writer<T>
+# (services/dds/endpoints.hpp), never Fast DDS's entities, and take samples with Reader::take.
+hits=$(grep -rnE "^#include [<\"](fastdds|fastrtps|fastcdr)/|eprosima::|DataReader\b|DataWriter\b|take_next_sample|fdds::" \
+  --include='*.cpp' --include='*.hpp' --include='*.h' "$top/services" | grep -v "^$top/services/dds/" || true)
+if [ -n "$hits" ]; then
+  echo "FAIL: services/ outside services/dds uses Fast DDS (only the adapter may; use dds::Reader<T>, dds::Writer<T>):"
+  echo "$hits"
+  status=1
+fi
+[ $status -eq 0 ] && echo "layers ok: core < asterix, core < config < sim, config < app; no DDS in common/; Fast DDS only in services/dds/"
 exit $status
