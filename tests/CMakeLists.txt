@@ -67,13 +67,23 @@ endif()
 # The services' config readers (they link the DDS adapter for its dds: section).
 add_executable(radreg-service-unit-tests unit/service_config_test.cpp
   unit/checkpoint_file_test.cpp unit/security_settings_test.cpp unit/plot_batcher_test.cpp
-  unit/web_test.cpp unit/fusion_wire_test.cpp unit/participant_id_test.cpp
-  unit/endpoints_test.cpp)
+  unit/web_test.cpp unit/fusion_wire_test.cpp unit/participant_id_test.cpp)
 target_link_libraries(radreg-service-unit-tests PRIVATE radreg_registrar_program
   radreg_site_program radreg_web_program GTest::gtest_main)
 target_compile_definitions(radreg-service-unit-tests PRIVATE
   RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(radreg-service-unit-tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The typed readers and writers between two participants of one process. Fast DDS 2.9 itself
+# deletes a statistics writer with the wrong type (ASan: new-delete-type-mismatch in
+# RTPSWriter::~RTPSWriter of a StatisticsWriterImpl), so this binary alone runs with that one
+# check off; every other sanitizer check stays on.
+add_executable(radreg-dds-unit-tests unit/endpoints_test.cpp)
+target_link_libraries(radreg-dds-unit-tests PRIVATE radreg_dds GTest::gtest_main)
+gtest_discover_tests(radreg-dds-unit-tests
+  PROPERTIES LABELS unit
+             ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0"
+  DISCOVERY_TIMEOUT 60)
 
 # The distributed service on loopback. Each test claims a DDS domain that no other test run on
 # this machine holds (tests/integration/lib.sh), so runs from two clones never talk.

@@ -52,7 +52,8 @@ background_log=$top/build/sanitizer-builds.log
 setsid nice -n 19 ionice -c 3 bash -c '
     set -e
     cmake --preset asan >/dev/null
-    cmake --build --preset asan -j "$1" --target radreg-unit-tests radreg-service-unit-tests
+    cmake --build --preset asan -j "$1" --target radreg-unit-tests radreg-service-unit-tests \
+      radreg-dds-unit-tests
     echo "asan build done at $(date +%s)"
     cmake --preset fuzz >/dev/null
     cmake --build --preset fuzz -j "$1" --target radreg-unit-tests radreg-sim radreg-fuzzers
