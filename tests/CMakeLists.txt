@@ -7,6 +7,7 @@ add_executable(radreg-unit-tests
   unit/csv_formats_test.cpp
   unit/config_test.cpp
   unit/engine_config_test.cpp
+  unit/engine_settings_test.cpp
   unit/filter_test.cpp
   unit/alignment_test.cpp
   unit/asterix_test.cpp
@@ -20,7 +21,7 @@ add_executable(radreg-unit-tests
   unit/registrar_test.cpp
   unit/scenario_test.cpp
   unit/shard_test.cpp
-  unit/site_gate_test.cpp
+  unit/startup_hold_test.cpp
 )
 target_link_libraries(radreg-unit-tests PRIVATE radreg_sim radreg_asterix GTest::gtest_main)
 target_compile_definitions(radreg-unit-tests PRIVATE RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 # readers of what scenarios and service configs share (site descriptor, bias, engine section).
 add_library(radreg_config STATIC
   src/engine_reader.cpp
+  src/engine_settings_text.cpp
   src/yaml_field.cpp
 )
 target_include_directories(radreg_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

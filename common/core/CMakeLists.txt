@@ -1,29 +1,45 @@
-# The engine: geodesy, the co-observation model, filters, fusion, plot checks, the Registrar
-# pipeline, the site gate and the publication policy. Eigen, GeographicLib and a queue only:
-# no YAML, no command line, no logging, no middleware.
+# The engine, in folders by concern, each with its public headers (include/radreg/core/) beside
+# its sources (src/). A folder uses only the ones above it in this list (check_layers.sh):
+#   base        plots, sites and their checks, hashing, the checkpoint record
+#   geometry    geodesy (eq. 1-5) and the co-observation model (eq. 6-8)
+#   estimation  information, per-target filters (eq. 9), the gate, drift, observability, and
+#               what the engine estimates (epoch_estimate.hpp)
+#   settings    the engine's settings (RegistrarConfig), their table (engine_settings.hpp) and
+#               their checks
+#   fusion      the fusion of parts into the estimate (eq. 10-11), and the fusion node
+#   pipeline    the Registrar: plots to epochs, worker partitions, time alignment, the startup
+#               hold, the publication policy and the Registrar's checkpoint
+# Eigen, GeographicLib and a queue only: no YAML, no command line, no logging, no middleware.
+set(radreg_core_concerns base geometry estimation settings fusion pipeline)
+
 add_library(radreg_core STATIC
-  src/geodesy.cpp
-  src/chi_square.cpp
-  src/information.cpp
-  src/observability.cpp
-  src/plot_check.cpp
-  src/publication_policy.cpp
-  src/registrar.cpp
-  src/registrar_config.cpp
-  src/aligned_unit.cpp
-  src/fused_filter.cpp
-  src/fusion.cpp
-  src/fusion_node.cpp
-  src/group_information.cpp
-  src/shard.cpp
-  src/shard_checkpoint.cpp
-  src/checkpoint.cpp
-  src/registrar_checkpoint.cpp
-  src/site_gate.cpp
-  src/site_model.cpp
-  src/target_filter.cpp
-  src/worker_pool.cpp
+  base/src/checkpoint.cpp
+  base/src/plot_check.cpp
+  geometry/src/geodesy.cpp
+  geometry/src/site_model.cpp
+  estimation/src/chi_square.cpp
+  estimation/src/fused_filter.cpp
+  estimation/src/group_information.cpp
+  estimation/src/information.cpp
+  estimation/src/observability.cpp
+  estimation/src/target_filter.cpp
+  settings/src/engine_settings.cpp
+  settings/src/registrar_config.cpp
+  fusion/src/fusion.cpp
+  fusion/src/fusion_node.cpp
+  pipeline/src/aligned_unit.cpp
+  pipeline/src/publication_policy.cpp
+  pipeline/src/registrar.cpp
+  pipeline/src/registrar_checkpoint.cpp
+  pipeline/src/startup_hold.cpp
+  pipeline/src/target_partition.cpp
+  pipeline/src/target_partition_checkpoint.cpp
+  pipeline/src/worker_pool.cpp
 )
-target_include_directories(radreg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  ${GeographicLib_INCLUDE_DIRS})
+foreach(concern IN LISTS radreg_core_concerns)
+  target_include_directories(radreg_core
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/src)
+endforeach()
+target_include_directories(radreg_core PUBLIC ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(radreg_core PUBLIC Eigen3::Eigen Threads::Threads ${GeographicLib_LIBRARIES})

@@ -1,3 +1,12 @@
+# The dds: section of every config file, DDS-Security's files checked with OpenSSL and tinyxml2.
+add_library(radreg_dds_config STATIC dds_config.cpp security.cpp)
+target_include_directories(radreg_dds_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(radreg_dds_config PUBLIC radreg_core radreg_config CLI11::CLI11
+  PRIVATE fmt::fmt OpenSSL::Crypto tinyxml2::tinyxml2)
+if(NOT RADREG_WITH_DDS)
+  return()
+endif()
+
 # Type support generated from idl/ at build time.
 set(RADREG_IDL ${PROJECT_SOURCE_DIR}/idl/radreg.idl)
 set(RADREG_GEN ${CMAKE_BINARY_DIR}/generated/idl)
@@ -16,7 +25,7 @@ target_include_directories(radreg_types SYSTEM PUBLIC ${RADREG_GEN})
 target_link_libraries(radreg_types PUBLIC fastrtps fastcdr)
 
 # The adapter: participant and QoS, wire <-> engine conversions (the dds: config section is
-# radreg_service_config's).
+# radreg_dds_config's).
 add_library(radreg_dds STATIC
   convert.cpp
   endpoints.cpp
@@ -29,4 +38,4 @@ add_library(radreg_dds STATIC
 target_include_directories(radreg_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(radreg_dds PUBLIC radreg_core radreg_config radreg_types
   nlohmann_json::nlohmann_json
-  radreg_service_config CLI11::CLI11 PRIVATE spdlog::spdlog)
+  radreg_dds_config CLI11::CLI11 PRIVATE spdlog::spdlog)

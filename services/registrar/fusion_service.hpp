@@ -18,7 +18,7 @@
 #include "radreg.h"
 #include "radreg/app/program.hpp"
 #include "radreg/core/fusion_node.hpp"
-#include "registrar_config.hpp"
+#include "registrar_service_config.hpp"
 
 namespace radreg::registrar {
 

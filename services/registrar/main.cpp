@@ -7,8 +7,9 @@
 #include "dds/dds_config.hpp"
 #include "fusion_service.hpp"
 #include "radreg/app/program.hpp"
-#include "registrar_config.hpp"
+#include "radreg/config/engine_settings_text.hpp"
 #include "registrar_service.hpp"
+#include "registrar_service_config.hpp"
 
 int main(int argc, char** argv) {
   namespace app = radreg::app;
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
                  "publish radreg/bias and radreg/fused_state")
       ->check(CLI::Range(1, 256))
       ->excludes(shard_option);
+  cli.footer(radreg::config::engine_settings_help());
   app::CommonOptions common;
   app::add_common_options(cli, common);
   return app::run_main(cli, argc, argv, common, [&] {

@@ -32,8 +32,8 @@ core::RegistrarConfig live_engine_config(core::RegistrarConfig c) {
 RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
     : config_(config),
       registrar_(make_registrar()),
-      gate_(config.expected_sites, std::llround(config.startup_wait_s * 1e9),
-            std::llround(config.unknown_site_wait_s * 1e9), 1'000'000),
+      startup_hold_(config.expected_sites, std::llround(config.startup_wait_s * 1e9),
+                    std::llround(config.unknown_site_wait_s * 1e9), 1'000'000),
       bias_(config.publication, config.id, std::string(core::to_string(config.engine.estimator))),
       site_timeout_ns_(config.engine.site_timeout_ns) {
   restore_checkpoint();
@@ -110,7 +110,7 @@ void RegistrarService::restore_checkpoint() {
     const std::int64_t now = app::wall_clock_ns();
     std::vector<core::Plot> none;
     for (const core::SiteId& site : registrar_->site_ids()) {
-      gate_.site_registered(site, now, none);
+      startup_hold_.site_registered(site, now, none);
       last_heard_ns_.try_emplace(site, now);
     }
     const auto& c = registrar_->counters();
@@ -216,7 +216,7 @@ int RegistrarService::run() {
     ready.clear();
     take_sites(now, ready);
     more = take_plots(now, ready, last_plot_ns);
-    gate_.poll(now, ready);
+    startup_hold_.poll(now, ready);
     register_pending_sites(now);
     // One clock reading for the pass, not one per plot: an epoch closed by any of these plots
     // counts its latency from here.
@@ -224,7 +224,7 @@ int RegistrarService::run() {
     for (const core::Plot& p : ready) submit(p);
     engine_call_ns_.reset();
     if (shard()) take_fused_states(now);
-    // Idle means no plot reached the engine: plots the site gate held and released just now
+    // Idle means no plot reached the engine: plots the startup hold held and released just now
     // (a late site announced itself) are as new as any, or the idle flush would close the
     // epochs before the late site's own plots could join them.
     if (!ready.empty()) {
@@ -235,7 +235,7 @@ int RegistrarService::run() {
     decide_publishing(now);
     check_silence(now);
     if (idle_flush > 0 && plots_since_start && now - last_plot_ns >= idle_flush &&
-        gate_.held() == 0 && registrar_->has_open_epochs()) {
+        startup_hold_.held() == 0 && registrar_->has_open_epochs()) {
       spdlog::info("no plot for {} s: closing the open epochs", config_.idle_flush_s);
       engine_call_ns_ = app::wall_clock_ns();
       registrar_->flush();
@@ -271,13 +271,13 @@ void RegistrarService::take_sites(std::int64_t now, std::vector<core::Plot>& rea
       spdlog::warn("SiteDescriptor rejected: {}", err.what());
       return;
     }
-    if (gate_.open()) {
+    if (startup_hold_.open()) {
       register_site(site, now);
     } else {
       spdlog::info("site {} announced; held until every expected site has", site.site_id);
       pending_sites_.push_back(site);
     }
-    gate_.site_registered(site.site_id, now, ready);
+    startup_hold_.site_registered(site.site_id, now, ready);
     register_pending_sites(now);
   });
 }
@@ -293,7 +293,7 @@ bool RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& rea
       it->second = now;
       silent_.erase(plot.site_id);
     }
-    gate_.offer(plot, now, ready);
+    startup_hold_.offer(plot, now, ready);
   };
   const std::size_t single = plots_reader_.take(
       [&](const radreg::Plot& wire) { offer(dds::to_core(wire)); }, {}, kPlotsPerPass);
@@ -311,7 +311,7 @@ bool RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& rea
 }
 
 void RegistrarService::register_pending_sites(std::int64_t now) {
-  if (!gate_.open() || pending_sites_.empty()) return;
+  if (!startup_hold_.open() || pending_sites_.empty()) return;
   const auto rank = [this](const core::SiteDescriptor& d) {
     const auto& x = config_.expected_sites;
     return std::pair(static_cast<std::size_t>(std::find(x.begin(), x.end(), d.site_id) - x.begin()),
@@ -559,7 +559,7 @@ void RegistrarService::publish_status() {
   s.active_targets(static_cast<std::uint32_t>(registrar_->active_targets()));
   s.sites(static_cast<std::uint32_t>(registrar_->site_ids().size()));
   // An unread batch counts once: its plots are known only when it is read.
-  s.queue_depth(plots_reader_.unread() + batches_reader_.unread() + gate_.held());
+  s.queue_depth(plots_reader_.unread() + batches_reader_.unread() + startup_hold_.held());
   std::vector<std::uint64_t> depths;
   for (auto d : registrar_->queue_depths()) depths.push_back(d);
   s.worker_queue_depths(depths);
@@ -571,7 +571,7 @@ void RegistrarService::publish_status() {
 // "waiting" (no estimate yet), "ok", or "degraded: " with every reason that holds.
 std::string RegistrarService::health() const {
   std::vector<std::string> reasons;
-  if (gate_.overflowed() > 0) reasons.emplace_back("site gate overflowed");
+  if (startup_hold_.overflowed() > 0) reasons.emplace_back("startup hold overflowed");
   if (invalid_sites_ > 0) reasons.emplace_back("invalid SiteDescriptor received");
   if (!fusion_problem_.empty()) reasons.push_back(fusion_problem_);
   if (shard() && reported_awaiting_ && registrar_->awaited_epoch() == reported_awaiting_) {

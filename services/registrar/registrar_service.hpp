@@ -1,6 +1,6 @@
 #pragma once
 // The DDS side of the registrar: listeners that only enqueue, and one engine thread that owns
-// the Registrar, the site gate and every publication. No engine work runs on a DDS thread.
+// the Registrar, the startup hold and every publication. No engine work runs on a DDS thread.
 
 #include <concurrentqueue/blockingconcurrentqueue.h>
 
@@ -22,8 +22,8 @@
 #include "radreg/app/program.hpp"
 #include "radreg/core/fusion.hpp"
 #include "radreg/core/registrar.hpp"
-#include "radreg/core/site_gate.hpp"
-#include "registrar_config.hpp"
+#include "radreg/core/startup_hold.hpp"
+#include "registrar_service_config.hpp"
 
 namespace radreg::registrar {
 
@@ -97,7 +97,7 @@ class RegistrarService : public app::Program {
   void restore_checkpoint();
   void write_checkpoint();
   std::int64_t last_checkpoint_ns_ = 0;
-  core::SiteGate gate_;
+  core::StartupHold startup_hold_;
   BiasPublisher bias_;  // writes nothing in a shard
   std::uint64_t invalid_sites_ = 0;
   std::int64_t site_timeout_ns_ = 0;                    // wall clock

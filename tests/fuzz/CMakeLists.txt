@@ -14,7 +14,8 @@ endforeach()
 target_link_libraries(radreg-fuzz-asterix PRIVATE radreg_asterix)
 target_link_libraries(radreg-fuzz-plots_csv PRIVATE radreg_sim)
 target_link_libraries(radreg-fuzz-config PRIVATE radreg_sim radreg_config)
-target_link_libraries(radreg-fuzz-service_config PRIVATE radreg_service_config)
+target_link_libraries(radreg-fuzz-service_config PRIVATE radreg_registrar_config
+  radreg_site_config)
 
 set(RADREG_FUZZ_RUNS 20000 CACHE STRING "inputs each fuzz test runs")
 set(seeds_asterix ${CMAKE_CURRENT_SOURCE_DIR}/seeds/asterix)

@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto root = radreg::config::YamlField::from_string(text, "fuzz.yaml");
     radreg::core::RegistrarConfig engine;
     radreg::config::FieldMap where;
-    radreg::config::read_engine_section(root, radreg::config::all_engine_keys(), engine, where);
+    radreg::config::read_engine_section(root, radreg::core::engine_sections(), engine, where);
     where.raise_first(radreg::core::check(engine), root);
   } catch (const radreg::config::ConfigError&) {
   }

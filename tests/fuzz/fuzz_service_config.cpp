@@ -8,7 +8,7 @@
 #include <string>
 
 #include "radreg/config/yaml_field.hpp"
-#include "registrar_config.hpp"
+#include "registrar_service_config.hpp"
 #include "site_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

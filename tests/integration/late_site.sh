@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Site B announces itself 3 s after site A has published everything: the site gate holds A's
+# Site B announces itself 3 s after site A has published everything: the startup hold holds A's
 # plots until B is there, and the idle flush (2 s) must not close the epochs the moment the
 # gate releases them, before B's plots arrive. Every plot is accepted and the estimate equals
 # radreg-sim's. (It did not: under load B came late and all its plots were `late`.)

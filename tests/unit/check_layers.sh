@@ -24,6 +24,28 @@ check asterix "yaml-cpp/|CLI/|spdlog/|fmt/|nlohmann/|radreg/(config|sim|app)/|$d
 check config "CLI/|spdlog/|radreg/(sim|app)/|$dds" "(YAML reading) may use only core and yaml-cpp"
 check sim "CLI/|spdlog/|radreg/app/|$dds" "(simulation) may not use the app layer or DDS"
 check app "radreg/sim/|$dds" "(executable plumbing) may not use sim or DDS"
+# The engine's folders (common/core/CMakeLists.txt): each uses only itself and the folders
+# before it in this order, public headers and private ones alike.
+concerns=(base geometry estimation settings fusion pipeline)
+declare -A concern_of
+for i in "${!concerns[@]}"; do
+  for f in "$top/common/core/${concerns[$i]}"/include/radreg/core/*.hpp "$top/common/core/${concerns[$i]}"/src/*.hpp; do
+    [ -e "$f" ] && concern_of[$(basename "$f")]=$i
+  done
+done
+for i in "${!concerns[@]}"; do
+  while IFS=: read -r file line header; do
+    name=$(basename "$header")
+    j=${concern_of[$name]:-}
+    if [ -z "$j" ]; then
+      echo "FAIL: $file:$line includes $header, which no folder of common/core holds"
+      status=1
+    elif [ "$j" -gt "$i" ]; then
+      echo "FAIL: $file:$line: common/core/${concerns[$i]} includes $header of common/core/${concerns[$j]}, a folder after it"
+      status=1
+    fi
+  done < <(grep -rnoE '^#include "[^"]+\.hpp"' "$top/common/core/${concerns[$i]}" | sed -E 's/#include "([^"]+)"/\1/')
+done
 # services/: Fast DDS only in its adapter. The others hold dds::Reader<T> and dds::Writer<T>
 # (services/dds/endpoints.hpp), never Fast DDS's entities, and take samples with Reader::take.
 hits=$(grep -rnE "^#include [<\"](fastdds|fastrtps|fastcdr)/|eprosima::|DataReader\b|DataWriter\b|take_next_sample|fdds::" \
@@ -33,5 +55,5 @@ if [ -n "$hits" ]; then
   echo "$hits"
   status=1
 fi
-[ $status -eq 0 ] && echo "layers ok: core < asterix, core < config < sim, config < app; no DDS in common/; Fast DDS only in services/dds/"
+[ $status -eq 0 ] && echo "layers ok: core (base < geometry < estimation < settings < fusion < pipeline) < asterix, core < config < sim, config < app; no DDS in common/; Fast DDS only in services/dds/"
 exit $status

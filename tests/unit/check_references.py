@@ -5,7 +5,10 @@ dead pointers behind:
   - `§N`, `§N.M` of docs/design.md (in design.md itself, or on a line that names design.md)
     is one of its numbered headings;
   - a Markdown link's `#anchor` is a heading of the page it points to (GitHub's slugs);
-  - `docs/NAME.md, "Title"` names a heading of that page (its start).
+  - `docs/NAME.md, "Title"` names a heading of that page (its start);
+  - a repository path in backquotes in Markdown (`common/…`, `services/…`, `tests/…`,
+    `deploy/…`, `idl/…`) names a file or folder that exists (a path with a placeholder, as
+    <site> or *, is not checked).
 Usage: check_references.py TOP. Prints each dead reference as FILE:LINE: what; exit 1 if any."""
 import os
 import re
@@ -89,6 +92,12 @@ for path in files():
             fenced = not fenced
         if fenced:
             continue
+        for quoted in re.findall(r"`((?:common|services|tests|deploy|idl)/[^`\s]*)`", line):
+            if re.search(r"[<>*{}…]|\.\.\.", quoted):
+                continue
+            candidate = quoted.rstrip("/").split(":")[0]
+            if not os.path.exists(os.path.join(TOP, candidate)):
+                dead.append(f"{where}: `{quoted}` does not exist")
         for target in re.findall(r"\]\(([^)\s]+)\)", line):
             if re.match(r"^[a-z]+:", target):
                 continue  # http:, https:, mailto:

@@ -70,7 +70,7 @@ core::RegistrarConfig read(const std::string& text) {
   const YamlField root = YamlField::from_string(text, "engine.yaml");
   core::RegistrarConfig c;
   FieldMap where;
-  read_engine_section(root["engine"], all_engine_keys(), c, where);
+  read_engine_section(root["engine"], core::engine_sections(), c, where);
   where.raise_first(core::check(c), root["engine"]);
   return c;
 }
@@ -137,7 +137,7 @@ TEST(EngineSection, OnlyTheAllowedKeysAreRead) {
   core::RegistrarConfig c;
   FieldMap where;
   try {
-    read_engine_section(root["filter"], {EngineKey::workers}, c, where);
+    read_engine_section(root["filter"], {"workers"}, c, where);
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("s.yaml:2: filter.epoch_s: unknown key 'epoch_s'; "

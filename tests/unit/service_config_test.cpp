@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "radreg/config/yaml_field.hpp"
-#include "registrar_config.hpp"
+#include "registrar_service_config.hpp"
 #include "site_config.hpp"
 
 namespace radreg {

@@ -155,13 +155,11 @@ Scenario parse_scenario_field(const YamlField& root) {
     where.bind("epoch_offset_ns", *s);
   }
   if (auto f = root.optional("filter")) {
-    using config::EngineKey;
-    config::read_engine_section(
-        *f,
-        {EngineKey::estimator, EngineKey::prior, EngineKey::pairing_tolerance_s, EngineKey::workers,
-         EngineKey::gate, EngineKey::alignment, EngineKey::process_noise,
-         EngineKey::change_detection},
-        sc.registrar, where);
+    // The epoch and its offset are the sampling's; the rest as in the registrar's engine:.
+    config::read_engine_section(*f,
+                                {"estimator", "prior", "pairing_tolerance_s", "workers", "gate",
+                                 "alignment", "process_noise", "change_detection"},
+                                sc.registrar, where);
   }
   where.raise_first(core::check(registrar_config_for(sc)), root);
   if (auto o = root.optional("outliers")) sc.outliers = parse_outliers(*o);

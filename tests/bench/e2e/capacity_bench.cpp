@@ -112,7 +112,7 @@ publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_peri
             for (const auto& [id, n] : accepted_by) accepted = std::min(accepted, n);
           }
         }
-        // In the steady state: at the start the site gate holds plots until every site's
+        // In the steady state: at the start the startup hold holds plots until every site's
         // descriptor came, which is no backlog.
         if (!warm) continue;
         max_queue = std::max<std::uint64_t>(max_queue, s.queue_depth());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "radreg/config/yaml_field.hpp"
+#include "radreg/core/engine_settings.hpp"
 #include "radreg/core/registrar_config.hpp"
 
 namespace radreg::config {
@@ -37,32 +38,13 @@ core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role);
 // The same three keys of a mapping that holds others too (the caller checks its keys).
 core::SiteBias read_site_bias_fields(const YamlField& f, core::BiasRole role);
 
-// The engine keys a file may set, as named in the files.
-enum class EngineKey {
-  estimator,
-  workers,
-  epoch_s,
-  epoch_offset_s,
-  pairing_tolerance_s,
-  allowed_lateness_s,
-  site_timeout_s,
-  target_timeout_s,
-  max_time_jump_s,
-  prior,
-  gate,
-  alignment,
-  process_noise,
-  change_detection,
-};
-
-// Reads the keys of `section` (only those in `allowed`) into `config` and records where each
-// came from in `map`. Does not check the result: the caller may still derive fields (a
-// scenario's epoch is its sampling period) before calling map.raise_first(core::check(config)).
-void read_engine_section(const YamlField& section, const std::vector<EngineKey>& allowed,
+// Reads the settings (core/engine_settings.hpp) of `section` whose top-level keys are in
+// `allowed` (core::engine_sections() for all; a key not in it is an error) into `config` and
+// records where each came from in `map`. Does not check the result: the caller may still
+// derive fields (a scenario's epoch is its sampling period) before calling
+// map.raise_first(core::check(config)).
+void read_engine_section(const YamlField& section, const std::vector<std::string>& allowed,
                          core::RegistrarConfig& config, FieldMap& map);
-
-// Every engine key.
-const std::vector<EngineKey>& all_engine_keys();
 
 // The engine settings of a radreg-registrar config file (its engine: section, checked; the
 // other sections are the service's and are not read here). Throws ConfigError.

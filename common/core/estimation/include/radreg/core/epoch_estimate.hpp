@@ -1,0 +1,44 @@
+#pragma once
+// What the engine estimates: per target and fused per closed epoch. The registrar, a shard's
+// fusion node and the publication policy all speak in these values (registrar.hpp, fusion.hpp,
+// publication_policy.hpp), so they live below all three.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "radreg/core/information.hpp"
+#include "radreg/core/observability.hpp"
+#include "radreg/core/types.hpp"
+
+namespace radreg::core {
+
+// A co-observation is one target seen by 2 or more sites within the pairing tolerance: one
+// pair measurement of eq. 8 for 2 sites, k - 1 stacked differences for k sites.
+struct TargetEstimate {
+  TargetId target_id = 0;
+  Estimate estimate;
+  int co_observations = 0;  // applied to this target since start
+};
+
+struct EpochEstimate {
+  std::int64_t epoch_index = 0;
+  std::int64_t stamp_ns = 0;  // end of the epoch
+  std::vector<SiteId> sites;  // slot order: bias rows [3i, 3i+3) belong to sites[i]
+  Estimate fused;
+  std::size_t targets_used = 0;
+  std::uint64_t co_observations_used = 0;  // since start
+  std::uint64_t co_observations_in_epoch = 0;
+  std::vector<TargetEstimate> targets;  // targets with new co-observations in this epoch, by id
+  std::vector<SiteObservability> observability;  // per site, in slot order
+  std::vector<TargetId> excluded_targets;        // failed their consistency test in this epoch
+  // Sites whose bias changed, detected in this epoch (change detection on); their covariance
+  // was re-inflated.
+  struct BiasChange {
+    SiteId site;
+    double statistic = 0.0;  // the windowed GLR, chi-square(3) without a change
+  };
+  std::vector<BiasChange> bias_changes;
+};
+
+}  // namespace radreg::core

@@ -1,0 +1,227 @@
+#pragma once
+// The targets one worker owns: their pending plots, the pairing of those plots into
+// co-observations, and their filters. A partition is touched by one thread at a time only.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "aligned_unit.hpp"
+#include "radreg/core/alignment.hpp"
+#include "radreg/core/checkpoint.hpp"
+#include "radreg/core/epoch_estimate.hpp"
+#include "radreg/core/gate.hpp"
+#include "radreg/core/information.hpp"
+#include "radreg/core/site_model.hpp"
+#include "radreg/core/target_filter.hpp"
+
+namespace radreg::core {
+
+struct PendingPlot {
+  std::int64_t stamp_ns = 0;
+  int slot = 0;
+  std::uint64_t sequence = 0;
+  Eigen::Vector3d polar = Eigen::Vector3d::Zero();
+};
+
+// A co-observation applied before the gate could act on its sites, and its plots, to form it
+// again at a later estimate.
+struct ProvisionalCoObservation {
+  InformationTerm applied;                             // what it added, to take back
+  std::vector<std::pair<int, Eigen::Vector3d>> plots;  // slot, measured polar; reference first
+  std::shared_ptr<const UnitRecipe> aligned;           // set for an aligned unit: its recipe
+  std::shared_ptr<const WhitenedUnit> whitened;        // and what its successor was whitened on
+  std::vector<int> counted_slots;                      // the sites it counted for
+};
+
+// A target's chain of aligned co-observations (alignment.hpp): its knot site, the last knot
+// plot, and the last unit applied, which the next one is whitened against.
+struct AlignmentChain {
+  enum class Tail { none, plain, whitened };
+  int knot_slot = -1;  // -1: not chosen yet
+  bool has_knot = false;
+  PendingPlot last_knot;
+  Eigen::Vector3d last_knot_lin = Eigen::Vector3d::Zero();  // the bias it was linearised at
+  Tail tail = Tail::none;
+  UnitRecipe plain;  // Tail::plain: the unit, whitened only if the next one shares its knot
+  std::shared_ptr<const WhitenedUnit> whitened;  // Tail::whitened
+
+  void reset() {
+    knot_slot = -1;
+    has_knot = false;
+    tail = Tail::none;
+    whitened.reset();
+  }
+};
+
+struct TargetState {
+  explicit TargetState(EstimatorKind kind, const Prior& prior) : filter(kind, prior) {}
+  std::vector<PendingPlot> pending;  // sorted by (stamp, slot, sequence)
+  std::int64_t last_stamp_ns = 0;    // of its latest plot
+  TargetFilter filter;
+  // In the registrar's fusion order: set once, when its first co-observation is applied (a
+  // target whose provisional ones were all taken back stays there, with no information).
+  bool in_fusion = false;
+  AlignmentChain chain;
+  int co_observations_in_epoch = 0;
+  // Applied before the gate could act on their sites: tested again once it can.
+  std::vector<ProvisionalCoObservation> provisional;
+  // The consistency test's window: the last gated innovations (NIS, its dimension).
+  std::deque<std::pair<double, int>> consistency;
+  double consistency_nis = 0.0;
+  int consistency_dof = 0;
+  std::uint64_t consistency_epoch = 0;  // the generation the window belongs to
+};
+
+// What closing one epoch did in one partition.
+struct PartitionEpochResult {
+  std::uint64_t co_observations = 0;  // applied
+  std::uint64_t gated = 0;            // formed, and refused by the gate
+  std::uint64_t revoked = 0;          // provisional ones taken back (also counted in gated)
+  std::vector<TargetId> excluded;     // targets that failed the consistency test in this epoch
+  std::uint64_t unpaired_plots = 0;   // plots no other site saw within the tolerance
+  // Targets whose first co-observation came in this epoch, by id; the filter lives as long as
+  // the partition.
+  std::vector<std::pair<TargetId, const TargetFilter*>> new_targets;
+  std::vector<TargetEstimate> updated;  // targets with new co-observations
+  // Targets evicted (no plot for the target timeout), by id, with their fusion terms; their
+  // filters are gone.
+  std::vector<std::pair<TargetId, Information>> evicted;
+  std::vector<std::int64_t> site_co_observations;  // per slot: applied minus taken back
+  // Change detection on: per slot, the evidence of a step in its bias (gate.hpp), from every
+  // co-observation formed, refused ones included.
+  std::vector<Eigen::Matrix3d> change_fisher;
+  std::vector<Eigen::Vector3d> change_score;
+};
+
+struct EpochCommand {
+  std::int64_t epoch_end_ns = 0;  // plots stamped before this are anchors
+  std::int64_t pairing_tolerance_ns = 0;
+  const AlignmentSettings* alignment = nullptr;    // null: pairing within the tolerance
+  double manoeuvre_variance = 0.0;                 // (m/s^2)^2, per axis
+  const Eigen::VectorXd* linearization = nullptr;  // per-site bias for relinearized
+  bool per_target_estimates = false;
+  // The gate, when on: the covariance of the linearisation point, every site's co-observations
+  // so far, and the threshold by the number of rows of a co-observation.
+  const GateSettings* gate = nullptr;
+  const Eigen::MatrixXd* linearization_covariance = nullptr;
+  const std::vector<std::uint64_t>* site_co_observations = nullptr;
+  const std::vector<double>* gate_threshold_by_rows = nullptr;  // longer ones computed
+  // Counts the exclusions so far: when it changes every consistency window restarts, as their
+  // innovations were measured against an estimate the excluded target had pulled.
+  std::uint64_t consistency_generation = 0;
+  // Change detection: linearization and linearization_covariance are set.
+  bool change_evidence = false;
+  std::int64_t target_timeout_ns = 0;  // 0: never evict
+};
+
+class TargetPartition {
+ public:
+  TargetPartition(EstimatorKind kind, const std::vector<std::unique_ptr<SiteModel>>* sites,
+                  const Prior* prior);
+
+  void add_plot(TargetId target, const PendingPlot& plot);
+  void close_epoch(const EpochCommand& command, PartitionEpochResult& result);
+  // After a site registration: every filter grows to the prior's dimension.
+  void resize_filters();
+  std::size_t targets_held() const { return targets_.size(); }
+
+  // Checkpoint (target_partition_checkpoint.cpp). Every target held, by id.
+  std::vector<std::pair<TargetId, const TargetState*>> targets_by_id() const;
+  static void save_target(const TargetState& state, CheckpointWriter& w);
+  // Reads a target saved by save_target into this partition; throws CheckpointError.
+  const TargetState& restore_target(TargetId id, CheckpointReader& r);
+
+ private:
+  // Whether the gate acts on every site of the co-observation.
+  template <class Slots>
+  bool gate_active(const Slots& slots, const EpochCommand& command) const;
+  // The co-observation's normalised innovation when the gate acts on it, else -1.
+  template <int K>
+  double gate_nis(const CoObservation<K>& obs, const EpochCommand& command) const;
+  // Adds the co-observation's evidence of a step in its sites' biases (change detection).
+  template <int K>
+  void gather_evidence(const CoObservation<K>& obs, const EpochCommand& command,
+                       PartitionEpochResult& result) const;
+  // Adds a gated innovation to the target's consistency window; true when the target fails.
+  bool inconsistent(TargetState& state, double nis, int rows, const EpochCommand& command) const;
+  // Tests the provisional co-observations whose sites the gate now acts on.
+  void review_provisional(const EpochCommand& command, PartitionEpochResult& result);
+  // Evicts the targets without a plot for the target timeout, with nothing waiting.
+  void evict(const EpochCommand& command, PartitionEpochResult& result);
+  // Groups the target's plots of the closing epoch into co-observations and applies them.
+  void apply_co_observations(TargetState& state, const EpochCommand& command,
+                             PartitionEpochResult& result);
+  // The same with time alignment: plots tied to the knot site's plots.
+  void apply_aligned(TargetState& state, const EpochCommand& command, PartitionEpochResult& result);
+  // Forms the unit closed by the knot plot pending[knot], with the plots simultaneous with it
+  // in [run_begin, run_end) and those since the last knot.
+  void close_unit(TargetState& state, std::size_t run_begin, std::size_t run_end, std::size_t knot,
+                  const EpochCommand& command, PartitionEpochResult& result);
+  // close_unit's parts.
+  std::size_t gather_unit_plots(TargetState& state, std::size_t run_begin, std::size_t run_end,
+                                std::size_t knot, const EpochCommand& command,
+                                PartitionEpochResult& result);
+  void close_simultaneous_unit(TargetState& state, std::size_t knot, const EpochCommand& command,
+                               PartitionEpochResult& result);
+  void close_interpolated_unit(TargetState& state, const PendingPlot& right,
+                               std::size_t interpolated, const EpochCommand& command,
+                               PartitionEpochResult& result);
+  // Whether a co-observation with this normalised innovation (-1: gate not acting) and rows
+  // may be applied; counts what is refused and runs the consistency test.
+  bool admit(TargetState& state, double nis, int rows, const EpochCommand& command,
+             PartitionEpochResult& result);
+  // group_ from the pending plots group_index_ points at, in slot order (reference first).
+  void group_plots(const std::vector<PendingPlot>& pending, const EpochCommand& command);
+  // Whether a simultaneous group of this many sites is formed with the target's position
+  // eliminated (group_information.hpp) rather than as stacked differences.
+  bool uses_group_information(std::size_t sites) const;
+  // Builds the co-observation of group_ (reference first) and applies it if admitted.
+  bool offer_group(TargetState& state, const EpochCommand& command, PartitionEpochResult& result);
+  // Forms the aligned unit and applies it if admitted; `whitened` gets what the next unit needs.
+  bool offer_unit(TargetState& state, const UnitRecipe& recipe, const EpochCommand& command,
+                  PartitionEpochResult& result, const std::shared_ptr<WhitenedUnit>& whitened);
+  // The same for a group in position-eliminated form; its gain is cached per set of sites.
+  double gate_nis(const GroupInformation& group, const EpochCommand& command);
+  double group_nis(const GroupInformation& group, const EpochCommand& command);
+  // The same for a whitened aligned unit with its compact information; the inverse of the
+  // fused covariance on its sites is cached per set of sites.
+  double gate_nis(const GroupObservation& whitened, const InformationTerm& term,
+                  const EpochCommand& command);
+  double whitened_nis(const GroupObservation& whitened, const InformationTerm& term,
+                      const EpochCommand& command);
+  double gate_threshold(int rows, const EpochCommand& command) const;
+  Eigen::Vector3d lin_bias(int slot, const EpochCommand& command) const;
+
+  EstimatorKind kind_;
+  const std::vector<std::unique_ptr<SiteModel>>* sites_;
+  const Prior* prior_;
+  // Node-based: TargetState addresses stay valid, so with_pending_ and the registrar's fusion
+  // list can point at them.
+  std::unordered_map<TargetId, TargetState> targets_;
+  std::vector<std::pair<TargetId, TargetState*>> with_pending_;  // targets holding pending plots
+  std::vector<std::pair<TargetId, TargetState*>> with_provisional_;
+  TargetId id_of_current_ = 0;  // the target apply_co_observations works on
+  // Scratch, kept to avoid allocation per epoch.
+  std::vector<SiteMeasurement> group_;
+  std::vector<std::size_t> group_index_;
+  std::vector<bool> used_;
+  std::vector<int> counted_;
+  std::vector<std::pair<const WhitenedUnit*, std::shared_ptr<const WhitenedUnit>>> reformed_;
+  UnitRecipe unit_;
+  GroupObservation group_observation_;
+  PairObservation pair_observation_;
+  GroupInformation group_information_;
+  // The gate's gain of each set of sites seen together in this epoch (group_information.hpp):
+  // it depends on the fused covariance only, which is fixed while an epoch closes.
+  std::map<std::vector<int>, Eigen::MatrixXd> gains_;
+  std::map<std::vector<int>, Eigen::MatrixXd> precisions_;  // for whitened units, likewise
+};
+
+}  // namespace radreg::core
