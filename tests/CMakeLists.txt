@@ -35,6 +35,10 @@ set_tests_properties(layers.includes PROPERTIES LABELS unit)
 add_test(NAME docs.references
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_references.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.references PROPERTIES LABELS unit)
+# idl/topics.txt, the one topic table, against the IDL, docs/service.md and make-pki.sh.
+add_test(NAME docs.topics
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_topics.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.topics PROPERTIES LABELS unit)
 
 add_executable(radreg-accuracy-tests accuracy/accuracy_test.cpp)
 target_link_libraries(radreg-accuracy-tests PRIVATE radreg_sim GTest::gtest_main fmt::fmt)
@@ -68,7 +72,8 @@ endif()
 # The services' config readers (they link the DDS adapter for its dds: section).
 add_executable(radreg-service-unit-tests unit/service_config_test.cpp
   unit/checkpoint_file_test.cpp unit/security_settings_test.cpp unit/plot_batcher_test.cpp
-  unit/web_test.cpp unit/fusion_wire_test.cpp unit/participant_id_test.cpp)
+  unit/web_test.cpp unit/fusion_wire_test.cpp unit/participant_id_test.cpp
+  unit/registrar_parts_test.cpp)
 target_link_libraries(radreg-service-unit-tests PRIVATE radreg_registrar_program
   radreg_site_program radreg_web_program GTest::gtest_main)
 target_compile_definitions(radreg-service-unit-tests PRIVATE

@@ -9,16 +9,16 @@
 #   OUT/NAME/cert.pem, key.pem, permissions.p7s   one identity per process
 #   OUT/identity_crl.pem    the identities revoked (--revoke NAME), valid a year: reissue it
 #   OUT/ca/                 the CAs' private keys and openssl databases: keep them off the hosts
-# An identity is ROLE:NAME, the role fixes what its permissions allow:
+# An identity is ROLE:NAME (site, registrar or display); the role fixes what its permissions
+# allow, as idl/topics.txt says (its "written by" and "read by" columns), everything else denied:
 #   site       publishes radreg/sites, radreg/plots and radreg/plot_batches, reads nothing
-#   registrar  reads radreg/sites, radreg/plots, radreg/plot_batches and radreg/status (its
-#              peers', for failover), publishes radreg/bias, radreg/target_bias and radreg/status;
-#              as a shard or fusion node (--shard, --fuse) publishes and reads
-#              radreg/information and radreg/fused_state
-#   display    reads radreg/bias, radreg/status, radreg/sites and radreg/target_bias (radreg-web's
-#              map), publishes nothing
+#   registrar  reads the sites' topics and radreg/status (its peers', for failover), publishes
+#              radreg/bias, radreg/target_bias and radreg/status; as a shard or fusion node
+#              (--shard, --fuse) publishes and reads radreg/information and radreg/fused_state
+#   display    reads radreg/sites, radreg/bias, radreg/target_bias and radreg/status
 # Run again on the same OUT: the CAs and existing identities are kept, new ones are added.
 set -euo pipefail
+topics_table=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/idl/topics.txt
 
 usage() {
   cat <<EOF
@@ -169,10 +169,15 @@ EOF
   echo "made governance.p7s (domains $domains, RTPS protection $rtps_protection)"
 fi
 
+[ -f "$topics_table" ] || { echo "make-pki.sh: no topic table at $topics_table" >&2; exit 1; }
+topics_of() {  # topics_of ROLE COLUMN: the topics whose column 3 (written by) or 4 (read by) has ROLE
+  awk -v role="$1" -v col="$2" '!/^#/ && NF == 4 {
+    n = split($col, roles, ","); for (i = 1; i <= n; i++) if (roles[i] == role) print $1 }' "$topics_table"
+}
 topics_xml() {  # topics_xml TOPIC...
   local t
   printf '<topics>'
-  for t in "$@"; do printf '<topic>radreg/%s</topic>' "$t"; done
+  for t in "$@"; do printf '<topic>%s</topic>' "$t"; done
   printf '</topics>'
 }
 
@@ -199,12 +204,12 @@ for id in "${ids[@]}"; do
   # The grant is valid while the certificate is.
   from=$(date -u -d "$(openssl x509 -in "$dir/cert.pem" -noout -startdate | cut -d= -f2)" +%Y-%m-%dT%H:%M:%S)
   to=$(date -u -d "$(openssl x509 -in "$dir/cert.pem" -noout -enddate | cut -d= -f2)" +%Y-%m-%dT%H:%M:%S)
-  case $role in
-    site) rules="<publish>$(topics_xml sites plots plot_batches)</publish>" ;;
-    registrar) rules="<publish>$(topics_xml bias target_bias status information fused_state)</publish>
-        <subscribe>$(topics_xml sites plots plot_batches status information fused_state)</subscribe>" ;;
-    display) rules="<subscribe>$(topics_xml bias status sites target_bias)</subscribe>" ;;
-  esac
+  mapfile -t writes < <(topics_of "$role" 3)
+  mapfile -t reads < <(topics_of "$role" 4)
+  rules=""
+  [ ${#writes[@]} -eq 0 ] || rules="<publish>$(topics_xml "${writes[@]}")</publish>"
+  [ ${#reads[@]} -eq 0 ] || rules="$rules
+        <subscribe>$(topics_xml "${reads[@]}")</subscribe>"
   cat >"$dir/permissions.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- What $name ($role) may do on radreg's domains; everything else is denied. -->

@@ -18,6 +18,24 @@ add_custom_command(
   DEPENDS ${RADREG_IDL}
   COMMENT "fastddsgen idl/radreg.idl"
   VERBATIM)
+# The topic list from idl/topics.txt (the table make-pki.sh reads too): one
+# RADREG_TOPIC(index, IDL type, "name") per line, for participant.hpp.
+set(RADREG_TOPICS_TABLE ${PROJECT_SOURCE_DIR}/idl/topics.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RADREG_TOPICS_TABLE})
+file(STRINGS ${RADREG_TOPICS_TABLE} radreg_topic_lines REGEX "^radreg/")
+set(radreg_topics_inc "// Made by CMake from idl/topics.txt: do not edit.\n")
+set(radreg_topic_index 0)
+foreach(line IN LISTS radreg_topic_lines)
+  string(REGEX MATCH "^([^ ]+) +([A-Za-z]+) +([a-z,]+) +([a-z,]+)$" matched "${line}")
+  if(NOT matched)
+    message(FATAL_ERROR "idl/topics.txt: '${line}': want TOPIC TYPE WRITERS READERS")
+  endif()
+  string(APPEND radreg_topics_inc
+    "RADREG_TOPIC(${radreg_topic_index}, ${CMAKE_MATCH_2}, \"${CMAKE_MATCH_1}\")\n")
+  math(EXPR radreg_topic_index "${radreg_topic_index} + 1")
+endforeach()
+file(CONFIGURE OUTPUT ${RADREG_GEN}/radreg_topics.inc CONTENT "${radreg_topics_inc}" @ONLY)
+
 add_library(radreg_types STATIC ${RADREG_GEN_SOURCES})
 # Generated code is not ours to fix: no warnings as errors there, and its headers are system ones.
 target_compile_options(radreg_types PRIVATE -w)

@@ -176,14 +176,10 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr)
     throw DdsError("cannot create publisher/subscriber");
-  sites_ = make_topic<radreg::SiteDescriptorPubSubType>(participant_, topic::kSites);
-  plots_ = make_topic<radreg::PlotPubSubType>(participant_, topic::kPlots);
-  plot_batches_ = make_topic<radreg::PlotBatchPubSubType>(participant_, topic::kPlotBatches);
-  bias_ = make_topic<radreg::BiasEstimatePubSubType>(participant_, topic::kBias);
-  target_bias_ = make_topic<radreg::TargetBiasPubSubType>(participant_, topic::kTargetBias);
-  status_ = make_topic<radreg::RegistrarStatusPubSubType>(participant_, topic::kStatus);
-  information_ = make_topic<radreg::EpochInformationPubSubType>(participant_, topic::kInformation);
-  fused_state_ = make_topic<radreg::FusedStatePubSubType>(participant_, topic::kFusedState);
+#define RADREG_TOPIC(index, type, name) \
+  topics_[index] = make_topic<radreg::type##PubSubType>(participant_, name);
+#include "radreg_topics.inc"
+#undef RADREG_TOPIC
 }
 
 Participant::~Participant() {
@@ -236,23 +232,26 @@ Writer<T> Participant::open_writer(const fdds::DataWriterQos& qos) {
   return Writer<T>(writer(topic_of<T>(), qos));
 }
 
-// The topic of each IDL type (qos.hpp's topic names), and its reader and writer.
-#define RADREG_TOPIC(T, member)                                                              \
-  template <>                                                                                \
-  fdds::Topic* Participant::topic_of<T>() const {                                            \
-    return member;                                                                           \
-  }                                                                                          \
-  template Reader<T> Participant::open_reader<T>(const fdds::DataReaderQos&, WakeListener*); \
-  template Writer<T> Participant::open_writer<T>(const fdds::DataWriterQos&);
-RADREG_TOPIC(radreg::SiteDescriptor, sites_)
-RADREG_TOPIC(radreg::Plot, plots_)
-RADREG_TOPIC(radreg::PlotBatch, plot_batches_)
-RADREG_TOPIC(radreg::BiasEstimate, bias_)
-RADREG_TOPIC(radreg::TargetBias, target_bias_)
-RADREG_TOPIC(radreg::RegistrarStatus, status_)
-RADREG_TOPIC(radreg::EpochInformation, information_)
-RADREG_TOPIC(radreg::FusedState, fused_state_)
+// The topic of each IDL type (idl/topics.txt), and its reader and writer.
+#define RADREG_TOPIC(index, type, name)                                                            \
+  template <>                                                                                      \
+  fdds::Topic* Participant::topic_of<radreg::type>() const {                                       \
+    return topics_[index];                                                                         \
+  }                                                                                                \
+  template Reader<radreg::type> Participant::open_reader<radreg::type>(const fdds::DataReaderQos&, \
+                                                                       WakeListener*);             \
+  template Writer<radreg::type> Participant::open_writer<radreg::type>(const fdds::DataWriterQos&);
+#include "radreg_topics.inc"
 #undef RADREG_TOPIC
+
+fdds::Topic* Participant::sites_topic() const { return topic_of<radreg::SiteDescriptor>(); }
+fdds::Topic* Participant::plots_topic() const { return topic_of<radreg::Plot>(); }
+fdds::Topic* Participant::plot_batches_topic() const { return topic_of<radreg::PlotBatch>(); }
+fdds::Topic* Participant::bias_topic() const { return topic_of<radreg::BiasEstimate>(); }
+fdds::Topic* Participant::target_bias_topic() const { return topic_of<radreg::TargetBias>(); }
+fdds::Topic* Participant::status_topic() const { return topic_of<radreg::RegistrarStatus>(); }
+fdds::Topic* Participant::information_topic() const { return topic_of<radreg::EpochInformation>(); }
+fdds::Topic* Participant::fused_state_topic() const { return topic_of<radreg::FusedState>(); }
 
 bool wait_for_reader(fdds::DataWriter* writer, double timeout_s, const std::atomic<bool>* stop) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);

@@ -2,7 +2,9 @@
 // A DomainParticipant with one publisher and one subscriber, the radreg types registered, and
 // the QoS of qos.hpp unless an XML profile overrides it. Everything it created is deleted with it.
 
+#include <array>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -24,6 +26,15 @@
 
 namespace radreg::dds {
 
+// How many topics idl/topics.txt has.
+// clang-format off
+#define RADREG_TOPIC(index, type, name) +1
+inline constexpr std::size_t kTopicCount = 0
+#include "radreg_topics.inc"
+    ;
+#undef RADREG_TOPIC
+// clang-format on
+
 class DdsError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -37,14 +48,15 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
-  fdds::Topic* sites_topic() const { return sites_; }
-  fdds::Topic* plots_topic() const { return plots_; }
-  fdds::Topic* plot_batches_topic() const { return plot_batches_; }
-  fdds::Topic* bias_topic() const { return bias_; }
-  fdds::Topic* target_bias_topic() const { return target_bias_; }
-  fdds::Topic* status_topic() const { return status_; }
-  fdds::Topic* information_topic() const { return information_; }
-  fdds::Topic* fused_state_topic() const { return fused_state_; }
+  // The raw topics, by name: for the benchmarks and tests that measure Fast DDS itself.
+  fdds::Topic* sites_topic() const;
+  fdds::Topic* plots_topic() const;
+  fdds::Topic* plot_batches_topic() const;
+  fdds::Topic* bias_topic() const;
+  fdds::Topic* target_bias_topic() const;
+  fdds::Topic* status_topic() const;
+  fdds::Topic* information_topic() const;
+  fdds::Topic* fused_state_topic() const;
 
   // The typed reader or writer of T's topic (one topic per IDL type), with `qos` unless an XML
   // profile overrides it; a listener only wakes (the service takes the samples itself). Throws
@@ -60,6 +72,7 @@ class Participant {
   fdds::DataReader* reader(fdds::Topic* topic, fdds::DataReaderQos qos,
                            fdds::DataReaderListener* listener = nullptr);
   fdds::DomainParticipant* get() const { return participant_; }
+  // The topic of IDL type T (idl/topics.txt: one topic per type).
   template <class T>
   fdds::Topic* topic_of() const;
   // With DDS-Security: only then is there an authentication log.
@@ -71,14 +84,8 @@ class Participant {
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
-  fdds::Topic* sites_ = nullptr;
-  fdds::Topic* plots_ = nullptr;
-  fdds::Topic* plot_batches_ = nullptr;
-  fdds::Topic* bias_ = nullptr;
-  fdds::Topic* target_bias_ = nullptr;
-  fdds::Topic* status_ = nullptr;
-  fdds::Topic* information_ = nullptr;
-  fdds::Topic* fused_state_ = nullptr;
+  // In idl/topics.txt's order.
+  std::array<fdds::Topic*, kTopicCount> topics_{};
   bool profiles_ = false;
 };
 

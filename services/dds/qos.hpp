@@ -9,17 +9,6 @@
 
 namespace radreg::dds {
 
-namespace topic {
-inline constexpr const char* kSites = "radreg/sites";
-inline constexpr const char* kPlots = "radreg/plots";
-inline constexpr const char* kPlotBatches = "radreg/plot_batches";
-inline constexpr const char* kBias = "radreg/bias";
-inline constexpr const char* kTargetBias = "radreg/target_bias";
-inline constexpr const char* kStatus = "radreg/status";
-inline constexpr const char* kInformation = "radreg/information";
-inline constexpr const char* kFusedState = "radreg/fused_state";
-}  // namespace topic
-
 namespace fdds = eprosima::fastdds::dds;
 
 // Plots: reliable, transient-local, keep-last `history_depth`, one instance. The history is

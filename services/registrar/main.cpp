@@ -1,15 +1,13 @@
 // radreg-registrar: the central service (see registrar_service.hpp).
 
-#include <memory>
 #include <optional>
 #include <string>
 
 #include "dds/dds_config.hpp"
-#include "fusion_service.hpp"
 #include "radreg/app/program.hpp"
 #include "radreg/config/engine_settings_text.hpp"
-#include "registrar_service.hpp"
 #include "registrar_service_config.hpp"
+#include "role.hpp"
 
 int main(int argc, char** argv) {
   namespace app = radreg::app;
@@ -24,6 +22,7 @@ int main(int argc, char** argv) {
   std::optional<int> rank;
   std::optional<std::string> checkpoint;
   std::optional<std::string> shard;
+  std::optional<registrar::ShardSpec> shard_spec;
   std::optional<int> fuse;
   cli.add_option("--config", config_file,
                  "registrar configuration YAML (see deploy/config/registrar.yaml)")
@@ -47,16 +46,10 @@ int main(int argc, char** argv) {
                      "each epoch's information on radreg/information and linearise at the "
                      "fusion node's radreg/fused_state (id and checkpoint file get -shardI)")
           ->check([](const std::string& v) -> std::string {
-            const auto slash = v.find('/');
-            try {
-              if (slash == std::string::npos) throw std::invalid_argument(v);
-              const int i = std::stoi(v.substr(0, slash));
-              const int n = std::stoi(v.substr(slash + 1));
-              if (n >= 1 && n <= 256 && i >= 0 && i < n) return "";
-            } catch (const std::exception&) {
-            }
+            if (registrar::parse_shard(v)) return "";
             return "--shard " + v + ": must be I/N with 1 <= N <= 256 and 0 <= I < N, e.g. 0/2";
-          });
+          })
+          ->each([&](const std::string& v) { shard_spec = registrar::parse_shard(v); });
   cli.add_option("--fuse", fuse,
                  "N: run as the fusion node of N shards: fuse their radreg/information and "
                  "publish radreg/bias and radreg/fused_state")
@@ -71,19 +64,10 @@ int main(int argc, char** argv) {
     if (workers) config.engine.workers = *workers;
     if (id) config.id = *id;
     if (rank) config.rank = *rank;
-    if (shard) {
-      const auto slash = shard->find('/');
-      config.engine.shard_index = std::stoi(shard->substr(0, slash));
-      config.engine.shard_count = std::stoi(shard->substr(slash + 1));
-      const std::string suffix = "-shard" + std::to_string(config.engine.shard_index);
-      if (!id) config.id += suffix;
-      if (!checkpoint && !config.checkpoint_file.empty()) config.checkpoint_file += suffix;
-    }
+    if (shard_spec)
+      registrar::apply_shard(*shard_spec, id.has_value(), checkpoint.has_value(), config);
     if (checkpoint) config.checkpoint_file = *checkpoint;
-    if (fuse) {
-      config.fuse_shards = *fuse;
-      return std::unique_ptr<app::Program>(std::make_unique<registrar::FusionService>(config));
-    }
-    return std::unique_ptr<app::Program>(std::make_unique<registrar::RegistrarService>(config));
+    if (fuse) config.fuse_shards = *fuse;
+    return registrar::make_registrar_program(config);
   });
 }

@@ -31,7 +31,13 @@ core::RegistrarConfig live_engine_config(core::RegistrarConfig c) {
 
 RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
     : config_(config),
+      shard_link_(static_cast<std::size_t>(config.state_history),
+                  std::llround(config.missing_report_s * 1e9)),
+      failover_(config.id, static_cast<std::uint32_t>(config.rank),
+                std::llround(config.failover_timeout_s * 1e9)),
       registrar_(make_registrar()),
+      checkpoints_(!config.checkpoint_file.empty(), std::llround(config.checkpoint_period_s * 1e9),
+                   app::wall_clock_ns()),
       startup_hold_(config.expected_sites, std::llround(config.startup_wait_s * 1e9),
                     std::llround(config.unknown_site_wait_s * 1e9), 1'000'000),
       bias_(config.publication, config.id, std::string(core::to_string(config.engine.estimator))),
@@ -40,7 +46,6 @@ RegistrarService::RegistrarService(const RegistrarServiceConfig& config)
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
   listener_ = std::make_unique<dds::WakeListener>(wake_);
   if (shard()) {
-    publishing_ = false;
     information_writer_ = participant_->open_writer<radreg::EpochInformation>(
         dds::information_writer_qos(config_.state_history));
     fused_state_reader_ = participant_->open_reader<radreg::FusedState>(
@@ -182,18 +187,10 @@ int RegistrarService::run() {
       static_cast<double>(config_.engine.epoch_ns) * 1e-9, fmt::join(config_.expected_sites, ", "));
   std::vector<int> wakes(256);
   std::vector<core::Plot> ready;
-  std::int64_t last_plot_ns = app::wall_clock_ns();
-  std::int64_t last_pass_ns = last_plot_ns;
-  // The idle flush ends a stream: it waits for the first plot of this process's life. A
-  // registrar restored from its checkpoint holds open epochs at once, and its sites may take
-  // longer than idle_flush_s to be discovered (seconds under load); flushing then made their
-  // replayed plots of those epochs late.
-  bool plots_since_start = false;
+  IdleFlush idle_flush(std::llround(config_.idle_flush_s * 1e9), app::wall_clock_ns());
   std::int64_t last_status_ns = 0;
   const auto status_period = std::llround(config_.status_period_s * 1e9);
-  const auto idle_flush = std::llround(config_.idle_flush_s * 1e9);
-  const auto checkpoint_period = std::llround(config_.checkpoint_period_s * 1e9);
-  last_checkpoint_ns_ = app::wall_clock_ns();
+  checkpoints_.written(app::wall_clock_ns());
   // Restored while waiting: the fusion node may never have got that part (it drops a
   // duplicate).
   if (shard()) {
@@ -208,14 +205,10 @@ int RegistrarService::run() {
     while (wake_.try_dequeue_bulk(wakes.begin(), wakes.size()) > 0) {
     }
     const std::int64_t now = app::wall_clock_ns();
-    // A pass long after the one before (the process was stopped or starved): plots may be
-    // waiting in the middleware, so that time is not idleness. A shard stopped for 8 s
-    // flushed its open epochs at once on waking, and its plots of them came late.
-    if (now - last_pass_ns > idle_flush / 2) last_plot_ns = now;
-    last_pass_ns = now;
+    idle_flush.pass(now);
     ready.clear();
     take_sites(now, ready);
-    more = take_plots(now, ready, last_plot_ns);
+    more = take_plots(now, ready, idle_flush);
     startup_hold_.poll(now, ready);
     register_pending_sites(now);
     // One clock reading for the pass, not one per plot: an epoch closed by any of these plots
@@ -224,36 +217,29 @@ int RegistrarService::run() {
     for (const core::Plot& p : ready) submit(p);
     engine_call_ns_.reset();
     if (shard()) take_fused_states(now);
-    // Idle means no plot reached the engine: plots the startup hold held and released just now
-    // (a late site announced itself) are as new as any, or the idle flush would close the
-    // epochs before the late site's own plots could join them.
-    if (!ready.empty()) {
-      last_plot_ns = now;
-      plots_since_start = true;
-    }
+    if (!ready.empty()) idle_flush.plots_submitted(now);
     take_peer_status(now);
     decide_publishing(now);
     check_silence(now);
-    if (idle_flush > 0 && plots_since_start && now - last_plot_ns >= idle_flush &&
-        startup_hold_.held() == 0 && registrar_->has_open_epochs()) {
+    if (idle_flush.due(now, startup_hold_.held() > 0, registrar_->has_open_epochs())) {
       spdlog::info("no plot for {} s: closing the open epochs", config_.idle_flush_s);
       engine_call_ns_ = app::wall_clock_ns();
       registrar_->flush();
       engine_call_ns_.reset();
     }
-    if (publishing_ && registrar_->latest())
+    if (publishing() && registrar_->latest())
       bias_.refresh(*registrar_->latest(), now, engine_call_ns_);
     if (now - last_status_ns >= status_period) {
       publish_status();
       last_status_ns = now;
     }
-    if (!config_.checkpoint_file.empty() && now - last_checkpoint_ns_ >= checkpoint_period) {
+    if (checkpoints_.due(now)) {
       write_checkpoint();
-      last_checkpoint_ns_ = now;
+      checkpoints_.written(now);
     }
   }
   publish_status();
-  if (!config_.checkpoint_file.empty()) write_checkpoint();
+  if (checkpoints_.on()) write_checkpoint();
   spdlog::info(
       "registrar {}: stopping; {} plots received, {} accepted, {} rejected, {} co-observations",
       config_.id, registrar_->counters().received, registrar_->counters().accepted,
@@ -283,12 +269,12 @@ void RegistrarService::take_sites(std::int64_t now, std::vector<core::Plot>& rea
 }
 
 bool RegistrarService::take_plots(std::int64_t now, std::vector<core::Plot>& ready,
-                                  std::int64_t& last_plot_ns) {
+                                  IdleFlush& idle_flush) {
   // Per pass, up to this many plots from each topic: the loop's other work (sites, status,
   // publication) is not starved by a backlog.
   constexpr std::size_t kPlotsPerPass = 4096;
   const auto offer = [&](const core::Plot& plot) {
-    last_plot_ns = now;
+    idle_flush.plot_taken(now);
     if (auto it = last_heard_ns_.find(plot.site_id); it != last_heard_ns_.end()) {
       it->second = now;
       silent_.erase(plot.site_id);
@@ -335,43 +321,14 @@ void RegistrarService::register_site(const core::SiteDescriptor& site, std::int6
 
 void RegistrarService::take_peer_status(std::int64_t now) {
   status_reader_.take(
-      [&](const radreg::RegistrarStatus& s) {
-        if (s.registrar_id() == config_.id) return;  // our own status
-        Peer& peer = peers_[s.registrar_id()];
-        peer.rank = s.rank();
-        peer.heard_ns = now;
-        peer.alive = true;
-      },
+      [&](const radreg::RegistrarStatus& s) { failover_.heard(s.registrar_id(), s.rank(), now); },
       // The instance lost its writer (the registrar stopped, or its participant's lease ran out).
-      [&](const radreg::RegistrarStatus& key) {
-        if (const auto it = peers_.find(key.registrar_id()); it != peers_.end())
-          it->second.alive = false;
-      });
-}
-
-std::optional<std::string> RegistrarService::preferred_peer(std::int64_t now) const {
-  const auto timeout = std::llround(config_.failover_timeout_s * 1e9);
-  const auto own = std::pair(static_cast<std::uint32_t>(config_.rank), config_.id);
-  std::optional<std::string> best;
-  std::pair<std::uint32_t, std::string> best_key;
-  for (const auto& [id, peer] : peers_) {
-    if (!peer.alive || now - peer.heard_ns > timeout) continue;
-    const auto key = std::pair(peer.rank, id);
-    if (key < own && (!best || key < best_key)) {
-      best = id;
-      best_key = key;
-    }
-  }
-  return best;
+      [&](const radreg::RegistrarStatus& key) { failover_.gone(key.registrar_id()); });
 }
 
 void RegistrarService::decide_publishing(std::int64_t now) {
-  if (shard()) return;  // the fusion node publishes radreg/bias
-  const std::optional<std::string> preferred = preferred_peer(now);
-  const bool publish = !preferred.has_value();
-  if (publish == publishing_) return;
-  publishing_ = publish;
-  if (publishing_) {
+  if (shard() || !failover_.decide(now)) return;  // a shard: the fusion node publishes
+  if (failover_.publishing()) {
     spdlog::warn(
         "registrar {} (rank {}) takes over publishing radreg/bias: no registrar of a better rank "
         "heard from for {} s",
@@ -379,8 +336,9 @@ void RegistrarService::decide_publishing(std::int64_t now) {
     // Displays get the current estimate at once, not at the next change or period.
     if (registrar_->latest()) bias_.publish(*registrar_->latest(), std::nullopt);
   } else {
+    const std::string preferred = failover_.preferred(now).value_or("?");
     spdlog::warn("registrar {} (rank {}) stands by: registrar {} (rank {}) publishes radreg/bias",
-                 config_.id, config_.rank, *preferred, peers_.at(*preferred).rank);
+                 config_.id, config_.rank, preferred, failover_.rank_of(preferred));
   }
   publish_status();
 }
@@ -444,7 +402,7 @@ void RegistrarService::on_estimate(const core::EpochEstimate& e) {
         last_bias_change_);
   }
   if (!e.bias_changes.empty()) publish_status();
-  if (!publishing_) return;  // a standby computes everything and publishes nothing
+  if (!publishing()) return;  // a standby computes everything and publishes nothing
   bias_.offer(e, engine_call_ns_);
   if (config_.publish_target_bias) {
     for (const auto& t : e.targets) {
@@ -458,8 +416,7 @@ void RegistrarService::on_part(const core::EpochInformation& part) {
   radreg::EpochInformation wire = dds::to_wire(part, config_.id);
   if (!information_writer_.write(wire))
     spdlog::error("cannot write the EpochInformation of epoch {}", part.epoch_index);
-  ++parts_published_;
-  awaiting_since_ns_ = app::wall_clock_ns();
+  shard_link_.part_sent(app::wall_clock_ns());
   for (const core::TargetId t : part.excluded_in_epoch) {
     spdlog::warn(
         "target {} excluded from the fusion at epoch {}: its innovations are not those of "
@@ -477,47 +434,36 @@ void RegistrarService::on_part(const core::EpochInformation& part) {
 void RegistrarService::take_fused_states(std::int64_t now) {
   fused_state_reader_.take([&](const radreg::FusedState& wire) {
     try {
-      core::FusedState state = dds::to_core(wire);
-      const std::int64_t epoch = state.epoch_index;
-      fused_states_.insert_or_assign(epoch, std::move(state));
+      shard_link_.received(dds::to_core(wire));
     } catch (const std::invalid_argument& e) {
       spdlog::error("FusedState of epoch {} from {} refused: {}", wire.epoch_index(),
                     wire.registrar_id(), e.what());
     }
   });
-  while (fused_states_.size() > static_cast<std::size_t>(config_.state_history))
-    fused_states_.erase(fused_states_.begin());
   // Each state applied may close epochs and send the next part, whose state may be here
   // already (a restarted shard going over its epochs again).
   while (const auto awaited = registrar_->awaited_epoch()) {
-    const auto it = fused_states_.find(*awaited);
-    if (it == fused_states_.end()) break;
+    const core::FusedState* state = shard_link_.state_of(*awaited);
+    if (state == nullptr) break;
     engine_call_ns_ = app::wall_clock_ns();
     try {
-      registrar_->apply_fused_state(it->second);
-      fusion_problem_.clear();
+      registrar_->apply_fused_state(*state);
     } catch (const core::FusionProblem& e) {
-      if (fusion_problem_ != e.what()) spdlog::error("{}", e.what());
-      fusion_problem_ = e.what();
+      if (shard_link_.refused(e.what())) spdlog::error("{}", e.what());
       engine_call_ns_.reset();
       break;
     }
     engine_call_ns_.reset();
-    if (reported_awaiting_ == *awaited) {
-      spdlog::info("the fused state of epoch {} came after {:.1f} s", *awaited,
-                   static_cast<double>(now - awaiting_since_ns_.value_or(now)) * 1e-9);
-      reported_awaiting_.reset();
-    }
+    if (const auto waited_s = shard_link_.applied(*awaited, now))
+      spdlog::info("the fused state of epoch {} came after {:.1f} s", *awaited, *waited_s);
   }
   const auto awaited = registrar_->awaited_epoch();
-  if (awaited && awaiting_since_ns_ && reported_awaiting_ != *awaited &&
-      now - *awaiting_since_ns_ >= std::llround(config_.missing_report_s * 1e9)) {
+  if (awaited && shard_link_.overdue(*awaited, now)) {
     spdlog::warn(
         "shard {} of {}: no fused state of epoch {} for {} s (is the fusion node, "
         "radreg-registrar --fuse {}, running?); its next epochs wait",
         config_.engine.shard_index, config_.engine.shard_count, *awaited, config_.missing_report_s,
         config_.engine.shard_count);
-    reported_awaiting_ = *awaited;
     publish_status();
     if (const core::EpochInformation* part = registrar_->awaited_part()) {
       radreg::EpochInformation again = dds::to_wire(*part, config_.id);
@@ -552,7 +498,7 @@ void RegistrarService::publish_status() {
   s.site_restarts(c.site_restarts);
   s.evicted_targets(c.evicted_targets);
   s.rank(static_cast<std::uint32_t>(config_.rank));
-  s.publishing(publishing_);
+  s.publishing(publishing());
   bias_.report_latency(s);
   s.last_site_restart(last_site_restart_);
   s.epochs_closed(c.epochs_closed);
@@ -563,7 +509,7 @@ void RegistrarService::publish_status() {
   std::vector<std::uint64_t> depths;
   for (auto d : registrar_->queue_depths()) depths.push_back(d);
   s.worker_queue_depths(depths);
-  s.bias_publications(shard() ? parts_published_ : bias_.publications());
+  s.bias_publications(shard() ? shard_link_.parts_sent() : bias_.publications());
   s.health(health());
   status_writer_.write(s);
 }
@@ -573,14 +519,11 @@ std::string RegistrarService::health() const {
   std::vector<std::string> reasons;
   if (startup_hold_.overflowed() > 0) reasons.emplace_back("startup hold overflowed");
   if (invalid_sites_ > 0) reasons.emplace_back("invalid SiteDescriptor received");
-  if (!fusion_problem_.empty()) reasons.push_back(fusion_problem_);
-  if (shard() && reported_awaiting_ && registrar_->awaited_epoch() == reported_awaiting_) {
-    reasons.push_back(
-        fmt::format("waiting {:.0f} s for the fused state of epoch {}",
-                    static_cast<double>(app::wall_clock_ns() -
-                                        awaiting_since_ns_.value_or(app::wall_clock_ns())) *
-                        1e-9,
-                    *reported_awaiting_));
+  if (!shard_link_.problem().empty()) reasons.push_back(shard_link_.problem());
+  if (shard()) {
+    if (auto waiting =
+            shard_link_.waiting_reason(registrar_->awaited_epoch(), app::wall_clock_ns()))
+      reasons.push_back(*waiting);
   }
   if (!reasons.empty()) return fmt::format("degraded: {}", fmt::join(reasons, "; "));
   if (shard()) return registrar_->counters().epochs_closed > 0 ? "ok" : "waiting";

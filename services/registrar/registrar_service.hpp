@@ -18,12 +18,15 @@
 #include "bias_publisher.hpp"
 #include "dds/participant.hpp"
 #include "dds/wake_listener.hpp"
+#include "engine_schedule.hpp"
+#include "failover.hpp"
 #include "radreg.h"
 #include "radreg/app/program.hpp"
 #include "radreg/core/fusion.hpp"
 #include "radreg/core/registrar.hpp"
 #include "radreg/core/startup_hold.hpp"
 #include "registrar_service_config.hpp"
+#include "shard_link.hpp"
 
 namespace radreg::registrar {
 
@@ -54,7 +57,7 @@ class RegistrarService : public app::Program {
   void take_sites(std::int64_t now, std::vector<core::Plot>& ready);
   // Takes up to 4096 plots from radreg/plots and as many from radreg/plot_batches; true when a
   // reader may hold more.
-  bool take_plots(std::int64_t now, std::vector<core::Plot>& ready, std::int64_t& last_plot_ns);
+  bool take_plots(std::int64_t now, std::vector<core::Plot>& ready, IdleFlush& idle_flush);
   dds::Reader<radreg::Plot> plots_reader_;
   dds::Reader<radreg::PlotBatch> batches_reader_;
   std::vector<core::Plot> batch_plots_;  // one batch's, reused
@@ -70,23 +73,13 @@ class RegistrarService : public app::Program {
   void take_fused_states(std::int64_t now);
   dds::Writer<radreg::EpochInformation> information_writer_;
   dds::Reader<radreg::FusedState> fused_state_reader_;
-  std::map<std::int64_t, core::FusedState> fused_states_;
-  std::uint64_t parts_published_ = 0;
-  std::optional<std::int64_t> awaiting_since_ns_;  // wall clock
-  std::optional<std::int64_t> reported_awaiting_;  // the epoch reported as waited for
-  std::string fusion_problem_;                     // the last state refused, for health
+  ShardLink shard_link_;
 
-  // Failover (docs/design.md §1): the other registrars on the domain, from radreg/status.
-  struct Peer {
-    std::uint32_t rank = 0;
-    std::int64_t heard_ns = 0;  // wall clock of its last status
-    bool alive = true;          // false once its status instance has no writer
-  };
-  std::map<std::string, Peer> peers_;
-  bool publishing_ = true;
+  // Failover (docs/design.md §1): the other registrars on the domain, from radreg/status. A
+  // shard never publishes radreg/bias: the fusion node does.
+  Failover failover_;
+  bool publishing() const { return !shard() && failover_.publishing(); }
   void take_peer_status(std::int64_t now);
-  // The alive registrar preferred to this one (lower rank, then id), if any.
-  std::optional<std::string> preferred_peer(std::int64_t now) const;
   void decide_publishing(std::int64_t now);
 
   // A unique_ptr so that a checkpoint refused half-way is discarded with the registrar it was
@@ -96,7 +89,7 @@ class RegistrarService : public app::Program {
   // Restores registrar.checkpoint.file if there is one; a refused one is moved aside.
   void restore_checkpoint();
   void write_checkpoint();
-  std::int64_t last_checkpoint_ns_ = 0;
+  CheckpointSchedule checkpoints_;
   core::StartupHold startup_hold_;
   BiasPublisher bias_;  // writes nothing in a shard
   std::uint64_t invalid_sites_ = 0;
@@ -106,7 +99,7 @@ class RegistrarService : public app::Program {
   std::string last_site_restart_;                       // RegistrarStatus.last_site_restart
   std::set<core::SiteId> silent_;
   void check_silence(std::int64_t now);
-  // Descriptors that came while the gate was closed: registered when it opens, in the order of
+  // Descriptors that came while the hold was closed: registered when it opens, in the order of
   // expected_sites, so the bias vector's site order does not depend on discovery order.
   std::vector<core::SiteDescriptor> pending_sites_;
   void register_site(const core::SiteDescriptor& site, std::int64_t now);

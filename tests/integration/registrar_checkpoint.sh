@@ -44,6 +44,13 @@ for k in $k1 $k2 $k3; do
   # Each registrar takes new plots of its own before it is killed.
   [ "$k" -gt $((restored + 40)) ] || k=$((restored + 40))
   wait_streamed_status 40 "s['accepted'] >= $k and s['published_ns'] > $since" || fail "registrar $n never reached $k accepted plots"
+  # ...and has written a checkpoint since (one every 0.5 s): killed before that, under load, the
+  # next registrar found the checkpoint before these plots, and the histories no longer held them.
+  reached=$(date +%s%N)
+  for _ in $(seq 100); do
+    [ "$(python3 -c "import os; print(os.stat('$WORK/checkpoint.bin').st_mtime_ns)" 2>/dev/null || echo 0)" -gt "$reached" ] && break
+    sleep 0.05
+  done
   # The last restart finds its sites slow to come back (paused 3 s, longer than the idle
   # flush): the restored open epochs must wait for them, not be flushed.
   [ "$n" -lt 3 ] || kill -STOP "$pid_a" "$pid_b"
