@@ -73,7 +73,7 @@ endif()
 add_executable(radreg-service-unit-tests unit/service_config_test.cpp
   unit/checkpoint_file_test.cpp unit/security_settings_test.cpp unit/plot_batcher_test.cpp
   unit/web_test.cpp unit/fusion_wire_test.cpp unit/participant_id_test.cpp
-  unit/registrar_parts_test.cpp)
+  unit/registrar_parts_test.cpp unit/service_sections_test.cpp)
 target_link_libraries(radreg-service-unit-tests PRIVATE radreg_registrar_program
   radreg_site_program radreg_web_program GTest::gtest_main)
 target_compile_definitions(radreg-service-unit-tests PRIVATE

@@ -55,7 +55,9 @@ int main(int argc, char** argv) {
                  "publish radreg/bias and radreg/fused_state")
       ->check(CLI::Range(1, 256))
       ->excludes(shard_option);
-  cli.footer(radreg::config::engine_settings_help());
+  cli.footer(radreg::config::section_help("registrar", registrar::registrar_section_keys()) + "\n" +
+             radreg::config::section_help("publish", registrar::publish_section_keys()) + "\n" +
+             radreg::config::engine_settings_help());
   app::CommonOptions common;
   app::add_common_options(cli, common);
   return app::run_main(cli, argc, argv, common, [&] {

@@ -3,15 +3,23 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "dds/dds_config.hpp"
 #include "radreg/config/engine_reader.hpp"
+#include "radreg/config/section_table.hpp"
 #include "radreg/config/yaml_field.hpp"
 
 namespace radreg::registrar {
 namespace {
+
+using C = RegistrarServiceConfig;
+using Key = config::SectionKey<C>;
 
 double seconds_in(const config::YamlField& f, double lo, double hi) {
   return f.number_in(lo, hi, fmt::format("{} to {} s", lo, hi));
@@ -19,7 +27,122 @@ double seconds_in(const config::YamlField& f, double lo, double hi) {
 
 std::int64_t ns(double s) { return std::llround(s * 1e9); }
 
+Key seconds(std::string key, std::string doc, double C::*member, double lo, double hi) {
+  return {std::move(key), "s", std::move(doc),
+          [=](const config::YamlField& f, C& c) { c.*member = seconds_in(f, lo, hi); },
+          [=](const C& c) { return config::number_text(c.*member); }};
+}
+
+Key integer(std::string key, std::string unit, std::string doc, int C::*member, int lo, int hi) {
+  return {
+      std::move(key), std::move(unit), std::move(doc),
+      [=](const config::YamlField& f, C& c) { c.*member = static_cast<int>(f.integer_in(lo, hi)); },
+      [=](const C& c) { return std::to_string(c.*member); }};
+}
+
+std::string bias_text(const core::SiteBias& b) {
+  return "{range_m: " + config::number_text(b.range_m) +
+         ", azimuth_rad: " + config::number_text(b.azimuth_rad) +
+         ", elevation_rad: " + config::number_text(b.elevation_rad) + "}";
+}
+
 }  // namespace
+
+const std::vector<config::SectionKey<RegistrarServiceConfig>>& registrar_section_keys() {
+  static const std::vector<Key> keys = {
+      {"id", "", "this registrar's id, in radreg/status (--id overrides)",
+       [](const config::YamlField& f, C& c) { c.id = f.text(); }, [](const C& c) { return c.id; }},
+      integer("rank", "",
+              "failover rank: of the registrars alive on the domain, the one of lowest rank (then "
+              "id) publishes radreg/bias (--rank overrides)",
+              &C::rank, 0, 1000),
+      seconds("failover_timeout_s",
+              "a registrar of a better rank not heard from for this long is gone; more than "
+              "publish.status_period_s",
+              &C::failover_timeout_s, 0.1, 3600),
+      {"expected_sites", "",
+       "sites waited for at start, registered in this order (the bias vector's order)",
+       [](const config::YamlField& f, C& c) {
+         for (const auto& s : f.sequence()) c.expected_sites.push_back(s.text());
+       },
+       [](const C& c) {
+         return c.expected_sites.empty()
+                    ? std::string()
+                    : "[" + fmt::format("{}", fmt::join(c.expected_sites, ", ")) + "]";
+       }},
+      seconds("startup_wait_s",
+              "plots are held at start until every expected site announced itself, or this long",
+              &C::startup_wait_s, 0, 3600),
+      seconds("unknown_site_wait_s",
+              "then a plot of a site not yet announced waits this long for its descriptor",
+              &C::unknown_site_wait_s, 0, 3600),
+      seconds("idle_flush_s",
+              "no plot for this long closes every open epoch (the end of a stream); 0: never",
+              &C::idle_flush_s, 0, 86400),
+      integer("plot_reader_depth", "plots", "the radreg/plots reader's history",
+              &C::plot_reader_depth, 1000, 10000000),
+      integer("batch_reader_depth", "batches",
+              "the radreg/plot_batches reader's history (up to 4096 plots a batch)",
+              &C::batch_reader_depth, 16, 1000000),
+      {"checkpoint.file", "",
+       "the engine's whole state, written every period_s and at a stop, restored at start "
+       "(relative to this file; --checkpoint overrides); no checkpoint: off",
+       [](const config::YamlField& f, C& c) {
+         c.checkpoint_file = f.path_relative_to_file();
+         if (c.checkpoint_file.empty()) f.fail_value("must name a file");
+       },
+       [](const C& c) { return c.checkpoint_file; }, true},
+      seconds("checkpoint.period_s", "the checkpoint's period", &C::checkpoint_period_s, 0.1,
+              86400),
+      integer("shards.state_history", "epochs",
+              "parts and fused states their writers keep for a shard or fusion node that "
+              "restarts: more than checkpoint.period_s / engine.epoch_s",
+              &C::state_history, 2, 10000),
+      seconds("shards.missing_report_s",
+              "an epoch held this long for a missing shard's part (or a shard waiting this long "
+              "for a fused state) is logged and in health",
+              &C::missing_report_s, 0.1, 3600),
+  };
+  return keys;
+}
+
+const std::vector<config::SectionKey<RegistrarServiceConfig>>& publish_section_keys() {
+  static const std::vector<Key> keys = {
+      {"bias_period_s", "s", "radreg/bias at least this often (the latest estimate)",
+       [](const config::YamlField& f, C& c) {
+         c.publication.period_ns = ns(seconds_in(f, 1e-3, 3600));
+       },
+       [](const C& c) {
+         return config::number_text(static_cast<double>(c.publication.period_ns) / 1e9);
+       }},
+      {"change_fraction", "sd",
+       "...and at once when a site's estimate moved by more than this fraction of its sd since "
+       "the last publication (0: every epoch)",
+       [](const config::YamlField& f, C& c) {
+         c.publication.change_fraction = f.number_in(0, 100, "0 to 100 (fractions of the sd)");
+       },
+       [](const C& c) { return config::number_text(c.publication.change_fraction); }},
+      {"target_bias", "", "per-target estimates on radreg/target_bias",
+       [](const config::YamlField& f, C& c) { c.publish_target_bias = f.boolean(); },
+       [](const C& c) { return std::string(c.publish_target_bias ? "true" : "false"); }},
+      seconds("status_period_s", "radreg/status period", &C::status_period_s, 1e-2, 3600),
+      {"converged_sd", "m, rad, rad",
+       "converged needs every site's sd at or below these (and min_information_ratio)",
+       [](const config::YamlField& f, C& c) {
+         c.publication.converged_sd = config::read_site_bias(f, core::BiasRole::sd);
+       },
+       [](const C& c) { return bias_text(c.publication.converged_sd); }},
+      {"min_information_ratio", "",
+       "converged needs every site observable: the data inform its least informed direction "
+       "this many times more than its prior does",
+       [](const config::YamlField& f, C& c) {
+         c.publication.min_information_ratio =
+             f.number_in(0, 1e9, "0 to 1e9 (data information over prior information)");
+       },
+       [](const C& c) { return config::number_text(c.publication.min_information_ratio); }},
+  };
+  return keys;
+}
 
 RegistrarServiceConfig load_registrar_config(const std::string& path) {
   return parse_registrar_config(config::YamlField::load_file(path));
@@ -30,60 +153,12 @@ RegistrarServiceConfig parse_registrar_config(const config::YamlField& root) {
   root["version"].integer_in(1, 1);
   RegistrarServiceConfig c;
   c.dds = dds::parse_dds_settings(root);
-  if (auto r = root.optional("registrar")) {
-    r->only_keys({"id", "rank", "failover_timeout_s", "expected_sites", "startup_wait_s",
-                  "unknown_site_wait_s", "idle_flush_s", "plot_reader_depth", "batch_reader_depth",
-                  "checkpoint", "shards"});
-    if (auto f = r->optional("id")) c.id = f->text();
-    if (auto f = r->optional("rank")) c.rank = static_cast<int>(f->integer_in(0, 1000));
-    if (auto f = r->optional("failover_timeout_s"))
-      c.failover_timeout_s = seconds_in(*f, 0.1, 3600);
-    if (auto f = r->optional("expected_sites")) {
-      for (const auto& s : f->sequence()) c.expected_sites.push_back(s.text());
-    }
-    if (auto f = r->optional("startup_wait_s")) c.startup_wait_s = seconds_in(*f, 0, 3600);
-    if (auto f = r->optional("unknown_site_wait_s"))
-      c.unknown_site_wait_s = seconds_in(*f, 0, 3600);
-    if (auto f = r->optional("idle_flush_s")) c.idle_flush_s = seconds_in(*f, 0, 86400);
-    if (auto f = r->optional("batch_reader_depth"))
-      c.batch_reader_depth = static_cast<int>(f->integer_in(16, 1000000));
-    if (auto f = r->optional("plot_reader_depth")) {
-      c.plot_reader_depth = static_cast<int>(f->integer_in(1000, 10000000));
-    }
-    if (auto cp = r->optional("checkpoint")) {
-      cp->only_keys({"file", "period_s"});
-      c.checkpoint_file = (*cp)["file"].path_relative_to_file();
-      if (c.checkpoint_file.empty()) (*cp)["file"].fail_value("must name a file");
-      if (auto f = cp->optional("period_s")) c.checkpoint_period_s = seconds_in(*f, 0.1, 86400);
-    }
-    if (auto sh = r->optional("shards")) {
-      sh->only_keys({"state_history", "missing_report_s"});
-      if (auto f = sh->optional("state_history"))
-        c.state_history = static_cast<int>(f->integer_in(2, 10000));
-      if (auto f = sh->optional("missing_report_s")) c.missing_report_s = seconds_in(*f, 0.1, 3600);
-    }
-  }
+  if (auto r = root.optional("registrar")) config::read_section(*r, registrar_section_keys(), c);
   config::FieldMap where;
   if (auto e = root.optional("engine")) {
     config::read_engine_section(*e, core::engine_sections(), c.engine, where);
   }
-  if (auto p = root.optional("publish")) {
-    p->only_keys({"bias_period_s", "change_fraction", "target_bias", "status_period_s",
-                  "converged_sd", "min_information_ratio"});
-    if (auto f = p->optional("bias_period_s"))
-      c.publication.period_ns = ns(seconds_in(*f, 1e-3, 3600));
-    if (auto f = p->optional("change_fraction")) {
-      c.publication.change_fraction = f->number_in(0, 100, "0 to 100 (fractions of the sd)");
-    }
-    if (auto f = p->optional("target_bias")) c.publish_target_bias = f->boolean();
-    if (auto f = p->optional("status_period_s")) c.status_period_s = seconds_in(*f, 1e-2, 3600);
-    if (auto f = p->optional("min_information_ratio")) {
-      c.publication.min_information_ratio =
-          f->number_in(0, 1e9, "0 to 1e9 (data information over prior information)");
-    }
-    if (auto f = p->optional("converged_sd"))
-      c.publication.converged_sd = config::read_site_bias(*f, core::BiasRole::sd);
-  }
+  if (auto p = root.optional("publish")) config::read_section(*p, publish_section_keys(), c);
   c.engine.per_target_estimates = c.publish_target_bias;
   if (c.failover_timeout_s <= c.status_period_s) {
     // Named at whichever of the two keys was written (the failover timeout first).

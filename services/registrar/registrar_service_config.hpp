@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dds/dds_settings.hpp"
+#include "radreg/config/section_table.hpp"
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/core/publication_policy.hpp"
 #include "radreg/core/registrar.hpp"
@@ -41,6 +42,10 @@ struct RegistrarServiceConfig {
   // for a fused state, is reported (log and radreg/status health).
   double missing_report_s = 5.0;
 };
+
+// The keys of the registrar: and publish: sections (docs/service.md holds them as tables).
+const std::vector<config::SectionKey<RegistrarServiceConfig>>& registrar_section_keys();
+const std::vector<config::SectionKey<RegistrarServiceConfig>>& publish_section_keys();
 
 // Throws config::ConfigError (file, key, line, value, what is allowed).
 RegistrarServiceConfig load_registrar_config(const std::string& path);

@@ -8,6 +8,7 @@
 
 #include "dds/dds_config.hpp"
 #include "radreg/app/program.hpp"
+#include "site_config.hpp"
 #include "site_program.hpp"
 
 int main(int argc, char** argv) {
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
                "ASTERIX recording");
   app::CommonOptions common;
   app::add_common_options(cli, common);
+  cli.footer(radreg::config::section_help("site", radreg::site::site_section_keys()));
   return app::run_main(cli, argc, argv, common, [&]() -> std::unique_ptr<app::Program> {
     site::SiteConfig config = site::load_site_config(config_file);
     if (domain) config.dds.domain = *domain;

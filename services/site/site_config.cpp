@@ -4,9 +4,13 @@
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "dds/dds_config.hpp"
 #include "radreg/config/engine_reader.hpp"
+#include "radreg/config/section_table.hpp"
 #include "radreg/config/yaml_field.hpp"
 
 namespace radreg::site {
@@ -56,7 +60,100 @@ AsterixSettings read_asterix_settings(const config::YamlField& a) {
   return s;
 }
 
+using Key = config::SectionKey<SiteConfig>;
+
+Key path_key(std::string key, std::string doc, std::string SiteConfig::*member) {
+  return {std::move(key), "", std::move(doc),
+          [=](const config::YamlField& f, SiteConfig& c) { c.*member = f.path_relative_to_file(); },
+          [=](const SiteConfig& c) { return c.*member; }};
+}
+
+Key integer_key(std::string key, std::string unit, std::string doc, int SiteConfig::*member,
+                long long lo, long long hi) {
+  return {std::move(key), std::move(unit), std::move(doc),
+          [=](const config::YamlField& f, SiteConfig& c) {
+            c.*member = static_cast<int>(f.integer_in(lo, hi));
+          },
+          [=](const SiteConfig& c) { return std::to_string(c.*member); }};
+}
+
 }  // namespace
+
+const std::vector<config::SectionKey<SiteConfig>>& site_section_keys() {
+  static const std::vector<Key> keys = {
+      {"id", "", "the site's id (radreg/sites, every plot)",
+       [](const config::YamlField& f, SiteConfig& c) { c.id = f.text(); },
+       [](const SiteConfig& c) { return c.id; }, true},
+      {"source", "", "where the plots come from: scenario, csv or asterix",
+       [](const config::YamlField& f, SiteConfig& c) {
+         const std::string source = f.one_of({"scenario", "csv", "asterix"});
+         c.source = source == "csv"       ? SiteConfig::Source::csv
+                    : source == "asterix" ? SiteConfig::Source::asterix
+                                          : SiteConfig::Source::scenario;
+       },
+       [](const SiteConfig& c) {
+         return std::string(c.source == SiteConfig::Source::csv       ? "csv"
+                            : c.source == SiteConfig::Source::asterix ? "asterix"
+                                                                      : "scenario");
+       },
+       true},
+      path_key("scenario",
+               "scenario file (source: scenario; for csv and asterix it may describe the site)",
+               &SiteConfig::scenario),
+      integer_key("run", "", "the Monte Carlo run whose plots this site publishes",
+                  &SiteConfig::run, 0, 10000000),
+      {"seed", "", "the scenario's random seed, overridden",
+       [](const config::YamlField& f, SiteConfig& c) {
+         c.seed = static_cast<std::uint64_t>(f.integer_in(0, 0x7FFFFFFFFFFFFFFFLL));
+       },
+       [](const SiteConfig& c) { return c.seed ? std::to_string(*c.seed) : std::string(); }},
+      path_key("csv", "a plots.csv of radreg-sim --dump (source: csv)", &SiteConfig::csv),
+      {"asterix", "",
+       "source: asterix: {file or udp, interface, sac, sic, date, earth_model} (docs/asterix.md)",
+       [](const config::YamlField& f, SiteConfig& c) { c.asterix = read_asterix_settings(f); },
+       [](const SiteConfig&) { return std::string(); }},
+      {"descriptor", "",
+       "the site as a SiteDescriptor (lat_deg, lon_deg, height_m, sigma_range_m, "
+       "sigma_azimuth_deg, sigma_elevation_deg, scan_period_s); overrides the scenario's",
+       [](const config::YamlField& f, SiteConfig& c) {
+         f.only_keys(config::site_descriptor_keys());
+         c.descriptor = config::read_site_descriptor(f, c.id);
+       },
+       [](const SiteConfig&) { return std::string(); }},
+      {"speed", "x real time", "max: as fast as the transport allows",
+       [](const config::YamlField& f, SiteConfig& c) {
+         try {
+           c.speed = parse_speed(f.text());
+         } catch (const std::invalid_argument& e) {
+           f.fail(e.what());
+         }
+       },
+       [](const SiteConfig& c) {
+         return c.speed == 0.0 ? std::string("max") : config::number_text(c.speed);
+       }},
+      integer_key("history_depth", "plots",
+                  "what the site keeps for a registrar that starts or reconnects late (also with "
+                  "batches)",
+                  &SiteConfig::history_depth, 1, 10000000),
+      {"linger_s", "s", "after the source ends: wait this long for delivery",
+       [](const config::YamlField& f, SiteConfig& c) {
+         c.linger_s = f.number_in(0, 86400, "0 to 86400 s");
+       },
+       [](const SiteConfig& c) { return config::number_text(c.linger_s); }},
+      {"batch.max_plots", "plots",
+       "plots per sample on radreg/plot_batches; 1: each plot a Plot on radreg/plots",
+       [](const config::YamlField& f, SiteConfig& c) {
+         c.batch.max_plots = static_cast<int>(f.integer_in(1, BatchSettings::kMaxPlots));
+       },
+       [](const SiteConfig& c) { return std::to_string(c.batch.max_plots); }},
+      {"batch.max_delay_ms", "ms", "a batch leaves this long after its first plot at the latest",
+       [](const config::YamlField& f, SiteConfig& c) {
+         c.batch.max_delay_ms = f.number_in(0, 10000, "0 to 10000 ms");
+       },
+       [](const SiteConfig& c) { return config::number_text(c.batch.max_delay_ms); }},
+  };
+  return keys;
+}
 
 SiteConfig load_site_config(const std::string& path) {
   return parse_site_config(config::YamlField::load_file(path));
@@ -68,40 +165,7 @@ SiteConfig parse_site_config(const config::YamlField& root) {
   SiteConfig c;
   c.dds = dds::parse_dds_settings(root);
   const config::YamlField s = root["site"];
-  s.only_keys({"id", "source", "scenario", "run", "seed", "csv", "asterix", "descriptor", "speed",
-               "history_depth", "linger_s", "batch"});
-  c.id = s["id"].text();
-  const std::string source = s["source"].one_of({"scenario", "csv", "asterix"});
-  c.source = source == "csv"       ? SiteConfig::Source::csv
-             : source == "asterix" ? SiteConfig::Source::asterix
-                                   : SiteConfig::Source::scenario;
-  if (auto a = s.optional("asterix")) c.asterix = read_asterix_settings(*a);
-  if (auto f = s.optional("scenario")) c.scenario = f->path_relative_to_file();
-  if (auto f = s.optional("run")) c.run = static_cast<int>(f->integer_in(0, 10000000));
-  if (auto f = s.optional("seed"))
-    c.seed = static_cast<std::uint64_t>(f->integer_in(0, 0x7FFFFFFFFFFFFFFFLL));
-  if (auto f = s.optional("csv")) c.csv = f->path_relative_to_file();
-  if (auto f = s.optional("speed")) {
-    try {
-      c.speed = parse_speed(f->text());
-    } catch (const std::invalid_argument& e) {
-      f->fail(e.what());
-    }
-  }
-  if (auto f = s.optional("history_depth"))
-    c.history_depth = static_cast<int>(f->integer_in(1, 10000000));
-  if (auto b = s.optional("batch")) {
-    b->only_keys({"max_plots", "max_delay_ms"});
-    if (auto f = b->optional("max_plots"))
-      c.batch.max_plots = static_cast<int>(f->integer_in(1, BatchSettings::kMaxPlots));
-    if (auto f = b->optional("max_delay_ms"))
-      c.batch.max_delay_ms = f->number_in(0, 10000, "0 to 10000 ms");
-  }
-  if (auto f = s.optional("linger_s")) c.linger_s = f->number_in(0, 86400, "0 to 86400 s");
-  if (auto d = s.optional("descriptor")) {
-    d->only_keys(config::site_descriptor_keys());
-    c.descriptor = config::read_site_descriptor(*d, c.id);
-  }
+  config::read_section(s, site_section_keys(), c);
   if (c.source == SiteConfig::Source::scenario && c.scenario.empty()) {
     s.fail("source: scenario needs the key 'scenario' (a scenario file)");
   }

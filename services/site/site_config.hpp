@@ -4,9 +4,11 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "asterix_settings.hpp"
 #include "dds/dds_settings.hpp"
+#include "radreg/config/section_table.hpp"
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/core/types.hpp"
 
@@ -37,6 +39,9 @@ struct SiteConfig {
   BatchSettings batch;
   double linger_s = 30.0;  // after the source ends: wait this long for delivery
 };
+
+// The keys of the site: section (docs/service.md holds them as a table).
+const std::vector<config::SectionKey<SiteConfig>>& site_section_keys();
 
 // Throws config::ConfigError (file, key, line, value, what is allowed).
 SiteConfig load_site_config(const std::string& path);
