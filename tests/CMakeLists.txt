@@ -10,6 +10,7 @@ add_executable(radreg-unit-tests
   unit/engine_settings_test.cpp
   unit/filter_test.cpp
   unit/alignment_test.cpp
+  unit/atmosphere_test.cpp
   unit/asterix_test.cpp
   unit/checkpoint_test.cpp
   unit/gate_test.cpp

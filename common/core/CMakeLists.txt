@@ -15,6 +15,7 @@ set(radreg_core_concerns base geometry estimation settings fusion pipeline)
 add_library(radreg_core STATIC
   base/src/checkpoint.cpp
   base/src/plot_check.cpp
+  geometry/src/atmosphere.cpp
   geometry/src/geodesy.cpp
   geometry/src/site_model.cpp
   estimation/src/chi_square.cpp
