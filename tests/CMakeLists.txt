@@ -11,6 +11,7 @@ add_executable(radreg-unit-tests
   unit/filter_test.cpp
   unit/alignment_test.cpp
   unit/atmosphere_test.cpp
+  unit/elevation_of_height_test.cpp
   unit/asterix_test.cpp
   unit/checkpoint_test.cpp
   unit/gate_test.cpp

@@ -16,6 +16,7 @@ add_library(radreg_core STATIC
   base/src/checkpoint.cpp
   base/src/plot_check.cpp
   geometry/src/atmosphere.cpp
+  geometry/src/elevation_of_height.cpp
   geometry/src/geodesy.cpp
   geometry/src/site_model.cpp
   estimation/src/chi_square.cpp
