@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "radreg/core/elevation_of_height.hpp"
 #include "radreg/core/observation.hpp"
 #include "radreg/core/registrar.hpp"
 #include "radreg/core/target_filter.hpp"
@@ -80,6 +81,27 @@ void pair_update(benchmark::State& state, int site_count) {
 }
 BENCHMARK_CAPTURE(pair_update, 2_sites, 2);
 BENCHMARK_CAPTURE(pair_update, 8_sites, 8);
+
+// A 2D radar's plot: the elevation derived from the target's height (issue 20), against the
+// cost of one pair update above.
+void elevation_from_height(benchmark::State& state) {
+  const SiteFrame frame(Geodetic{0.84, 0.19, 520.0});
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> range(20e3, 250e3), azimuth(0.0, 6.28),
+      height(3000.0, 12000.0);
+  std::vector<Eigen::Vector3d> plots(1024);
+  for (auto& p : plots) p = {range(rng), azimuth(rng), height(rng)};
+  std::size_t i = 0;
+  double sum = 0.0;
+  for (auto _ : state) {
+    const auto& p = plots[i];
+    sum += elevation_of_height(frame, p[0], p[1], p[2]).value_or(0.0);
+    i = (i + 1) & 1023;
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(elevation_from_height)->Name("elevation_of_height/2d_plot");
 
 // The same, with the paper's Kalman filter in covariance form.
 void pair_update_paper(benchmark::State& state) {

@@ -44,12 +44,12 @@ TEST(WhitenedGate, TheInversionLemmaGivesTheDirectNormalisedInnovation) {
   }
 }
 
-struct Outcome {
+struct GateOutcome {
   EpochEstimate last;
   RegistrarCounters counters;
 };
 
-Outcome feed(RegistrarConfig cfg, const std::vector<Plot>& plots) {
+GateOutcome feed(RegistrarConfig cfg, const std::vector<Plot>& plots) {
   const sim::Scenario& sc = test::paper_scenario();
   Registrar reg(cfg, nullptr);
   for (const auto& s : sc.sites) reg.register_site(s.descriptor);
@@ -89,7 +89,7 @@ TEST_F(GateOnPaper, AGateThatRefusesNothingChangesNothingBitForBit) {
   RegistrarConfig wide = cfg_;
   wide.gate.probability = 1.0 - 1e-15;
   wide.gate.after_co_observations = 0;
-  const Outcome a = feed(off, plots_), b = feed(wide, plots_);
+  const GateOutcome a = feed(off, plots_), b = feed(wide, plots_);
   EXPECT_EQ(b.counters.gated, 0u);
   EXPECT_TRUE(a.last.fused.bias == b.last.fused.bias);
   EXPECT_TRUE(a.last.fused.covariance == b.last.fused.covariance);
@@ -97,11 +97,11 @@ TEST_F(GateOnPaper, AGateThatRefusesNothingChangesNothingBitForBit) {
 
 TEST_F(GateOnPaper, GrossErrorsAreRefusedAndCounted) {
   const auto dirty = corrupted({40, 50, 60, 70, 80}, 8000.0);
-  const Outcome gated = feed(cfg_, dirty);
-  const Outcome clean = feed(cfg_, plots_);
+  const GateOutcome gated = feed(cfg_, dirty);
+  const GateOutcome clean = feed(cfg_, plots_);
   RegistrarConfig off = cfg_;
   off.gate.enabled = false;
-  const Outcome ungated = feed(off, dirty);
+  const GateOutcome ungated = feed(off, dirty);
   EXPECT_GE(gated.counters.gated, clean.counters.gated + 5);
   EXPECT_LE(gated.counters.gated, clean.counters.gated + 6);
   EXPECT_EQ(gated.counters.co_observations + gated.counters.gated,
@@ -116,8 +116,8 @@ TEST_F(GateOnPaper, GrossErrorsAreRefusedAndCounted) {
 // provisionally; once the gate acts it is formed again at the estimate of then, tested, and
 // taken back.
 TEST_F(GateOnPaper, EarlyCoObservationsAreTestedAgainOnceTheGateActs) {
-  const Outcome clean = feed(cfg_, plots_);
-  const Outcome early = feed(cfg_, corrupted({2}, 8000.0));
+  const GateOutcome clean = feed(cfg_, plots_);
+  const GateOutcome early = feed(cfg_, corrupted({2}, 8000.0));
   EXPECT_EQ(early.counters.gated, clean.counters.gated + 1);
   EXPECT_EQ(early.counters.co_observations + 1, clean.counters.co_observations);
   EXPECT_LT(std::abs(error_in_sd(early.last, 3) - error_in_sd(clean.last, 3)), 0.2);
@@ -158,11 +158,11 @@ TEST_P(WrongIdentity, ATargetWhoseInnovationsStayInconsistentIsExcluded) {
   for (const Plot& p : plots_) {
     if (p.target_id != 2) without.push_back(p);
   }
-  const Outcome three = feed(cfg_, without);
+  const GateOutcome three = feed(cfg_, without);
   EXPECT_LT(std::abs(error_in_sd(epochs.back(), 3) - error_in_sd(three.last, 3)), 0.5);
   RegistrarConfig off = cfg_;
   off.gate.consistency_window = 0;
-  const Outcome kept = feed(off, wrong);
+  const GateOutcome kept = feed(off, wrong);
   EXPECT_EQ(kept.counters.excluded_targets, 0u);
   EXPECT_GT(std::abs(error_in_sd(kept.last, 3) - error_in_sd(three.last, 3)), 1.0);
   // Clean plots: nobody is excluded.

@@ -9,27 +9,42 @@ namespace radreg::core {
 namespace {
 
 constexpr double kSemiMajor = 6378137.0;
+constexpr double kFlattening = 1.0 / 298.257223563;
+constexpr double kEccentricity2 = kFlattening * (2.0 - kFlattening);
 
-// Height above the ellipsoid of the point at (range, azimuth, elevation) from the site.
-double height_at(const SiteFrame& frame, double range_m, double azimuth_rad, double elevation_rad) {
-  const Eigen::Vector3d enu = polar_to_enu({range_m, azimuth_rad, elevation_rad});
-  return ecef_to_geodetic(frame.enu_to_ecef(enu)).height_m;
-}
+// The point at (range, azimuth, elevation) from the site: its height above the ellipsoid and
+// the gradient of that height in (range, elevation), from one geodetic conversion (the up
+// direction of the point's own ellipsoid normal on d enu / d range and d enu / d elevation).
+struct HeightAt {
+  double height_m = 0.0;
+  double per_range = 0.0;
+  double per_elevation = 0.0;
+};
 
-// Its gradient in (range, elevation): the up direction of the target's own ellipsoid normal
-// projected on the ray and on its elevation derivative.
-Eigen::Vector2d height_gradient(const SiteFrame& frame, double range_m, double azimuth_rad,
-                                double elevation_rad) {
-  const Eigen::Vector3d enu = polar_to_enu({range_m, azimuth_rad, elevation_rad});
-  const Geodetic at = ecef_to_geodetic(frame.enu_to_ecef(enu));
-  const Eigen::Vector3d up = enu_to_ecef_rotation(at).col(2);
+HeightAt height_at(const SiteFrame& frame, double range_m, double azimuth_rad,
+                   double elevation_rad) {
   const double ce = std::cos(elevation_rad), se = std::sin(elevation_rad);
   const double sa = std::sin(azimuth_rad), ca = std::cos(azimuth_rad);
-  // d enu / d range and d enu / d elevation (eq. 3: east = r cos e sin a, north = r cos e cos a).
+  // Eq. 3: east = r cos e sin a, north = r cos e cos a, up = r sin e.
   const Eigen::Vector3d d_range(ce * sa, ce * ca, se);
   const Eigen::Vector3d d_elevation(-range_m * se * sa, -range_m * se * ca, range_m * ce);
   const Eigen::Matrix3d& t = frame.rotation();
-  return {up.dot(t * d_range), up.dot(t * d_elevation)};
+  const Geodetic at = ecef_to_geodetic(frame.origin_ecef() + t * (range_m * d_range));
+  const double cl = std::cos(at.lat_rad);
+  const Eigen::Vector3d up(cl * std::cos(at.lon_rad), cl * std::sin(at.lon_rad),
+                           std::sin(at.lat_rad));
+  return {at.height_m, up.dot(t * d_range), up.dot(t * d_elevation)};
+}
+
+// The Earth's radius of curvature at the site in the azimuth's direction (Euler's formula):
+// the sphere that starts Newton closest to the ellipsoid.
+double radius_towards(const Geodetic& site, double azimuth_rad) {
+  const double sl = std::sin(site.lat_rad);
+  const double w2 = 1.0 - kEccentricity2 * sl * sl;
+  const double prime_vertical = kSemiMajor / std::sqrt(w2);
+  const double meridian = kSemiMajor * (1.0 - kEccentricity2) / (w2 * std::sqrt(w2));
+  const double ca = std::cos(azimuth_rad), sa = std::sin(azimuth_rad);
+  return 1.0 / (ca * ca / meridian + sa * sa / prime_vertical);
 }
 
 }  // namespace
@@ -38,32 +53,31 @@ std::optional<double> elevation_of_height(const SiteFrame& frame, double range_m
                                           double azimuth_rad, double height_m) {
   if (!(range_m > 0.0) || !std::isfinite(azimuth_rad) || !std::isfinite(height_m))
     return std::nullopt;
-  // A sphere of the ellipsoid's radius gives the start: the law of cosines in the plane of the
-  // site, the target and the Earth's centre.
-  const double rs = kSemiMajor + frame.origin().height_m;
-  const double rt = kSemiMajor + height_m;
-  double s = (rt * rt - rs * rs - range_m * range_m) / (2.0 * rs * range_m);
-  s = std::clamp(s, -1.0, 1.0);
-  double e = std::asin(s);
+  // The sphere of the site's curvature gives the start: the law of cosines in the plane of the
+  // site, the target and the sphere's centre.
+  const double radius = radius_towards(frame.origin(), azimuth_rad);
+  const double rs = radius + frame.origin().height_m;
+  const double rt = radius + height_m;
+  const double s = (rt * rt - rs * rs - range_m * range_m) / (2.0 * rs * range_m);
+  if (s < -1.01 || s > 1.01) return std::nullopt;  // far out of reach, even on the ellipsoid
+  double e = std::asin(std::clamp(s, -1.0, 1.0));
   constexpr double kHalfPi = std::numbers::pi / 2;
-  // Newton on the exact height, kept inside [-pi/2, pi/2].
+  // Newton on the exact height (a micrometre is 3e-12 rad at 400 km), inside [-pi/2, pi/2].
   for (int i = 0; i < 20; ++i) {
-    const double miss = height_at(frame, range_m, azimuth_rad, e) - height_m;
-    const double slope = height_gradient(frame, range_m, azimuth_rad, e)[1];
-    if (!(std::abs(slope) > 1e-9)) break;
-    const double step = miss / slope;
-    e = std::clamp(e - step, -kHalfPi, kHalfPi);
-    if (std::abs(step) < 1e-12) break;
+    const HeightAt h = height_at(frame, range_m, azimuth_rad, e);
+    const double miss = h.height_m - height_m;
+    if (std::abs(miss) < 1e-6) return e;
+    if (!(std::abs(h.per_elevation) > 1e-9)) break;
+    e = std::clamp(e - miss / h.per_elevation, -kHalfPi, kHalfPi);
   }
-  if (std::abs(height_at(frame, range_m, azimuth_rad, e) - height_m) > 1e-3) return std::nullopt;
-  return e;
+  return std::nullopt;
 }
 
 ElevationSensitivity elevation_sensitivity(const SiteFrame& frame, double range_m,
                                            double azimuth_rad, double elevation_rad) {
   // h(range, elevation) = height held fixed: d elevation = (d h - dh/drange d range) / dh/de.
-  const Eigen::Vector2d g = height_gradient(frame, range_m, azimuth_rad, elevation_rad);
-  return {1.0 / g[1], -g[0] / g[1]};
+  const HeightAt h = height_at(frame, range_m, azimuth_rad, elevation_rad);
+  return {1.0 / h.per_elevation, -h.per_range / h.per_elevation};
 }
 
 }  // namespace radreg::core
