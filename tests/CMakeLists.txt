@@ -9,6 +9,7 @@ add_executable(radreg-unit-tests
   unit/engine_config_test.cpp
   unit/engine_settings_test.cpp
   unit/filter_test.cpp
+  unit/adsb_accuracy_test.cpp
   unit/alignment_test.cpp
   unit/atmosphere_test.cpp
   unit/elevation_of_height_test.cpp

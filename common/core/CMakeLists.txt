@@ -13,6 +13,7 @@
 set(radreg_core_concerns base geometry estimation settings fusion pipeline)
 
 add_library(radreg_core STATIC
+  base/src/adsb_accuracy.cpp
   base/src/checkpoint.cpp
   base/src/plot_check.cpp
   geometry/src/atmosphere.cpp

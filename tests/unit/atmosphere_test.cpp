@@ -72,6 +72,26 @@ TEST(Atmosphere, TheInverseAndTheDerivativeHoldAcrossTheTropopause) {
   }
 }
 
+TEST(Atmosphere, AReportIsTheAltimetersPressureAltitudeInQuartersOfAFlightLevel) {
+  EXPECT_NEAR(kFlightLevelStepM, 7.62, 1e-12);
+  EXPECT_DOUBLE_EQ(quantised_pressure_altitude(3048.0 + 3.0), 3048.0);
+  EXPECT_DOUBLE_EQ(quantised_pressure_altitude(3048.0 + 4.0), 3048.0 + 7.62);
+  const Atmosphere warm{1005.0, 10.0, 30.0};
+  const double h = height_of_pressure_altitude(9144.0, warm);
+  EXPECT_NEAR(reported_pressure_altitude(h, warm, 0.0), 9144.0, 1e-6);  // FL300 exactly
+  // The altimeter's offset goes into the report before the quantisation.
+  EXPECT_NEAR(reported_pressure_altitude(h, warm, 30.0), 9144.0 + 4 * 7.62, 1e-6);
+  // Quantisation's error is uniform over a step: an sd of step / sqrt(12).
+  double sum2 = 0.0;
+  int n = 0;
+  // Over a whole number of steps, sampled finely.
+  for (double hp = 1000.0 * kFlightLevelStepM; hp < 1131.0 * kFlightLevelStepM; hp += 0.001, ++n) {
+    const double e = quantised_pressure_altitude(hp) - hp;
+    sum2 += e * e;
+  }
+  EXPECT_NEAR(std::sqrt(sum2 / n), kFlightLevelStepM / std::sqrt(12.0), 1e-4);
+}
+
 TEST(Atmosphere, OnlyAnEarthlyDayPassesTheCheck) {
   EXPECT_TRUE(check(Atmosphere{}).empty());
   EXPECT_EQ(check(Atmosphere{800.0, 0.0, 0.0}).size(), 1u);

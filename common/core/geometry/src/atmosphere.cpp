@@ -63,6 +63,14 @@ double height_per_pressure_altitude(double pressure_altitude_m, const Atmosphere
   return dz_dh * t_day / t_isa;
 }
 
+double quantised_pressure_altitude(double pressure_altitude_m) {
+  return std::round(pressure_altitude_m / kFlightLevelStepM) * kFlightLevelStepM;
+}
+
+double reported_pressure_altitude(double height_m, const Atmosphere& a, double altimeter_offset_m) {
+  return quantised_pressure_altitude(pressure_altitude_of_height(height_m, a) + altimeter_offset_m);
+}
+
 std::vector<std::string> check(const Atmosphere& a) {
   std::vector<std::string> out;
   if (!(a.qnh_hpa >= 870.0 && a.qnh_hpa <= 1085.0))

@@ -29,6 +29,17 @@ constexpr double flight_level_to_pressure_altitude_m(double flight_level) {
   return flight_level * 100.0 * kFeetToMetres;
 }
 
+// A Mode C / Mode S altitude report (I048/090, I021/145) is in quarters of a flight level:
+// 25 ft of pressure altitude. Its quantisation alone is uniform over one step: an sd of
+// 25 ft / sqrt(12) = 2.2 m.
+inline constexpr double kFlightLevelStepM = 25.0 * kFeetToMetres;
+double quantised_pressure_altitude(double pressure_altitude_m);
+
+// The pressure altitude a target at this height reports: its altimeter's own offset added
+// (one constant per aircraft, docs/design.md §4.5), then quantised.
+double reported_pressure_altitude(double height_m, const Atmosphere& atmosphere,
+                                  double altimeter_offset_m);
+
 // The height above the WGS-84 ellipsoid of a target reporting this pressure altitude.
 double height_of_pressure_altitude(double pressure_altitude_m, const Atmosphere& atmosphere);
 // Its inverse: the pressure altitude an (exact) altimeter reports at this height.
