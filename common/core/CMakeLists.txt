@@ -16,6 +16,7 @@ add_library(radreg_core STATIC
   base/src/adsb_accuracy.cpp
   base/src/checkpoint.cpp
   base/src/plot_check.cpp
+  base/src/value_text.cpp
   geometry/src/atmosphere.cpp
   geometry/src/elevation_of_height.cpp
   geometry/src/geodesy.cpp

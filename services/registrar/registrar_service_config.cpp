@@ -14,6 +14,7 @@
 #include "radreg/config/engine_reader.hpp"
 #include "radreg/config/section_table.hpp"
 #include "radreg/config/yaml_field.hpp"
+#include "radreg/core/value_text.hpp"
 
 namespace radreg::registrar {
 namespace {
@@ -21,30 +22,7 @@ namespace {
 using C = RegistrarServiceConfig;
 using Key = config::SectionKey<C>;
 
-double seconds_in(const config::YamlField& f, double lo, double hi) {
-  return f.number_in(lo, hi, fmt::format("{} to {} s", lo, hi));
-}
-
 std::int64_t ns(double s) { return std::llround(s * 1e9); }
-
-Key seconds(std::string key, std::string doc, double C::*member, double lo, double hi) {
-  return {std::move(key), "s", std::move(doc),
-          [=](const config::YamlField& f, C& c) { c.*member = seconds_in(f, lo, hi); },
-          [=](const C& c) { return config::number_text(c.*member); }};
-}
-
-Key integer(std::string key, std::string unit, std::string doc, int C::*member, int lo, int hi) {
-  return {
-      std::move(key), std::move(unit), std::move(doc),
-      [=](const config::YamlField& f, C& c) { c.*member = static_cast<int>(f.integer_in(lo, hi)); },
-      [=](const C& c) { return std::to_string(c.*member); }};
-}
-
-std::string bias_text(const core::SiteBias& b) {
-  return "{range_m: " + config::number_text(b.range_m) +
-         ", azimuth_rad: " + config::number_text(b.azimuth_rad) +
-         ", elevation_rad: " + config::number_text(b.elevation_rad) + "}";
-}
 
 }  // namespace
 
@@ -52,14 +30,16 @@ const std::vector<config::SectionKey<RegistrarServiceConfig>>& registrar_section
   static const std::vector<Key> keys = {
       {"id", "", "this registrar's id, in radreg/status (--id overrides)",
        [](const config::YamlField& f, C& c) { c.id = f.text(); }, [](const C& c) { return c.id; }},
-      integer("rank", "",
-              "failover rank: of the registrars alive on the domain, the one of lowest rank (then "
-              "id) publishes radreg/bias (--rank overrides)",
-              &C::rank, 0, 1000),
-      seconds("failover_timeout_s",
-              "a registrar of a better rank not heard from for this long is gone; more than "
-              "publish.status_period_s",
-              &C::failover_timeout_s, 0.1, 3600),
+      config::integer_key<C>(
+          "rank", "",
+          "failover rank: of the registrars alive on the domain, the one of lowest rank (then "
+          "id) publishes radreg/bias (--rank overrides)",
+          &C::rank, 0, 1000),
+      config::seconds_key<C>(
+          "failover_timeout_s",
+          "a registrar of a better rank not heard from for this long is gone; more than "
+          "publish.status_period_s",
+          &C::failover_timeout_s, 0.1, 3600),
       {"expected_sites", "",
        "sites waited for at start, registered in this order (the bias vector's order)",
        [](const config::YamlField& f, C& c) {
@@ -70,20 +50,23 @@ const std::vector<config::SectionKey<RegistrarServiceConfig>>& registrar_section
                     ? std::string()
                     : "[" + fmt::format("{}", fmt::join(c.expected_sites, ", ")) + "]";
        }},
-      seconds("startup_wait_s",
-              "plots are held at start until every expected site announced itself, or this long",
-              &C::startup_wait_s, 0, 3600),
-      seconds("unknown_site_wait_s",
-              "then a plot of a site not yet announced waits this long for its descriptor",
-              &C::unknown_site_wait_s, 0, 3600),
-      seconds("idle_flush_s",
-              "no plot for this long closes every open epoch (the end of a stream); 0: never",
-              &C::idle_flush_s, 0, 86400),
-      integer("plot_reader_depth", "plots", "the radreg/plots reader's history",
-              &C::plot_reader_depth, 1000, 10000000),
-      integer("batch_reader_depth", "batches",
-              "the radreg/plot_batches reader's history (up to 4096 plots a batch)",
-              &C::batch_reader_depth, 16, 1000000),
+      config::seconds_key<C>(
+          "startup_wait_s",
+          "plots are held at start until every expected site announced itself, or this long",
+          &C::startup_wait_s, 0, 3600),
+      config::seconds_key<C>(
+          "unknown_site_wait_s",
+          "then a plot of a site not yet announced waits this long for its descriptor",
+          &C::unknown_site_wait_s, 0, 3600),
+      config::seconds_key<C>(
+          "idle_flush_s",
+          "no plot for this long closes every open epoch (the end of a stream); 0: never",
+          &C::idle_flush_s, 0, 86400),
+      config::integer_key<C>("plot_reader_depth", "plots", "the radreg/plots reader's history",
+                             &C::plot_reader_depth, 1000, 10000000),
+      config::integer_key<C>("batch_reader_depth", "batches",
+                             "the radreg/plot_batches reader's history (up to 4096 plots a batch)",
+                             &C::batch_reader_depth, 16, 1000000),
       {"checkpoint.file", "",
        "the engine's whole state, written every period_s and at a stop, restored at start "
        "(relative to this file; --checkpoint overrides); no checkpoint: off",
@@ -92,16 +75,18 @@ const std::vector<config::SectionKey<RegistrarServiceConfig>>& registrar_section
          if (c.checkpoint_file.empty()) f.fail_value("must name a file");
        },
        [](const C& c) { return c.checkpoint_file; }, true},
-      seconds("checkpoint.period_s", "the checkpoint's period", &C::checkpoint_period_s, 0.1,
-              86400),
-      integer("shards.state_history", "epochs",
-              "parts and fused states their writers keep for a shard or fusion node that "
-              "restarts: more than checkpoint.period_s / engine.epoch_s",
-              &C::state_history, 2, 10000),
-      seconds("shards.missing_report_s",
-              "an epoch held this long for a missing shard's part (or a shard waiting this long "
-              "for a fused state) is logged and in health",
-              &C::missing_report_s, 0.1, 3600),
+      config::seconds_key<C>("checkpoint.period_s", "the checkpoint's period",
+                             &C::checkpoint_period_s, 0.1, 86400),
+      config::integer_key<C>(
+          "shards.state_history", "epochs",
+          "parts and fused states their writers keep for a shard or fusion node that "
+          "restarts: more than checkpoint.period_s / engine.epoch_s",
+          &C::state_history, 2, 10000),
+      config::seconds_key<C>(
+          "shards.missing_report_s",
+          "an epoch held this long for a missing shard's part (or a shard waiting this long "
+          "for a fused state) is logged and in health",
+          &C::missing_report_s, 0.1, 3600),
   };
   return keys;
 }
@@ -110,7 +95,7 @@ const std::vector<config::SectionKey<RegistrarServiceConfig>>& publish_section_k
   static const std::vector<Key> keys = {
       {"bias_period_s", "s", "radreg/bias at least this often (the latest estimate)",
        [](const config::YamlField& f, C& c) {
-         c.publication.period_ns = ns(seconds_in(f, 1e-3, 3600));
+         c.publication.period_ns = ns(f.number_in(1e-3, 3600, "0.001 to 3600 s"));
        },
        [](const C& c) {
          return config::number_text(static_cast<double>(c.publication.period_ns) / 1e9);
@@ -125,13 +110,14 @@ const std::vector<config::SectionKey<RegistrarServiceConfig>>& publish_section_k
       {"target_bias", "", "per-target estimates on radreg/target_bias",
        [](const config::YamlField& f, C& c) { c.publish_target_bias = f.boolean(); },
        [](const C& c) { return std::string(c.publish_target_bias ? "true" : "false"); }},
-      seconds("status_period_s", "radreg/status period", &C::status_period_s, 1e-2, 3600),
+      config::seconds_key<C>("status_period_s", "radreg/status period", &C::status_period_s, 1e-2,
+                             3600),
       {"converged_sd", "m, rad, rad",
        "converged needs every site's sd at or below these (and min_information_ratio)",
        [](const config::YamlField& f, C& c) {
          c.publication.converged_sd = config::read_site_bias(f, core::BiasRole::sd);
        },
-       [](const C& c) { return bias_text(c.publication.converged_sd); }},
+       [](const C& c) { return core::bias_text(c.publication.converged_sd); }},
       {"min_information_ratio", "",
        "converged needs every site observable: the data inform its least informed direction "
        "this many times more than its prior does",

@@ -62,21 +62,6 @@ AsterixSettings read_asterix_settings(const config::YamlField& a) {
 
 using Key = config::SectionKey<SiteConfig>;
 
-Key path_key(std::string key, std::string doc, std::string SiteConfig::*member) {
-  return {std::move(key), "", std::move(doc),
-          [=](const config::YamlField& f, SiteConfig& c) { c.*member = f.path_relative_to_file(); },
-          [=](const SiteConfig& c) { return c.*member; }};
-}
-
-Key integer_key(std::string key, std::string unit, std::string doc, int SiteConfig::*member,
-                long long lo, long long hi) {
-  return {std::move(key), std::move(unit), std::move(doc),
-          [=](const config::YamlField& f, SiteConfig& c) {
-            c.*member = static_cast<int>(f.integer_in(lo, hi));
-          },
-          [=](const SiteConfig& c) { return std::to_string(c.*member); }};
-}
-
 }  // namespace
 
 const std::vector<config::SectionKey<SiteConfig>>& site_section_keys() {
@@ -97,17 +82,20 @@ const std::vector<config::SectionKey<SiteConfig>>& site_section_keys() {
                                                                       : "scenario");
        },
        true},
-      path_key("scenario",
-               "scenario file (source: scenario; for csv and asterix it may describe the site)",
-               &SiteConfig::scenario),
-      integer_key("run", "", "the Monte Carlo run whose plots this site publishes",
-                  &SiteConfig::run, 0, 10000000),
+      config::path_key<SiteConfig>(
+          "scenario",
+          "scenario file (source: scenario; for csv and asterix it may describe the site)",
+          &SiteConfig::scenario),
+      config::integer_key<SiteConfig>("run", "",
+                                      "the Monte Carlo run whose plots this site publishes",
+                                      &SiteConfig::run, 0, 10000000),
       {"seed", "", "the scenario's random seed, overridden",
        [](const config::YamlField& f, SiteConfig& c) {
          c.seed = static_cast<std::uint64_t>(f.integer_in(0, 0x7FFFFFFFFFFFFFFFLL));
        },
        [](const SiteConfig& c) { return c.seed ? std::to_string(*c.seed) : std::string(); }},
-      path_key("csv", "a plots.csv of radreg-sim --dump (source: csv)", &SiteConfig::csv),
+      config::path_key<SiteConfig>("csv", "a plots.csv of radreg-sim --dump (source: csv)",
+                                   &SiteConfig::csv),
       {"asterix", "",
        "source: asterix: {file or udp, interface, sac, sic, date, earth_model} (docs/asterix.md)",
        [](const config::YamlField& f, SiteConfig& c) { c.asterix = read_asterix_settings(f); },
@@ -131,10 +119,11 @@ const std::vector<config::SectionKey<SiteConfig>>& site_section_keys() {
        [](const SiteConfig& c) {
          return c.speed == 0.0 ? std::string("max") : config::number_text(c.speed);
        }},
-      integer_key("history_depth", "plots",
-                  "what the site keeps for a registrar that starts or reconnects late (also with "
-                  "batches)",
-                  &SiteConfig::history_depth, 1, 10000000),
+      config::integer_key<SiteConfig>(
+          "history_depth", "plots",
+          "what the site keeps for a registrar that starts or reconnects late (also with "
+          "batches)",
+          &SiteConfig::history_depth, 1, 10000000),
       {"linger_s", "s", "after the source ends: wait this long for delivery",
        [](const config::YamlField& f, SiteConfig& c) {
          c.linger_s = f.number_in(0, 86400, "0 to 86400 s");

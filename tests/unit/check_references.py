@@ -6,9 +6,9 @@ dead pointers behind:
     is one of its numbered headings;
   - a Markdown link's `#anchor` is a heading of the page it points to (GitHub's slugs);
   - `docs/NAME.md, "Title"` names a heading of that page (its start);
-  - a repository path in backquotes in Markdown (`common/…`, `services/…`, `tests/…`,
-    `deploy/…`, `idl/…`) names a file or folder that exists (a path with a placeholder, as
-    <site> or *, is not checked).
+  - a repository path in backquotes in Markdown, one that starts with common/, services/,
+    tests/, deploy/ or idl/, names a file or folder that exists; a path holding a placeholder
+    (angle brackets, braces, a star or an ellipsis) is not checked.
 Usage: check_references.py TOP. Prints each dead reference as FILE:LINE: what; exit 1 if any."""
 import os
 import re

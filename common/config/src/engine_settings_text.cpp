@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "radreg/config/section_table.hpp"
 #include "radreg/core/engine_settings.hpp"
 
 namespace radreg::config {
@@ -14,25 +15,17 @@ std::string engine_settings_help() {
     width = std::max(width, s.key.size());
   std::string out = "engine: section keys (default; unit), docs/engine.md:\n";
   for (const core::EngineSetting& s : core::engine_settings()) {
-    if (s.key.empty()) continue;
-    // Appended piece by piece: gcc 12 sees a false overlap in "  " + std::string (-Wrestrict).
-    std::string line(2, ' ');
-    line.append(s.key);
-    line.resize(width + 4, ' ');
-    line.append(core::setting_text(s, defaults));
-    if (!s.unit.empty()) line.append(" ").append(s.unit);
-    out.append(line).append("\n      ").append(s.doc).append("\n");
+    if (!s.key.empty())
+      out += key_help_row(s.key, core::setting_text(s, defaults), s.unit, s.doc, width);
   }
   return out;
 }
 
 std::string engine_settings_markdown() {
   const core::RegistrarConfig defaults;
-  std::string out = "| key | default | unit | what |\n|---|---|---|---|\n";
+  std::string out = kKeyTableHeader;
   for (const core::EngineSetting& s : core::engine_settings()) {
-    if (s.key.empty()) continue;
-    out.append("| `").append(s.key).append("` | `").append(core::setting_text(s, defaults));
-    out.append("` | ").append(s.unit).append(" | ").append(s.doc).append(" |\n");
+    if (!s.key.empty()) out += key_table_row(s.key, core::setting_text(s, defaults), s.unit, s.doc);
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #include "radreg/core/elevation_of_height.hpp"
 
 #include <Eigen/Core>
+#include <GeographicLib/Constants.hpp>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -8,9 +9,10 @@
 namespace radreg::core {
 namespace {
 
-constexpr double kSemiMajor = 6378137.0;
-constexpr double kFlattening = 1.0 / 298.257223563;
-constexpr double kEccentricity2 = kFlattening * (2.0 - kFlattening);
+// WGS-84, as geodesy.cpp's GeographicLib::Geocentric::WGS84() has it.
+const double kSemiMajor = GeographicLib::Constants::WGS84_a();
+const double kEccentricity2 =
+    GeographicLib::Constants::WGS84_f() * (2.0 - GeographicLib::Constants::WGS84_f());
 
 // The point at (range, azimuth, elevation) from the site: its height above the ellipsoid and
 // the gradient of that height in (range, elevation), from one geodetic conversion (the up

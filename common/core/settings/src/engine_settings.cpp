@@ -1,8 +1,8 @@
 #include "radreg/core/engine_settings.hpp"
 
 #include <array>
-#include <charconv>
-#include <system_error>
+
+#include "radreg/core/value_text.hpp"
 
 namespace radreg::core {
 namespace {
@@ -106,11 +106,9 @@ const std::array kSettings = {
 
 #undef RADREG_REF
 
-// The shortest text that reads back as the same double.
-std::string shown(double v) {
-  std::array<char, 64> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  return error == std::errc{} ? std::string(buffer.data(), end) : "?";
+// ref() gives a field to write; these functions only read through it.
+SettingRef read_only(const EngineSetting& s, const RegistrarConfig& config) {
+  return s.ref(const_cast<RegistrarConfig&>(config));
 }
 
 }  // namespace
@@ -135,35 +133,30 @@ std::vector<std::string> engine_sections() {
 }
 
 std::string setting_text(const EngineSetting& s, const RegistrarConfig& config) {
-  RegistrarConfig copy = config;  // ref() gives access for writing; read it on a copy
-  const SettingRef ref = s.ref(copy);
+  const SettingRef ref = read_only(s, config);
   switch (s.kind) {
     case SettingKind::choice:
       return std::string(kEstimatorNames[static_cast<std::size_t>(*std::get<EstimatorKind*>(ref))]);
     case SettingKind::integer:
       return std::to_string(*std::get<int*>(ref));
     case SettingKind::seconds:
-      return shown(static_cast<double>(*std::get<std::int64_t*>(ref)) / 1e9);
+      return number_text(static_cast<double>(*std::get<std::int64_t*>(ref)) / 1e9);
     case SettingKind::number:
-      return shown(*std::get<double*>(ref));
+      return number_text(*std::get<double*>(ref));
     case SettingKind::flag:
       return *std::get<bool*>(ref) ? "true" : "false";
-    case SettingKind::bias: {
-      const SiteBias& b = *std::get<SiteBias*>(ref);
-      return "{range_m: " + shown(b.range_m) + ", azimuth_rad: " + shown(b.azimuth_rad) +
-             ", elevation_rad: " + shown(b.elevation_rad) + "}";
-    }
+    case SettingKind::bias:
+      return bias_text(*std::get<SiteBias*>(ref));
   }
   return "?";
 }
 
 std::vector<std::pair<std::string, double>> checkpointed_values(const RegistrarConfig& config) {
-  RegistrarConfig copy = config;
   std::vector<std::pair<std::string, double>> out;
   for (const EngineSetting& s : kSettings) {
     if (!s.checkpointed) continue;
     const std::string field(s.field);
-    const SettingRef ref = s.ref(copy);
+    const SettingRef ref = read_only(s, config);
     switch (s.kind) {
       case SettingKind::choice:
         out.emplace_back(field, static_cast<double>(*std::get<EstimatorKind*>(ref)));

@@ -5,17 +5,16 @@
 // keys from it, so a key is spelled once. Rules between keys stay with the section's reader.
 
 #include <algorithm>
-#include <array>
-#include <charconv>
 #include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <system_error>
+#include <utility>
 #include <vector>
 
 #include "radreg/config/yaml_field.hpp"
+#include "radreg/core/value_text.hpp"
 
 namespace radreg::config {
 
@@ -32,11 +31,56 @@ struct SectionKey {
   bool required = false;
 };
 
-// The shortest text that reads back as the same double.
-inline std::string number_text(double v) {
-  std::array<char, 64> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  return error == std::errc{} ? std::string(buffer.data(), end) : "?";
+using core::number_text;
+
+// The common kinds of key, read with the range checked (`unit` names it in the message).
+template <class Config, class Member = int>
+SectionKey<Config> integer_key(std::string key, std::string unit, std::string doc,
+                               Member Config::*member, long long lo, long long hi) {
+  return {
+      std::move(key), std::move(unit), std::move(doc),
+      [=](const YamlField& f, Config& c) { c.*member = static_cast<Member>(f.integer_in(lo, hi)); },
+      [=](const Config& c) { return std::to_string(c.*member); }};
+}
+template <class Config>
+SectionKey<Config> seconds_key(std::string key, std::string doc, double Config::*member, double lo,
+                               double hi) {
+  return {std::move(key), "s", std::move(doc),
+          [=](const YamlField& f, Config& c) {
+            c.*member = f.number_in(lo, hi, number_text(lo) + " to " + number_text(hi) + " s");
+          },
+          [=](const Config& c) { return number_text(c.*member); }};
+}
+// A file's path, relative to the config file that names it.
+template <class Config>
+SectionKey<Config> path_key(std::string key, std::string doc, std::string Config::*member) {
+  return {std::move(key), "", std::move(doc),
+          [=](const YamlField& f, Config& c) { c.*member = f.path_relative_to_file(); },
+          [=](const Config& c) { return c.*member; }};
+}
+
+// One row of a key table: "| `key` | `default` | unit | what |" ("—" for no default), and the
+// same for --help: "  key  default unit\n      doc", the key padded to `width`.
+inline constexpr const char* kKeyTableHeader =
+    "| key | default | unit | what |\n|---|---|---|---|\n";
+inline std::string key_table_row(std::string_view key, const std::string& value,
+                                 std::string_view unit, std::string_view doc) {
+  std::string row = "| `";
+  row.append(key).append("` | ");
+  row.append(value.empty() ? std::string("—") : "`" + value + "`");
+  row.append(" | ").append(unit).append(" | ").append(doc).append(" |\n");
+  return row;
+}
+inline std::string key_help_row(std::string_view key, const std::string& value,
+                                std::string_view unit, std::string_view doc, std::size_t width) {
+  // Appended piece by piece: gcc 12 sees a false overlap in "  " + std::string (-Wrestrict).
+  std::string line(2, ' ');
+  line.append(key);
+  line.resize(std::max(line.size(), width + 4), ' ');
+  line.append(value);
+  if (!unit.empty()) line.append(" ").append(unit);
+  line.append("\n      ").append(doc).append("\n");
+  return line;
 }
 
 namespace section_detail {
@@ -90,36 +134,26 @@ void read_section(const YamlField& section, const std::vector<SectionKey<Config>
   }
 }
 
-// | key | default | unit | what |, the keys written as `section.key`.
+// The table as docs show it, the keys written as `section.key`.
 template <class Config>
 std::string section_markdown(const std::string& section,
                              const std::vector<SectionKey<Config>>& table) {
   const Config defaults{};
-  std::string out = "| key | default | unit | what |\n|---|---|---|---|\n";
-  for (const auto& k : table) {
-    const std::string value = k.shown(defaults);
-    out.append("| `").append(section).append(".").append(k.key).append("` | ");
-    out.append(value.empty() ? std::string("—") : "`" + value + "`");
-    out.append(" | ").append(k.unit).append(" | ").append(k.doc).append(" |\n");
-  }
+  std::string out = kKeyTableHeader;
+  for (const auto& k : table)
+    out += key_table_row(section + "." + k.key, k.shown(defaults), k.unit, k.doc);
   return out;
 }
 
-// For --help: "  section.key  default unit\n      doc".
+// The table as --help shows it.
 template <class Config>
 std::string section_help(const std::string& section, const std::vector<SectionKey<Config>>& table) {
   const Config defaults{};
   std::size_t width = 0;
   for (const auto& k : table) width = std::max(width, section.size() + 1 + k.key.size());
   std::string out = section + ": section keys (default; unit):\n";
-  for (const auto& k : table) {
-    std::string line(2, ' ');
-    line.append(section).append(".").append(k.key);
-    line.resize(width + 4, ' ');
-    line.append(k.shown(defaults));
-    if (!k.unit.empty()) line.append(" ").append(k.unit);
-    out.append(line).append("\n      ").append(k.doc).append("\n");
-  }
+  for (const auto& k : table)
+    out += key_help_row(section + "." + k.key, k.shown(defaults), k.unit, k.doc, width);
   return out;
 }
 
