@@ -24,6 +24,7 @@ add_executable(radreg-unit-tests
   unit/registrar_test.cpp
   unit/scenario_test.cpp
   unit/shard_test.cpp
+  unit/site_kind_test.cpp
   unit/startup_hold_test.cpp
 )
 target_link_libraries(radreg-unit-tests PRIVATE radreg_sim radreg_asterix GTest::gtest_main)
@@ -116,6 +117,7 @@ radreg_integration(bad_input bad_input.sh)
 radreg_integration(csv_replay csv_replay.sh)
 radreg_integration(three_sites three_sites.sh)
 radreg_integration(scan_rates scan_rates.sh)
+radreg_integration(adsb adsb.sh)
 radreg_integration(drift drift.sh)
 radreg_integration(site_restart site_restart.sh)
 radreg_integration(registrar_kill registrar_kill.sh)

@@ -16,10 +16,12 @@ add_library(radreg_core STATIC
   base/src/adsb_accuracy.cpp
   base/src/checkpoint.cpp
   base/src/plot_check.cpp
+  base/src/site_kind.cpp
   base/src/value_text.cpp
   geometry/src/atmosphere.cpp
   geometry/src/elevation_of_height.cpp
   geometry/src/geodesy.cpp
+  geometry/src/observation.cpp
   geometry/src/site_model.cpp
   estimation/src/chi_square.cpp
   estimation/src/fused_filter.cpp

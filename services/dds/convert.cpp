@@ -1,5 +1,7 @@
 #include "dds/convert.hpp"
 
+#include "radreg/core/site_kind.hpp"
+
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -10,7 +12,8 @@ namespace {
 
 std::vector<radreg::SiteBias> site_biases(
     const core::Estimate& e, const std::vector<core::SiteId>& sites,
-    const std::vector<core::SiteObservability>& observability = {}) {
+    const std::vector<core::SiteObservability>& observability = {},
+    const std::vector<core::BiasModel>& models = {}) {
   std::vector<radreg::SiteBias> out;
   for (std::size_t i = 0; i < sites.size(); ++i) {
     const int r = 3 * static_cast<int>(i);
@@ -27,6 +30,7 @@ std::vector<radreg::SiteBias> site_biases(
       b.information_ratio(o.information_ratio);
       b.weakest_direction({o.weakest_direction[0], o.weakest_direction[1], o.weakest_direction[2]});
     }
+    if (i < models.size()) b.estimated(core::bias_model_names(models[i]));
     out.push_back(std::move(b));
   }
   return out;
@@ -53,33 +57,54 @@ core::Plot to_core(const radreg::Plot& p) {
   c.azimuth_rad = p.azimuth_rad();
   c.elevation_rad = p.elevation_rad();
   c.incarnation = p.incarnation();
+  c.lat_deg = p.lat_deg();
+  c.lon_deg = p.lon_deg();
+  c.height_m = p.height_m();
+  c.horizontal_sd_m = p.horizontal_sd_m();
   return c;
 }
 
 void append_plots(const radreg::PlotBatch& batch, std::vector<core::Plot>& out) {
-  out.reserve(out.size() + batch.plots().size());
+  out.reserve(out.size() + batch.plots().size() + batch.positions().size());
   std::uint64_t sequence = batch.first_sequence_number();
-  for (const radreg::BatchedPlot& b : batch.plots()) {
+  // What every plot of the batch has: its site, incarnation and place in the sequence.
+  const auto next = [&](const auto& b) -> core::Plot& {
     core::Plot& c = out.emplace_back();
     c.site_id = batch.site_id();
     c.target_id = b.target_id();
     c.stamp_ns = b.stamp_ns();
     c.sequence = sequence++;  // unsigned: a hostile first number wraps, and is then stale
+    c.incarnation = batch.incarnation();
+    return c;
+  };
+  for (const radreg::BatchedPlot& b : batch.plots()) {
+    core::Plot& c = next(b);
     c.range_m = b.range_m();
     c.azimuth_rad = b.azimuth_rad();
     c.elevation_rad = b.elevation_rad();
-    c.incarnation = batch.incarnation();
+  }
+  for (const radreg::BatchedPosition& b : batch.positions()) {
+    core::Plot& c = next(b);
+    c.lat_deg = b.lat_deg();
+    c.lon_deg = b.lon_deg();
+    c.height_m = b.height_m();
+    c.horizontal_sd_m = b.horizontal_sd_m();
   }
 }
 
-radreg::PlotBatch to_wire_batch(std::span<const core::Plot> plots) {
+radreg::PlotBatch to_wire_batch(std::span<const core::Plot> plots, core::SiteKind kind) {
   if (plots.empty()) throw std::invalid_argument("a PlotBatch needs at least one plot");
   const core::Plot& first = plots.front();
   radreg::PlotBatch batch;
   batch.site_id(first.site_id);
   batch.incarnation(first.incarnation);
   batch.first_sequence_number(first.sequence);
-  batch.plots().reserve(plots.size());
+  const bool positions = kind == core::SiteKind::adsb;
+  if (positions) {
+    batch.positions().reserve(plots.size());
+  } else {
+    batch.plots().reserve(plots.size());
+  }
   for (std::size_t k = 0; k < plots.size(); ++k) {
     const core::Plot& c = plots[k];
     if (c.site_id != first.site_id || c.incarnation != first.incarnation ||
@@ -87,6 +112,16 @@ radreg::PlotBatch to_wire_batch(std::span<const core::Plot> plots) {
       throw std::invalid_argument("plot " + std::to_string(k) +
                                   " of a PlotBatch is not the next of the same site and "
                                   "incarnation");
+    }
+    if (positions) {
+      radreg::BatchedPosition& b = batch.positions().emplace_back();
+      b.target_id(c.target_id);
+      b.stamp_ns(c.stamp_ns);
+      b.lat_deg(c.lat_deg);
+      b.lon_deg(c.lon_deg);
+      b.height_m(c.height_m);
+      b.horizontal_sd_m(c.horizontal_sd_m);
+      continue;
     }
     radreg::BatchedPlot& b = batch.plots().emplace_back();
     b.target_id(c.target_id);
@@ -108,19 +143,37 @@ radreg::Plot to_wire(const core::Plot& c) {
   p.azimuth_rad(c.azimuth_rad);
   p.elevation_rad(c.elevation_rad);
   p.incarnation(c.incarnation);
+  p.lat_deg(c.lat_deg);
+  p.lon_deg(c.lon_deg);
+  p.height_m(c.height_m);
+  p.horizontal_sd_m(c.horizontal_sd_m);
   return p;
 }
 
 core::SiteDescriptor to_core(const radreg::SiteDescriptor& s) {
-  return {s.site_id(),
-          s.lat_deg(),
-          s.lon_deg(),
-          s.height_m(),
-          s.sigma_range_m(),
-          s.sigma_azimuth_rad(),
-          s.sigma_elevation_rad(),
-          s.scan_period_s(),
-          s.incarnation()};
+  core::SiteDescriptor d;
+  d.site_id = s.site_id();
+  d.lat_deg = s.lat_deg();
+  d.lon_deg = s.lon_deg();
+  d.height_m = s.height_m();
+  d.sigma_range_m = s.sigma_range_m();
+  d.sigma_azimuth_rad = s.sigma_azimuth_rad();
+  d.sigma_elevation_rad = s.sigma_elevation_rad();
+  d.scan_period_s = s.scan_period_s();
+  d.incarnation = s.incarnation();
+  if (!s.kind().empty()) {
+    const auto kind = core::parse_site_kind(s.kind());
+    if (!kind)
+      throw std::invalid_argument("site " + s.site_id() + ": kind '" + s.kind() + "' is none of " +
+                                  core::site_kind_names());
+    d.kind = *kind;
+  }
+  d.bias_model = s.bias_model().empty()
+                     ? core::default_bias_model(d.kind)
+                     : core::bias_model_of({s.bias_model().begin(), s.bias_model().end()});
+  if (s.sigma_horizontal_m() > 0.0) d.sigma_horizontal_m = s.sigma_horizontal_m();
+  if (s.sigma_vertical_m() > 0.0) d.sigma_vertical_m = s.sigma_vertical_m();
+  return d;
 }
 
 radreg::SiteDescriptor to_wire(const core::SiteDescriptor& c) {
@@ -134,6 +187,10 @@ radreg::SiteDescriptor to_wire(const core::SiteDescriptor& c) {
   s.sigma_elevation_rad(c.sigma_elevation_rad);
   s.scan_period_s(c.scan_period_s);
   s.incarnation(c.incarnation);
+  s.kind(std::string(core::to_string(c.kind)));
+  s.bias_model(core::bias_model_names(c.bias_model));
+  s.sigma_horizontal_m(c.sigma_horizontal_m);
+  s.sigma_vertical_m(c.sigma_vertical_m);
   return s;
 }
 
@@ -141,7 +198,7 @@ radreg::BiasEstimate to_wire(const core::EpochEstimate& e, const std::string& es
   radreg::BiasEstimate b;
   b.stamp_ns(e.stamp_ns);
   b.estimator(estimator);
-  b.sites(site_biases(e.fused, e.sites, e.observability));
+  b.sites(site_biases(e.fused, e.sites, e.observability, e.bias_models));
   b.covariance(row_major(e.fused.covariance));
   b.targets_used(static_cast<std::uint32_t>(e.targets_used));
   b.pairs_used(e.co_observations_used);
@@ -150,11 +207,11 @@ radreg::BiasEstimate to_wire(const core::EpochEstimate& e, const std::string& es
 }
 
 radreg::TargetBias to_wire(const core::TargetEstimate& t, const std::vector<core::SiteId>& sites,
-                           std::int64_t stamp_ns) {
+                           std::int64_t stamp_ns, const std::vector<core::BiasModel>& models) {
   radreg::TargetBias b;
   b.target_id(t.target_id);
   b.stamp_ns(stamp_ns);
-  b.sites(site_biases(t.estimate, sites));
+  b.sites(site_biases(t.estimate, sites, {}, models));
   b.covariance(row_major(t.estimate.covariance));
   b.pairs_used(static_cast<std::uint32_t>(t.co_observations));
   return b;

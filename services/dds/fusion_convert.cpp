@@ -65,6 +65,9 @@ radreg::EpochInformation to_wire(const core::EpochInformation& p, const std::str
   w.change_fisher(fisher);
   w.change_score(score);
   w.registrar_id(registrar);
+  std::vector<std::uint8_t> models;
+  for (core::BiasModel m : p.bias_models) models.push_back(m.estimated);
+  w.bias_models(models);
   return w;
 }
 
@@ -99,6 +102,15 @@ core::EpochInformation to_core(const radreg::EpochInformation& w) {
       p.change_fisher.push_back(f);
       p.change_score.emplace_back(w.change_score()[3 * s], w.change_score()[3 * s + 1],
                                   w.change_score()[3 * s + 2]);
+    }
+  }
+  if (!w.bias_models().empty()) {
+    expect_size("bias_models", w.bias_models().size(), n, n);
+    for (std::uint8_t m : w.bias_models()) {
+      if (m >= (1u << core::kBiasPerSite))
+        throw std::invalid_argument("bias_models: " + std::to_string(m) +
+                                    " has bits of no bias parameter");
+      p.bias_models.push_back(core::BiasModel{m});
     }
   }
   return p;

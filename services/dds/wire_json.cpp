@@ -13,7 +13,8 @@ nlohmann::json to_json(const radreg::BiasEstimate& b) {
                      {"sd_azimuth_rad", s.sd_azimuth_rad()},
                      {"sd_elevation_rad", s.sd_elevation_rad()},
                      {"information_ratio", s.information_ratio()},
-                     {"weakest_direction", s.weakest_direction()}});
+                     {"weakest_direction", s.weakest_direction()},
+                     {"estimated", s.estimated()}});
   }
   return {{"stamp_ns", b.stamp_ns()},
           {"estimator", b.estimator()},

@@ -406,7 +406,7 @@ void RegistrarService::on_estimate(const core::EpochEstimate& e) {
   bias_.offer(e, engine_call_ns_);
   if (config_.publish_target_bias) {
     for (const auto& t : e.targets) {
-      radreg::TargetBias wire = dds::to_wire(t, e.sites, e.stamp_ns);
+      radreg::TargetBias wire = dds::to_wire(t, e.sites, e.stamp_ns, e.bias_models);
       target_writer_.write(wire);
     }
   }
@@ -425,7 +425,7 @@ void RegistrarService::on_part(const core::EpochInformation& part) {
   }
   if (config_.publish_target_bias) {
     for (const auto& t : part.targets) {
-      radreg::TargetBias tw = dds::to_wire(t, part.sites, part.stamp_ns);
+      radreg::TargetBias tw = dds::to_wire(t, part.sites, part.stamp_ns, part.bias_models);
       target_writer_.write(tw);
     }
   }

@@ -72,7 +72,7 @@ void write_summary_json(const std::filesystem::path& file, const RunInfo& info,
   j["rmse"] = rmse;
   j["crlb"] = crlb;
   j["nees"] = nees;
-  const auto band = nees_band(3 * static_cast<int>(r.sites.size()), info.runs);
+  const auto band = nees_band(r.estimated_dimension, info.runs);
   j["nees_band_95"] = {band.first, band.second};
   nlohmann::json steps = nlohmann::json::array();
   for (const StepReport& step : r.steps_seen) {
@@ -161,7 +161,7 @@ std::vector<std::filesystem::path> draw_figures(const std::filesystem::path& dir
       out.print("{} {:.9g}\n", k, r.fused().mean_nees(k));
     }
   }
-  const auto band = nees_band(3 * static_cast<int>(r.sites.size()), info.runs);
+  const auto band = nees_band(r.estimated_dimension, info.runs);
   const fs::path nees_png = dir / "nees.png";
   pngs.push_back(nees_png);
   script += fmt::format(
@@ -171,8 +171,8 @@ std::vector<std::filesystem::path> draw_figures(const std::filesystem::path& dir
       "plot '{}' using 1:2 with lines lw 2 title 'fused', {} with lines dt 2 lc rgb 'black' "
       "title '95 % band', {} with lines dt 2 lc rgb 'black' notitle, {} with lines lc rgb 'gray' "
       "title 'dim'\n",
-      nees_png.string(), info.estimator, info.runs, 3 * r.sites.size(), nees_data.string(),
-      band.first, band.second, 3 * r.sites.size());
+      nees_png.string(), info.estimator, info.runs, r.estimated_dimension, nees_data.string(),
+      band.first, band.second, r.estimated_dimension);
   const fs::path script_file = data_dir / "figures.gp";
   {
     std::ofstream out(script_file);

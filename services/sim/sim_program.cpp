@@ -238,11 +238,17 @@ void SimProgram::print_summary(const MonteCarloResult& result) const {
       const int col = core::kBiasPerSite * static_cast<int>(i) + c;
       const double rmse = result.fused().rmse(k, col);
       const double bound = result.crlb(k - 1, col);
+      if (bound == 0.0 && rmse == 0.0) {
+        // Fixed by the site's bias model (an ADS-B reference's every component).
+        fmt::print("{:<6} {:<14} {:>14} {:>14} {:>10}\n", result.sites[i], component_name(c),
+                   "fixed", "fixed", "");
+        continue;
+      }
       fmt::print("{:<6} {:<14} {:>14.6g} {:>14.6g} {:>10.3f}\n", result.sites[i], component_name(c),
                  rmse, bound, rmse / bound);
     }
   }
-  const int dim = core::kBiasPerSite * static_cast<int>(result.sites.size());
+  const int dim = result.estimated_dimension;
   const auto band = nees_band(dim, result.runs);
   fmt::print("mean NEES at k = {}: {:.3f} (dim {}, 95 % band of the mean {:.3f} .. {:.3f})\n", k,
              result.fused().mean_nees(k), dim, band.first, band.second);

@@ -51,7 +51,7 @@ void SiteProgram::publish(const core::Plot& plot) {
 
 void SiteProgram::publish(const std::vector<core::Plot>& batch) {
   if (batch.empty()) return;
-  radreg::PlotBatch wire = dds::to_wire_batch(batch);
+  radreg::PlotBatch wire = dds::to_wire_batch(batch, input_.descriptor.kind);
   if (batches_.write(wire)) {
     written_ += batch.size();
     track_history(batch.size());

@@ -49,12 +49,12 @@ void print_table(const MonteCarloResult& r, const char* estimator, int k) {
     }
   }
   fmt::print("mean NEES of the fused estimate: {:.3f} (dim {})\n", r.fused().mean_nees(k),
-             3 * r.sites.size());
+             r.estimated_dimension);
 }
 
 // The mean NEES over the runs inside the 95 % band of a mean over that many runs.
 void expect_nees_in_band(const MonteCarloResult& r, int k) {
-  const int dim = core::kBiasPerSite * static_cast<int>(r.sites.size());
+  const int dim = r.estimated_dimension;
   const auto [lo, hi] = nees_band(dim, r.runs);
   const double mean = r.fused().mean_nees(k);
   fmt::print(
@@ -78,6 +78,11 @@ void expect_on_the_bound(const MonteCarloResult& r, const char* what, int steps,
   for (int k : {steps / 2, steps}) {
     print_table(r, what, k);
     for (int col = 0; col < static_cast<int>(r.crlb.cols()); ++col) {
+      if (r.crlb(k - 1, col) == 0.0) {
+        // Fixed by the site's bias model (an ADS-B reference): exactly 0 in every run.
+        EXPECT_EQ(r.fused().rmse(k, col), 0.0) << what << ": column " << col;
+        continue;
+      }
       EXPECT_LE(r.fused().rmse(k, col) / r.crlb(k - 1, col), limit)
           << what << ": site " << r.sites[static_cast<std::size_t>(col / 3)] << " "
           << component_name(col % 3) << " k=" << k;
@@ -174,6 +179,15 @@ TEST(Accuracy, DifferentScanRatesAreAlignedOnTheBound) {
   const Scenario sc = load_scenario(scenario_path("scan-rates.yaml"));
   const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
   expect_on_the_bound(r, "relinearized, aligned (scan-rates)", sc.steps, 1.10);
+}
+
+// One radar and one ADS-B station (deploy/scenarios/single-radar-adsb.yaml): the reports pin
+// the radar's biases absolutely; aligned to the 1 s reports, on the bound, 1000 runs.
+TEST(Accuracy, OneRadarAgainstAdsbAloneOnTheBound) {
+  const Scenario sc = load_scenario(scenario_path("single-radar-adsb.yaml"));
+  const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
+  EXPECT_EQ(r.estimated_dimension, 3);
+  expect_on_the_bound(r, "relinearized, aligned (single-radar-adsb)", sc.steps, 1.10);
 }
 
 // 16 radars scanning at 4-12 s, 56 aircraft each seen by the radars it is in range and above the

@@ -61,7 +61,7 @@ printf 'version: 1\nsites:\n  - {id: A, lat_deg: 95, lon_deg: 0, height_m: 0, si
 code=0; msg=$("$sim" --replay "$out/recorded.csv" --sites "$out/bad-sites.yaml" --out "$out/x" 2>&1) || code=$?
 [ $code -eq 3 ] || fail "bad sites: exit $code"
 echo "$msg" | grep -q 'bad-sites.yaml:3: sites\[0\].lat_deg: value "95"' || fail "bad sites message: $msg"
-head -3 "$out/sim/plots.csv" >"$out/bad.csv"; echo "0,A,1,1,1000,far,0.1,0.1" >>"$out/bad.csv"
+head -3 "$out/sim/plots.csv" >"$out/bad.csv"; echo "0,A,1,1,1000,far,0.1,0.1,0,0,0,0" >>"$out/bad.csv"
 code=0; msg=$("$sim" --replay "$out/bad.csv" --sites "$out/sites.yaml" --out "$out/x" 2>&1) || code=$?
 [ $code -eq 3 ] || fail "bad row: exit $code"
 echo "$msg" | grep -q 'bad.csv:4: column range_m: value "far" is not a number' || fail "bad row message: $msg"
@@ -69,4 +69,40 @@ code=0; "$sim" --replay "$out/recorded.csv" --out "$out/x" >/dev/null 2>&1 || co
 [ $code -eq 2 ] || fail "--replay without --sites: exit $code, want 2"
 code=0; "$sim" --out "$out/x" >/dev/null 2>&1 || code=$?
 [ $code -eq 2 ] || fail "neither --scenario nor --replay: exit $code, want 2"
+# A radar and an ADS-B station (deploy/scenarios/single-radar-adsb.yaml): the reports' positions
+# go through plots.csv and SITES.yaml's kind too, and the replay equals the simulator.
+adsb=$top/deploy/scenarios/single-radar-adsb.yaml
+"$sim" --scenario "$adsb" --runs 2 --dump --no-figures --threads 1 --out "$out/adsb-sim" \
+  >/dev/null 2>&1 || fail "radreg-sim (single-radar-adsb) failed"
+python3 - "$out" "$adsb" <<'PY'
+import sys
+out, scenario = sys.argv[1], sys.argv[2]
+text = open(scenario).read()
+open(f"{out}/adsb-sites.yaml", "w").write("version: 1\n" + text[text.index("sites:"):text.index("targets:")])
+PY
+"$sim" --replay "$out/adsb-sim/plots.csv" --sites "$out/adsb-sites.yaml" \
+  --registrar-config "$top/tests/fixtures/registrar-relinearized.yaml" \
+  --out "$out/adsb-replay" >"$out/adsb-replay.out" 2>&1 || fail "ADS-B replay failed: $(cat "$out/adsb-replay.out")"
+python3 - "$out" <<'PY'
+import csv, json, sys
+out = sys.argv[1]
+j = json.load(open(f"{out}/adsb-replay/summary.json"))
+plots = list(csv.DictReader(open(f"{out}/adsb-sim/plots.csv")))
+reports = [p for p in plots if p["site"] == "ADSB"]
+assert reports and all(float(p["lat_deg"]) != 0 and float(p["horizontal_sd_m"]) > 37 for p in reports)
+sim = [r for r in csv.DictReader(open(f"{out}/adsb-sim/estimates.csv")) if r["estimate"] == "fused" and r["k"] == "600"]
+worst = 0.0
+for r in sim:
+    run = j["runs"][int(r["run"])]
+    assert run["accepted"] == run["plots"] == sum(1 for p in plots if p["run"] == r["run"]), run
+    b = run["final"]["bias"][r["site"]]
+    for got, want in ((b[r["component"]], float(r["value"])), (b["sd_" + r["component"]], float(r["sd"]))):
+        if want == 0.0:
+            assert got == 0.0 and r["site"] == "ADSB", (r, got)  # the reference: fixed
+            continue
+        rel = abs(got - want) / abs(want)
+        worst = max(worst, rel)
+        assert rel <= 1e-12, (r, got, want)
+print(f"ADS-B replay equals radreg-sim for every run: worst relative difference {worst:.3g}")
+PY
 echo "replay ok"

@@ -74,10 +74,30 @@ TEST_F(PlotsCsv, WhatIsWrittenIsReadBackBitForBit) {
   EXPECT_EQ(plots[1].sequence, 2u);
 }
 
+// An ADS-B report's columns round-trip as a radar's do.
+TEST_F(PlotsCsv, AnAdsbReportsPositionIsReadBackBitForBit) {
+  std::string text = std::string(kPlotsCsvHeader) + "\n";
+  core::Plot a;
+  a.site_id = "ADSB";
+  a.target_id = 3;
+  a.stamp_ns = 7;
+  a.lat_deg = 50.0 + 1.0 / 3.0;
+  a.lon_deg = -8.0 - 1.0 / 7.0;
+  a.height_m = 10668.000000000002;
+  a.horizontal_sd_m = 37.8;
+  append_plot_row(text, 0, 1, a);
+  const auto plots = read_plots_csv(write("adsb.csv", text), "ADSB", 0);
+  ASSERT_EQ(plots.size(), 1u);
+  EXPECT_EQ(plots[0].lat_deg, a.lat_deg);
+  EXPECT_EQ(plots[0].lon_deg, a.lon_deg);
+  EXPECT_EQ(plots[0].height_m, a.height_m);
+  EXPECT_EQ(plots[0].horizontal_sd_m, a.horizontal_sd_m);
+}
+
 // Before: a file from Python's csv module or a spreadsheet was refused with
 // 'expected the header "run,site,…", got "run,site,…"' (the \r was invisible).
 TEST_F(PlotsCsv, CrlfLineEndingsAndAByteOrderMarkAreAccepted) {
-  const std::string lf = std::string(kPlotsCsvHeader) + "\n0,A,1,1,1000,5000,0.5,0.1\n";
+  const std::string lf = std::string(kPlotsCsvRadarHeader) + "\n0,A,1,1,1000,5000,0.5,0.1\n";
   std::string crlf;
   for (char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
   const auto from_lf = read_plots_csv(write("lf.csv", lf), "A", 0);
@@ -98,9 +118,14 @@ TEST_F(PlotsCsv, AHeaderThatDiffersInvisiblyIsShownWithItsInvisibleCharacters) {
 }
 
 TEST_F(PlotsCsv, BadRowsNameFileLineColumnAndValue) {
-  const std::string h = std::string(kPlotsCsvHeader) + "\n";
+  const std::string h = std::string(kPlotsCsvRadarHeader) + "\n";
   expect_error(write("a.csv", h + "0,A,1,1,1000,5000,0.5\n"),
                {"a.csv:2: expected 8 columns, got 7"});
+  expect_error(write("f.csv", std::string(kPlotsCsvHeader) + "\n0,A,1,1,1000,5000,0.5,0.1\n"),
+               {"f.csv:2: expected 12 columns, got 8"});
+  expect_error(
+      write("g.csv", std::string(kPlotsCsvHeader) + "\n0,A,1,1,1000,0,0,0,50.1,8.2,10000,north\n"),
+      {"g.csv:2: column horizontal_sd_m: value \"north\" is not a number"});
   expect_error(write("b.csv", h + "0,A,1,1,10x0,5000,0.5,0.1\n"),
                {"b.csv:2: column stamp_ns: value \"10x0\" is not an integer"});
   expect_error(write("c.csv", h + "0,A,1,1,1000,far,0.5,0.1\r\n"),

@@ -48,7 +48,12 @@ TEST(EngineRules, PairingToleranceMustBeShorterThanTheEpoch) {
 }
 
 TEST(EngineRules, SiteDescriptorRules) {
-  core::SiteDescriptor d{"A", 60, 10, 50, 100, 0.001, 0.001};
+  core::SiteDescriptor d;
+  d.site_id = "A";
+  d.lat_deg = 60;
+  d.lon_deg = 10;
+  d.height_m = 50;
+  d.sigma_range_m = 100;
   EXPECT_TRUE(core::check(d).empty());
   d.lat_deg = 90.5;
   d.height_m = -2e4;

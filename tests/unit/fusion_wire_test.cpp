@@ -30,6 +30,7 @@ core::EpochInformation part() {
   p.excluded_in_epoch = {1234567890123ULL};
   p.change_fisher = {Eigen::Matrix3d::Random(), Eigen::Matrix3d::Random()};
   p.change_score = {Eigen::Vector3d::Random(), Eigen::Vector3d::Random()};
+  p.bias_models = {core::BiasModel{}, core::BiasModel{0}};
   return p;
 }
 
@@ -49,6 +50,10 @@ TEST(FusionWire, APartRoundTripsBitForBit) {
   EXPECT_TRUE(q.change_fisher[1] == p.change_fisher[1]);
   EXPECT_TRUE(q.change_score[0] == p.change_score[0]);
   EXPECT_TRUE(q.changed);
+  EXPECT_EQ(q.bias_models, p.bias_models);
+  radreg::EpochInformation bad = to_wire(p, "r");
+  bad.bias_models()[1] = 8;  // no bias parameter has bit 3
+  EXPECT_THROW(to_core(bad), std::invalid_argument);
   core::EpochInformation first = p;
   first.previous_epoch.reset();
   EXPECT_FALSE(to_core(to_wire(first, "r")).previous_epoch.has_value());

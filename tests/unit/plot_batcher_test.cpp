@@ -76,6 +76,52 @@ TEST(PlotBatcher, HistoryInBatchesHoldsTheDepthInPlotsWhenFull) {
   EXPECT_EQ(history_batches(150, BatchSettings{256, 20}), 1);
 }
 
+// An ADS-B station's reports go as positions, numbered as plots are.
+TEST(PlotBatchWire, AnAdsbStationsReportsRoundTripAsPositions) {
+  std::vector<core::Plot> reports;
+  for (std::uint64_t s = 7; s <= 9; ++s) {
+    core::Plot p = plot(s);
+    p.range_m = p.azimuth_rad = p.elevation_rad = 0;
+    p.lat_deg = 50.0 + static_cast<double>(s) / 3.0;
+    p.lon_deg = 8.0 - static_cast<double>(s) / 7.0;
+    p.height_m = 10000.0 + static_cast<double>(s);
+    p.horizontal_sd_m = static_cast<double>(s) * 1.5;
+    reports.push_back(p);
+  }
+  const radreg::PlotBatch wire = dds::to_wire_batch(reports, core::SiteKind::adsb);
+  EXPECT_TRUE(wire.plots().empty());
+  ASSERT_EQ(wire.positions().size(), 3u);
+  std::vector<core::Plot> back;
+  dds::append_plots(wire, back);
+  ASSERT_EQ(back.size(), 3u);
+  for (std::size_t k = 0; k < back.size(); ++k) {
+    EXPECT_EQ(back[k].sequence, reports[k].sequence);
+    EXPECT_EQ(back[k].lat_deg, reports[k].lat_deg);
+    EXPECT_EQ(back[k].lon_deg, reports[k].lon_deg);
+    EXPECT_EQ(back[k].height_m, reports[k].height_m);
+    EXPECT_EQ(back[k].horizontal_sd_m, reports[k].horizontal_sd_m);
+    EXPECT_EQ(back[k].incarnation, reports[k].incarnation);
+  }
+  // And the descriptor says what the station is.
+  core::SiteDescriptor d;
+  d.site_id = "ADSB";
+  d.kind = core::SiteKind::adsb;
+  d.bias_model = core::BiasModel{0};
+  d.sigma_horizontal_m = 12;
+  const core::SiteDescriptor e = dds::to_core(dds::to_wire(d));
+  EXPECT_EQ(e.kind, core::SiteKind::adsb);
+  EXPECT_EQ(e.bias_model, core::BiasModel{0});
+  EXPECT_EQ(e.sigma_horizontal_m, 12);
+  // A descriptor from a site before kinds: a 3d radar, every parameter.
+  radreg::SiteDescriptor old = dds::to_wire(d);
+  old.kind("");
+  old.bias_model({});
+  EXPECT_EQ(dds::to_core(old).kind, core::SiteKind::radar_3d);
+  EXPECT_TRUE(dds::to_core(old).bias_model.estimates_all());
+  old.kind("4d");
+  EXPECT_THROW(dds::to_core(old), std::invalid_argument);
+}
+
 TEST(PlotBatchWire, RoundTripKeepsEveryPlotAndNumbersThemFromTheFirst) {
   std::vector<core::Plot> plots;
   for (std::uint64_t s = 41; s <= 44; ++s) plots.push_back(plot(s));

@@ -10,6 +10,7 @@
 
 #include "radreg/core/engine_settings.hpp"
 #include "radreg/core/estimator.hpp"
+#include "radreg/core/site_kind.hpp"
 #include "radreg/core/types.hpp"
 
 namespace radreg::config {
@@ -55,7 +56,9 @@ const std::vector<std::string>& site_descriptor_keys() {
   static const std::vector<std::string> keys = {"lat_deg",           "lon_deg",
                                                 "height_m",          "sigma_range_m",
                                                 "sigma_azimuth_deg", "sigma_elevation_deg",
-                                                "scan_period_s"};
+                                                "scan_period_s",     "kind",
+                                                "bias_model",        "sigma_horizontal_m",
+                                                "sigma_vertical_m"};
   return keys;
 }
 
@@ -68,12 +71,47 @@ core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId
     map.bind(field, v);
     return v.number() * scale;
   };
+  // The value if the key is there (an sd the kind does not use may be left out).
+  const auto read_if = [&](const char* key, const char* field, double scale, double& out) {
+    if (f.has(key)) out = read(key, field, scale);
+  };
+  if (auto k = f.optional("kind")) {
+    const auto kind = core::parse_site_kind(k->one_of({"3d", "2d", "adsb"}));
+    d.kind = *kind;
+  }
   d.lat_deg = read("lat_deg", "lat_deg", 1.0);
   d.lon_deg = read("lon_deg", "lon_deg", 1.0);
   d.height_m = read("height_m", "height_m", 1.0);
-  d.sigma_range_m = read("sigma_range_m", "sigma_range_m", 1.0);
-  d.sigma_azimuth_rad = read("sigma_azimuth_deg", "sigma_azimuth_rad", core::kDegToRad);
-  d.sigma_elevation_rad = read("sigma_elevation_deg", "sigma_elevation_rad", core::kDegToRad);
+  if (d.kind == core::SiteKind::adsb) {
+    read_if("sigma_horizontal_m", "sigma_horizontal_m", 1.0, d.sigma_horizontal_m);
+    read_if("sigma_vertical_m", "sigma_vertical_m", 1.0, d.sigma_vertical_m);
+  } else {
+    for (const char* key : {"sigma_horizontal_m", "sigma_vertical_m"}) {
+      if (auto v = f.optional(key))
+        v->fail("is for an adsb site; this one is of kind " + std::string(core::to_string(d.kind)));
+    }
+    d.sigma_range_m = read("sigma_range_m", "sigma_range_m", 1.0);
+    d.sigma_azimuth_rad = read("sigma_azimuth_deg", "sigma_azimuth_rad", core::kDegToRad);
+    if (d.kind == core::SiteKind::radar_3d) {
+      d.sigma_elevation_rad = read("sigma_elevation_deg", "sigma_elevation_rad", core::kDegToRad);
+    } else {
+      read_if("sigma_elevation_deg", "sigma_elevation_rad", core::kDegToRad, d.sigma_elevation_rad);
+    }
+  }
+  d.bias_model = core::default_bias_model(d.kind);
+  if (auto m = f.optional("bias_model")) {
+    std::vector<std::string> names;
+    for (const YamlField& item : m->list()) {
+      const std::string name = item.text();
+      if (!core::parse_bias_parameter(name))
+        item.fail_value("is no bias parameter (known: " + core::bias_parameter_names() + ")");
+      if (std::find(names.begin(), names.end(), name) != names.end())
+        item.fail_value("is named twice");
+      names.push_back(name);
+    }
+    d.bias_model = core::bias_model_of(names);
+    map.bind("bias_model", *m);
+  }
   if (auto p = f.optional("scan_period_s")) {
     d.scan_period_s = p->number();
     map.bind("scan_period_s", *p);

@@ -66,6 +66,11 @@ std::optional<YamlField> YamlField::optional(const std::string& key) const {
 
 std::vector<YamlField> YamlField::sequence() const {
   if (!node_.IsSequence() || node_.size() == 0) fail("expected a non-empty sequence, got " + raw());
+  return list();
+}
+
+std::vector<YamlField> YamlField::list() const {
+  if (!node_.IsSequence()) fail("expected a sequence, got " + raw());
   std::vector<YamlField> out;
   for (std::size_t i = 0; i < node_.size(); ++i) {
     YAML::Node child = node_[i];

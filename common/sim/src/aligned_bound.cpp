@@ -16,8 +16,11 @@ namespace {
 struct BoundPlot {
   std::int64_t stamp_ns;
   int slot;
-  Eigen::Matrix3d position_jacobian;  // d polar / d ECEF position at the truth
-  Eigen::Matrix3d weight;             // Sigma^-1
+  // d measurement / d ECEF position at the truth: a radar's polar coordinates, an ADS-B
+  // report's ECEF position itself (I).
+  Eigen::Matrix3d position_jacobian;
+  Eigen::Matrix3d bias_jacobian;  // d measurement / d bias: I on the estimated parameters
+  Eigen::Matrix3d weight;         // Sigma^-1
 };
 
 // Eliminates the 3 parameters at `at` from the information matrix (Schur complement).
@@ -38,15 +41,16 @@ Eigen::MatrixXd eliminate(const Eigen::MatrixXd& m, int at) {
   return a - b * c.ldlt().solve(b.transpose());
 }
 
-// Adds one plot's J^T W J, J = [I on the site's bias, coefficient * G on a knot position].
+// Adds one plot's J^T W J, J = [B on the site's bias, coefficient * G on a knot position].
 void add_plot(Eigen::MatrixXd& m, const BoundPlot& p,
               std::initializer_list<std::pair<int, double>> positions) {
   const int b = 3 * p.slot;
-  m.block<3, 3>(b, b) += p.weight;
+  m.block<3, 3>(b, b) += p.bias_jacobian.transpose() * p.weight * p.bias_jacobian;
   for (const auto& [at, c] : positions) {
     const Eigen::Matrix3d wg = c * p.weight * p.position_jacobian;
-    m.block<3, 3>(b, at) += wg;
-    m.block<3, 3>(at, b) += wg.transpose();
+    const Eigen::Matrix3d bwg = p.bias_jacobian.transpose() * wg;
+    m.block<3, 3>(b, at) += bwg;
+    m.block<3, 3>(at, b) += bwg.transpose();
     for (const auto& [at2, c2] : positions) {
       m.block<3, 3>(at, at2) += c2 * p.position_jacobian.transpose() * wg;
     }
@@ -79,19 +83,33 @@ Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<cor
     if (!position) continue;
     const int slot = slot_of.at(p.site_id);
     const core::SiteFrame& frame = frames[static_cast<std::size_t>(slot)];
-    const Eigen::Vector3d polar = core::enu_to_polar(frame.ecef_to_enu(*position));
-    Eigen::Vector3d enu;
-    Eigen::Matrix3d h;
-    core::polar_to_enu_with_jacobian(polar, enu, h);  // h = -d enu / d polar (eq. 7)
     const auto& d = sc.sites[static_cast<std::size_t>(slot)].descriptor;
     BoundPlot b;
     b.stamp_ns = p.stamp_ns;
     b.slot = slot;
-    b.position_jacobian = (-(frame.rotation() * h)).inverse();
-    b.weight = Eigen::Vector3d(1.0 / (d.sigma_range_m * d.sigma_range_m),
-                               1.0 / (d.sigma_azimuth_rad * d.sigma_azimuth_rad),
-                               1.0 / (d.sigma_elevation_rad * d.sigma_elevation_rad))
-                   .asDiagonal();
+    if (d.kind == core::SiteKind::adsb) {
+      // The report's own east, north and up errors, in ECEF.
+      const double horizontal = p.horizontal_sd_m > 0.0 ? p.horizontal_sd_m : d.sigma_horizontal_m;
+      const Eigen::Matrix3d rot = core::enu_to_ecef_rotation(core::ecef_to_geodetic(*position));
+      const Eigen::Vector3d variance(horizontal * horizontal, horizontal * horizontal,
+                                     d.sigma_vertical_m * d.sigma_vertical_m);
+      b.position_jacobian.setIdentity();
+      b.bias_jacobian.setZero();
+      b.weight = rot * variance.cwiseInverse().asDiagonal() * rot.transpose();
+    } else {
+      const Eigen::Vector3d polar = core::enu_to_polar(frame.ecef_to_enu(*position));
+      Eigen::Vector3d enu;
+      Eigen::Matrix3d h;
+      core::polar_to_enu_with_jacobian(polar, enu, h);  // h = -d enu / d polar (eq. 7)
+      b.position_jacobian = (-(frame.rotation() * h)).inverse();
+      b.bias_jacobian.setZero();
+      for (int k = 0; k < core::kBiasPerSite; ++k)
+        b.bias_jacobian(k, k) = d.bias_model.estimates(k) ? 1.0 : 0.0;
+      b.weight = Eigen::Vector3d(1.0 / (d.sigma_range_m * d.sigma_range_m),
+                                 1.0 / (d.sigma_azimuth_rad * d.sigma_azimuth_rad),
+                                 1.0 / (d.sigma_elevation_rad * d.sigma_elevation_rad))
+                     .asDiagonal();
+    }
     by_target[p.target_id].push_back(b);
   }
 
@@ -190,12 +208,13 @@ Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<cor
     }
   }
 
-  Eigen::MatrixXd information =
-      core::make_prior(cfg.prior_mean, cfg.prior_sd, sites).information().matrix;
+  const core::Prior prior = sc.prior();
+  core::Information information = prior.information();
   Eigen::MatrixXd out(sc.steps, n);
   for (int k = 1; k <= sc.steps; ++k) {
-    information += delta[static_cast<std::size_t>(k)];
-    const Eigen::MatrixXd bound = information.llt().solve(Eigen::MatrixXd::Identity(n, n));
+    information.matrix += delta[static_cast<std::size_t>(k)];
+    // Conditioned on the parameters the bias models fix (no information, no variance).
+    const Eigen::MatrixXd bound = core::solve_information(information, prior.fixed).covariance;
     out.row(k - 1) = bound.diagonal().transpose();
   }
   return out;

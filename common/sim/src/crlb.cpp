@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "radreg/core/adsb_accuracy.hpp"
 #include "radreg/core/information.hpp"
 #include "radreg/core/observation.hpp"
 #include "radreg/core/site_model.hpp"
@@ -27,9 +28,13 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
   }
   const int n = 3 * static_cast<int>(sites.size());
   const core::RegistrarConfig cfg = registrar_config_for(sc);
-  // J starts at P0^-1; its vector part is not used.
-  Information fisher =
-      core::make_prior(cfg.prior_mean, cfg.prior_sd, static_cast<int>(sites.size())).information();
+  // J starts at P0^-1; its vector part is not used. A parameter a bias model fixes has no
+  // information and no variance: the bound is conditioned on it (core::solve_information).
+  const core::Prior prior = sc.prior();
+  Information fisher = prior.information();
+  const auto covariance_of = [&prior](const Information& info) {
+    return core::solve_information(info, prior.fixed).covariance;
+  };
   Eigen::MatrixXd out(sc.steps, n);
   std::vector<SiteMeasurement> group;
   GroupObservation obs;
@@ -58,25 +63,33 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
         }
       }
     }
+    for (int r : prior.fixed) grow[r] = 0.0;
     if (grow.any()) {
-      Eigen::MatrixXd p = fisher.matrix.llt().solve(Eigen::MatrixXd::Identity(n, n));
+      Eigen::MatrixXd p = covariance_of(fisher);
       p.diagonal() += grow;
+      core::isolate_fixed(p, prior.fixed, 1.0);
       fisher.matrix = p.llt().solve(Eigen::MatrixXd::Identity(n, n));
+      core::isolate_fixed(fisher.matrix, prior.fixed, 0.0);
     }
     for (const ScenarioTarget& target : sc.targets) {
       const auto position = sc.target_position(target, k);
       if (!position) continue;
       group.clear();
       for (std::size_t i = 0; i < sites.size(); ++i) {
-        const Eigen::Vector3d truth = core::enu_to_polar(sites[i]->frame.ecef_to_enu(*position));
-        if (!sc.visible(static_cast<int>(i), truth)) continue;
-        group.push_back({sites[i].get(), truth, Eigen::Vector3d::Zero()});
+        const Eigen::Vector3d polar = core::enu_to_polar(sites[i]->frame.ecef_to_enu(*position));
+        if (!sc.visible(static_cast<int>(i), polar)) continue;
+        if (sites[i]->kind() == core::SiteKind::adsb &&
+            !sc.equipped(static_cast<int>(i), target.id))
+          continue;
+        group.push_back({sites[i].get(), core::measurement_of(*sites[i], *position),
+                         Eigen::Vector3d::Zero(),
+                         core::nacp_horizontal_sd_m(sc.sites[i].nacp).value_or(0.0)});
       }
       if (group.size() < 2) continue;
       build_co_observation<Eigen::Dynamic>(group, obs);
       add_co_observation(obs, fisher);
     }
-    const Eigen::MatrixXd bound = fisher.matrix.llt().solve(Eigen::MatrixXd::Identity(n, n));
+    const Eigen::MatrixXd bound = covariance_of(fisher);
     out.row(k - 1) = bound.diagonal().cwiseSqrt().transpose();
   }
   return out;

@@ -21,8 +21,9 @@ namespace {
 using config::ConfigError;
 
 constexpr const char* kPlotColumns[] = {"run",      "site",    "target",      "k",
-                                        "stamp_ns", "range_m", "azimuth_rad", "elevation_rad"};
-constexpr std::size_t kPlotColumnCount = std::size(kPlotColumns);
+                                        "stamp_ns", "range_m", "azimuth_rad", "elevation_rad",
+                                        "lat_deg",  "lon_deg", "height_m",    "horizontal_sd_m"};
+constexpr std::size_t kRadarColumnCount = 8;
 
 [[noreturn]] void cell_fail(const std::string& path, std::size_t line, const char* column,
                             const std::string& value, const std::string& why) {
@@ -72,8 +73,10 @@ std::string visible(std::string_view text) {
 }
 
 void append_plot_row(std::string& out, int run, int k, const core::Plot& p) {
-  fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{:.17g},{:.17g},{:.17g}\n", run,
-                 p.site_id, p.target_id, k, p.stamp_ns, p.range_m, p.azimuth_rad, p.elevation_rad);
+  fmt::format_to(std::back_inserter(out),
+                 "{},{},{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", run,
+                 p.site_id, p.target_id, k, p.stamp_ns, p.range_m, p.azimuth_rad, p.elevation_rad,
+                 p.lat_deg, p.lon_deg, p.height_m, p.horizontal_sd_m);
 }
 
 void append_estimate_rows(std::string& out, int run, int k, std::string_view estimate,
@@ -98,20 +101,20 @@ void for_each_plot_row(const std::string& path, Row&& row) {
   std::getline(in, line);
   strip_line_end(line);
   if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a spreadsheet's byte order mark
-  if (line != kPlotsCsvHeader) {
+  if (line != kPlotsCsvHeader && line != kPlotsCsvRadarHeader) {
     throw ConfigError(path + ":1: expected the header \"" + std::string(kPlotsCsvHeader) +
-                      "\", got \"" + visible(line) + "\"");
+                      "\" (or its first 8 columns alone), got \"" + visible(line) + "\"");
   }
+  const std::size_t columns = line == kPlotsCsvHeader ? std::size(kPlotColumns) : kRadarColumnCount;
   std::size_t number = 1;
   while (std::getline(in, line)) {
     ++number;
     strip_line_end(line);
     if (line.empty()) continue;
     const std::vector<std::string> cells = split(line);
-    if (cells.size() != kPlotColumnCount) {
+    if (cells.size() != columns) {
       throw ConfigError(path + ":" + std::to_string(number) + ": expected " +
-                        std::to_string(kPlotColumnCount) + " columns, got " +
-                        std::to_string(cells.size()));
+                        std::to_string(columns) + " columns, got " + std::to_string(cells.size()));
     }
     const auto integer = [&](std::size_t c) {
       char* end = nullptr;
@@ -143,6 +146,12 @@ void for_each_plot_row(const std::string& path, Row&& row) {
     p.range_m = real(5);
     p.azimuth_rad = real(6);
     p.elevation_rad = real(7);
+    if (columns > kRadarColumnCount) {
+      p.lat_deg = real(8);
+      p.lon_deg = real(9);
+      p.height_m = real(10);
+      p.horizontal_sd_m = real(11);
+    }
     row(static_cast<int>(run), std::move(p), number, cells[4]);
   }
 }

@@ -238,6 +238,7 @@ double EstimateStatistics::mean_nees(int k) const {
 MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& opt) {
   MonteCarloResult result;
   for (const auto& s : sc.sites) result.sites.push_back(s.descriptor.site_id);
+  result.estimated_dimension = sc.estimated_dimension();
   result.steps = sc.steps;
   result.runs = opt.runs;
   result.estimates = empty_statistics(sc);

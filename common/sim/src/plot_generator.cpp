@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "radreg/core/adsb_accuracy.hpp"
 #include "radreg/core/hash.hpp"
 
 namespace radreg::sim {
@@ -90,6 +91,22 @@ SiteBias PlotGenerator::true_bias_at(double t_s) const {
   return b;
 }
 
+void PlotGenerator::adsb_report(const Eigen::Vector3d& position_ecef, core::Plot& p) {
+  const ScenarioSite& site = scenario_.sites[static_cast<std::size_t>(site_index_)];
+  const auto from_nacp = core::nacp_horizontal_sd_m(site.nacp);
+  const double horizontal = from_nacp ? *from_nacp : site.descriptor.sigma_horizontal_m;
+  // The error of the aircraft's own navigation, on its own east, north and up axes.
+  const core::Geodetic truth = core::ecef_to_geodetic(position_ecef);
+  const Eigen::Vector3d error(horizontal * noise_.normal(), horizontal * noise_.normal(),
+                              site.descriptor.sigma_vertical_m * noise_.normal());
+  const core::Geodetic reported =
+      core::ecef_to_geodetic(position_ecef + core::enu_to_ecef_rotation(truth) * error);
+  p.lat_deg = reported.lat_rad / core::kDegToRad;
+  p.lon_deg = reported.lon_rad / core::kDegToRad;
+  p.height_m = reported.height_m;
+  p.horizontal_sd_m = from_nacp ? *from_nacp : 0.0;
+}
+
 std::vector<core::Plot> PlotGenerator::step(int k) {
   const ScenarioSite& site = scenario_.sites[static_cast<std::size_t>(site_index_)];
   const SiteDescriptor& d = site.descriptor;
@@ -111,11 +128,18 @@ std::vector<core::Plot> PlotGenerator::step(int k) {
       if (site.detection_probability < 1.0 && events_.uniform() >= site.detection_probability) {
         continue;
       }
-      const SiteBias bias = true_bias_at(t_s);
       core::Plot p;
       p.site_id = d.site_id;
       p.target_id = target.id;
       p.stamp_ns = scenario_.start_stamp_ns + to_ns(t_s);
+      if (d.kind == core::SiteKind::adsb) {
+        if (!scenario_.equipped(site_index_, target.id)) continue;
+        p.sequence = ++sequence_;
+        adsb_report(*position, p);
+        plots.push_back(p);
+        continue;
+      }
+      const SiteBias bias = true_bias_at(t_s);
       p.sequence = ++sequence_;
       p.range_m = truth[0] + bias.range_m + d.sigma_range_m * noise_.normal();
       p.azimuth_rad =

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "radreg/core/hash.hpp"
+
 namespace radreg::sim {
 
 std::int64_t Scenario::stamp_of_step(int k) const {
@@ -26,6 +28,25 @@ bool Scenario::visible(int site, const Eigen::Vector3d& polar) const {
   const ScenarioSite& s = sites[static_cast<std::size_t>(site)];
   if (s.max_range_m && polar[0] > *s.max_range_m) return false;
   return polar[2] >= s.min_elevation_rad;
+}
+
+core::Prior Scenario::prior() const {
+  const core::RegistrarConfig cfg = registrar_config_for(*this);
+  std::vector<core::BiasModel> models;
+  for (const ScenarioSite& s : sites) models.push_back(s.descriptor.bias_model);
+  return core::make_prior(cfg.prior_mean, cfg.prior_sd, models);
+}
+
+int Scenario::estimated_dimension() const {
+  return core::kBiasPerSite * static_cast<int>(sites.size()) -
+         static_cast<int>(prior().fixed.size());
+}
+
+bool Scenario::equipped(int site, TargetId target) const {
+  const ScenarioSite& s = sites[static_cast<std::size_t>(site)];
+  if (s.equipped_fraction >= 1.0) return true;
+  const std::uint64_t h = core::splitmix64(core::splitmix64(seed ^ 0x616473625f657175ULL) ^ target);
+  return static_cast<double>(h >> 11) * 0x1.0p-53 < s.equipped_fraction;
 }
 
 bool Scenario::scans_synchronous() const {

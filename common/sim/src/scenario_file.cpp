@@ -25,12 +25,30 @@ Eigen::Vector3d vector3(const YamlField& f) {
 
 ScenarioSite parse_site(const YamlField& f, bool bias_required) {
   std::vector<std::string> keys = config::site_descriptor_keys();
-  keys.insert(keys.end(), {"id", "bias", "max_range_m", "min_elevation_deg", "time_offset_s",
-                           "time_jitter_s", "detection_probability", "bias_drift", "bias_steps"});
+  keys.insert(keys.end(),
+              {"id", "bias", "max_range_m", "min_elevation_deg", "time_offset_s", "time_jitter_s",
+               "detection_probability", "bias_drift", "bias_steps", "equipped_fraction", "nacp"});
   f.only_keys(keys);
   ScenarioSite s;
   s.descriptor = config::read_site_descriptor(f, f["id"].text());
-  if (bias_required || f.has("bias"))
+  const bool adsb = s.descriptor.kind == core::SiteKind::adsb;
+  if (adsb) {
+    // The reference: a scenario cannot give it a bias (its reports are the aircraft's own).
+    for (const char* key : {"bias", "bias_drift", "bias_steps"}) {
+      if (auto v = f.optional(key))
+        v->fail("an adsb site is the reference: it has no " + std::string(key));
+    }
+    if (auto e = f.optional("equipped_fraction"))
+      s.equipped_fraction = e->number_in(0, 1, "0 to 1");
+    if (auto n = f.optional("nacp")) {
+      s.nacp = static_cast<int>(n->integer_in(0, 11));
+    }
+  } else {
+    for (const char* key : {"equipped_fraction", "nacp"}) {
+      if (auto v = f.optional(key)) v->fail("is for an adsb site");
+    }
+  }
+  if (!adsb && (bias_required || f.has("bias")))
     s.true_bias = config::read_site_bias(f["bias"], core::BiasRole::bias);
   if (auto r = f.optional("max_range_m")) s.max_range_m = r->positive();
   if (auto e = f.optional("min_elevation_deg"))

@@ -28,13 +28,25 @@ std::string_view to_string(RejectReason reason) {
       return "late";
     case RejectReason::stale_incarnation:
       return "stale_incarnation";
+    case RejectReason::position_out_of_range:
+      return "position_out_of_range";
     case RejectReason::count_:
       break;
   }
   return "unknown";
 }
 
-std::optional<RejectReason> check_plot_values(const Plot& plot) {
+std::optional<RejectReason> check_plot_values(const Plot& plot, SiteKind kind) {
+  if (kind == SiteKind::adsb) {
+    if (!std::isfinite(plot.lat_deg) || !std::isfinite(plot.lon_deg) ||
+        !std::isfinite(plot.height_m) || !std::isfinite(plot.horizontal_sd_m) ||
+        plot.stamp_ns > kMaxStampNs || plot.stamp_ns < -kMaxStampNs)
+      return RejectReason::not_finite;
+    if (std::abs(plot.lat_deg) > 90.0 || std::abs(plot.lon_deg) > 360.0 ||
+        plot.height_m < -1000.0 || plot.height_m > 100000.0 || plot.horizontal_sd_m < 0.0)
+      return RejectReason::position_out_of_range;
+    return std::nullopt;
+  }
   if (!std::isfinite(plot.range_m) || !std::isfinite(plot.azimuth_rad) ||
       !std::isfinite(plot.elevation_rad) || plot.stamp_ns > kMaxStampNs ||
       plot.stamp_ns < -kMaxStampNs) {

@@ -1,6 +1,7 @@
 #include "fused_filter.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <stdexcept>
 
 #include "checkpoint_fields.hpp"
@@ -9,13 +10,16 @@
 namespace radreg::core {
 
 FusedFilter::FusedFilter(const DriftSettings& drift, const ChangeDetectionSettings& detection)
-    : drift_(drift),
-      detection_(detection),
-      threshold_(chi_square_quantile(3, detection.probability)) {}
+    : drift_(drift), detection_(detection), threshold_by_dof_(kBiasPerSite + 1, 0.0) {
+  for (int dof = 1; dof <= kBiasPerSite; ++dof)
+    threshold_by_dof_[static_cast<std::size_t>(dof)] =
+        chi_square_quantile(dof, detection.probability);
+}
 
 void FusedFilter::resize(const Prior& prior) {
   const int n = static_cast<int>(prior.mean.size());
   const int old = static_cast<int>(estimate_.bias.size());
+  fixed_ = prior.fixed;
   last_sum_.resize(n);
   estimate_.bias.conservativeResize(n);
   estimate_.covariance.conservativeResize(n, n);
@@ -35,15 +39,21 @@ std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, d
                                                 const std::vector<bool>& testable) {
   const int n = target_sum.dim();
   const int sites = n / 3;
+  const auto is_fixed = [this](int row) {
+    return std::binary_search(fixed_.begin(), fixed_.end(), row);
+  };
+  // Adds per-parameter variances to each estimated parameter of a site.
+  const auto inflate = [&](Eigen::MatrixXd& p, int s, const SiteBias& sd, double scale) {
+    const double v[kBiasPerSite] = {sd.range_m * sd.range_m, sd.azimuth_rad * sd.azimuth_rad,
+                                    sd.elevation_rad * sd.elevation_rad};
+    for (int k = 0; k < kBiasPerSite; ++k) {
+      if (!is_fixed(3 * s + k)) p(3 * s + k, 3 * s + k) += v[k] * scale;
+    }
+  };
   // Predict: P += Q dt (the random walk of every site's bias).
   Eigen::MatrixXd p = estimate_.covariance;
   if (drift_.drifts() && dt_s > 0.0) {
-    const auto& q = drift_.process_noise;
-    for (int s = 0; s < sites; ++s) {
-      p(3 * s, 3 * s) += q.range_m * q.range_m * dt_s;
-      p(3 * s + 1, 3 * s + 1) += q.azimuth_rad * q.azimuth_rad * dt_s;
-      p(3 * s + 2, 3 * s + 2) += q.elevation_rad * q.elevation_rad * dt_s;
-    }
+    for (int s = 0; s < sites; ++s) inflate(p, s, drift_.process_noise, dt_s);
   }
   // The epoch's information: what the targets' sums gained (a co-observation formed again or
   // a target excluded makes part of it negative).
@@ -64,10 +74,23 @@ std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, d
           fisher += w.fisher[static_cast<std::size_t>(s)];
           score += w.score[static_cast<std::size_t>(s)];
         }
+        // The test is on the parameters the site's model estimates.
+        int dof = 0;
+        for (int k = 0; k < kBiasPerSite; ++k) {
+          if (!is_fixed(3 * s + k)) {
+            ++dof;
+            continue;
+          }
+          fisher.row(k).setZero();
+          fisher.col(k).setZero();
+          fisher(k, k) = 1.0;
+          score[k] = 0.0;
+        }
+        if (dof == 0) continue;
         const Eigen::LLT<Eigen::Matrix3d> f(fisher);
         if (f.info() != Eigen::Success) continue;
         const double glr = score.dot(f.solve(score));
-        if (glr > threshold_) changes.push_back({s, glr});
+        if (glr > threshold_by_dof_[static_cast<std::size_t>(dof)]) changes.push_back({s, glr});
       }
     }
     if (!changes.empty()) {
@@ -75,17 +98,13 @@ std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, d
       // bias at the rate of the data. (Moving the estimate by the window's own estimate of the
       // step, F^-1 score, was tried: the window's innovations were taken against estimates
       // already pulled part way, and the estimate was worse.)
-      const auto& r = detection_.reinflate_sd;
-      for (const DetectedChange& c : changes) {
-        p(3 * c.slot, 3 * c.slot) += r.range_m * r.range_m;
-        p(3 * c.slot + 1, 3 * c.slot + 1) += r.azimuth_rad * r.azimuth_rad;
-        p(3 * c.slot + 2, 3 * c.slot + 2) += r.elevation_rad * r.elevation_rad;
-      }
+      for (const DetectedChange& c : changes) inflate(p, c.slot, detection_.reinflate_sd, 1.0);
       window_.clear();
     }
   }
 
   // Update in information form: Y = P^-1 + dY, y = P^-1 b + dv.
+  isolate_fixed(p, fixed_, 1.0);
   const Eigen::LLT<Eigen::MatrixXd> predicted(p);
   if (predicted.info() != Eigen::Success)
     throw std::runtime_error("fused covariance lost definiteness");
@@ -95,7 +114,7 @@ std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, d
   total.matrix += dy;
   total.vector += dv;
   total.matrix = 0.5 * (total.matrix + total.matrix.transpose()).eval();
-  estimate_ = solve_information(total);
+  estimate_ = solve_information(total, fixed_);
   return changes;
 }
 

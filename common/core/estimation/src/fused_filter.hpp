@@ -19,7 +19,7 @@ namespace radreg::core {
 
 struct DetectedChange {
   int slot = 0;
-  double statistic = 0.0;  // the GLR, chi-square(3) under no change
+  double statistic = 0.0;  // the GLR, chi-square(the site's estimated parameters) if no change
 };
 
 class FusedFilter {
@@ -54,7 +54,8 @@ class FusedFilter {
   Information last_sum_;
   Estimate estimate_;
   std::deque<WindowEntry> window_;
-  double threshold_ = 0.0;
+  std::vector<int> fixed_;  // the prior's fixed rows
+  std::vector<double> threshold_by_dof_;
 };
 
 }  // namespace radreg::core

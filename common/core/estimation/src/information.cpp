@@ -76,10 +76,19 @@ Information Prior::information() const {
   Information info(static_cast<int>(mean.size()));
   info.matrix.diagonal() = variance.cwiseInverse();
   info.vector = mean.cwiseQuotient(variance);
+  for (int r : fixed) {
+    info.matrix(r, r) = 0.0;
+    info.vector[r] = 0.0;
+  }
   return info;
 }
 
 Prior make_prior(const SiteBias& mean, const SiteBias& sd, int sites) {
+  return make_prior(mean, sd, std::vector<BiasModel>(static_cast<std::size_t>(sites)));
+}
+
+Prior make_prior(const SiteBias& mean, const SiteBias& sd, const std::vector<BiasModel>& models) {
+  const int sites = static_cast<int>(models.size());
   Prior p;
   p.mean.resize(kBiasPerSite * sites);
   p.variance.resize(kBiasPerSite * sites);
@@ -87,18 +96,44 @@ Prior make_prior(const SiteBias& mean, const SiteBias& sd, int sites) {
     p.mean.segment<3>(3 * i) << mean.range_m, mean.azimuth_rad, mean.elevation_rad;
     p.variance.segment<3>(3 * i) << sd.range_m * sd.range_m, sd.azimuth_rad * sd.azimuth_rad,
         sd.elevation_rad * sd.elevation_rad;
+    for (int k = 0; k < kBiasPerSite; ++k) {
+      if (models[static_cast<std::size_t>(i)].estimates(k)) continue;
+      p.mean[3 * i + k] = 0.0;
+      p.variance[3 * i + k] = 0.0;
+      p.fixed.push_back(3 * i + k);
+    }
   }
   return p;
 }
 
-Estimate solve_information(const Information& total) {
-  Eigen::LLT<Eigen::MatrixXd> llt(total.matrix);
-  if (llt.info() != Eigen::Success) {
-    throw std::runtime_error("information matrix is not positive definite");
+void isolate_fixed(Eigen::MatrixXd& matrix, std::span<const int> fixed, double diagonal) {
+  for (int r : fixed) {
+    matrix.row(r).setZero();
+    matrix.col(r).setZero();
+    matrix(r, r) = diagonal;
   }
+}
+
+Estimate solve_information(const Information& total, std::span<const int> fixed) {
   Estimate e;
-  e.bias = llt.solve(total.vector);
-  e.covariance = llt.solve(Eigen::MatrixXd::Identity(total.dim(), total.dim()));
+  const auto solve = [&e](const Eigen::MatrixXd& matrix, const Eigen::VectorXd& vector) {
+    Eigen::LLT<Eigen::MatrixXd> llt(matrix);
+    if (llt.info() != Eigen::Success) {
+      throw std::runtime_error("information matrix is not positive definite");
+    }
+    e.bias = llt.solve(vector);
+    e.covariance = llt.solve(Eigen::MatrixXd::Identity(matrix.rows(), matrix.cols()));
+  };
+  if (fixed.empty()) {
+    solve(total.matrix, total.vector);
+    return e;
+  }
+  Eigen::MatrixXd matrix = total.matrix;
+  Eigen::VectorXd vector = total.vector;
+  isolate_fixed(matrix, fixed, 1.0);
+  for (int r : fixed) vector[r] = 0.0;
+  solve(matrix, vector);
+  isolate_fixed(e.covariance, fixed, 0.0);
   return e;
 }
 

@@ -32,7 +32,7 @@ Estimate TargetFilter::estimate(const Prior& prior) const {
   if (kind_ == EstimatorKind::paper) return {bias_, covariance_};
   Information total = prior.information();
   information_.add_to(total);
-  return solve_information(total);
+  return solve_information(total, prior.fixed);
 }
 
 void TargetFilter::resize(const Prior& prior) {

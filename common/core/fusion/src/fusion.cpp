@@ -7,6 +7,7 @@
 #include "fused_filter.hpp"
 #include "radreg/core/hash.hpp"
 #include "radreg/core/observability.hpp"
+#include "radreg/core/site_kind.hpp"
 
 namespace radreg::core {
 namespace {
@@ -32,7 +33,17 @@ Fusion::Fusion(const RegistrarConfig& config) : config_(config) {
 
 Fusion::~Fusion() = default;
 
-void Fusion::set_sites(const std::vector<SiteId>& sites) {
+void Fusion::set_sites(const std::vector<SiteId>& sites, const std::vector<BiasModel>& given) {
+  std::vector<BiasModel> models = given;
+  models.resize(sites.size());
+  for (std::size_t s = given.size(); s < std::min(sites_.size(), sites.size()); ++s)
+    models[s] = bias_models_[s];
+  for (std::size_t s = 0; s < std::min(sites_.size(), sites.size()); ++s) {
+    if (models[s] != bias_models_[s])
+      throw FusionProblem("site " + sites[s] + " has bias model " + to_string(models[s]) +
+                          ", the fusion " + to_string(bias_models_[s]) +
+                          ": a site's bias model cannot change while the fusion holds it");
+  }
   if (!std::equal(
           sites_.begin(), sites_.end(), sites.begin(),
           sites.begin() + static_cast<std::ptrdiff_t>(std::min(sites.size(), sites_.size()))) ||
@@ -43,7 +54,8 @@ void Fusion::set_sites(const std::vector<SiteId>& sites) {
   if (built_ && sites.size() == sites_.size()) return;
   built_ = true;
   sites_ = sites;
-  prior_ = make_prior(config_.prior_mean, config_.prior_sd, static_cast<int>(sites_.size()));
+  bias_models_ = models;
+  prior_ = make_prior(config_.prior_mean, config_.prior_sd, bias_models_);
   prior_information_ = prior_.information();
   grow_with_prior(bias_, covariance_, prior_);
   site_co_observations_.resize(sites_.size(), 0);
@@ -53,7 +65,7 @@ void Fusion::set_sites(const std::vector<SiteId>& sites) {
 std::optional<EpochEstimate> Fusion::fuse(std::int64_t epoch, std::int64_t stamp_ns,
                                           std::span<const EpochInformation* const> parts) {
   for (const EpochInformation* p : parts) {
-    if (p->sites.size() > sites_.size()) set_sites(p->sites);
+    if (p->sites.size() > sites_.size()) set_sites(p->sites, p->bias_models);
   }
   const int n = static_cast<int>(sites_.size()) * kBiasPerSite;
   bool changed = false;
@@ -65,6 +77,13 @@ std::optional<EpochEstimate> Fusion::fuse(std::int64_t epoch, std::int64_t stamp
                           std::to_string(epoch) + " has sites " + listed(p->sites) +
                           ", the fusion " + listed(sites_) +
                           ": give every shard the same registrar.expected_sites");
+    for (std::size_t s = 0; s < p->bias_models.size() && s < bias_models_.size(); ++s) {
+      if (p->bias_models[s] != bias_models_[s])
+        throw FusionProblem("shard " + std::to_string(p->shard_index) + " has bias model " +
+                            to_string(p->bias_models[s]) + " for site " + sites_[s] +
+                            ", the fusion " + to_string(bias_models_[s]) +
+                            ": give every shard the same site descriptors");
+    }
     changed = changed || p->changed;
     excluded_total += p->excluded_total;
     for (std::size_t s = 0; s < p->site_co_observations.size(); ++s)
@@ -123,11 +142,12 @@ std::optional<EpochEstimate> Fusion::fuse(std::int64_t epoch, std::int64_t stamp
         config_.estimator == EstimatorKind::relinearized ? prior_information_ : Information(n);
     for (const EpochInformation* p : parts)
       total += p->information.dim() == n ? p->information : grown(p->information);
-    out.fused = solve_information(total);
+    out.fused = solve_information(total, prior_.fixed);
   }
   out.epoch_index = epoch;
   out.stamp_ns = stamp_ns;
   out.sites = sites_;
+  out.bias_models = bias_models_;
   out.observability = site_observability(out.fused, prior_);
   for (const EpochInformation* p : parts) {
     out.targets_used += p->targets_used;

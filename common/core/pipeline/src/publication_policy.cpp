@@ -31,6 +31,7 @@ bool PublicationPolicy::converged(const EpochEstimate& e) const {
   if (e.observability.size() * kBiasPerSite != static_cast<std::size_t>(e.fused.bias.size()))
     return false;
   for (const SiteObservability& o : e.observability) {
+    if (o.estimated_parameters == 0) continue;  // a reference: nothing to converge
     if (o.information_ratio < settings_.min_information_ratio) return false;
   }
   return e.fused.bias.size() > 0;

@@ -10,6 +10,7 @@
 
 #include "radreg/core/chi_square.hpp"
 #include "radreg/core/hash.hpp"
+#include "radreg/core/site_kind.hpp"
 #include "radreg/core/site_model.hpp"
 #include "registrar_impl.hpp"
 
@@ -47,14 +48,14 @@ Registrar::Impl::Impl(const RegistrarConfig& config, Sink sink, PartSink parts)
 
 void Registrar::Impl::rebuild_prior() {
   const int n = static_cast<int>(sites_.size()) * kBiasPerSite;
-  prior_ = make_prior(config_.prior_mean, config_.prior_sd, static_cast<int>(sites_.size()));
+  prior_ = make_prior(config_.prior_mean, config_.prior_sd, bias_models());
   prior_information_ = prior_.information();
   retired_.resize(n);
   grow_with_prior(linearization_, linearization_covariance_, prior_);
   site_co_observations_.resize(sites_.size(), 0);
   own_site_co_observations_.resize(sites_.size(), 0);
   if (own_information_) own_information_->resize(n);
-  fusion_.set_sites(site_ids());
+  fusion_.set_sites(site_ids(), bias_models());
   gate_threshold_by_rows_.assign(static_cast<std::size_t>(n) + 1, 0.0);
   for (int rows = 1; rows <= n; ++rows) {
     gate_threshold_by_rows_[static_cast<std::size_t>(rows)] =
@@ -64,14 +65,25 @@ void Registrar::Impl::rebuild_prior() {
 
 SiteRegistration Registrar::Impl::register_site(const SiteDescriptor& d) {
   validate(d);
+  if (config_.estimator == EstimatorKind::paper && !d.bias_model.estimates_all())
+    throw std::invalid_argument("site " + d.site_id + ": bias_model " + to_string(d.bias_model) +
+                                " needs the relinearized estimator (the paper's per-target "
+                                "filter estimates every parameter of every site)");
   wait_idle();
   auto it = slot_by_id_.find(d.site_id);
   if (it != slot_by_id_.end()) {
     SiteModel& existing = *sites_[it->second];
     const auto& e = existing.descriptor;
+    if (e.kind != d.kind || e.bias_model != d.bias_model)
+      throw std::invalid_argument(
+          "site " + d.site_id + ": kind " + std::string(to_string(d.kind)) + ", bias_model " +
+          to_string(d.bias_model) + " where it was registered as " +
+          std::string(to_string(e.kind)) + ", " + to_string(e.bias_model) +
+          ": what a site estimates cannot change while the registrar holds it (start afresh)");
     if (e.lat_deg == d.lat_deg && e.lon_deg == d.lon_deg && e.height_m == d.height_m &&
         e.sigma_range_m == d.sigma_range_m && e.sigma_azimuth_rad == d.sigma_azimuth_rad &&
-        e.sigma_elevation_rad == d.sigma_elevation_rad && e.scan_period_s == d.scan_period_s) {
+        e.sigma_elevation_rad == d.sigma_elevation_rad && e.scan_period_s == d.scan_period_s &&
+        e.sigma_horizontal_m == d.sigma_horizontal_m && e.sigma_vertical_m == d.sigma_vertical_m) {
       return SiteRegistration::unchanged;
     }
     existing = SiteModel(d, existing.slot);
@@ -104,8 +116,10 @@ std::optional<RejectReason> Registrar::Impl::submit(const Plot& plot) {
     ++counters_.rejected[static_cast<std::size_t>(r)];
     return std::optional<RejectReason>(r);
   };
-  if (auto bad = check_plot_values(plot)) return reject(*bad);
   auto it = slot_by_id_.find(plot.site_id);
+  const SiteKind kind =
+      it == slot_by_id_.end() ? SiteKind::radar_3d : sites_[it->second]->descriptor.kind;
+  if (auto bad = check_plot_values(plot, kind)) return reject(*bad);
   if (it == slot_by_id_.end()) return reject(RejectReason::unknown_site);
   SiteClock& clock = clocks_[it->second];
   if (clock.has_incarnation && plot.incarnation != clock.incarnation) {
@@ -156,6 +170,10 @@ std::optional<RejectReason> Registrar::Impl::submit(const Plot& plot) {
 
   PendingPlot pending{plot.stamp_ns, static_cast<int>(it->second), plot.sequence,
                       Eigen::Vector3d(plot.range_m, plot.azimuth_rad, plot.elevation_rad)};
+  if (kind == SiteKind::adsb) {
+    pending.polar << plot.lat_deg * kDegToRad, plot.lon_deg * kDegToRad, plot.height_m;
+    pending.horizontal_sd_m = plot.horizontal_sd_m;
+  }
   const std::size_t partition = partition_of(plot.target_id);
   if (pool_) {
     outbox_[partition].emplace_back(plot.target_id, pending);
@@ -321,6 +339,7 @@ EpochInformation Registrar::Impl::start_part(std::int64_t epoch,
   part.stamp_ns = command.epoch_end_ns;
   part.previous_epoch = last_closed_;
   part.sites = site_ids();
+  part.bias_models = bias_models();
   if (command.change_evidence) {
     part.change_fisher.assign(sites_.size(), Eigen::Matrix3d::Zero());
     part.change_score.assign(sites_.size(), Eigen::Vector3d::Zero());
@@ -470,6 +489,13 @@ bool Registrar::Impl::apply_fused_state(const FusedState& state) {
   awaited_part_.reset();
   close_allowed_epochs();
   return true;
+}
+
+std::vector<BiasModel> Registrar::Impl::bias_models() const {
+  std::vector<BiasModel> models;
+  models.reserve(sites_.size());
+  for (const auto& s : sites_) models.push_back(s->descriptor.bias_model);
+  return models;
 }
 
 std::vector<SiteId> Registrar::Impl::site_ids() const {

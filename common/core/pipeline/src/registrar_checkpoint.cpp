@@ -15,7 +15,8 @@
 namespace radreg::core {
 namespace {
 
-constexpr std::uint64_t kEngineFormat = 2;
+// 3: sites' kind and bias model, ADS-B plots' sd, position_out_of_range, observability's count.
+constexpr std::uint64_t kEngineFormat = 3;
 
 std::string shown(double v) {
   std::ostringstream s;
@@ -34,6 +35,10 @@ void save_descriptor(const SiteDescriptor& d, CheckpointWriter& w) {
   w.f64(d.sigma_elevation_rad);
   w.f64(d.scan_period_s);
   w.u64(d.incarnation);
+  w.u64(static_cast<std::uint64_t>(d.kind));
+  w.u64(d.bias_model.estimated);
+  w.f64(d.sigma_horizontal_m);
+  w.f64(d.sigma_vertical_m);
 }
 
 SiteDescriptor load_descriptor(CheckpointReader& r) {
@@ -47,6 +52,15 @@ SiteDescriptor load_descriptor(CheckpointReader& r) {
   d.sigma_elevation_rad = r.f64("a site's elevation sd");
   d.scan_period_s = r.f64("a site's scan period");
   d.incarnation = r.u64("a site's incarnation");
+  const std::uint64_t kind = r.u64("a site's kind");
+  if (kind > static_cast<std::uint64_t>(SiteKind::adsb))
+    r.fail("a site of unknown kind " + std::to_string(kind));
+  d.kind = static_cast<SiteKind>(kind);
+  const std::uint64_t model = r.u64("a site's bias model");
+  if (model >= (1u << kBiasPerSite)) r.fail("a site's bias model of unknown parameters");
+  d.bias_model.estimated = static_cast<std::uint8_t>(model);
+  d.sigma_horizontal_m = r.f64("a site's horizontal sd");
+  d.sigma_vertical_m = r.f64("a site's vertical sd");
   return d;
 }
 
@@ -69,6 +83,7 @@ void save_epoch(const EpochEstimate& e, CheckpointWriter& w) {
   for (const SiteObservability& o : e.observability) {
     w.f64(o.information_ratio);
     w.matrix(o.weakest_direction);
+    w.i64(o.estimated_parameters);
   }
   w.u64(e.excluded_targets.size());
   for (TargetId t : e.excluded_targets) w.u64(t);
@@ -100,6 +115,7 @@ EpochEstimate load_epoch(CheckpointReader& r) {
   for (SiteObservability& o : e.observability) {
     o.information_ratio = r.f64("a site's information ratio");
     r.matrix("a site's weakest direction", o.weakest_direction);
+    o.estimated_parameters = static_cast<int>(r.i64("a site's estimated parameters"));
   }
   e.excluded_targets.resize(r.count("the latest epoch's excluded targets"));
   for (TargetId& t : e.excluded_targets) t = r.u64("an excluded target");
@@ -143,6 +159,8 @@ void save_part(const EpochInformation& p, CheckpointWriter& w) {
   w.optional_i64(p.previous_epoch);
   w.u64(p.sites.size());
   for (const auto& s : p.sites) w.text(s);
+  w.u64(p.bias_models.size());
+  for (BiasModel m : p.bias_models) w.u64(m.estimated);
   save_information(p.information, w);
   for (auto n : p.site_co_observations) w.u64(n);
   for (std::uint64_t v :
@@ -168,6 +186,9 @@ EpochInformation load_part(CheckpointReader& r, int dim) {
   p.sites.resize(r.count("the awaited part's sites"));
   if (static_cast<int>(3 * p.sites.size()) != dim) r.fail("an awaited part of other sites");
   for (auto& s : p.sites) s = r.text("the awaited part's site");
+  p.bias_models.resize(r.count("the awaited part's bias models"));
+  for (BiasModel& m : p.bias_models)
+    m.estimated = static_cast<std::uint8_t>(r.u64("the awaited part's bias model"));
   load_information(r, "the awaited part's information", p.information, dim);
   p.site_co_observations.resize(p.sites.size());
   for (auto& n : p.site_co_observations) n = r.u64("the awaited part's co-observations");

@@ -36,6 +36,7 @@ class Registrar::Impl {
   void mark_site_silent(const SiteId& id);
   bool apply_fused_state(const FusedState& state);
   std::vector<SiteId> site_ids() const;
+  std::vector<BiasModel> bias_models() const;
   std::vector<std::size_t> queue_depths() const;
   // registrar_checkpoint.cpp
   void save(CheckpointWriter& w);

@@ -74,12 +74,12 @@ void TargetPartition::review_provisional(const EpochCommand& command,
         form_unit(again, command.manoeuvre_variance, group_observation_, whitened.get());
       } else {
         group_.clear();
-        for (const auto& [slot, polar] : p.plots) {
-          group_.push_back(
-              {sites[static_cast<std::size_t>(slot)].get(), polar, lin_bias(slot, command)});
+        for (const MeasuredPlot& m : p.plots) {
+          group_.push_back({sites[static_cast<std::size_t>(m.slot)].get(), m.polar,
+                            lin_bias(m.slot, command), m.horizontal_sd_m});
         }
       }
-      const bool eliminated = !p.aligned && uses_group_information(group_.size());
+      const bool eliminated = !p.aligned && uses_group_information();
       InformationTerm again_term;
       double nis = 0.0;
       int rows = 0;
@@ -301,21 +301,26 @@ void TargetPartition::group_plots(const std::vector<PendingPlot>& pending,
   group_.clear();
   for (std::size_t g : group_index_) {
     const PendingPlot& p = pending[g];
-    group_.push_back(
-        {(*sites_)[static_cast<std::size_t>(p.slot)].get(), p.polar, lin_bias(p.slot, command)});
+    group_.push_back({(*sites_)[static_cast<std::size_t>(p.slot)].get(), p.polar,
+                      lin_bias(p.slot, command), p.horizontal_sd_m});
   }
 }
 
-bool TargetPartition::uses_group_information(std::size_t sites) const {
+bool TargetPartition::uses_group_information() const {
   // The paper's estimator is the covariance-form filter of eq. 9 on the stacked differences.
-  return sites >= 3 && kind_ == EstimatorKind::relinearized;
+  // The position is eliminated through each site's A_s^-1 and diagonal noise: 3d radars that
+  // estimate every parameter only.
+  if (group_.size() < 3 || kind_ != EstimatorKind::relinearized) return false;
+  return std::all_of(group_.begin(), group_.end(), [](const SiteMeasurement& m) {
+    return m.site->kind() == SiteKind::radar_3d && m.site->estimates_all();
+  });
 }
 
 bool TargetPartition::offer_group(TargetState& state, const EpochCommand& command,
                                   PartitionEpochResult& result) {
   double nis = -1.0;
   int rows = 0;
-  const bool eliminated = uses_group_information(group_.size());
+  const bool eliminated = uses_group_information();
   if (group_.size() == 2) {
     build_co_observation<2>(group_, pair_observation_);
     if (!state.filter.excluded()) gather_evidence(pair_observation_, command, result);
@@ -354,7 +359,7 @@ bool TargetPartition::offer_group(TargetState& state, const EpochCommand& comman
       p.applied = information_term_of(group_observation_);
     }
     for (const SiteMeasurement& m : group_) {
-      p.plots.emplace_back(m.site->slot, m.polar);
+      p.plots.push_back({m.site->slot, m.polar, m.horizontal_sd_m});
       p.counted_slots.push_back(m.site->slot);
     }
     state.provisional.push_back(std::move(p));
@@ -667,12 +672,13 @@ void TargetPartition::close_interpolated_unit(TargetState& state, const PendingP
   // linearisation error included, is then one quantity in both units, which the whitening
   // conditions on; at the current estimate instead, that estimate (which the knot's noise
   // has moved) would bias the pair.
-  r.plots.push_back({site_of(left), left.polar, chain.last_knot_lin});
-  r.plots.push_back({site_of(right), right.polar, lin_bias(right.slot, command)});
+  r.plots.push_back({site_of(left), left.polar, chain.last_knot_lin, left.horizontal_sd_m});
+  r.plots.push_back(
+      {site_of(right), right.polar, lin_bias(right.slot, command), right.horizontal_sd_m});
   const double span_s = static_cast<double>(right.stamp_ns - left.stamp_ns) * 1e-9;
   for (std::size_t n = 0; n < group_index_.size(); ++n) {
     const PendingPlot& p = pending[group_index_[n]];
-    r.plots.push_back({site_of(p), p.polar, lin_bias(p.slot, command)});
+    r.plots.push_back({site_of(p), p.polar, lin_bias(p.slot, command), p.horizontal_sd_m});
     UnitRow row;
     row.own = static_cast<int>(r.plots.size()) - 1;
     if (n < interpolated) {

@@ -23,21 +23,30 @@
 
 namespace radreg::core {
 
+// A plot as the engine keeps it: its measurement as SiteMeasurement holds one (observation.hpp).
 struct PendingPlot {
   std::int64_t stamp_ns = 0;
   int slot = 0;
   std::uint64_t sequence = 0;
   Eigen::Vector3d polar = Eigen::Vector3d::Zero();
+  double horizontal_sd_m = 0.0;  // adsb: the report's; 0: the site's
+};
+
+// A plot of a provisional co-observation, to form it again.
+struct MeasuredPlot {
+  int slot = 0;
+  Eigen::Vector3d polar = Eigen::Vector3d::Zero();
+  double horizontal_sd_m = 0.0;
 };
 
 // A co-observation applied before the gate could act on its sites, and its plots, to form it
 // again at a later estimate.
 struct ProvisionalCoObservation {
-  InformationTerm applied;                             // what it added, to take back
-  std::vector<std::pair<int, Eigen::Vector3d>> plots;  // slot, measured polar; reference first
-  std::shared_ptr<const UnitRecipe> aligned;           // set for an aligned unit: its recipe
-  std::shared_ptr<const WhitenedUnit> whitened;        // and what its successor was whitened on
-  std::vector<int> counted_slots;                      // the sites it counted for
+  InformationTerm applied;                       // what it added, to take back
+  std::vector<MeasuredPlot> plots;               // reference first
+  std::shared_ptr<const UnitRecipe> aligned;     // set for an aligned unit: its recipe
+  std::shared_ptr<const WhitenedUnit> whitened;  // and what its successor was whitened on
+  std::vector<int> counted_slots;                // the sites it counted for
 };
 
 // A target's chain of aligned co-observations (alignment.hpp): its knot site, the last knot
@@ -179,9 +188,9 @@ class TargetPartition {
              PartitionEpochResult& result);
   // group_ from the pending plots group_index_ points at, in slot order (reference first).
   void group_plots(const std::vector<PendingPlot>& pending, const EpochCommand& command);
-  // Whether a simultaneous group of this many sites is formed with the target's position
-  // eliminated (group_information.hpp) rather than as stacked differences.
-  bool uses_group_information(std::size_t sites) const;
+  // Whether the simultaneous group in group_ is formed with the target's position eliminated
+  // (group_information.hpp) rather than as stacked differences.
+  bool uses_group_information() const;
   // Builds the co-observation of group_ (reference first) and applies it if admitted.
   bool offer_group(TargetState& state, const EpochCommand& command, PartitionEpochResult& result);
   // Forms the aligned unit and applies it if admitted; `whitened` gets what the next unit needs.

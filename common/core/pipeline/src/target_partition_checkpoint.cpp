@@ -24,6 +24,7 @@ void save_pending(const PendingPlot& p, CheckpointWriter& w) {
   w.i64(p.slot);
   w.u64(p.sequence);
   w.matrix(p.polar);
+  w.f64(p.horizontal_sd_m);
 }
 
 class TargetWriter {
@@ -56,6 +57,7 @@ class TargetWriter {
       w_.i64(m.site->slot);
       w_.matrix(m.polar);
       w_.matrix(m.lin_bias);
+      w_.f64(m.horizontal_sd_m);
     }
     w_.u64(r.rows.size());
     for (const UnitRow& row : r.rows) {
@@ -92,6 +94,7 @@ class TargetReader {
     p.slot = slot("a pending plot's site");
     p.sequence = r_.u64("a pending plot's sequence");
     r_.matrix("a pending plot's measurement", p.polar);
+    p.horizontal_sd_m = r_.f64("a pending plot's horizontal sd");
     return p;
   }
   void table() {
@@ -120,6 +123,7 @@ class TargetReader {
       m.site = sites_[static_cast<std::size_t>(slot("an aligned unit's plot site"))].get();
       r_.matrix("an aligned unit's plot", m.polar);
       r_.matrix("an aligned unit's linearisation", m.lin_bias);
+      m.horizontal_sd_m = r_.f64("an aligned unit's plot's horizontal sd");
     }
     const std::size_t plots = out.plots.size();
     const auto plot_index = [&](const char* what, bool allow_none) {
@@ -193,9 +197,10 @@ void TargetPartition::save_target(const TargetState& s, CheckpointWriter& w) {
     w.matrix(p.applied.matrix);
     w.matrix(p.applied.vector);
     w.u64(p.plots.size());
-    for (const auto& [slot, polar] : p.plots) {
-      w.i64(slot);
-      w.matrix(polar);
+    for (const MeasuredPlot& m : p.plots) {
+      w.i64(m.slot);
+      w.matrix(m.polar);
+      w.f64(m.horizontal_sd_m);
     }
     w.boolean(p.aligned != nullptr);
     if (p.aligned) units.recipe(*p.aligned);
@@ -250,9 +255,10 @@ const TargetState& TargetPartition::restore_target(TargetId id, CheckpointReader
         p.applied.vector.size() != dim)
       r.fail("a provisional co-observation's information of the wrong shape");
     p.plots.resize(r.count("a provisional co-observation's plots"));
-    for (auto& [slot, polar] : p.plots) {
-      slot = in.slot("a provisional co-observation's plot site");
-      r.matrix("a provisional co-observation's plot", polar);
+    for (MeasuredPlot& m : p.plots) {
+      m.slot = in.slot("a provisional co-observation's plot site");
+      r.matrix("a provisional co-observation's plot", m.polar);
+      m.horizontal_sd_m = r.f64("a provisional co-observation's plot's horizontal sd");
     }
     if (r.boolean("a provisional co-observation's alignment"))
       p.aligned = std::make_shared<const UnitRecipe>(in.recipe());

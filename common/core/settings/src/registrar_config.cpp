@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "radreg/core/plot_check.hpp"
+#include "radreg/core/site_kind.hpp"
 
 namespace radreg::core {
 namespace {
@@ -141,6 +142,20 @@ std::vector<ConfigProblem> check(const SiteDescriptor& d) {
       out.push_back({{field}, "must be a positive number (a noise sd)"});
   }
   in("scan_period_s", d.scan_period_s, 0, 3600, "s (0: not declared)");
+  if (auto problem = bias_model_problem(d.kind, d.bias_model))
+    out.push_back({{"bias_model"}, *problem});
+  if (d.kind == SiteKind::radar_2d)
+    out.push_back({{"kind"},
+                   "2d is not in the engine yet (a 2d radar's plots need the height from the "
+                   "targets' own altitude reports: docs/design.md §4.6); use 3d or adsb"});
+  if (d.kind == SiteKind::adsb) {
+    for (const auto& [field, v] :
+         {std::pair<const char*, double>{"sigma_horizontal_m", d.sigma_horizontal_m},
+          {"sigma_vertical_m", d.sigma_vertical_m}}) {
+      if (!(std::isfinite(v) && v > 0.0))
+        out.push_back({{field}, "must be a positive number (a noise sd)"});
+    }
+  }
   return out;
 }
 

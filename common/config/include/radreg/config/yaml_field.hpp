@@ -29,6 +29,7 @@ class YamlField {
   YamlField operator[](const std::string& key) const;  // required key
   std::optional<YamlField> optional(const std::string& key) const;
   std::vector<YamlField> sequence() const;  // required to be a non-empty sequence
+  std::vector<YamlField> list() const;      // a sequence, possibly empty ([])
 
   double number() const;
   double number_in(double lo, double hi, const std::string& allowed) const;

@@ -15,7 +15,14 @@
 
 namespace radreg::sim {
 
+// What radreg writes: a radar's polar measurement and an ADS-B report's position (lat_deg,
+// lon_deg, height_m above the WGS-84 ellipsoid, horizontal_sd_m per axis, 0: the site's); the
+// columns a plot's site kind does not use are 0. Files of radar plots only may have the first
+// eight columns alone (kPlotsCsvRadarHeader, what radreg wrote before ADS-B).
 inline constexpr std::string_view kPlotsCsvHeader =
+    "run,site,target,k,stamp_ns,range_m,azimuth_rad,elevation_rad,lat_deg,lon_deg,height_m,"
+    "horizontal_sd_m";
+inline constexpr std::string_view kPlotsCsvRadarHeader =
     "run,site,target,k,stamp_ns,range_m,azimuth_rad,elevation_rad";
 inline constexpr std::string_view kEstimatesCsvHeader = "run,k,estimate,site,component,value,sd";
 

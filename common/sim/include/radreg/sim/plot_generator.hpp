@@ -43,6 +43,9 @@ class PlotGenerator {
   SiteBias true_bias_at(double t_s) const;
 
  private:
+  // An adsb site's report of a target at this position: its navigation error added.
+  void adsb_report(const Eigen::Vector3d& position_ecef, core::Plot& p);
+
   const Scenario& scenario_;
   int site_index_;
   core::SiteFrame frame_;

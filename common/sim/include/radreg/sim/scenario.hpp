@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "radreg/core/geodesy.hpp"
+#include "radreg/core/information.hpp"
 #include "radreg/core/registrar_config.hpp"
 #include "radreg/core/types.hpp"
 
@@ -43,6 +44,11 @@ struct ScenarioSite {
   double detection_probability = 1.0;
   SiteBias bias_drift_sd{0.0, 0.0, 0.0};  // random walk, sd per sqrt(s), per component
   std::vector<BiasStep> bias_steps;       // in time order
+  // adsb: the fraction of targets that carry ADS-B (which ones: a hash of the scenario's seed
+  // and the target's id, the same in every run), and the NACp their reports give (0: none,
+  // the noise then has the site's sigma_horizontal_m).
+  double equipped_fraction = 1.0;
+  int nacp = 0;
 
   double scan_period(double sampling_period_s) const {
     return descriptor.scan_period_s > 0.0 ? descriptor.scan_period_s : sampling_period_s;
@@ -104,6 +110,11 @@ struct Scenario {
   // Whether site i sees a target at `polar` (range, azimuth, elevation in its frame).
   bool visible(int site, const Eigen::Vector3d& polar) const;
   Eigen::VectorXd true_bias_vector() const;  // 3 per site at t = 0, in site order
+  // The engine's prior for the scenario's sites: their bias models' fixed parameters.
+  core::Prior prior() const;
+  int estimated_dimension() const;  // 3 per site less the fixed parameters
+  // Whether an adsb site's reports carry this target.
+  bool equipped(int site, TargetId target) const;
   // True when every site scans on the sampling grid, without jitter or missed detections, and
   // no bias moves: the setting of the paper, where crlb_sd() is this scenario's bound.
   // Corrupted plots (outliers) leave it true: the bound is then that of the clean plots.

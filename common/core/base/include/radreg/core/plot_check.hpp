@@ -22,6 +22,8 @@ enum class RejectReason : std::size_t {
   time_jump,               // stamp further than max_time_jump from the newest stamp seen
   late,                    // its epoch was already closed (later than the allowed lateness)
   stale_incarnation,       // of an incarnation of its site that a newer one replaced
+  position_out_of_range,   // adsb: latitude or longitude outside the globe, height beyond
+                           // [-1 km, 100 km], or a negative horizontal sd
   count_
 };
 
@@ -33,8 +35,8 @@ inline constexpr std::int64_t kMaxStampNs = 4'000'000'000'000'000'000;
 inline constexpr std::size_t kRejectReasonCount = static_cast<std::size_t>(RejectReason::count_);
 std::string_view to_string(RejectReason reason);
 
-// The checks that need nothing but the plot itself.
-std::optional<RejectReason> check_plot_values(const Plot& plot);
+// The checks that need nothing but the plot and what its site measures.
+std::optional<RejectReason> check_plot_values(const Plot& plot, SiteKind kind = SiteKind::radar_3d);
 
 using RejectCounts = std::array<std::uint64_t, kRejectReasonCount>;
 

@@ -10,8 +10,16 @@ using SiteId = std::string;
 // Cooperative target identity, e.g. a Mode S address.
 using TargetId = std::uint64_t;
 
-// One radar detection of one target: the measured polar coordinates in the site's ENU frame.
-// Azimuth is clockwise from north, elevation above the local tangent plane (docs/design.md §3).
+// What a site measures (docs/design.md §4.6).
+enum class SiteKind : std::uint8_t {
+  radar_3d,  // "3d": slant range, azimuth, elevation
+  radar_2d,  // "2d": slant range and azimuth; the height from the target's own altitude report
+  adsb,      // "adsb": an ADS-B ground station: the targets' own WGS-84 positions, unbiased
+};
+
+// One detection of one target. A radar's (3d) are the measured polar coordinates in the
+// site's ENU frame: azimuth clockwise from north, elevation above the local tangent plane
+// (docs/design.md §3). An ADS-B station's are the position the target reports.
 struct Plot {
   SiteId site_id;
   TargetId target_id = 0;
@@ -22,6 +30,28 @@ struct Plot {
   double elevation_rad = 0.0;
   // The site process's incarnation (SiteDescriptor::incarnation); 0: not given.
   std::uint64_t incarnation = 0;
+  // adsb: the reported position (I021/130 or /131, and the geometric height I021/140 above the
+  // WGS-84 ellipsoid) and the sd of each horizontal axis (from NACp, adsb_accuracy.hpp; 0: the
+  // site's sigma_horizontal_m). Ignored for a radar.
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double height_m = 0.0;
+  double horizontal_sd_m = 0.0;
+};
+
+// The parameters of one site's bias in beta's order: measured = true + bias + noise.
+inline constexpr int kRangeParameter = 0;
+inline constexpr int kAzimuthParameter = 1;
+inline constexpr int kElevationParameter = 2;
+inline constexpr int kBiasPerSite = 3;
+
+// Which of a site's bias parameters the engine estimates: bit p for parameter p. The others
+// are fixed at zero.
+struct BiasModel {
+  std::uint8_t estimated = 0b111;
+  bool estimates(int parameter) const { return ((estimated >> parameter) & 1u) != 0; }
+  bool estimates_all() const { return estimated == (1u << kBiasPerSite) - 1; }
+  friend bool operator==(const BiasModel&, const BiasModel&) = default;
 };
 
 // A radar site as it announces itself: where it stands and how noisy it is.
@@ -39,6 +69,11 @@ struct SiteDescriptor {
   // New at each start of the site's process (its start time in ns): a restarted site numbers
   // its plots from 1 again. 0: not given. Not part of the site's model.
   std::uint64_t incarnation = 0;
+  SiteKind kind = SiteKind::radar_3d;
+  BiasModel bias_model;  // must fit the kind (site_kind.hpp); the kind's default if not given
+  // adsb: the sd of each horizontal axis when a report gives none, and of the height.
+  double sigma_horizontal_m = 30.0;
+  double sigma_vertical_m = 15.0;
 };
 
 // The three systematic errors of one site: measured = true + bias + noise.
@@ -48,7 +83,6 @@ struct SiteBias {
   double elevation_rad = 0.0;
 };
 
-inline constexpr int kBiasPerSite = 3;
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kDegToRad = kPi / 180.0;
 inline constexpr double kMetresPerNauticalMile = 1852.0;

@@ -23,8 +23,9 @@ struct TargetEstimate {
 
 struct EpochEstimate {
   std::int64_t epoch_index = 0;
-  std::int64_t stamp_ns = 0;  // end of the epoch
-  std::vector<SiteId> sites;  // slot order: bias rows [3i, 3i+3) belong to sites[i]
+  std::int64_t stamp_ns = 0;           // end of the epoch
+  std::vector<SiteId> sites;           // slot order: bias rows [3i, 3i+3) belong to sites[i]
+  std::vector<BiasModel> bias_models;  // slot order: what each site estimates (the rest is 0)
   Estimate fused;
   std::size_t targets_used = 0;
   std::uint64_t co_observations_used = 0;  // since start

@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
+#include <span>
 #include <vector>
 
 #include "radreg/core/observation.hpp"
@@ -161,26 +162,37 @@ InformationTerm information_term_of(const CoObservation<K>& obs) {
   return {std::vector<int>(obs.slots.begin(), obs.slots.end()), compact, compact_vector};
 }
 
-// The Gaussian prior beta ~ N(beta0, P0) with P0 diagonal, in information form.
+// The Gaussian prior beta ~ N(beta0, P0) with P0 diagonal, in information form. A parameter a
+// site's bias model leaves out is fixed: mean and variance 0, no information, in `fixed`.
 struct Prior {
   Eigen::VectorXd mean;             // beta0
   Eigen::VectorXd variance;         // diag(P0)
-  Information information() const;  // P0^-1, P0^-1 beta0
+  std::vector<int> fixed;           // rows of beta fixed at 0, ascending
+  Information information() const;  // P0^-1, P0^-1 beta0 (0 on the fixed rows)
   Eigen::MatrixXd covariance() const { return variance.asDiagonal(); }
 };
 
-// The same beta0 and sd for each of `sites` sites.
+// The same beta0 and sd for each of `sites` sites, every parameter estimated.
 Prior make_prior(const SiteBias& mean, const SiteBias& sd, int sites);
+// The same, each site's parameters as its bias model says (one model per site, slot order).
+Prior make_prior(const SiteBias& mean, const SiteBias& sd, const std::vector<BiasModel>& models);
 
 // An estimate (mean, covariance) grown to the prior's dimension: a newly registered site knows
 // only its prior, uncorrelated with the others.
 void grow_with_prior(Eigen::VectorXd& mean, Eigen::MatrixXd& covariance, const Prior& prior);
 
 // Solves (info + prior) for the estimate and its covariance. Throws if not positive definite.
+// The `fixed` rows are conditioned on at 0: their rows and columns of `total` are ignored, and
+// they come out as 0 with 0 variance, uncorrelated: the solve on the other rows alone (to
+// rounding), since Cholesky adds only zeros across a row that is 1 on the diagonal and 0
+// elsewhere.
 struct Estimate {
   Eigen::VectorXd bias;
   Eigen::MatrixXd covariance;
 };
-Estimate solve_information(const Information& total);
+Estimate solve_information(const Information& total, std::span<const int> fixed = {});
+// Sets the fixed rows and columns of a symmetric matrix to those of the identity (to factor it
+// on the other rows), or back to zero.
+void isolate_fixed(Eigen::MatrixXd& matrix, std::span<const int> fixed, double diagonal);
 
 }  // namespace radreg::core

@@ -19,9 +19,13 @@ struct SiteObservability {
   // That direction, a unit vector in (range_m, azimuth_rad, elevation_rad) scaled by the
   // prior sds.
   Eigen::Vector3d weakest_direction = Eigen::Vector3d::Zero();
+  // How many parameters the site's bias model estimates (its fixed ones are 0 in the
+  // direction); 0: none (an ADS-B reference), nothing to observe, information_ratio 0.
+  int estimated_parameters = kBiasPerSite;
 };
 
-// Per site, from the fused covariance (marginal blocks P_ss) and the prior.
+// Per site, from the fused covariance (marginal blocks P_ss, on the parameters the site
+// estimates) and the prior.
 std::vector<SiteObservability> site_observability(const Estimate& fused, const Prior& prior);
 
 }  // namespace radreg::core

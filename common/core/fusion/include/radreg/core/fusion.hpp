@@ -35,7 +35,10 @@ struct EpochInformation {
   // none: the prior. An epoch between the two is one this shard did not close.
   std::optional<std::int64_t> previous_epoch;
   std::vector<SiteId> sites;  // slot order; rows [3i, 3i+3) are sites[i]
-  Information information;    // retired + every target's fusion terms, without the prior
+  // Each site's bias model, in slot order; empty: every parameter estimated (a part from a
+  // shard that does not send them).
+  std::vector<BiasModel> bias_models;
+  Information information;  // retired + every target's fusion terms, without the prior
   std::vector<std::uint64_t> site_co_observations;  // per site: applied minus taken back
   std::uint64_t co_observations = 0;                // applied minus taken back
   std::uint64_t co_observations_in_epoch = 0;
@@ -73,8 +76,9 @@ class Fusion {
   Fusion(const Fusion&) = delete;
   Fusion& operator=(const Fusion&) = delete;
 
-  // Sites as a list that only grows at its end.
-  void set_sites(const std::vector<SiteId>& sites);
+  // Sites as a list that only grows at its end, with their bias models (empty: every parameter
+  // estimated). A site's model cannot change: FusionProblem.
+  void set_sites(const std::vector<SiteId>& sites, const std::vector<BiasModel>& models = {});
   const std::vector<SiteId>& sites() const { return sites_; }
 
   // Fuses one epoch from its parts, one per shard in shard order. A part over fewer sites (a
@@ -94,6 +98,7 @@ class Fusion {
  private:
   RegistrarConfig config_;
   std::vector<SiteId> sites_;
+  std::vector<BiasModel> bias_models_;
   Prior prior_;
   Information prior_information_;
   std::unique_ptr<FusedFilter> fused_filter_;

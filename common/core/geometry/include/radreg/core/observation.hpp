@@ -22,9 +22,16 @@ namespace radreg::core {
 
 struct SiteMeasurement {
   const SiteModel* site = nullptr;
-  Eigen::Vector3d polar;     // measured (range_m, azimuth_rad, elevation_rad)
-  Eigen::Vector3d lin_bias;  // the bias the model is linearised at (zero for the paper)
+  // A radar's measured (range_m, azimuth_rad, elevation_rad); an adsb site's reported
+  // (lat_rad, lon_rad, height_m) above the WGS-84 ellipsoid.
+  Eigen::Vector3d polar;
+  Eigen::Vector3d lin_bias;      // the bias the model is linearised at (zero for the paper)
+  double horizontal_sd_m = 0.0;  // adsb: the report's sd per horizontal axis; 0: the site's
 };
+
+// What a site measures of a target at `position_ecef`, without error: a radar's polar
+// coordinates, an adsb site's (lat_rad, lon_rad, height_m) (SiteMeasurement::polar).
+Eigen::Vector3d measurement_of(const SiteModel& site, const Eigen::Vector3d& position_ecef);
 
 // K sites known at compile time (K = 2 is the hot path), or Eigen::Dynamic.
 template <int K>
@@ -47,14 +54,19 @@ using PairObservation = CoObservation<2>;
 using GroupObservation = CoObservation<Eigen::Dynamic>;
 
 namespace detail {
-// Per site: ECEF position implied by the corrected measurement, and A_s = T_s H_s.
+// Per site: ECEF position implied by the corrected measurement, A_s = T_s H_s on the site's
+// estimated parameters (zero columns for those its bias model fixes), and the noise in ECEF.
 struct SiteTerms {
   Eigen::Vector3d position_ecef;
   Eigen::Matrix3d a;
-  Eigen::Matrix3d noise_cov;  // A_s Sigma_s A_s^T
+  Eigen::Matrix3d noise_cov;  // A_s Sigma_s A_s^T over every measured coordinate
 };
 
+// An ADS-B report: the position itself, no bias (a = 0), the noise of its axes in ECEF.
+SiteTerms adsb_terms(const SiteMeasurement& m);
+
 inline SiteTerms site_terms(const SiteMeasurement& m) {
+  if (m.site->kind() == SiteKind::adsb) return adsb_terms(m);
   Eigen::Vector3d enu;
   Eigen::Matrix3d h;
   polar_to_enu_with_jacobian(m.polar - m.lin_bias, enu, h);
@@ -63,6 +75,11 @@ inline SiteTerms site_terms(const SiteMeasurement& m) {
   t.position_ecef = m.site->frame.origin_ecef() + rot * enu;
   t.a.noalias() = rot * h;
   t.noise_cov.noalias() = t.a * m.site->noise_variance.asDiagonal() * t.a.transpose();
+  if (!m.site->estimates_all()) {
+    for (int p = 0; p < kBiasPerSite; ++p) {
+      if (!m.site->estimates(p)) t.a.col(p).setZero();
+    }
+  }
   return t;
 }
 }  // namespace detail

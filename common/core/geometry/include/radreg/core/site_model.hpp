@@ -15,6 +15,10 @@ struct SiteModel {
   SiteFrame frame;
   Eigen::Vector3d noise_variance;  // sigma_r^2, sigma_theta^2, sigma_eta^2: the Sigma_i of eq. 8
   int slot = 0;                    // beta rows [3*slot, 3*slot+3)
+
+  SiteKind kind() const { return descriptor.kind; }
+  bool estimates(int parameter) const { return descriptor.bias_model.estimates(parameter); }
+  bool estimates_all() const { return descriptor.bias_model.estimates_all(); }
 };
 
 }  // namespace radreg::core
