@@ -43,6 +43,8 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"unpaired_plots", s.unpaired_plots()},
           {"gated", s.gated()},
           {"excluded_targets", s.excluded_targets()},
+          {"adsb_disagreements", s.adsb_disagreements()},
+          {"last_adsb_disagreement", s.last_adsb_disagreement()},
           {"bias_changes", s.bias_changes()},
           {"last_bias_change", s.last_bias_change()},
           {"site_restarts", s.site_restarts()},

@@ -369,6 +369,19 @@ void RegistrarService::submit(const core::Plot& plot) {
   }
 }
 
+void RegistrarService::log_adsb_disagreements() {
+  const std::uint64_t n = registrar_->counters().adsb_disagreements;
+  if (n == adsb_disagreements_logged_) return;
+  const auto& d = registrar_->last_adsb_disagreement();
+  spdlog::warn(
+      "ADS-B disagrees with the radars: {} target(s) since the last report, the latest target "
+      "{} against station {} at epoch {} (a bad NACp, spoofing or a wrong address?); excluded "
+      "from the fusion",
+      n - adsb_disagreements_logged_, d ? d->target : 0, d ? d->station : "",
+      d ? d->epoch_index : 0);
+  adsb_disagreements_logged_ = n;
+}
+
 void RegistrarService::log_rejection(const core::Plot& plot, core::RejectReason reason) {
   // At most once per reason per second, with the count of those not logged.
   const auto r = static_cast<std::size_t>(reason);
@@ -393,6 +406,7 @@ void RegistrarService::on_estimate(const core::EpochEstimate& e) {
         "one target (a wrong or shared identity?)",
         t, e.epoch_index);
   }
+  log_adsb_disagreements();
   for (const auto& change : e.bias_changes) {
     last_bias_change_ = fmt::format("site {} at epoch {} (stamp_ns {}), GLR {:.1f}", change.site,
                                     e.epoch_index, e.stamp_ns, change.statistic);
@@ -493,6 +507,10 @@ void RegistrarService::publish_status() {
   s.unpaired_plots(c.unpaired_plots);
   s.gated(c.gated);
   s.excluded_targets(c.excluded_targets);
+  s.adsb_disagreements(c.adsb_disagreements);
+  if (const auto& d = registrar_->last_adsb_disagreement())
+    s.last_adsb_disagreement(fmt::format("target {} against station {} at epoch {}", d->target,
+                                         d->station, d->epoch_index));
   s.bias_changes(c.bias_changes);
   s.last_bias_change(last_bias_change_);
   s.site_restarts(c.site_restarts);

@@ -46,6 +46,7 @@ class RegistrarService : public app::Program {
   std::string health() const;
   void publish_status();
   void submit(const core::Plot& plot);
+  void log_adsb_disagreements();  // once per epoch that brought new ones
   void log_rejection(const core::Plot& plot, core::RejectReason reason);
 
   RegistrarServiceConfig config_;
@@ -97,6 +98,7 @@ class RegistrarService : public app::Program {
   std::map<core::SiteId, std::int64_t> last_heard_ns_;  // wall clock, per registered site
   std::string last_bias_change_;                        // RegistrarStatus.last_bias_change
   std::string last_site_restart_;                       // RegistrarStatus.last_site_restart
+  std::uint64_t adsb_disagreements_logged_ = 0;
   std::set<core::SiteId> silent_;
   void check_silence(std::int64_t now);
   // Descriptors that came while the hold was closed: registered when it opens, in the order of

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One radar registered against ADS-B live (deploy/scenarios/single-radar-adsb.yaml): the radar
 # and the ADS-B station each a radreg-site publishing its plots at its own scan times (30x real
-# time), the station's reports as positions on radreg/plot_batches; every plot accepted, the
+# time), the radar's as Plot samples, the station's reports as positions in batches on
+# radreg/plot_batches; every plot accepted, the
 # station's kind and bias model on radreg/sites and radreg/bias, and the live estimate equal to
 # radreg-sim's on the same run.
 BIN=$1 TOP=$2 WORK=$3
@@ -15,8 +16,10 @@ pids=()
 for s in R ADSB; do
   sed -e "s|^  id: .*|  id: $s|" -e "s|^  scenario: .*|  scenario: $scenario|" \
     "$cfg/three-site-a.yaml" >"$WORK/site-$s.yaml"
+  batch=1
+  [ "$s" = ADSB ] && batch=64
   "$BIN/radreg-site" --config "$WORK/site-$s.yaml" --domain "$DOMAIN" --speed 30 --run 1 \
-    >"$WORK/$s.log" 2>&1 &
+    --batch "$batch" >"$WORK/$s.log" 2>&1 &
   pids+=($!)
 done
 for i in 0 1; do wait "${pids[$i]}" || fail "site $i failed: $(tail -3 "$WORK"/*.log)"; done

@@ -159,6 +159,33 @@ TEST(SiteKind, AnAdsbReportPinsARadarsBiasAbsolutely) {
   EXPECT_NEAR(noise(0, 2), 0, 1e-9);
 }
 
+// One noise-free radar plot of the target at `where` (with the radar's bias) and the ADS-B
+// report of it at `reported`, both stamped `stamp_ns`; fails the test if either is rejected.
+void submit_pair(Registrar& reg, const SiteModel& radar_model, const Eigen::Vector3d& bias,
+                 TargetId target, std::int64_t stamp_ns, const Eigen::Vector3d& where_ecef,
+                 const Eigen::Vector3d& reported_ecef, std::uint64_t& sequence) {
+  const Eigen::Vector3d polar = measurement_of(radar_model, where_ecef) + bias;
+  Plot p;
+  p.target_id = target;
+  p.stamp_ns = stamp_ns;
+  p.sequence = ++sequence;
+  p.site_id = radar_model.descriptor.site_id;
+  p.range_m = polar[0];
+  p.azimuth_rad = polar[1];
+  p.elevation_rad = polar[2];
+  EXPECT_FALSE(reg.submit(p).has_value());
+  const Geodetic g = ecef_to_geodetic(reported_ecef);
+  Plot q;
+  q.target_id = target;
+  q.stamp_ns = stamp_ns;
+  q.sequence = ++sequence;
+  q.site_id = "ADSB";
+  q.lat_deg = g.lat_rad / kDegToRad;
+  q.lon_deg = g.lon_rad / kDegToRad;
+  q.height_m = g.height_m;
+  EXPECT_FALSE(reg.submit(q).has_value());
+}
+
 // The registrar end to end: one radar and one ADS-B station, noise-free plots of three targets
 // over a few epochs. The radar's bias comes out, the station's is fixed at 0 with sd 0, and
 // the station has nothing to observe.
@@ -174,7 +201,6 @@ TEST(SiteKind, OneRadarIsRegisteredAgainstAdsbAlone) {
   reg.register_site(rd);
   reg.register_site(ad);
   const SiteModel r(rd, 0);
-  const SiteModel a(ad, 1);
   const Eigen::Vector3d bias(150, 0.002, -0.003);
   std::uint64_t sequence = 0;
   for (int k = 1; k <= 6; ++k) {
@@ -182,25 +208,7 @@ TEST(SiteKind, OneRadarIsRegisteredAgainstAdsbAlone) {
       const Geodetic where{(50.4 + 0.2 * t) * kDegToRad, (8.6 + 0.3 * t + 0.01 * k) * kDegToRad,
                            9000.0 + 1000 * t};
       const Eigen::Vector3d x = geodetic_to_ecef(where);
-      const Eigen::Vector3d polar = measurement_of(r, x) + bias;
-      Plot p;
-      p.target_id = static_cast<TargetId>(t + 1);
-      p.stamp_ns = k * cfg.epoch_ns;
-      p.sequence = ++sequence;
-      p.site_id = "R";
-      p.range_m = polar[0];
-      p.azimuth_rad = polar[1];
-      p.elevation_rad = polar[2];
-      ASSERT_FALSE(reg.submit(p).has_value());
-      Plot q;
-      q.target_id = p.target_id;
-      q.stamp_ns = p.stamp_ns;
-      q.sequence = ++sequence;
-      q.site_id = "ADSB";
-      q.lat_deg = where.lat_rad / kDegToRad;
-      q.lon_deg = where.lon_rad / kDegToRad;
-      q.height_m = where.height_m;
-      ASSERT_FALSE(reg.submit(q).has_value());
+      submit_pair(reg, r, bias, static_cast<TargetId>(t + 1), k * cfg.epoch_ns, x, x, sequence);
     }
   }
   reg.flush();
@@ -233,6 +241,52 @@ TEST(SiteKind, OneRadarIsRegisteredAgainstAdsbAlone) {
   again.restore(in);
   EXPECT_THROW(again.register_site(changed), std::invalid_argument);
   EXPECT_NO_THROW(again.register_site(ad));
+}
+
+// A target whose ADS-B position is 200 m off what the radar sees (a wrong position: most
+// co-observations pass the gate, their sum does not) is excluded and named as an ADS-B
+// disagreement; the others register the radar.
+TEST(SiteKind, AnAircraftWhoseAdsbDisagreesWithTheRadarIsNamed) {
+  RegistrarConfig cfg;
+  cfg.epoch_ns = 1'000'000'000;
+  cfg.pairing_tolerance_ns = 100'000'000;
+  cfg.prior_sd = {2000, 0.02, 0.03};
+  Registrar reg(cfg, [](const EpochEstimate&) {});
+  const SiteDescriptor rd = radar("R", 50.0, 8.0);
+  const SiteDescriptor ad = adsb_station("ADSB", 50.3, 8.4);
+  reg.register_site(rd);
+  reg.register_site(ad);
+  const SiteModel r(rd, 0);
+  const Eigen::Vector3d bias(150, 0.002, -0.003);
+  std::uint64_t sequence = 0;
+  for (int k = 1; k <= 120; ++k) {
+    for (int t = 0; t < 4; ++t) {
+      const Geodetic where{(50.4 + 0.2 * t) * kDegToRad, (8.6 + 0.3 * t + 0.002 * k) * kDegToRad,
+                           9000.0 + 1000 * t};
+      const Eigen::Vector3d x = geodetic_to_ecef(where);
+      // Target 4 reports a position 200 m east of where it is.
+      const Eigen::Vector3d reported =
+          t == 3 ? Eigen::Vector3d(x + enu_to_ecef_rotation(where) * Eigen::Vector3d(200, 0, 0))
+                 : x;
+      submit_pair(reg, r, bias, static_cast<TargetId>(t + 1), k * cfg.epoch_ns, x, reported,
+                  sequence);
+    }
+  }
+  reg.flush();
+  EXPECT_EQ(reg.counters().excluded_targets, 1u);
+  EXPECT_EQ(reg.counters().adsb_disagreements, 1u);
+  ASSERT_TRUE(reg.last_adsb_disagreement().has_value());
+  EXPECT_EQ(reg.last_adsb_disagreement()->target, 4u);
+  EXPECT_EQ(reg.last_adsb_disagreement()->station, "ADSB");
+  // A checkpoint keeps it.
+  CheckpointWriter w;
+  reg.save(w);
+  Registrar again(cfg, [](const EpochEstimate&) {});
+  CheckpointReader in(w.bytes());
+  again.restore(in);
+  EXPECT_EQ(again.counters().adsb_disagreements, 1u);
+  ASSERT_TRUE(again.last_adsb_disagreement().has_value());
+  EXPECT_EQ(again.last_adsb_disagreement()->epoch_index, reg.last_adsb_disagreement()->epoch_index);
 }
 
 // A 3d radar whose model leaves out elevation: the elevation bias is fixed at 0, the others

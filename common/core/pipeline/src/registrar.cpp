@@ -384,6 +384,15 @@ Registrar::Impl::EpochTotals Registrar::Impl::merge_partition_results(EpochInfor
     counters_.gated += r.gated;
     totals.revoked += r.revoked;
     counters_.excluded_targets += r.excluded.size();
+    counters_.adsb_disagreements += r.adsb_disagreements.size();
+    for (const auto& [target, slot] : r.adsb_disagreements) {
+      if (!last_adsb_disagreement_ || target > last_adsb_disagreement_->target ||
+          last_adsb_disagreement_->epoch_index != part.epoch_index) {
+        // The latest epoch's, and within it the highest id: the same whatever the workers.
+        last_adsb_disagreement_ = AdsbDisagreement{
+            target, sites_[static_cast<std::size_t>(slot)]->descriptor.site_id, part.epoch_index};
+      }
+    }
     part.excluded_in_epoch.insert(part.excluded_in_epoch.end(), r.excluded.begin(),
                                   r.excluded.end());
     for (std::size_t slot = 0; slot < r.site_co_observations.size(); ++slot) {
@@ -523,6 +532,10 @@ void Registrar::flush() { impl_->flush(); }
 void Registrar::mark_site_silent(const SiteId& id) { impl_->mark_site_silent(id); }
 const RegistrarCounters& Registrar::counters() const { return impl_->counters_; }
 const std::optional<EpochEstimate>& Registrar::latest() const { return impl_->latest_; }
+const std::optional<AdsbDisagreement>& Registrar::last_adsb_disagreement() const {
+  return impl_->last_adsb_disagreement_;
+}
+
 const std::optional<SiteRestart>& Registrar::last_site_restart() const {
   return impl_->last_site_restart_;
 }

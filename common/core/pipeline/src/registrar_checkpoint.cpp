@@ -15,7 +15,8 @@
 namespace radreg::core {
 namespace {
 
-// 3: sites' kind and bias model, ADS-B plots' sd, position_out_of_range, observability's count.
+// 3: sites' kind and bias model, ADS-B plots' sd, position_out_of_range, observability's count,
+// ADS-B disagreements.
 constexpr std::uint64_t kEngineFormat = 3;
 
 std::string shown(double v) {
@@ -132,8 +133,9 @@ void save_counters(const RegistrarCounters& c, CheckpointWriter& w) {
   w.u64(c.accepted);
   w.u64(c.rejected.size());
   for (auto n : c.rejected) w.u64(n);
-  for (std::uint64_t v : {c.co_observations, c.gated, c.excluded_targets, c.bias_changes,
-                          c.site_restarts, c.evicted_targets, c.unpaired_plots, c.epochs_closed})
+  for (std::uint64_t v :
+       {c.co_observations, c.gated, c.excluded_targets, c.bias_changes, c.site_restarts,
+        c.evicted_targets, c.unpaired_plots, c.epochs_closed, c.adsb_disagreements})
     w.u64(v);
 }
 
@@ -146,7 +148,7 @@ RegistrarCounters load_counters(CheckpointReader& r) {
   for (auto& n : c.rejected) n = r.u64("a reject count");
   for (std::uint64_t* v :
        {&c.co_observations, &c.gated, &c.excluded_targets, &c.bias_changes, &c.site_restarts,
-        &c.evicted_targets, &c.unpaired_plots, &c.epochs_closed})
+        &c.evicted_targets, &c.unpaired_plots, &c.epochs_closed, &c.adsb_disagreements})
     *v = r.u64("a counter");
   return c;
 }
@@ -248,6 +250,12 @@ void Registrar::Impl::save(CheckpointWriter& w) {
     w.u64(last_site_restart_->incarnation);
     w.i64(last_site_restart_->stamp_ns);
   }
+  w.boolean(last_adsb_disagreement_.has_value());
+  if (last_adsb_disagreement_) {
+    w.u64(last_adsb_disagreement_->target);
+    w.text(last_adsb_disagreement_->station);
+    w.i64(last_adsb_disagreement_->epoch_index);
+  }
   save_information(retired_, w);
   w.u64(open_epochs_.size());
   for (const auto& [epoch, plots] : open_epochs_) {
@@ -348,6 +356,13 @@ void Registrar::Impl::restore(CheckpointReader& r) {
     restart.incarnation = r.u64("the new incarnation");
     restart.stamp_ns = r.i64("the restart's stamp");
     last_site_restart_ = restart;
+  }
+  if (r.boolean("the last ADS-B disagreement's presence")) {
+    AdsbDisagreement d;
+    d.target = r.u64("the disagreeing target");
+    d.station = r.text("the disagreeing station");
+    d.epoch_index = r.i64("the disagreement's epoch");
+    last_adsb_disagreement_ = d;
   }
   load_information(r, "the retired targets' information", retired_, dim);
   const std::size_t open = r.count("the open epochs", 16);

@@ -55,6 +55,7 @@ class Registrar::Impl {
   RegistrarCounters counters_;
   std::optional<EpochEstimate> latest_;
   std::optional<SiteRestart> last_site_restart_;
+  std::optional<AdsbDisagreement> last_adsb_disagreement_;
   // The fusion terms of evicted targets, summed in target order as they were evicted.
   Information retired_;
   // Every target with a co-observation, sorted by id: the fixed order of the fusion sum.

@@ -274,8 +274,15 @@ Eigen::Vector3d TargetPartition::lin_bias(int slot, const EpochCommand& command)
              : Eigen::Vector3d::Zero();
 }
 
-bool TargetPartition::admit(TargetState& state, double nis, int rows, const EpochCommand& command,
-                            PartitionEpochResult& result) {
+int TargetPartition::adsb_slot_of(const std::vector<SiteMeasurement>& plots) {
+  for (const SiteMeasurement& m : plots) {
+    if (m.site->kind() == SiteKind::adsb) return m.site->slot;
+  }
+  return -1;
+}
+
+bool TargetPartition::admit(TargetState& state, double nis, int rows, int adsb_slot,
+                            const EpochCommand& command, PartitionEpochResult& result) {
   if (state.filter.excluded()) {
     ++result.gated;  // an excluded target's co-observations count as refused
     return false;
@@ -287,6 +294,7 @@ bool TargetPartition::admit(TargetState& state, double nis, int rows, const Epoc
   if (nis >= 0.0 && inconsistent(state, nis, rows, command)) {
     state.filter.exclude();
     result.excluded.push_back(id_of_current_);
+    if (adsb_slot >= 0) result.adsb_disagreements.emplace_back(id_of_current_, adsb_slot);
     ++result.gated;
     return false;
   }
@@ -340,7 +348,7 @@ bool TargetPartition::offer_group(TargetState& state, const EpochCommand& comman
     nis = gate_nis(group_observation_, command);
     rows = static_cast<int>(group_observation_.pseudo_measurement.size());
   }
-  if (!admit(state, nis, rows, command, result)) return false;
+  if (!admit(state, nis, rows, adsb_slot_of(group_), command, result)) return false;
   if (group_.size() == 2) {
     state.filter.apply(pair_observation_);
   } else if (eliminated) {
@@ -393,7 +401,7 @@ bool TargetPartition::offer_unit(TargetState& state, const UnitRecipe& recipe,
     term = information_term_of(unit);
     nis = gate_nis(unit, term, command);
   }
-  if (!admit(state, nis, rows, command, result)) return false;
+  if (!admit(state, nis, rows, adsb_slot_of(recipe.plots), command, result)) return false;
   if (pair) {
     state.filter.apply(pair_observation_);
   } else if (kind_ == EstimatorKind::relinearized) {

@@ -94,7 +94,11 @@ struct PartitionEpochResult {
   std::uint64_t gated = 0;            // formed, and refused by the gate
   std::uint64_t revoked = 0;          // provisional ones taken back (also counted in gated)
   std::vector<TargetId> excluded;     // targets that failed the consistency test in this epoch
-  std::uint64_t unpaired_plots = 0;   // plots no other site saw within the tolerance
+  // Of those, the ones whose failing co-observation held an ADS-B report: the target's own
+  // position disagrees with the radars' (a bad NACp, spoofing, a wrong address), with the
+  // station's slot.
+  std::vector<std::pair<TargetId, int>> adsb_disagreements;
+  std::uint64_t unpaired_plots = 0;  // plots no other site saw within the tolerance
   // Targets whose first co-observation came in this epoch, by id; the filter lives as long as
   // the partition.
   std::vector<std::pair<TargetId, const TargetFilter*>> new_targets;
@@ -184,7 +188,9 @@ class TargetPartition {
                                PartitionEpochResult& result);
   // Whether a co-observation with this normalised innovation (-1: gate not acting) and rows
   // may be applied; counts what is refused and runs the consistency test.
-  bool admit(TargetState& state, double nis, int rows, const EpochCommand& command,
+  static int adsb_slot_of(const std::vector<SiteMeasurement>& plots);  // -1: none
+  // `adsb_slot`: the slot of an ADS-B station among the co-observation's plots, or -1.
+  bool admit(TargetState& state, double nis, int rows, int adsb_slot, const EpochCommand& command,
              PartitionEpochResult& result);
   // group_ from the pending plots group_index_ points at, in slot order (reference first).
   void group_plots(const std::vector<PendingPlot>& pending, const EpochCommand& command);

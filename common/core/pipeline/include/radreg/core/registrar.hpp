@@ -38,10 +38,13 @@ struct RegistrarCounters {
   std::uint64_t co_observations = 0;
   std::uint64_t gated = 0;             // co-observations the gate refused
   std::uint64_t excluded_targets = 0;  // targets the consistency test excluded from the fusion
-  std::uint64_t bias_changes = 0;      // site bias changes detected
-  std::uint64_t site_restarts = 0;     // new incarnations of sites already heard from
-  std::uint64_t evicted_targets = 0;   // targets without a plot for the target timeout
-  std::uint64_t unpaired_plots = 0;    // plots no other site saw within the tolerance
+  // Of those, the ones whose ADS-B reports disagreed with the radars (the failing
+  // co-observation held a report).
+  std::uint64_t adsb_disagreements = 0;
+  std::uint64_t bias_changes = 0;     // site bias changes detected
+  std::uint64_t site_restarts = 0;    // new incarnations of sites already heard from
+  std::uint64_t evicted_targets = 0;  // targets without a plot for the target timeout
+  std::uint64_t unpaired_plots = 0;   // plots no other site saw within the tolerance
   std::uint64_t epochs_closed = 0;
   std::uint64_t rejected_total() const;
 };
@@ -55,6 +58,13 @@ struct SiteRestart {
   std::uint64_t previous_incarnation = 0;
   std::uint64_t incarnation = 0;
   std::int64_t stamp_ns = 0;  // of the new incarnation's first plot
+};
+
+// The latest target excluded because its ADS-B reports disagree with the radars.
+struct AdsbDisagreement {
+  TargetId target = 0;
+  SiteId station;
+  std::int64_t epoch_index = 0;
 };
 
 class Registrar {
@@ -93,6 +103,7 @@ class Registrar {
   const RegistrarCounters& counters() const;
   const std::optional<EpochEstimate>& latest() const;
   const std::optional<SiteRestart>& last_site_restart() const;
+  const std::optional<AdsbDisagreement>& last_adsb_disagreement() const;
   std::vector<SiteId> site_ids() const;
   std::size_t active_targets() const;  // targets with a co-observation, not excluded
   std::size_t targets_held() const;    // targets in memory (not evicted), with or without one
