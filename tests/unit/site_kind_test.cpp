@@ -186,14 +186,20 @@ void submit_pair(Registrar& reg, const SiteModel& radar_model, const Eigen::Vect
   EXPECT_FALSE(reg.submit(q).has_value());
 }
 
-// The registrar end to end: one radar and one ADS-B station, noise-free plots of three targets
-// over a few epochs. The radar's bias comes out, the station's is fixed at 0 with sd 0, and
-// the station has nothing to observe.
-TEST(SiteKind, OneRadarIsRegisteredAgainstAdsbAlone) {
+// A 1 s epoch, the prior of the shipped scenarios.
+RegistrarConfig one_second_epochs() {
   RegistrarConfig cfg;
   cfg.epoch_ns = 1'000'000'000;
   cfg.pairing_tolerance_ns = 100'000'000;
   cfg.prior_sd = {2000, 0.02, 0.03};
+  return cfg;
+}
+
+// The registrar end to end: one radar and one ADS-B station, noise-free plots of three targets
+// over a few epochs. The radar's bias comes out, the station's is fixed at 0 with sd 0, and
+// the station has nothing to observe.
+TEST(SiteKind, OneRadarIsRegisteredAgainstAdsbAlone) {
+  const RegistrarConfig cfg = one_second_epochs();
   std::vector<EpochEstimate> epochs;
   Registrar reg(cfg, [&](const EpochEstimate& e) { epochs.push_back(e); });
   const SiteDescriptor rd = radar("R", 50.0, 8.0);
@@ -247,10 +253,7 @@ TEST(SiteKind, OneRadarIsRegisteredAgainstAdsbAlone) {
 // co-observations pass the gate, their sum does not) is excluded and named as an ADS-B
 // disagreement; the others register the radar.
 TEST(SiteKind, AnAircraftWhoseAdsbDisagreesWithTheRadarIsNamed) {
-  RegistrarConfig cfg;
-  cfg.epoch_ns = 1'000'000'000;
-  cfg.pairing_tolerance_ns = 100'000'000;
-  cfg.prior_sd = {2000, 0.02, 0.03};
+  const RegistrarConfig cfg = one_second_epochs();
   Registrar reg(cfg, [](const EpochEstimate&) {});
   const SiteDescriptor rd = radar("R", 50.0, 8.0);
   const SiteDescriptor ad = adsb_station("ADSB", 50.3, 8.4);
