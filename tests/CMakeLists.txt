@@ -20,6 +20,7 @@ add_executable(radreg-unit-tests
   unit/geodesy_test.cpp
   unit/observation_test.cpp
   unit/publication_policy_test.cpp
+  unit/radar_2d_test.cpp
   unit/real_network_test.cpp
   unit/registrar_test.cpp
   unit/scenario_test.cpp

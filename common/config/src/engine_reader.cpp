@@ -1,6 +1,7 @@
 #include "radreg/config/engine_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -8,6 +9,7 @@
 #include <utility>
 #include <variant>
 
+#include "radreg/core/atmosphere.hpp"
 #include "radreg/core/engine_settings.hpp"
 #include "radreg/core/estimator.hpp"
 #include "radreg/core/site_kind.hpp"
@@ -21,14 +23,19 @@ struct BiasReading {
   std::map<std::string, YamlField> where;  // "range_m" -> its key
 };
 
-BiasReading read_bias_values(const YamlField& f, bool only_these = true) {
+BiasReading read_bias_values(const YamlField& f, bool only_these = true,
+                             bool elevation_required = true) {
   if (only_these) f.only_keys({"range_m", "azimuth_rad", "elevation_rad"});
   BiasReading r;
-  const YamlField range = f["range_m"], azimuth = f["azimuth_rad"], elevation = f["elevation_rad"];
-  r.bias = {range.number(), azimuth.number(), elevation.number()};
+  const YamlField range = f["range_m"], azimuth = f["azimuth_rad"];
+  r.bias = {range.number(), azimuth.number(), 0.0};
   r.where.emplace("range_m", range);
   r.where.emplace("azimuth_rad", azimuth);
-  r.where.emplace("elevation_rad", elevation);
+  if (elevation_required || f.has("elevation_rad")) {
+    const YamlField elevation = f["elevation_rad"];
+    r.bias.elevation_rad = elevation.number();
+    r.where.emplace("elevation_rad", elevation);
+  }
   return r;
 }
 
@@ -53,16 +60,46 @@ void FieldMap::raise_first(const std::vector<core::ConfigProblem>& problems,
 }
 
 const std::vector<std::string>& site_descriptor_keys() {
-  static const std::vector<std::string> keys = {"lat_deg",           "lon_deg",
-                                                "height_m",          "sigma_range_m",
-                                                "sigma_azimuth_deg", "sigma_elevation_deg",
-                                                "scan_period_s",     "kind",
-                                                "bias_model",        "sigma_horizontal_m",
-                                                "sigma_vertical_m"};
+  static const std::vector<std::string> keys = {"lat_deg",
+                                                "lon_deg",
+                                                "height_m",
+                                                "sigma_range_m",
+                                                "sigma_azimuth_deg",
+                                                "sigma_elevation_deg",
+                                                "scan_period_s",
+                                                "kind",
+                                                "bias_model",
+                                                "sigma_horizontal_m",
+                                                "sigma_vertical_m",
+                                                "atmosphere",
+                                                "altitude_resolution_m"};
   return keys;
 }
 
-core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId& id) {
+SiteWeather read_atmosphere(const YamlField& f, const SiteWeather& defaults) {
+  f.only_keys({"qnh_hpa", "temperature_offset_c", "geoid_undulation_m", "sigma_baro_m"});
+  SiteWeather w = defaults;
+  const auto read_if = [&f](const char* key, double& out) {
+    if (auto v = f.optional(key)) out = v->number();
+  };
+  read_if("qnh_hpa", w.atmosphere.qnh_hpa);
+  read_if("temperature_offset_c", w.atmosphere.temperature_offset_c);
+  read_if("geoid_undulation_m", w.atmosphere.geoid_undulation_m);
+  read_if("sigma_baro_m", w.sigma_baro_m);
+  for (const std::string& problem : core::check(w.atmosphere)) {
+    const std::string key = problem.substr(0, problem.find(' '));
+    if (auto v = f.optional(key)) v->fail_value(problem.substr(key.size() + 1));
+    f.fail("the default " + problem);
+  }
+  if (!(std::isfinite(w.sigma_baro_m) && w.sigma_baro_m > 0.0)) {
+    if (auto v = f.optional("sigma_baro_m")) v->fail_value("must be a positive number (an sd)");
+    f.fail("the default sigma_baro_m must be a positive number (an sd)");
+  }
+  return w;
+}
+
+core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId& id,
+                                          const SiteWeather& weather) {
   core::SiteDescriptor d;
   d.site_id = id;
   FieldMap map;
@@ -90,6 +127,24 @@ core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId
       if (auto v = f.optional(key))
         v->fail("is for an adsb site; this one is of kind " + std::string(core::to_string(d.kind)));
     }
+  }
+  if (d.kind == core::SiteKind::radar_2d) {
+    SiteWeather w = weather;
+    if (auto a = f.optional("atmosphere")) {
+      w = read_atmosphere(*a, weather);
+      map.bind("atmosphere", *a);
+      if (auto s = a->optional("sigma_baro_m")) map.bind("sigma_baro_m", *s);
+    }
+    d.atmosphere = w.atmosphere;
+    d.sigma_baro_m = w.sigma_baro_m;
+    read_if("altitude_resolution_m", "altitude_resolution_m", 1.0, d.altitude_resolution_m);
+  } else {
+    for (const char* key : {"atmosphere", "altitude_resolution_m"}) {
+      if (auto v = f.optional(key))
+        v->fail("is for a 2d site; this one is of kind " + std::string(core::to_string(d.kind)));
+    }
+  }
+  if (d.kind != core::SiteKind::adsb) {
     d.sigma_range_m = read("sigma_range_m", "sigma_range_m", 1.0);
     d.sigma_azimuth_rad = read("sigma_azimuth_deg", "sigma_azimuth_rad", core::kDegToRad);
     if (d.kind == core::SiteKind::radar_3d) {
@@ -120,8 +175,8 @@ core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId
   return d;
 }
 
-core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role) {
-  const BiasReading r = read_bias_values(f);
+core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role, bool elevation_required) {
+  const BiasReading r = read_bias_values(f, true, elevation_required);
   FieldMap map;
   for (const auto& [name, where] : r.where) map.bind(name, where);
   map.raise_first(core::check(r.bias, role, ""), f);

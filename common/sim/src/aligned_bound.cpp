@@ -20,8 +20,21 @@ struct BoundPlot {
   // report's ECEF position itself (I).
   Eigen::Matrix3d position_jacobian;
   Eigen::Matrix3d bias_jacobian;  // d measurement / d bias: I on the estimated parameters
-  Eigen::Matrix3d weight;         // Sigma^-1
+  // d measurement / d the target's altimeter offset: a 2d plot's height moves with it.
+  Eigen::Vector3d offset_jacobian = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d weight;  // Sigma^-1
 };
+
+// The index of a target's altimeter offset in the matrices below: after the n bias rows, before
+// the knot positions.
+int offset_index(int n) { return n; }
+
+// Eliminates the altimeter offset (its prior information added) from an information on (bias,
+// offset).
+Eigen::MatrixXd eliminate_offset(const Eigen::MatrixXd& m, int n, double prior_information) {
+  const double s = m(n, n) + prior_information;
+  return m.topLeftCorner(n, n) - m.block(0, n, n, 1) * m.block(n, 0, 1, n) / s;
+}
 
 // Eliminates the 3 parameters at `at` from the information matrix (Schur complement).
 Eigen::MatrixXd eliminate(const Eigen::MatrixXd& m, int at) {
@@ -41,16 +54,25 @@ Eigen::MatrixXd eliminate(const Eigen::MatrixXd& m, int at) {
   return a - b * c.ldlt().solve(b.transpose());
 }
 
-// Adds one plot's J^T W J, J = [B on the site's bias, coefficient * G on a knot position].
-void add_plot(Eigen::MatrixXd& m, const BoundPlot& p,
+// Adds one plot's J^T W J, J = [B on the site's bias, o on the target's altimeter offset at
+// `offset`, coefficient * G on a knot position].
+void add_plot(Eigen::MatrixXd& m, const BoundPlot& p, int offset,
               std::initializer_list<std::pair<int, double>> positions) {
   const int b = 3 * p.slot;
   m.block<3, 3>(b, b) += p.bias_jacobian.transpose() * p.weight * p.bias_jacobian;
+  const Eigen::Vector3d wo = p.weight * p.offset_jacobian;
+  const Eigen::Vector3d bwo = p.bias_jacobian.transpose() * wo;
+  m.block<3, 1>(b, offset) += bwo;
+  m.block<1, 3>(offset, b) += bwo.transpose();
+  m(offset, offset) += p.offset_jacobian.dot(wo);
   for (const auto& [at, c] : positions) {
     const Eigen::Matrix3d wg = c * p.weight * p.position_jacobian;
     const Eigen::Matrix3d bwg = p.bias_jacobian.transpose() * wg;
     m.block<3, 3>(b, at) += bwg;
     m.block<3, 3>(at, b) += bwg.transpose();
+    const Eigen::RowVector3d owg = p.offset_jacobian.transpose() * wg;
+    m.block<1, 3>(offset, at) += owg;
+    m.block<3, 1>(at, offset) += owg.transpose();
     for (const auto& [at2, c2] : positions) {
       m.block<3, 3>(at, at2) += c2 * p.position_jacobian.transpose() * wg;
     }
@@ -96,6 +118,24 @@ Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<cor
       b.position_jacobian.setIdentity();
       b.bias_jacobian.setZero();
       b.weight = rot * variance.cwiseInverse().asDiagonal() * rot.transpose();
+    } else if (d.kind == core::SiteKind::radar_2d) {
+      // Slant range and azimuth, and the height of the target's altitude report: the offset's
+      // and the quantisation's (resolution^2 / 12).
+      const Eigen::Vector3d polar = core::enu_to_polar(frame.ecef_to_enu(*position));
+      Eigen::Vector3d enu;
+      Eigen::Matrix3d h;
+      core::polar_to_enu_with_jacobian(polar, enu, h);
+      const Eigen::Matrix3d polar_of_position = (-(frame.rotation() * h)).inverse();
+      const core::Geodetic at = core::ecef_to_geodetic(*position);
+      b.position_jacobian.topRows<2>() = polar_of_position.topRows<2>();
+      b.position_jacobian.row(2) = core::enu_to_ecef_rotation(at).col(2).transpose();
+      b.bias_jacobian.setZero();
+      for (int k = 0; k < 2; ++k) b.bias_jacobian(k, k) = d.bias_model.estimates(k) ? 1.0 : 0.0;
+      b.offset_jacobian << 0.0, 0.0, 1.0;
+      b.weight = Eigen::Vector3d(1.0 / (d.sigma_range_m * d.sigma_range_m),
+                                 1.0 / (d.sigma_azimuth_rad * d.sigma_azimuth_rad),
+                                 12.0 / (d.altitude_resolution_m * d.altitude_resolution_m))
+                     .asDiagonal();
     } else {
       const Eigen::Vector3d polar = core::enu_to_polar(frame.ecef_to_enu(*position));
       Eigen::Vector3d enu;
@@ -121,15 +161,21 @@ Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<cor
   };
   std::vector<Eigen::MatrixXd> delta(static_cast<std::size_t>(sc.steps) + 1,
                                      Eigen::MatrixXd::Zero(n, n));
+  const int nb = n + 1;
+  const int offset = offset_index(n);
+  // The offsets' true distribution (plot_generator.hpp: altimeter_offset_m).
+  const double offset_prior = 1.0 / (sc.sigma_baro_m * sc.sigma_baro_m);
   const std::int64_t max_gap = cfg.alignment.max_gap_ns;
 
   for (auto& [id, list] : by_target) {
     std::stable_sort(list.begin(), list.end(), [](const BoundPlot& a, const BoundPlot& b) {
       return a.stamp_ns != b.stamp_ns ? a.stamp_ns < b.stamp_ns : a.slot < b.slot;
     });
-    Eigen::MatrixXd committed = Eigen::MatrixXd::Zero(n, n);  // chains ended
-    Eigen::MatrixXd reported = Eigen::MatrixXd::Zero(n, n);
-    std::size_t begin = 0;  // first plot the next chain may use
+    // On (bias, the target's altimeter offset): nb rows.
+    Eigen::MatrixXd committed = Eigen::MatrixXd::Zero(nb, nb);  // chains ended
+    Eigen::MatrixXd latest = committed;                         // with the chain so far
+    Eigen::MatrixXd reported = Eigen::MatrixXd::Zero(n, n);     // the offset eliminated
+    std::size_t begin = 0;                                      // first plot the next chain may use
     while (begin < list.size()) {
       // The chain starts at the first epoch whose plots come from two sites; its knot site is
       // the fastest scanning of them.
@@ -169,41 +215,42 @@ Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<cor
               list.begin());
           break;
         }
-        Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n + 6, n + 6);
-        const int prev = n, cur = n + 3;
-        if (last_knot) m.topLeftCorner(n + 3, n + 3) = joint;
+        Eigen::MatrixXd m = Eigen::MatrixXd::Zero(nb + 6, nb + 6);
+        const int prev = nb, cur = nb + 3;
+        if (last_knot) m.topLeftCorner(nb + 3, nb + 3) = joint;
         for (std::size_t j = i; j < list.size() && list[j].stamp_ns <= t; ++j) {
           const BoundPlot& p = list[j];
           if (j == k) {
-            add_plot(m, p, {{cur, 1.0}});
+            add_plot(m, p, offset, {{cur, 1.0}});
           } else if (p.stamp_ns == t) {
-            if (p.slot != knot_slot) add_plot(m, p, {{cur, 1.0}});
+            if (p.slot != knot_slot) add_plot(m, p, offset, {{cur, 1.0}});
           } else if (last_knot && p.stamp_ns > *last_knot && p.slot != knot_slot) {
             const double w =
                 static_cast<double>(p.stamp_ns - *last_knot) / static_cast<double>(t - *last_knot);
-            add_plot(m, p, {{prev, 1.0 - w}, {cur, w}});
+            add_plot(m, p, offset, {{prev, 1.0 - w}, {cur, w}});
           }
         }
         if (last_knot) {
           joint = eliminate(m, prev);
         } else {
           // No previous knot: its rows are empty.
-          joint.resize(n + 3, n + 3);
-          joint.topLeftCorner(n, n) = m.topLeftCorner(n, n);
-          joint.topRightCorner(n, 3) = m.block(0, cur, n, 3);
-          joint.bottomLeftCorner(3, n) = m.block(cur, 0, 3, n);
+          joint.resize(nb + 3, nb + 3);
+          joint.topLeftCorner(nb, nb) = m.topLeftCorner(nb, nb);
+          joint.topRightCorner(nb, 3) = m.block(0, cur, nb, 3);
+          joint.bottomLeftCorner(3, nb) = m.block(cur, 0, 3, nb);
           joint.bottomRightCorner<3, 3>() = m.block<3, 3>(cur, cur);
         }
         // Plots up to and at this knot are used.
         i = k + 1;
         while (i < list.size() && list[i].stamp_ns == t) ++i;
         last_knot = t;
-        const Eigen::MatrixXd now = committed + eliminate(joint, n);
+        latest = committed + eliminate(joint, nb);
+        const Eigen::MatrixXd now = eliminate_offset(latest, n, offset_prior);
         const int step = step_of(t);
         if (step <= sc.steps) delta[static_cast<std::size_t>(step)] += now - reported;
         reported = now;
       }
-      if (last_knot) committed = reported;
+      if (last_knot) committed = latest;
       begin = next_begin;
     }
   }

@@ -38,6 +38,11 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
   Eigen::MatrixXd out(sc.steps, n);
   std::vector<SiteMeasurement> group;
   GroupObservation obs;
+  // A target seen by a 2d radar has its altimeter offset as a nuisance: its information is
+  // kept apart and added with the offset eliminated (core::SiteInformation). With drift, the
+  // walk's growth is applied to the rest only: the bound of a drifting 2d network is then
+  // approximate (docs/simulator.md).
+  std::vector<core::SiteInformation> with_offset(sc.targets.size());
   // With drifting biases, the posterior bound of the random walk: before each step the bound's
   // covariance grows by the walk's variance over the period (the Kalman filter's recursion at
   // the true geometry, which is the posterior Cramér-Rao bound of a linear Gaussian model).
@@ -71,7 +76,8 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
       fisher.matrix = p.llt().solve(Eigen::MatrixXd::Identity(n, n));
       core::isolate_fixed(fisher.matrix, prior.fixed, 0.0);
     }
-    for (const ScenarioTarget& target : sc.targets) {
+    for (std::size_t t = 0; t < sc.targets.size(); ++t) {
+      const ScenarioTarget& target = sc.targets[t];
       const auto position = sc.target_position(target, k);
       if (!position) continue;
       group.clear();
@@ -87,9 +93,15 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
       }
       if (group.size() < 2) continue;
       build_co_observation<Eigen::Dynamic>(group, obs);
-      add_co_observation(obs, fisher);
+      if (obs.nuisance_prior_information > 0.0) {
+        add_co_observation(obs, with_offset[t]);
+      } else {
+        add_co_observation(obs, fisher);
+      }
     }
-    const Eigen::MatrixXd bound = covariance_of(fisher);
+    Information total = fisher;
+    for (const core::SiteInformation& info : with_offset) info.add_to(total);
+    const Eigen::MatrixXd bound = covariance_of(total);
     out.row(k - 1) = bound.diagonal().cwiseSqrt().transpose();
   }
   return out;

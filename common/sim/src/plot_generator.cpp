@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "radreg/core/adsb_accuracy.hpp"
+#include "radreg/core/atmosphere.hpp"
 #include "radreg/core/hash.hpp"
 
 namespace radreg::sim {
@@ -37,6 +38,12 @@ std::uint64_t run_seed(std::uint64_t seed, int run, int site_index) {
                     static_cast<std::uint64_t>(site_index));
 }
 
+double altimeter_offset_m(const Scenario& scenario, std::uint64_t seed, int run, TargetId target) {
+  constexpr std::uint64_t kAltimeterStream = 0x616c74696d657472ULL;
+  NoiseSource source(core::splitmix64(run_seed(seed, run, -1) ^ kAltimeterStream) ^ target);
+  return scenario.sigma_baro_m * source.normal();
+}
+
 namespace {
 core::SiteFrame frame_of(const SiteDescriptor& d) {
   return core::SiteFrame(
@@ -55,7 +62,9 @@ PlotGenerator::PlotGenerator(const Scenario& scenario, std::uint64_t seed, int r
       site_index_(site_index),
       frame_(frame_of(scenario.sites[static_cast<std::size_t>(site_index)].descriptor)),
       noise_(run_seed(seed, run, site_index)),
-      events_(run_seed(seed, run, site_index) ^ kEventsStream) {
+      events_(run_seed(seed, run, site_index) ^ kEventsStream),
+      seed_(seed),
+      run_(run) {
   const ScenarioSite& site = scenario_.sites[static_cast<std::size_t>(site_index_)];
   if (site.drifts()) {
     NoiseSource walk(run_seed(seed, run, site_index) ^ kWalkStream);
@@ -107,6 +116,14 @@ void PlotGenerator::adsb_report(const Eigen::Vector3d& position_ecef, core::Plot
   p.horizontal_sd_m = from_nacp ? *from_nacp : 0.0;
 }
 
+double PlotGenerator::altitude_report(const Eigen::Vector3d& position_ecef, TargetId target) {
+  const SiteDescriptor& d = scenario_.sites[static_cast<std::size_t>(site_index_)].descriptor;
+  const double height = core::ecef_to_geodetic(position_ecef).height_m +
+                        altimeter_offset_m(scenario_, seed_, run_, target);
+  const double pressure_altitude = core::pressure_altitude_of_height(height, d.atmosphere);
+  return std::round(pressure_altitude / d.altitude_resolution_m) * d.altitude_resolution_m;
+}
+
 std::vector<core::Plot> PlotGenerator::step(int k) {
   const ScenarioSite& site = scenario_.sites[static_cast<std::size_t>(site_index_)];
   const SiteDescriptor& d = site.descriptor;
@@ -144,7 +161,11 @@ std::vector<core::Plot> PlotGenerator::step(int k) {
       p.range_m = truth[0] + bias.range_m + d.sigma_range_m * noise_.normal();
       p.azimuth_rad =
           core::wrap_two_pi(truth[1] + bias.azimuth_rad + d.sigma_azimuth_rad * noise_.normal());
-      p.elevation_rad = truth[2] + bias.elevation_rad + d.sigma_elevation_rad * noise_.normal();
+      if (d.kind == core::SiteKind::radar_2d) {
+        p.pressure_altitude_m = altitude_report(*position, target.id);
+      } else {
+        p.elevation_rad = truth[2] + bias.elevation_rad + d.sigma_elevation_rad * noise_.normal();
+      }
       if (outliers.fraction > 0.0 && events_.uniform() < outliers.fraction) {
         if (scenario_.targets.size() > 1 && events_.uniform() < outliers.swap_fraction) {
           // Another target's id: a mis-association (a Mode S code read wrong).

@@ -15,14 +15,16 @@ namespace radreg::sim {
 
 ReplaySites load_replay_sites(const std::string& path) {
   const config::YamlField root = config::YamlField::load_file(path);
-  root.only_keys({"version", "name", "description", "sites"});
+  root.only_keys({"version", "name", "description", "atmosphere", "sites"});
   root["version"].integer_in(1, 1);
   ReplaySites out;
   Eigen::VectorXd truth;
   bool every_bias = true;
   std::set<core::SiteId> ids;
+  config::SiteWeather weather;
+  if (auto a = root.optional("atmosphere")) weather = config::read_atmosphere(*a);
   for (const config::YamlField& f : root["sites"].sequence()) {
-    const ScenarioSite s = parse_scenario_site(f, false);
+    const ScenarioSite s = parse_scenario_site(f, false, weather);
     if (!ids.insert(s.descriptor.site_id).second)
       f["id"].fail("duplicate site id \"" + s.descriptor.site_id + "\"");
     out.sites.push_back(s.descriptor);

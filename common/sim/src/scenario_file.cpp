@@ -23,14 +23,15 @@ Eigen::Vector3d vector3(const YamlField& f) {
   return {items[0].number(), items[1].number(), items[2].number()};
 }
 
-ScenarioSite parse_site(const YamlField& f, bool bias_required) {
+ScenarioSite parse_site(const YamlField& f, bool bias_required,
+                        const config::SiteWeather& weather) {
   std::vector<std::string> keys = config::site_descriptor_keys();
   keys.insert(keys.end(),
               {"id", "bias", "max_range_m", "min_elevation_deg", "time_offset_s", "time_jitter_s",
                "detection_probability", "bias_drift", "bias_steps", "equipped_fraction", "nacp"});
   f.only_keys(keys);
   ScenarioSite s;
-  s.descriptor = config::read_site_descriptor(f, f["id"].text());
+  s.descriptor = config::read_site_descriptor(f, f["id"].text(), weather);
   const bool adsb = s.descriptor.kind == core::SiteKind::adsb;
   if (adsb) {
     // The reference: a scenario cannot give it a bias (its reports are the aircraft's own).
@@ -49,7 +50,10 @@ ScenarioSite parse_site(const YamlField& f, bool bias_required) {
     }
   }
   if (!adsb && (bias_required || f.has("bias")))
-    s.true_bias = config::read_site_bias(f["bias"], core::BiasRole::bias);
+    s.true_bias = config::read_site_bias(f["bias"], core::BiasRole::bias,
+                                         s.descriptor.kind != core::SiteKind::radar_2d);
+  if (s.descriptor.kind == core::SiteKind::radar_2d && s.true_bias.elevation_rad != 0.0)
+    f["bias"]["elevation_rad"].fail_value("must be 0: a 2d radar measures no elevation");
   if (auto r = f.optional("max_range_m")) s.max_range_m = r->positive();
   if (auto e = f.optional("min_elevation_deg"))
     s.min_elevation_rad = e->number_in(-90, 90, "-90 to 90 degrees") * core::kDegToRad;
@@ -120,8 +124,9 @@ Trajectory parse_trajectory(const YamlField& f, const Scenario& sc) {
 
 }  // namespace
 
-ScenarioSite parse_scenario_site(const YamlField& f, bool bias_required) {
-  return parse_site(f, bias_required);
+ScenarioSite parse_scenario_site(const YamlField& f, bool bias_required,
+                                 const config::SiteWeather& weather) {
+  return parse_site(f, bias_required, weather);
 }
 
 Scenario load_scenario(const std::string& path) {
@@ -133,15 +138,19 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name) {
 }
 
 Scenario parse_scenario_field(const YamlField& root) {
-  root.only_keys({"version", "name", "description", "sites", "targets", "sampling", "filter",
-                  "outliers", "runs", "seed"});
+  root.only_keys({"version", "name", "description", "atmosphere", "sites", "targets", "sampling",
+                  "filter", "outliers", "runs", "seed"});
   root["version"].integer_in(1, 1);
   Scenario sc;
   sc.source = root.file();
   sc.name = root.has("name") ? root["name"].text() : std::string("unnamed");
   std::set<std::string> site_ids;
+  config::SiteWeather weather;
+  if (auto a = root.optional("atmosphere")) weather = config::read_atmosphere(*a);
+  sc.atmosphere = weather.atmosphere;
+  sc.sigma_baro_m = weather.sigma_baro_m;
   for (const YamlField& f : root["sites"].sequence()) {
-    ScenarioSite s = parse_site(f, true);
+    ScenarioSite s = parse_site(f, true, weather);
     if (!site_ids.insert(s.descriptor.site_id).second) {
       f["id"].fail("duplicate site id \"" + s.descriptor.site_id + "\"");
     }

@@ -30,6 +30,8 @@ std::string_view to_string(RejectReason reason) {
       return "stale_incarnation";
     case RejectReason::position_out_of_range:
       return "position_out_of_range";
+    case RejectReason::altitude_out_of_range:
+      return "altitude_out_of_range";
     case RejectReason::count_:
       break;
   }
@@ -47,13 +49,19 @@ std::optional<RejectReason> check_plot_values(const Plot& plot, SiteKind kind) {
       return RejectReason::position_out_of_range;
     return std::nullopt;
   }
-  if (!std::isfinite(plot.range_m) || !std::isfinite(plot.azimuth_rad) ||
-      !std::isfinite(plot.elevation_rad) || plot.stamp_ns > kMaxStampNs ||
-      plot.stamp_ns < -kMaxStampNs) {
+  // A 2d radar measures no elevation: its third coordinate is the target's altitude report.
+  const double third = kind == SiteKind::radar_2d ? plot.pressure_altitude_m : plot.elevation_rad;
+  if (!std::isfinite(plot.range_m) || !std::isfinite(plot.azimuth_rad) || !std::isfinite(third) ||
+      plot.stamp_ns > kMaxStampNs || plot.stamp_ns < -kMaxStampNs) {
     return RejectReason::not_finite;
   }
   if (plot.range_m <= 0.0) return RejectReason::range_not_positive;
   if (std::abs(plot.azimuth_rad) > 2.0 * kPi) return RejectReason::azimuth_out_of_range;
+  if (kind == SiteKind::radar_2d) {
+    if (plot.pressure_altitude_m < -1000.0 || plot.pressure_altitude_m > 30000.0)
+      return RejectReason::altitude_out_of_range;
+    return std::nullopt;
+  }
   if (std::abs(plot.elevation_rad) > 0.5 * kPi) return RejectReason::elevation_out_of_range;
   return std::nullopt;
 }

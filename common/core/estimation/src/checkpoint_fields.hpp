@@ -35,6 +35,31 @@ inline void save_site_information(const SiteInformation& info, CheckpointWriter&
   for (int slot : info.slots()) w.u64(static_cast<std::uint64_t>(slot));
   w.matrix(info.matrix());
   w.matrix(info.vector());
+  w.f64(info.nuisance_prior_information());
+  if (!info.has_nuisance()) return;
+  w.matrix(info.nuisance_cross());
+  w.f64(info.nuisance_information());
+  w.f64(info.nuisance_vector());
+}
+
+inline void save_nuisance_term(const NuisanceTerm& t, CheckpointWriter& w) {
+  w.matrix(t.cross);
+  w.f64(t.information);
+  w.f64(t.vector);
+  w.f64(t.prior_information);
+}
+
+// Of a co-observation on sites of `dim` rows: empty, or a cross of dim and a positive prior.
+inline void load_nuisance_term(CheckpointReader& r, const char* what, NuisanceTerm& t,
+                               Eigen::Index dim) {
+  r.matrix(what, t.cross);
+  t.information = r.f64(what);
+  t.vector = r.f64(what);
+  t.prior_information = r.f64(what);
+  if (t.cross.cols() > 1 || (t.cross.size() != 0 && t.cross.size() != dim))
+    r.fail(std::string(what) + ": of the wrong shape");
+  if (t.cross.size() != 0 && !(t.prior_information > 0.0))
+    r.fail(std::string(what) + ": without a positive prior");
 }
 
 // On at most dim / 3 sites, their slots ascending and below dim / 3.
@@ -56,6 +81,14 @@ inline void load_site_information(CheckpointReader& r, const char* what, SiteInf
   read_matrix_of(r, what, matrix, rows, rows);
   read_matrix_of(r, what, vector, rows, 1);
   info.assign(std::move(slots), std::move(matrix), std::move(vector));
+  const double prior = r.f64(what);
+  if (prior == 0.0) return;
+  if (!(prior > 0.0)) r.fail(std::string(what) + ": a negative altimeter-offset prior");
+  Eigen::VectorXd cross;
+  read_matrix_of(r, what, cross, rows, 1);
+  const double information = r.f64(what);
+  const double vector_part = r.f64(what);
+  info.assign_nuisance(std::move(cross), information, vector_part, prior);
 }
 
 inline void save_estimate(const Estimate& e, CheckpointWriter& w) {

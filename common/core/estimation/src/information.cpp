@@ -34,6 +34,34 @@ void SiteInformation::add_to(Information& total) const {
     }
     total.vector.segment<3>(ra) += vector_.segment<3>(3 * a);
   }
+  if (!has_nuisance()) return;
+  // The altimeter offset eliminated: minus c c^T / s and c u / s, s its information with the
+  // prior's (mean 0).
+  const double s = nuisance_information_ + nuisance_prior_information_;
+  for (int a = 0; a < k; ++a) {
+    const int ra = 3 * slots_[static_cast<std::size_t>(a)];
+    const Eigen::Vector3d ca = nuisance_cross_.segment<3>(3 * a) / s;
+    for (int b = 0; b < k; ++b) {
+      total.matrix.block<3, 3>(ra, 3 * slots_[static_cast<std::size_t>(b)]).noalias() -=
+          ca * nuisance_cross_.segment<3>(3 * b).transpose();
+    }
+    total.vector.segment<3>(ra) -= ca * nuisance_vector_;
+  }
+}
+
+void SiteInformation::assign_nuisance(Eigen::VectorXd cross, double information, double vector,
+                                      double prior_information) {
+  if (prior_information == 0.0) {
+    nuisance_cross_.resize(0);
+    nuisance_information_ = nuisance_vector_ = nuisance_prior_information_ = 0.0;
+    return;
+  }
+  if (cross.size() != vector_.size() || !(prior_information > 0.0))
+    throw std::invalid_argument("altimeter offset terms of another shape than the information's");
+  nuisance_cross_ = std::move(cross);
+  nuisance_information_ = information;
+  nuisance_vector_ = vector;
+  nuisance_prior_information_ = prior_information;
 }
 
 int SiteInformation::index_of(int slot) const {
@@ -56,6 +84,12 @@ void SiteInformation::insert(int slot) {
   v.tail(n - p) = vector_.tail(n - p);
   matrix_ = std::move(m);
   vector_ = std::move(v);
+  if (nuisance_cross_.size() > 0) {
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(n + 3);
+    c.head(p) = nuisance_cross_.head(p);
+    c.tail(n - p) = nuisance_cross_.tail(n - p);
+    nuisance_cross_ = std::move(c);
+  }
 }
 
 void SiteInformation::assign(std::vector<int> slots, Eigen::MatrixXd matrix,
@@ -70,6 +104,7 @@ void SiteInformation::assign(std::vector<int> slots, Eigen::MatrixXd matrix,
   slots_ = std::move(slots);
   matrix_ = std::move(matrix);
   vector_ = std::move(vector);
+  assign_nuisance({}, 0.0, 0.0, 0.0);
 }
 
 Information Prior::information() const {

@@ -16,11 +16,12 @@ const double kEccentricity2 =
 
 // The point at (range, azimuth, elevation) from the site: its height above the ellipsoid and
 // the gradient of that height in (range, elevation), from one geodetic conversion (the up
-// direction of the point's own ellipsoid normal on d enu / d range and d enu / d elevation).
+// direction of the point's own ellipsoid normal on d enu / d range, elevation and azimuth).
 struct HeightAt {
   double height_m = 0.0;
   double per_range = 0.0;
   double per_elevation = 0.0;
+  double per_azimuth = 0.0;
 };
 
 HeightAt height_at(const SiteFrame& frame, double range_m, double azimuth_rad,
@@ -30,12 +31,13 @@ HeightAt height_at(const SiteFrame& frame, double range_m, double azimuth_rad,
   // Eq. 3: east = r cos e sin a, north = r cos e cos a, up = r sin e.
   const Eigen::Vector3d d_range(ce * sa, ce * ca, se);
   const Eigen::Vector3d d_elevation(-range_m * se * sa, -range_m * se * ca, range_m * ce);
+  const Eigen::Vector3d d_azimuth(range_m * ce * ca, -range_m * ce * sa, 0.0);
   const Eigen::Matrix3d& t = frame.rotation();
   const Geodetic at = ecef_to_geodetic(frame.origin_ecef() + t * (range_m * d_range));
   const double cl = std::cos(at.lat_rad);
   const Eigen::Vector3d up(cl * std::cos(at.lon_rad), cl * std::sin(at.lon_rad),
                            std::sin(at.lat_rad));
-  return {at.height_m, up.dot(t * d_range), up.dot(t * d_elevation)};
+  return {at.height_m, up.dot(t * d_range), up.dot(t * d_elevation), up.dot(t * d_azimuth)};
 }
 
 // The Earth's radius of curvature at the site in the azimuth's direction (Euler's formula):
@@ -79,7 +81,7 @@ ElevationSensitivity elevation_sensitivity(const SiteFrame& frame, double range_
                                            double azimuth_rad, double elevation_rad) {
   // h(range, elevation) = height held fixed: d elevation = (d h - dh/drange d range) / dh/de.
   const HeightAt h = height_at(frame, range_m, azimuth_rad, elevation_rad);
-  return {1.0 / h.per_elevation, -h.per_range / h.per_elevation};
+  return {1.0 / h.per_elevation, -h.per_range / h.per_elevation, -h.per_azimuth / h.per_elevation};
 }
 
 }  // namespace radreg::core

@@ -7,6 +7,11 @@ SiteModel::SiteModel(const SiteDescriptor& d, int slot_index)
       frame(Geodetic{d.lat_deg * kDegToRad, d.lon_deg * kDegToRad, d.height_m}),
       noise_variance(d.sigma_range_m * d.sigma_range_m, d.sigma_azimuth_rad * d.sigma_azimuth_rad,
                      d.sigma_elevation_rad * d.sigma_elevation_rad),
-      slot(slot_index) {}
+      slot(slot_index) {
+  if (d.kind == SiteKind::radar_2d) {
+    noise_variance[2] = d.altitude_resolution_m * d.altitude_resolution_m / 12.0;
+    altimeter_prior_information = 1.0 / (d.sigma_baro_m * d.sigma_baro_m);
+  }
+}
 
 }  // namespace radreg::core

@@ -22,6 +22,8 @@ struct Scratch {
   Eigen::Matrix<double, kRows, kRows> noise;
   Eigen::Matrix<double, kRows, 3> z;
   Eigen::Matrix<double, kRows, 1> pseudo;
+  Eigen::Matrix<double, kRows, 1> nuisance;  // the target's altimeter offset's column
+  double nuisance_prior_information = 0.0;   // 0: no 2d plot, no such column
   Eigen::VectorXd lever;
   Eigen::LLT<Eigen::Matrix<double, kRows, kRows>> llt;
 };
@@ -44,9 +46,13 @@ int place_columns(const UnitRecipe& recipe, Scratch<K>& scratch) {
   terms.clear();
   std::vector<int>& column = scratch.column;
   column.resize(recipe.plots.size());
+  double& prior = scratch.nuisance_prior_information;
+  prior = recipe.previous ? recipe.previous->nuisance_prior_information : 0.0;
   for (std::size_t p = 0; p < recipe.plots.size(); ++p) {
     terms.push_back(detail::site_terms(recipe.plots[p]));
     column[p] = column_of(recipe.plots[p].site->slot);
+    const double info = recipe.plots[p].site->altimeter_prior_information;
+    if (info > 0.0 && (prior == 0.0 || info < prior)) prior = info;
   }
   if (recipe.previous && recipe.shared_knot >= 0) {
     // The shared knot's noise as the previous unit had it: the joint covariance of the two
@@ -78,12 +84,15 @@ void stack_rows(const UnitRecipe& recipe, int rows, int cols, Scratch<K>& scratc
   pseudo.resize(rows);
   Eigen::VectorXd& lever = scratch.lever;
   lever.resize(row_blocks);
+  const bool nuisance = scratch.nuisance_prior_information > 0.0;
+  if (nuisance) scratch.nuisance.setZero(rows);
   for (int r = 0; r < row_blocks; ++r) {
     const UnitRow& row = recipe.rows[static_cast<std::size_t>(r)];
     const auto own = static_cast<std::size_t>(row.own);
     const SiteMeasurement& m = recipe.plots[own];
     pseudo.template segment<3>(3 * r) = terms[own].position_ecef - terms[own].a * m.lin_bias;
     design.template block<3, 3>(3 * r, 3 * column[own]) -= terms[own].a;
+    if (nuisance) scratch.nuisance.template segment<3>(3 * r) -= terms[own].nuisance;
     weight(r, row.own) -= 1.0;
     for (int i = 0; i < row.ref_count; ++i) {
       const auto q = static_cast<std::size_t>(row.ref[static_cast<std::size_t>(i)]);
@@ -91,6 +100,7 @@ void stack_rows(const UnitRecipe& recipe, int rows, int cols, Scratch<K>& scratc
       pseudo.template segment<3>(3 * r) -=
           c * (terms[q].position_ecef - terms[q].a * recipe.plots[q].lin_bias);
       design.template block<3, 3>(3 * r, 3 * column[q]) += c * terms[q].a;
+      if (nuisance) scratch.nuisance.template segment<3>(3 * r) += c * terms[q].nuisance;
       weight(r, static_cast<int>(q)) += c;
     }
     lever[r] = row.lever_s2;
@@ -139,6 +149,8 @@ void condition_on_previous(const UnitRecipe& recipe, Scratch<K>& scratch) {
       if (us != 0.0) scratch.noise.template block<3, 3>(3 * r, 3 * s) -= (ur * us) * prev.knot_gram;
     }
     scratch.pseudo.template segment<3>(3 * r) -= ur * prev.knot_pseudo;
+    if (scratch.nuisance_prior_information > 0.0)
+      scratch.nuisance.template segment<3>(3 * r) -= ur * prev.knot_nuisance;
     for (std::size_t i = 0; i < scratch.previous_column.size(); ++i) {
       scratch.design.template block<3, 3>(3 * r, 3 * scratch.previous_column[i]) -=
           ur * prev.knot_design.middleCols<3>(3 * static_cast<int>(i));
@@ -161,6 +173,8 @@ void whiten(const UnitRecipe& recipe, int rows, Scratch<K>& scratch, CoObservati
   out.pseudo_measurement = lower.solve(scratch.pseudo);
   out.noise_cov.setIdentity(rows, rows);
   out.noise_is_identity = true;
+  out.nuisance_prior_information = scratch.nuisance_prior_information;
+  if (out.nuisance_prior_information > 0.0) out.nuisance = lower.solve(scratch.nuisance);
   if constexpr (K == Eigen::Dynamic) {
     out.slots = scratch.slots;
   } else {
@@ -184,6 +198,12 @@ void whiten(const UnitRecipe& recipe, int rows, Scratch<K>& scratch, CoObservati
   whitened->knot_design.noalias() = z.transpose() * out.design;
   whitened->knot_pseudo.noalias() = z.transpose() * out.pseudo_measurement;
   whitened->knot_gram.noalias() = z.transpose() * z;
+  whitened->nuisance_prior_information = out.nuisance_prior_information;
+  if (out.nuisance_prior_information > 0.0) {
+    whitened->knot_nuisance.noalias() = z.transpose() * out.nuisance;
+  } else {
+    whitened->knot_nuisance.setZero();
+  }
 }
 }  // namespace
 

@@ -40,6 +40,9 @@ struct WhitenedUnit {
   Eigen::Vector3d knot_pseudo;  // Z^T (whitened pseudo-measurement)
   Eigen::Matrix3d knot_gram;    // Z^T Z
   Eigen::Matrix3d knot_noise;   // the closing knot's A Sigma A^T, as this unit used it
+  // Z^T (whitened altimeter-offset column) and that offset's prior information (0: none).
+  Eigen::Vector3d knot_nuisance = Eigen::Vector3d::Zero();
+  double nuisance_prior_information = 0.0;
 };
 
 struct UnitRecipe {

@@ -8,7 +8,9 @@
 #include <string>
 #include <unordered_map>
 
+#include "radreg/core/atmosphere.hpp"
 #include "radreg/core/chi_square.hpp"
+#include "radreg/core/elevation_of_height.hpp"
 #include "radreg/core/hash.hpp"
 #include "radreg/core/site_kind.hpp"
 #include "radreg/core/site_model.hpp"
@@ -121,6 +123,15 @@ std::optional<RejectReason> Registrar::Impl::submit(const Plot& plot) {
       it == slot_by_id_.end() ? SiteKind::radar_3d : sites_[it->second]->descriptor.kind;
   if (auto bad = check_plot_values(plot, kind)) return reject(*bad);
   if (it == slot_by_id_.end()) return reject(RejectReason::unknown_site);
+  const SiteModel& site = *sites_[it->second];
+  double height_m = 0.0;  // 2d: the target's, from its altitude report
+  if (kind == SiteKind::radar_2d) {
+    height_m = height_of_pressure_altitude(plot.pressure_altitude_m, site.descriptor.atmosphere);
+    const auto elevation =
+        elevation_of_height(site.frame, plot.range_m, plot.azimuth_rad, height_m);
+    if (!elevation || *elevation > kMax2dElevationRad)
+      return reject(RejectReason::altitude_out_of_range);
+  }
   SiteClock& clock = clocks_[it->second];
   if (clock.has_incarnation && plot.incarnation != clock.incarnation) {
     const auto& past = clock.past_incarnations;
@@ -173,6 +184,8 @@ std::optional<RejectReason> Registrar::Impl::submit(const Plot& plot) {
   if (kind == SiteKind::adsb) {
     pending.polar << plot.lat_deg * kDegToRad, plot.lon_deg * kDegToRad, plot.height_m;
     pending.horizontal_sd_m = plot.horizontal_sd_m;
+  } else if (kind == SiteKind::radar_2d) {
+    pending.polar[2] = height_m;
   }
   const std::size_t partition = partition_of(plot.target_id);
   if (pool_) {

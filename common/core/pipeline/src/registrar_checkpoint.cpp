@@ -16,8 +16,9 @@ namespace radreg::core {
 namespace {
 
 // 3: sites' kind and bias model, ADS-B plots' sd, position_out_of_range, observability's count,
-// ADS-B disagreements.
-constexpr std::uint64_t kEngineFormat = 3;
+// ADS-B disagreements. 4: 2d sites (atmosphere, sigma_baro, altitude resolution), targets'
+// altimeter offsets, altitude_out_of_range.
+constexpr std::uint64_t kEngineFormat = 4;
 
 std::string shown(double v) {
   std::ostringstream s;
@@ -40,6 +41,11 @@ void save_descriptor(const SiteDescriptor& d, CheckpointWriter& w) {
   w.u64(d.bias_model.estimated);
   w.f64(d.sigma_horizontal_m);
   w.f64(d.sigma_vertical_m);
+  w.f64(d.atmosphere.qnh_hpa);
+  w.f64(d.atmosphere.temperature_offset_c);
+  w.f64(d.atmosphere.geoid_undulation_m);
+  w.f64(d.sigma_baro_m);
+  w.f64(d.altitude_resolution_m);
 }
 
 SiteDescriptor load_descriptor(CheckpointReader& r) {
@@ -62,6 +68,11 @@ SiteDescriptor load_descriptor(CheckpointReader& r) {
   d.bias_model.estimated = static_cast<std::uint8_t>(model);
   d.sigma_horizontal_m = r.f64("a site's horizontal sd");
   d.sigma_vertical_m = r.f64("a site's vertical sd");
+  d.atmosphere.qnh_hpa = r.f64("a site's QNH");
+  d.atmosphere.temperature_offset_c = r.f64("a site's temperature offset");
+  d.atmosphere.geoid_undulation_m = r.f64("a site's geoid undulation");
+  d.sigma_baro_m = r.f64("a site's altimeter sd");
+  d.altitude_resolution_m = r.f64("a site's altitude resolution");
   return d;
 }
 

@@ -362,7 +362,8 @@ bool TargetPartition::offer_group(TargetState& state, const EpochCommand& comman
     if (group_.size() == 2) {
       p.applied = information_term_of(pair_observation_);
     } else if (eliminated) {
-      p.applied = {group_information_.slots, group_information_.matrix, group_information_.vector};
+      p.applied = {
+          group_information_.slots, group_information_.matrix, group_information_.vector, {}};
     } else {
       p.applied = information_term_of(group_observation_);
     }

@@ -7,6 +7,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "checkpoint_fields.hpp"
 #include "target_partition.hpp"
 
 namespace radreg::core {
@@ -42,6 +43,8 @@ class TargetWriter {
       w_.matrix(u->knot_pseudo);
       w_.matrix(u->knot_gram);
       w_.matrix(u->knot_noise);
+      w_.matrix(u->knot_nuisance);
+      w_.f64(u->nuisance_prior_information);
     }
   }
   void ref(const std::shared_ptr<const WhitenedUnit>& u) {
@@ -109,6 +112,10 @@ class TargetReader {
       r_.matrix("an aligned unit's pseudo-measurement", u->knot_pseudo);
       r_.matrix("an aligned unit's Gram matrix", u->knot_gram);
       r_.matrix("an aligned unit's knot noise", u->knot_noise);
+      r_.matrix("an aligned unit's altimeter-offset column", u->knot_nuisance);
+      u->nuisance_prior_information = r_.f64("an aligned unit's altimeter-offset prior");
+      if (!(u->nuisance_prior_information >= 0.0))
+        r_.fail("an aligned unit's altimeter-offset prior is negative");
       entry = std::move(u);
     }
   }
@@ -196,6 +203,7 @@ void TargetPartition::save_target(const TargetState& s, CheckpointWriter& w) {
     save_slots(p.applied.slots, w);
     w.matrix(p.applied.matrix);
     w.matrix(p.applied.vector);
+    save_nuisance_term(p.applied.nuisance, w);
     w.u64(p.plots.size());
     for (const MeasuredPlot& m : p.plots) {
       w.i64(m.slot);
@@ -254,6 +262,8 @@ const TargetState& TargetPartition::restore_target(TargetId id, CheckpointReader
     if (p.applied.matrix.rows() != dim || p.applied.matrix.cols() != dim ||
         p.applied.vector.size() != dim)
       r.fail("a provisional co-observation's information of the wrong shape");
+    load_nuisance_term(r, "a provisional co-observation's altimeter-offset terms",
+                       p.applied.nuisance, dim);
     p.plots.resize(r.count("a provisional co-observation's plots"));
     for (MeasuredPlot& m : p.plots) {
       m.slot = in.slot("a provisional co-observation's plot site");

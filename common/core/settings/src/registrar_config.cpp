@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "radreg/core/atmosphere.hpp"
 #include "radreg/core/plot_check.hpp"
 #include "radreg/core/site_kind.hpp"
 
@@ -144,10 +145,14 @@ std::vector<ConfigProblem> check(const SiteDescriptor& d) {
   in("scan_period_s", d.scan_period_s, 0, 3600, "s (0: not declared)");
   if (auto problem = bias_model_problem(d.kind, d.bias_model))
     out.push_back({{"bias_model"}, *problem});
-  if (d.kind == SiteKind::radar_2d)
-    out.push_back({{"kind"},
-                   "2d is not in the engine yet (a 2d radar's plots need the height from the "
-                   "targets' own altitude reports: docs/design.md §4.6); use 3d or adsb"});
+  if (d.kind == SiteKind::radar_2d) {
+    if (!(std::isfinite(d.sigma_baro_m) && d.sigma_baro_m > 0.0))
+      out.push_back({{"sigma_baro_m"}, "must be a positive number (an altimeter offset's sd)"});
+    // The resolution's quantisation is the only noise of a 2d plot's height: without it two 2d
+    // radars' positions of one target would differ by nothing along its vertical.
+    in("altitude_resolution_m", d.altitude_resolution_m, 0.01, 1000, "m");
+    for (std::string& problem : check(d.atmosphere)) out.push_back({{"atmosphere"}, problem});
+  }
   if (d.kind == SiteKind::adsb) {
     for (const auto& [field, v] :
          {std::pair<const char*, double>{"sigma_horizontal_m", d.sigma_horizontal_m},

@@ -30,11 +30,24 @@ class FieldMap {
 // The keys of a site descriptor in a file (angles in degrees there, radians in the engine).
 const std::vector<std::string>& site_descriptor_keys();
 
-// Reads those keys of `f` (the caller decides what else `f` may hold) and checks the result.
-core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId& id);
+// The day's atmosphere and the altimeters' sd, what a 2d site turns flight levels into heights
+// with: `atmosphere: {qnh_hpa, temperature_offset_c, geoid_undulation_m, sigma_baro_m}`, each
+// key optional (what is left out stays as in `defaults`), checked.
+struct SiteWeather {
+  core::Atmosphere atmosphere;
+  double sigma_baro_m = 30.0;
+};
+SiteWeather read_atmosphere(const YamlField& f, const SiteWeather& defaults = {});
 
-// {range_m, azimuth_rad, elevation_rad}, checked as a bias, an sd or a rate.
-core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role);
+// Reads those keys of `f` (the caller decides what else `f` may hold) and checks the result. A
+// 2d site without its own `atmosphere` has `weather` (a scenario's or a SITES.yaml's).
+core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId& id,
+                                          const SiteWeather& weather = {});
+
+// {range_m, azimuth_rad, elevation_rad}, checked as a bias, an sd or a rate; elevation_rad may
+// be left out (0) unless `elevation_required` (a 2d radar has none).
+core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role,
+                              bool elevation_required = true);
 // The same three keys of a mapping that holds others too (the caller checks its keys).
 core::SiteBias read_site_bias_fields(const YamlField& f, core::BiasRole role);
 

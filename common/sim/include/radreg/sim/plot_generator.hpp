@@ -45,6 +45,9 @@ class PlotGenerator {
  private:
   // An adsb site's report of a target at this position: its navigation error added.
   void adsb_report(const Eigen::Vector3d& position_ecef, core::Plot& p);
+  // A 2d radar's altitude report of a target at this position: its altimeter's offset added,
+  // in the site's atmosphere, quantised to the site's resolution.
+  double altitude_report(const Eigen::Vector3d& position_ecef, TargetId target);
 
   const Scenario& scenario_;
   int site_index_;
@@ -52,10 +55,16 @@ class PlotGenerator {
   NoiseSource noise_;
   NoiseSource events_;
   std::vector<Eigen::Vector3d> walk_;  // random walk at j * period, j = 0..steps (if drifting)
+  std::uint64_t seed_ = 0;
+  int run_ = 0;
   int next_scan_ = 1;
   std::uint64_t sequence_ = 0;
 };
 
 std::uint64_t run_seed(std::uint64_t seed, int run, int site_index);
+
+// A target's altimeter offset in a run, in metres of height: N(0, sigma_baro_m^2), drawn from
+// (seed, run, target) alone, so that every 2d site sees the same aircraft's altimeter.
+double altimeter_offset_m(const Scenario& scenario, std::uint64_t seed, int run, TargetId target);
 
 }  // namespace radreg::sim

@@ -99,6 +99,10 @@ struct Scenario {
   Outliers outliers;
   int runs = 100;
   std::uint64_t seed = 1;
+  // The day's atmosphere (a 2d site's default) and the sd of the aircraft's altimeter offsets
+  // (plot_generator.hpp: altimeter_offset_m).
+  core::Atmosphere atmosphere;
+  double sigma_baro_m = 30.0;
 
   std::int64_t stamp_of_step(int k) const;
   double duration_s() const { return steps * period_s; }

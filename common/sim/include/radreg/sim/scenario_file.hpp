@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "radreg/config/engine_reader.hpp"
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/scenario.hpp"
 
@@ -14,7 +15,8 @@ Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& yaml_text, const std::string& name);
 Scenario parse_scenario_field(const config::YamlField& root);
 // One entry of a scenario's sites: (the key `bias` may be left out when !bias_required; the
-// site's true_bias is then zero).
-ScenarioSite parse_scenario_site(const config::YamlField& f, bool bias_required);
+// site's true_bias is then zero). A 2d site without its own `atmosphere` has `weather`.
+ScenarioSite parse_scenario_site(const config::YamlField& f, bool bias_required,
+                                 const config::SiteWeather& weather = {});
 
 }  // namespace radreg::sim

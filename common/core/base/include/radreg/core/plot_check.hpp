@@ -24,6 +24,9 @@ enum class RejectReason : std::size_t {
   stale_incarnation,       // of an incarnation of its site that a newer one replaced
   position_out_of_range,   // adsb: latitude or longitude outside the globe, height beyond
                            // [-1 km, 100 km], or a negative horizontal sd
+  altitude_out_of_range,   // 2d: a pressure altitude beyond [-1 km, 30 km], a height the
+                           // plot's slant range cannot reach from its site, or one more than
+                           // 60 degrees above it (kMax2dElevationRad, the cone of silence)
   count_
 };
 

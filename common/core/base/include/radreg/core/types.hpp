@@ -37,6 +37,10 @@ struct Plot {
   double lon_deg = 0.0;
   double height_m = 0.0;
   double horizontal_sd_m = 0.0;
+  // 2d: the target's own altitude report (I048/090 flight level x 100 ft, in metres of
+  // pressure altitude); the engine turns it into a height with the site's atmosphere. Ignored
+  // for the other kinds (a 3d radar measures elevation_rad; a 2d radar none).
+  double pressure_altitude_m = 0.0;
 };
 
 // The parameters of one site's bias in beta's order: measured = true + bias + noise.
@@ -52,6 +56,15 @@ struct BiasModel {
   bool estimates(int parameter) const { return ((estimated >> parameter) & 1u) != 0; }
   bool estimates_all() const { return estimated == (1u << kBiasPerSite) - 1; }
   friend bool operator==(const BiasModel&, const BiasModel&) = default;
+};
+
+// The day's atmosphere at a site: what turns a pressure altitude into a height
+// (atmosphere.hpp, docs/design.md §4.6).
+struct Atmosphere {
+  double qnh_hpa = 1013.25;           // sea-level pressure of the day
+  double temperature_offset_c = 0.0;  // dT: the day's temperature minus ISA's, at every height
+  double geoid_undulation_m = 0.0;    // N: the geoid's height above the WGS-84 ellipsoid
+  friend bool operator==(const Atmosphere&, const Atmosphere&) = default;
 };
 
 // A radar site as it announces itself: where it stands and how noisy it is.
@@ -74,6 +87,12 @@ struct SiteDescriptor {
   // adsb: the sd of each horizontal axis when a report gives none, and of the height.
   double sigma_horizontal_m = 30.0;
   double sigma_vertical_m = 15.0;
+  // 2d: the day's atmosphere where the site stands; the sd of an aircraft's altimeter offset
+  // (one constant per aircraft, a nuisance of each target: docs/design.md §4.6); the altitude
+  // reports' resolution (25 ft for Mode S, 100 ft for Mode C), uniform quantisation noise.
+  Atmosphere atmosphere;
+  double sigma_baro_m = 30.0;
+  double altitude_resolution_m = 7.62;
 };
 
 // The three systematic errors of one site: measured = true + bias + noise.

@@ -31,7 +31,8 @@ struct GateSettings {
 };
 
 // The innovation nu = d - G b of a co-observation against the estimate (b, P) it was
-// linearised at, and its covariance S = R + G P G^T.
+// linearised at, and its covariance S = R + G P G^T (+ n n^T sigma_baro^2 with a target's
+// altimeter offset: the gate judges against its prior, not the target's own estimate of it).
 template <int K>
 void innovation_of(const CoObservation<K>& obs, const Eigen::VectorXd& b, const Eigen::MatrixXd& p,
                    Eigen::Matrix<double, CoObservation<K>::kRows, 1>& innovation,
@@ -60,6 +61,8 @@ void innovation_of(const CoObservation<K>& obs, const Eigen::VectorXd& b, const 
     const Eigen::MatrixXd gp = obs.design * p_sites;
     s.noalias() += gp * obs.design.transpose();
   }
+  if (obs.nuisance_prior_information > 0.0)
+    s.noalias() += obs.nuisance * obs.nuisance.transpose() / obs.nuisance_prior_information;
 }
 
 // nu^T S^-1 nu: chi-square with d's dimension when the estimate and the co-observation are
@@ -105,8 +108,22 @@ inline double whitened_normalized_innovation(const GroupObservation& obs,
   Eigen::VectorXd innovation = obs.pseudo_measurement;
   for (int a = 0; a < obs.site_count(); ++a)
     innovation.noalias() -= obs.design.middleCols(3 * a, 3) * b.segment<3>(3 * obs.slots[a]);
-  const Eigen::VectorXd u = obs.design.transpose() * innovation;
-  const Eigen::LLT<Eigen::MatrixXd> llt(precision + term.matrix);
+  if (term.nuisance.empty()) {
+    const Eigen::VectorXd u = obs.design.transpose() * innovation;
+    const Eigen::LLT<Eigen::MatrixXd> llt(precision + term.matrix);
+    return innovation.squaredNorm() - u.dot(llt.solve(u));
+  }
+  // With the altimeter offset as one more column [G n] of prior precision 1 / sigma_baro^2.
+  const auto m = precision.rows();
+  Eigen::MatrixXd joint = Eigen::MatrixXd::Zero(m + 1, m + 1);
+  joint.topLeftCorner(m, m) = precision + term.matrix;
+  joint.topRightCorner(m, 1) = term.nuisance.cross;
+  joint.bottomLeftCorner(1, m) = term.nuisance.cross.transpose();
+  joint(m, m) = term.nuisance.prior_information + term.nuisance.information;
+  Eigen::VectorXd u(m + 1);
+  u.head(m) = obs.design.transpose() * innovation;
+  u[m] = obs.nuisance.dot(innovation);
+  const Eigen::LLT<Eigen::MatrixXd> llt(joint);
   return innovation.squaredNorm() - u.dot(llt.solve(u));
 }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "radreg/core/observation.hpp"
@@ -28,12 +29,24 @@ struct Information {
   Information& operator+=(const Information& other);
 };
 
+// What a co-observation with a 2d radar adds on the target's altimeter offset a (its column n):
+// the information of (beta, a) is [[G^T R^-1 G, cross], [cross^T, information]] and its vector
+// [G^T R^-1 d; vector]. Empty `cross`: no such unknown.
+struct NuisanceTerm {
+  Eigen::VectorXd cross;           // G^T R^-1 n (3k)
+  double information = 0.0;        // n^T R^-1 n
+  double vector = 0.0;             // n^T R^-1 d
+  double prior_information = 0.0;  // 1 / sigma_baro^2 (co-observation's nuisance prior)
+  bool empty() const { return cross.size() == 0; }
+};
+
 // What one co-observation adds to a target's information, on the sites it touches: kept while
 // it is provisional, so that it can be taken back exactly.
 struct InformationTerm {
   std::vector<int> slots;  // beta slot of each involved site
   Eigen::MatrixXd matrix;  // G^T R^-1 G on those sites (3k x 3k)
   Eigen::VectorXd vector;  // G^T R^-1 d
+  NuisanceTerm nuisance;
 };
 
 // One target's information, on the sites it touches only (slots ascending; matrix and vector
@@ -41,6 +54,12 @@ struct InformationTerm {
 // not (3N)^2, and adds only those to the fusion (eq. 10-11): with 64 sites and 10 000 targets
 // the dense form held 3 GB and summed 368 M numbers every epoch. Each entry gets the same
 // additions in the same order as in a dense sum, so the estimate is the same to the bit.
+//
+// A target seen by a 2d radar has one more unknown, its altimeter offset a (docs/design.md
+// §4.6), held beside: its cross terms with the sites' rows, its own information and vector.
+// What the target adds to the fusion is then its information on beta with a eliminated (the
+// Schur complement, a's prior N(0, sigma_baro^2) included): exact, since a is this target's
+// alone.
 class SiteInformation {
  public:
   // Adds a compact information on the sites `slots` (3k x 3k, 3k), times `sign`.
@@ -66,14 +85,39 @@ class SiteInformation {
       }
     }
   }
-  // Adds it to a dense information over every site (whose slots it must hold).
+  // Adds a co-observation's terms on the altimeter offset (after add() of its sites' terms),
+  // times `sign`.
+  template <class Slots>
+  void add_nuisance(const Slots& slots, const NuisanceTerm& term, double sign = 1.0) {
+    if (term.empty()) return;
+    if (nuisance_cross_.size() != vector_.size()) nuisance_cross_.setZero(vector_.size());
+    const int k = static_cast<int>(slots.size());
+    for (int a = 0; a < k; ++a) {
+      nuisance_cross_.segment<3>(3 * index_of(slots[static_cast<std::size_t>(a)])) +=
+          sign * term.cross.segment<3>(3 * a);
+    }
+    nuisance_information_ += sign * term.information;
+    nuisance_vector_ += sign * term.vector;
+    if (nuisance_prior_information_ == 0.0 || term.prior_information < nuisance_prior_information_)
+      nuisance_prior_information_ = term.prior_information;
+  }
+  // Adds it to a dense information over every site (whose slots it must hold), the altimeter
+  // offset eliminated.
   void add_to(Information& total) const;
   const std::vector<int>& slots() const { return slots_; }
   const Eigen::MatrixXd& matrix() const { return matrix_; }
   const Eigen::VectorXd& vector() const { return vector_; }
+  bool has_nuisance() const { return nuisance_prior_information_ > 0.0; }
+  const Eigen::VectorXd& nuisance_cross() const { return nuisance_cross_; }
+  double nuisance_information() const { return nuisance_information_; }
+  double nuisance_vector() const { return nuisance_vector_; }
+  double nuisance_prior_information() const { return nuisance_prior_information_; }
   // Replaces the content (a checkpoint); slots ascending, shapes 3k. Throws
   // std::invalid_argument otherwise.
   void assign(std::vector<int> slots, Eigen::MatrixXd matrix, Eigen::VectorXd vector);
+  // The same with the altimeter offset's terms (cross of 3k; prior_information 0: none).
+  void assign_nuisance(Eigen::VectorXd cross, double information, double vector,
+                       double prior_information);
 
  private:
   int index_of(int slot) const;  // its position in slots_ (it is there)
@@ -81,6 +125,10 @@ class SiteInformation {
   std::vector<int> slots_;
   Eigen::MatrixXd matrix_;
   Eigen::VectorXd vector_;
+  Eigen::VectorXd nuisance_cross_;  // empty until a 2d co-observation
+  double nuisance_information_ = 0.0;
+  double nuisance_vector_ = 0.0;
+  double nuisance_prior_information_ = 0.0;
 };
 
 // Adds a compact (3k x 3k, 3k) information on the sites `slots` to info, times `sign`.
@@ -106,6 +154,7 @@ inline void add_information_term(const InformationTerm& term, Information& info,
 inline void add_information_term(const InformationTerm& term, SiteInformation& info,
                                  double sign = 1.0) {
   info.add(term.slots, term.matrix, term.vector, sign);
+  info.add_nuisance(term.slots, term.nuisance, sign);
 }
 
 // One co-observation's G^T R^-1 G and G^T R^-1 d on the sites it touches.
@@ -136,10 +185,31 @@ void compact_information(
   compact_vector.noalias() = gtw * obs.pseudo_measurement;
 }
 
+// A co-observation's terms on the target's altimeter offset (empty without a 2d radar).
+template <int K>
+NuisanceTerm nuisance_term_of(const CoObservation<K>& obs) {
+  NuisanceTerm t;
+  if (obs.nuisance_prior_information == 0.0) return t;
+  Eigen::VectorXd weighted;  // R^-1 n
+  if (obs.noise_is_identity) {
+    weighted = obs.nuisance;
+  } else {
+    weighted = obs.noise_cov.ldlt().solve(Eigen::VectorXd(obs.nuisance));
+  }
+  t.cross = obs.design.transpose() * weighted;
+  t.information = obs.nuisance.dot(weighted);
+  t.vector = obs.pseudo_measurement.dot(weighted);
+  t.prior_information = obs.nuisance_prior_information;
+  return t;
+}
+
 // Adds one co-observation's G^T R^-1 G and G^T R^-1 d to the site blocks it touches, times
-// `sign` (-1 takes back what was added).
+// `sign` (-1 takes back what was added). A dense information has no room for a target's
+// altimeter offset: a co-observation with one goes to a SiteInformation.
 template <int K>
 void add_co_observation(const CoObservation<K>& obs, Information& info, double sign = 1.0) {
+  if (obs.nuisance_prior_information > 0.0)
+    throw std::logic_error("a co-observation with an altimeter offset added to a dense sum");
   Eigen::Matrix<double, CoObservation<K>::kCols, CoObservation<K>::kCols> compact;
   Eigen::Matrix<double, CoObservation<K>::kCols, 1> compact_vector;
   compact_information(obs, compact, compact_vector);
@@ -152,6 +222,8 @@ void add_co_observation(const CoObservation<K>& obs, SiteInformation& info, doub
   Eigen::Matrix<double, CoObservation<K>::kCols, 1> compact_vector;
   compact_information(obs, compact, compact_vector);
   info.add(obs.slots, compact, compact_vector, sign);
+  if (obs.nuisance_prior_information > 0.0)
+    info.add_nuisance(obs.slots, nuisance_term_of(obs), sign);
 }
 
 template <int K>
@@ -159,7 +231,8 @@ InformationTerm information_term_of(const CoObservation<K>& obs) {
   Eigen::Matrix<double, CoObservation<K>::kCols, CoObservation<K>::kCols> compact;
   Eigen::Matrix<double, CoObservation<K>::kCols, 1> compact_vector;
   compact_information(obs, compact, compact_vector);
-  return {std::vector<int>(obs.slots.begin(), obs.slots.end()), compact, compact_vector};
+  return {std::vector<int>(obs.slots.begin(), obs.slots.end()), compact, compact_vector,
+          nuisance_term_of(obs)};
 }
 
 // The Gaussian prior beta ~ N(beta0, P0) with P0 diagonal, in information form. A parameter a

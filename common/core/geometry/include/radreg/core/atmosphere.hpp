@@ -15,13 +15,9 @@
 #include <string>
 #include <vector>
 
-namespace radreg::core {
+#include "radreg/core/types.hpp"
 
-struct Atmosphere {
-  double qnh_hpa = 1013.25;           // sea-level pressure of the day
-  double temperature_offset_c = 0.0;  // dT: the day's temperature minus ISA's, at every height
-  double geoid_undulation_m = 0.0;    // N: the geoid's height above the WGS-84 ellipsoid
-};
+namespace radreg::core {
 
 inline constexpr double kFeetToMetres = 0.3048;
 // Flight level (hundreds of feet of pressure altitude) in metres of pressure altitude.

@@ -10,6 +10,11 @@
 
 namespace radreg::core {
 
+// A 2d radar's plot more than this far above the site's horizon (its cone of silence) is not
+// used: a height error moves it sideways by tan(elevation) times itself, and near the zenith
+// the derived elevation's sensitivity to height has no bound.
+inline constexpr double kMax2dElevationRad = 60.0 * 3.14159265358979323846 / 180.0;
+
 // The elevation (rad) at which a target at `range_m` and `azimuth_rad` from the site of
 // `frame` is at `height_m` above the ellipsoid; nothing when no elevation in [-pi/2, pi/2]
 // reaches that height at that range (a range shorter than the height difference, a target
@@ -17,11 +22,13 @@ namespace radreg::core {
 std::optional<double> elevation_of_height(const SiteFrame& frame, double range_m,
                                           double azimuth_rad, double height_m);
 
-// d(elevation)/d(height) and d(elevation)/d(range) there: how a height error (an altimeter's
-// offset, the flight level's quantisation) and a range error move the derived elevation.
+// d(elevation)/d(height), d(elevation)/d(range) and d(elevation)/d(azimuth) there: how a
+// height error (an altimeter's offset, the flight level's quantisation), a range error and an
+// azimuth error move the derived elevation (the last is the ellipsoid's: 0 on a sphere).
 struct ElevationSensitivity {
-  double per_height = 0.0;  // rad/m
-  double per_range = 0.0;   // rad/m
+  double per_height = 0.0;   // rad/m
+  double per_range = 0.0;    // rad/m
+  double per_azimuth = 0.0;  // rad/rad
 };
 ElevationSensitivity elevation_sensitivity(const SiteFrame& frame, double range_m,
                                            double azimuth_rad, double elevation_rad);

@@ -22,15 +22,17 @@ namespace radreg::core {
 
 struct SiteMeasurement {
   const SiteModel* site = nullptr;
-  // A radar's measured (range_m, azimuth_rad, elevation_rad); an adsb site's reported
-  // (lat_rad, lon_rad, height_m) above the WGS-84 ellipsoid.
+  // A 3d radar's measured (range_m, azimuth_rad, elevation_rad); a 2d radar's measured
+  // (range_m, azimuth_rad) and the height above the WGS-84 ellipsoid of the target's own
+  // altitude report; an adsb site's reported (lat_rad, lon_rad, height_m).
   Eigen::Vector3d polar;
   Eigen::Vector3d lin_bias;      // the bias the model is linearised at (zero for the paper)
   double horizontal_sd_m = 0.0;  // adsb: the report's sd per horizontal axis; 0: the site's
 };
 
-// What a site measures of a target at `position_ecef`, without error: a radar's polar
-// coordinates, an adsb site's (lat_rad, lon_rad, height_m) (SiteMeasurement::polar).
+// What a site measures of a target at `position_ecef`, without error: a 3d radar's polar
+// coordinates, a 2d radar's range, azimuth and the target's height, an adsb site's (lat_rad,
+// lon_rad, height_m) (SiteMeasurement::polar).
 Eigen::Vector3d measurement_of(const SiteModel& site, const Eigen::Vector3d& position_ecef);
 
 // K sites known at compile time (K = 2 is the hot path), or Eigen::Dynamic.
@@ -46,6 +48,11 @@ struct CoObservation {
   Eigen::Matrix<double, kRows, kRows> noise_cov;       // R = H' Sigma H'^T
   Eigen::Matrix<double, kRows, 1> pseudo_measurement;  // d, such that d = H' beta + noise
   bool noise_is_identity = false;  // whitened (an aligned unit): R = I, no weight to compute
+  // With a 2d radar among the sites: d = H' beta + n a + noise, a the target's altimeter
+  // offset (one unknown per target, prior N(0, 1 / nuisance_prior_information)) and n its
+  // column. nuisance_prior_information 0: no such unknown, n is not used.
+  Eigen::Matrix<double, kRows, 1> nuisance;
+  double nuisance_prior_information = 0.0;
 
   int site_count() const { return static_cast<int>(slots.size()); }
 };
@@ -60,13 +67,20 @@ struct SiteTerms {
   Eigen::Vector3d position_ecef;
   Eigen::Matrix3d a;
   Eigen::Matrix3d noise_cov;  // A_s Sigma_s A_s^T over every measured coordinate
+  // 2d: the column of the target's altimeter offset (how the position moves with the height,
+  // in A's sign); zero for the other kinds.
+  Eigen::Vector3d nuisance = Eigen::Vector3d::Zero();
 };
 
 // An ADS-B report: the position itself, no bias (a = 0), the noise of its axes in ECEF.
 SiteTerms adsb_terms(const SiteMeasurement& m);
+// A 2d plot: the point at its slant range and azimuth whose height is the reported one
+// (elevation_of_height.hpp), A on (range, azimuth, height) at that height.
+SiteTerms radar_2d_terms(const SiteMeasurement& m);
 
 inline SiteTerms site_terms(const SiteMeasurement& m) {
   if (m.site->kind() == SiteKind::adsb) return adsb_terms(m);
+  if (m.site->kind() == SiteKind::radar_2d) return radar_2d_terms(m);
   Eigen::Vector3d enu;
   Eigen::Matrix3d h;
   polar_to_enu_with_jacobian(m.polar - m.lin_bias, enu, h);
@@ -98,6 +112,15 @@ void build_co_observation(std::span<const SiteMeasurement> measurements, CoObser
   } else {
     out.design.setZero();
   }
+  out.nuisance_prior_information = 0.0;
+  for (const SiteMeasurement& m : measurements) {
+    const double info = m.site->altimeter_prior_information;
+    // Sites of different sigma_baro: the largest (least informative) prior.
+    if (info > 0.0 &&
+        (out.nuisance_prior_information == 0.0 || info < out.nuisance_prior_information))
+      out.nuisance_prior_information = info;
+  }
+  if (out.nuisance_prior_information > 0.0) out.nuisance.setZero(3 * (k - 1));
   const detail::SiteTerms ref = detail::site_terms(measurements[0]);
   const Eigen::Vector3d ref_pseudo = ref.position_ecef - ref.a * measurements[0].lin_bias;
   out.slots[0] = measurements[0].site->slot;
@@ -109,6 +132,8 @@ void build_co_observation(std::span<const SiteMeasurement> measurements, CoObser
     out.design.template block<3, 3>(row, 3 * j) = -other.a;
     out.pseudo_measurement.template segment<3>(row) =
         other.position_ecef - ref_pseudo - other.a * measurements[j].lin_bias;
+    if (out.nuisance_prior_information > 0.0)
+      out.nuisance.template segment<3>(row) = ref.nuisance - other.nuisance;
     for (int l = 1; l < k; ++l) {
       // The reference site's noise is common to every difference: that is the correlation.
       out.noise_cov.template block<3, 3>(row, 3 * (l - 1)) = ref.noise_cov;

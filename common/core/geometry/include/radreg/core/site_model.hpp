@@ -13,8 +13,13 @@ struct SiteModel {
 
   SiteDescriptor descriptor;
   SiteFrame frame;
-  Eigen::Vector3d noise_variance;  // sigma_r^2, sigma_theta^2, sigma_eta^2: the Sigma_i of eq. 8
-  int slot = 0;                    // beta rows [3*slot, 3*slot+3)
+  // sigma_r^2, sigma_theta^2, sigma_eta^2: the Sigma_i of eq. 8. A 2d radar's third measured
+  // coordinate is the target's height from its altitude report: the variance of its
+  // quantisation, resolution^2 / 12.
+  Eigen::Vector3d noise_variance;
+  int slot = 0;  // beta rows [3*slot, 3*slot+3)
+  // 2d: 1 / sigma_baro^2, the prior information of a target's altimeter offset; 0 otherwise.
+  double altimeter_prior_information = 0.0;
 
   SiteKind kind() const { return descriptor.kind; }
   bool estimates(int parameter) const { return descriptor.bias_model.estimates(parameter); }
