@@ -1,27 +1,28 @@
 # One radar registered against ADS-B alone (docs/design.md §4.6): no second radar, so every
-# bias is absolute. A 15 rpm radar (a plot of each aircraft every 4 s) and an ADS-B ground
-# station 38 km away that receives a report of each equipped aircraft every second (NACp 8:
-# EPU < 0.05 NM, 37.8 m per horizontal axis). Twelve aircraft at FL300-380, 40-180 km out, over
-# 10 minutes; 70 % of them carry ADS-B. The station is the knot site: each radar plot is
-# compared with the two reports around it, interpolated (docs/design.md §4.3).
-#
-# The radar is a 3d radar here: the 2d kind (a Mode S radar with the aircraft's flight level)
-# is not in the engine yet (issue 20). Tracks are straight lines in the radar's ENU frame.
+# bias is absolute. A 15 rpm Mode S radar (a plot of each aircraft every 4 s), 2d: it measures
+# slant range and azimuth, and takes each aircraft's height from the aircraft's own altitude
+# report (flight level, 25 ft steps) in the day's atmosphere below; each aircraft's altimeter
+# is off by its own constant (sd 30 m), a nuisance the engine estimates per target. An ADS-B
+# ground station 38 km away receives a report of each equipped aircraft every second (NACp 8:
+# EPU < 0.05 NM, 37.8 m per horizontal axis, and the geometric height). Twelve aircraft at
+# FL300-380, 40-180 km out, over 10 minutes; 70 % of them carry ADS-B. The station is the knot
+# site: each radar plot is compared with the two reports around it, interpolated
+# (docs/design.md §4.3). Tracks are straight lines in the radar's ENU frame.
 #
 # Units: SI and radians except where a key says _deg.
 version: 1
 name: single-radar-adsb
-description: one 3d radar registered against one ADS-B station
+description: one 2d Mode S radar registered against one ADS-B station
 
 sites:
   - id: R
+    kind: 2d
     lat_deg: 50.03
     lon_deg: 8.57
     height_m: 160
     sigma_range_m: 40
     sigma_azimuth_deg: 0.04
-    sigma_elevation_deg: 0.1
-    bias: {range_m: 150, azimuth_rad: 0.0025, elevation_rad: -0.003}
+    bias: {range_m: 150, azimuth_rad: 0.0025}
     scan_period_s: 4
     time_offset_s: 0.37
     max_range_m: 250000
@@ -35,6 +36,8 @@ sites:
     equipped_fraction: 0.7
     scan_period_s: 1
     max_range_m: 400000
+
+atmosphere: {qnh_hpa: 1021, temperature_offset_c: 6, geoid_undulation_m: 47.5, sigma_baro_m: 30}
 
 targets:
   - {id: 101, trajectory: {type: linear, frame: R, p0_m: [-93952, 78718, 11582], velocity_mps: [-57.6, -218.1, 0]}}

@@ -61,6 +61,7 @@ core::Plot to_core(const radreg::Plot& p) {
   c.lon_deg = p.lon_deg();
   c.height_m = p.height_m();
   c.horizontal_sd_m = p.horizontal_sd_m();
+  c.pressure_altitude_m = p.pressure_altitude_m();
   return c;
 }
 
@@ -77,11 +78,18 @@ void append_plots(const radreg::PlotBatch& batch, std::vector<core::Plot>& out) 
     c.incarnation = batch.incarnation();
     return c;
   };
-  for (const radreg::BatchedPlot& b : batch.plots()) {
+  const auto& altitudes = batch.pressure_altitudes_m();
+  if (!altitudes.empty() && altitudes.size() != batch.plots().size())
+    throw std::invalid_argument("a PlotBatch of site " + batch.site_id() + " with " +
+                                std::to_string(altitudes.size()) + " pressure altitudes for " +
+                                std::to_string(batch.plots().size()) + " plots");
+  for (std::size_t k = 0; k < batch.plots().size(); ++k) {
+    const radreg::BatchedPlot& b = batch.plots()[k];
     core::Plot& c = next(b);
     c.range_m = b.range_m();
     c.azimuth_rad = b.azimuth_rad();
     c.elevation_rad = b.elevation_rad();
+    if (!altitudes.empty()) c.pressure_altitude_m = altitudes[k];
   }
   for (const radreg::BatchedPosition& b : batch.positions()) {
     core::Plot& c = next(b);
@@ -100,11 +108,13 @@ radreg::PlotBatch to_wire_batch(std::span<const core::Plot> plots, core::SiteKin
   batch.incarnation(first.incarnation);
   batch.first_sequence_number(first.sequence);
   const bool positions = kind == core::SiteKind::adsb;
+  const bool altitudes = kind == core::SiteKind::radar_2d;
   if (positions) {
     batch.positions().reserve(plots.size());
   } else {
     batch.plots().reserve(plots.size());
   }
+  if (altitudes) batch.pressure_altitudes_m().reserve(plots.size());
   for (std::size_t k = 0; k < plots.size(); ++k) {
     const core::Plot& c = plots[k];
     if (c.site_id != first.site_id || c.incarnation != first.incarnation ||
@@ -129,6 +139,7 @@ radreg::PlotBatch to_wire_batch(std::span<const core::Plot> plots, core::SiteKin
     b.range_m(c.range_m);
     b.azimuth_rad(c.azimuth_rad);
     b.elevation_rad(c.elevation_rad);
+    if (altitudes) batch.pressure_altitudes_m().push_back(c.pressure_altitude_m);
   }
   return batch;
 }
@@ -147,6 +158,7 @@ radreg::Plot to_wire(const core::Plot& c) {
   p.lon_deg(c.lon_deg);
   p.height_m(c.height_m);
   p.horizontal_sd_m(c.horizontal_sd_m);
+  p.pressure_altitude_m(c.pressure_altitude_m);
   return p;
 }
 
@@ -173,6 +185,12 @@ core::SiteDescriptor to_core(const radreg::SiteDescriptor& s) {
                      : core::bias_model_of({s.bias_model().begin(), s.bias_model().end()});
   if (s.sigma_horizontal_m() > 0.0) d.sigma_horizontal_m = s.sigma_horizontal_m();
   if (s.sigma_vertical_m() > 0.0) d.sigma_vertical_m = s.sigma_vertical_m();
+  // 0: not given (a writer before these fields), the defaults.
+  if (s.qnh_hpa() != 0.0) d.atmosphere.qnh_hpa = s.qnh_hpa();
+  d.atmosphere.temperature_offset_c = s.temperature_offset_c();
+  d.atmosphere.geoid_undulation_m = s.geoid_undulation_m();
+  if (s.sigma_baro_m() != 0.0) d.sigma_baro_m = s.sigma_baro_m();
+  if (s.altitude_resolution_m() != 0.0) d.altitude_resolution_m = s.altitude_resolution_m();
   return d;
 }
 
@@ -191,6 +209,11 @@ radreg::SiteDescriptor to_wire(const core::SiteDescriptor& c) {
   s.bias_model(core::bias_model_names(c.bias_model));
   s.sigma_horizontal_m(c.sigma_horizontal_m);
   s.sigma_vertical_m(c.sigma_vertical_m);
+  s.qnh_hpa(c.atmosphere.qnh_hpa);
+  s.temperature_offset_c(c.atmosphere.temperature_offset_c);
+  s.geoid_undulation_m(c.atmosphere.geoid_undulation_m);
+  s.sigma_baro_m(c.sigma_baro_m);
+  s.altitude_resolution_m(c.altitude_resolution_m);
   return s;
 }
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# One radar registered against ADS-B live (deploy/scenarios/single-radar-adsb.yaml): the radar
-# and the ADS-B station each a radreg-site publishing its plots at its own scan times (30x real
+# One 2d Mode S radar registered against ADS-B live (deploy/scenarios/single-radar-adsb.yaml):
+# the radar (its plots with the aircraft's altitude reports) and the ADS-B station each a
+# radreg-site publishing its plots at its own scan times (30x real
 # time), the radar's as Plot samples, the station's reports as positions in batches on
 # radreg/plot_batches; every plot accepted, the
 # station's kind and bias model on radreg/sites and radreg/bias, and the live estimate equal to
@@ -32,7 +33,7 @@ import json, sys
 b = json.load(open(sys.argv[1]))
 sites = {s["site_id"]: s for s in b["sites"]}
 assert sites["ADSB"]["estimated"] == [], sites["ADSB"]
-assert sites["R"]["estimated"] == ["range", "azimuth", "elevation"], sites["R"]
+assert sites["R"]["estimated"] == ["range", "azimuth"], sites["R"]  # a 2d radar
 assert sites["ADSB"]["sd_range_m"] == 0 and sites["R"]["sd_range_m"] > 0, sites
 PY
-echo "ok ($total plots: one radar and one ADS-B station)"
+echo "ok ($total plots: one 2d radar and one ADS-B station)"

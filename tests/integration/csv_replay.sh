@@ -50,7 +50,7 @@ wait_status 20 "s['accepted'] == 800 and s['pairs'] == 400" || fail "not every r
 compare_with_sim "$TOP/deploy/scenarios/zhang2013.yaml" 3 relinearized
 # A replay file with a bad row is a config error naming the file, the line and the column.
 head -5 "$WORK/sim/plots.csv" >"$WORK/bad.csv"
-echo "3,A,1,5,notastamp,1,2,0.1,0,0,0,0" >>"$WORK/bad.csv"
+echo "3,A,1,5,notastamp,1,2,0.1,0,0,0,0,0" >>"$WORK/bad.csv"
 sed 's|csv: plots-crlf.csv|csv: bad.csv|' "$WORK/site-A.yaml" >"$WORK/site-bad.yaml"
 code=0
 "$BIN/radreg-site" --config "$WORK/site-bad.yaml" --domain "$DOMAIN" >"$WORK/bad.log" 2>&1 || code=$?

@@ -61,7 +61,7 @@ printf 'version: 1\nsites:\n  - {id: A, lat_deg: 95, lon_deg: 0, height_m: 0, si
 code=0; msg=$("$sim" --replay "$out/recorded.csv" --sites "$out/bad-sites.yaml" --out "$out/x" 2>&1) || code=$?
 [ $code -eq 3 ] || fail "bad sites: exit $code"
 echo "$msg" | grep -q 'bad-sites.yaml:3: sites\[0\].lat_deg: value "95"' || fail "bad sites message: $msg"
-head -3 "$out/sim/plots.csv" >"$out/bad.csv"; echo "0,A,1,1,1000,far,0.1,0.1,0,0,0,0" >>"$out/bad.csv"
+head -3 "$out/sim/plots.csv" >"$out/bad.csv"; echo "0,A,1,1,1000,far,0.1,0.1,0,0,0,0,0" >>"$out/bad.csv"
 code=0; msg=$("$sim" --replay "$out/bad.csv" --sites "$out/sites.yaml" --out "$out/x" 2>&1) || code=$?
 [ $code -eq 3 ] || fail "bad row: exit $code"
 echo "$msg" | grep -q 'bad.csv:4: column range_m: value "far" is not a number' || fail "bad row message: $msg"
@@ -69,8 +69,9 @@ code=0; "$sim" --replay "$out/recorded.csv" --out "$out/x" >/dev/null 2>&1 || co
 [ $code -eq 2 ] || fail "--replay without --sites: exit $code, want 2"
 code=0; "$sim" --out "$out/x" >/dev/null 2>&1 || code=$?
 [ $code -eq 2 ] || fail "neither --scenario nor --replay: exit $code, want 2"
-# A radar and an ADS-B station (deploy/scenarios/single-radar-adsb.yaml): the reports' positions
-# go through plots.csv and SITES.yaml's kind too, and the replay equals the simulator.
+# A 2d radar and an ADS-B station (deploy/scenarios/single-radar-adsb.yaml): the radar's altitude
+# reports, the station's positions, SITES.yaml's kind and atmosphere go through plots.csv and
+# SITES.yaml, and the replay equals the simulator.
 adsb=$top/deploy/scenarios/single-radar-adsb.yaml
 "$sim" --scenario "$adsb" --runs 2 --dump --no-figures --threads 1 --out "$out/adsb-sim" \
   >/dev/null 2>&1 || fail "radreg-sim (single-radar-adsb) failed"
@@ -90,6 +91,10 @@ j = json.load(open(f"{out}/adsb-replay/summary.json"))
 plots = list(csv.DictReader(open(f"{out}/adsb-sim/plots.csv")))
 reports = [p for p in plots if p["site"] == "ADSB"]
 assert reports and all(float(p["lat_deg"]) != 0 and float(p["horizontal_sd_m"]) > 37 for p in reports)
+radar = [p for p in plots if p["site"] == "R"]  # 2d: the aircraft's altitude reports, in 25 ft steps
+assert radar and all(float(p["elevation_rad"]) == 0 and float(p["pressure_altitude_m"]) > 8000 and
+                     abs(float(p["pressure_altitude_m"]) / 7.62 - round(float(p["pressure_altitude_m"]) / 7.62)) < 1e-6
+                     for p in radar)
 sim = [r for r in csv.DictReader(open(f"{out}/adsb-sim/estimates.csv")) if r["estimate"] == "fused" and r["k"] == "600"]
 worst = 0.0
 for r in sim:
@@ -98,7 +103,8 @@ for r in sim:
     b = run["final"]["bias"][r["site"]]
     for got, want in ((b[r["component"]], float(r["value"])), (b["sd_" + r["component"]], float(r["sd"]))):
         if want == 0.0:
-            assert got == 0.0 and r["site"] == "ADSB", (r, got)  # the reference: fixed
+            # fixed: the reference's, and the 2d radar's elevation (it measures none)
+            assert got == 0.0 and (r["site"] == "ADSB" or r["component"] == "elevation_rad"), (r, got)
             continue
         rel = abs(got - want) / abs(want)
         worst = max(worst, rel)

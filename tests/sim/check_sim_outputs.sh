@@ -36,7 +36,7 @@ assert len(j["crlb"]["A"]["range_m"]) == 100
 plots = list(csv.DictReader(open(f"{d}/plots.csv")))
 assert len(plots) == 20 * 100 * 2 * 4, len(plots)
 assert list(plots[0]) == ["run", "site", "target", "k", "stamp_ns", "range_m", "azimuth_rad",
-                          "elevation_rad", "lat_deg", "lon_deg", "height_m", "horizontal_sd_m"]
+                          "elevation_rad", "lat_deg", "lon_deg", "height_m", "horizontal_sd_m", "pressure_altitude_m"]
 rows = sum(1 for _ in open(f"{d}/estimates.csv")) - 1
 assert rows == 20 * 100 * 5 * 2 * 3, rows
 head = next(csv.reader(open(f"{d}/rmse.csv")))

@@ -94,6 +94,24 @@ TEST_F(PlotsCsv, AnAdsbReportsPositionIsReadBackBitForBit) {
   EXPECT_EQ(plots[0].horizontal_sd_m, a.horizontal_sd_m);
 }
 
+// A 2d radar's altitude report too; a file written before 2d radars (12 columns) still reads.
+TEST_F(PlotsCsv, A2dPlotsAltitudeIsReadBackBitForBit) {
+  std::string text = std::string(kPlotsCsvHeader) + "\n";
+  core::Plot a = plot(4, 9, 98765.4321);
+  a.elevation_rad = 0.0;
+  a.pressure_altitude_m = 10668.000000000002;
+  append_plot_row(text, 0, 1, a);
+  const auto plots = read_plots_csv(write("2d.csv", text), "A", 0);
+  ASSERT_EQ(plots.size(), 1u);
+  EXPECT_EQ(plots[0].pressure_altitude_m, a.pressure_altitude_m);
+  EXPECT_EQ(plots[0].range_m, a.range_m);
+  const std::string old =
+      std::string(kPlotsCsvAdsbHeader) + "\n0,A,1,1,1000,5000,0.5,0.1,0,0,0,0\n";
+  const auto read_old = read_plots_csv(write("12.csv", old), "A", 0);
+  ASSERT_EQ(read_old.size(), 1u);
+  EXPECT_EQ(read_old[0].pressure_altitude_m, 0.0);
+}
+
 // Before: a file from Python's csv module or a spreadsheet was refused with
 // 'expected the header "run,site,…", got "run,site,…"' (the \r was invisible).
 TEST_F(PlotsCsv, CrlfLineEndingsAndAByteOrderMarkAreAccepted) {
@@ -122,10 +140,13 @@ TEST_F(PlotsCsv, BadRowsNameFileLineColumnAndValue) {
   expect_error(write("a.csv", h + "0,A,1,1,1000,5000,0.5\n"),
                {"a.csv:2: expected 8 columns, got 7"});
   expect_error(write("f.csv", std::string(kPlotsCsvHeader) + "\n0,A,1,1,1000,5000,0.5,0.1\n"),
-               {"f.csv:2: expected 12 columns, got 8"});
+               {"f.csv:2: expected 13 columns, got 8"});
+  expect_error(write("g.csv", std::string(kPlotsCsvAdsbHeader) +
+                                  "\n0,A,1,1,1000,0,0,0,50.1,8.2,10000,north\n"),
+               {"g.csv:2: column horizontal_sd_m: value \"north\" is not a number"});
   expect_error(
-      write("g.csv", std::string(kPlotsCsvHeader) + "\n0,A,1,1,1000,0,0,0,50.1,8.2,10000,north\n"),
-      {"g.csv:2: column horizontal_sd_m: value \"north\" is not a number"});
+      write("p.csv", std::string(kPlotsCsvHeader) + "\n0,A,1,1,1000,9e4,1,0,0,0,0,0,FL350\n"),
+      {"p.csv:2: column pressure_altitude_m: value \"FL350\" is not a number"});
   expect_error(write("b.csv", h + "0,A,1,1,10x0,5000,0.5,0.1\n"),
                {"b.csv:2: column stamp_ns: value \"10x0\" is not an integer"});
   expect_error(write("c.csv", h + "0,A,1,1,1000,far,0.5,0.1\r\n"),

@@ -122,6 +122,52 @@ TEST(PlotBatchWire, AnAdsbStationsReportsRoundTripAsPositions) {
   EXPECT_THROW(dds::to_core(old), std::invalid_argument);
 }
 
+TEST(PlotBatchWire, A2dRadarsAltitudeReportsRoundTrip) {
+  std::vector<core::Plot> plots;
+  for (std::uint64_t s = 3; s <= 5; ++s) {
+    core::Plot p = plot(s);
+    p.elevation_rad = 0;
+    p.pressure_altitude_m = 10000.0 + static_cast<double>(s) * 7.62;
+    plots.push_back(p);
+  }
+  const radreg::PlotBatch wire = dds::to_wire_batch(plots, core::SiteKind::radar_2d);
+  ASSERT_EQ(wire.pressure_altitudes_m().size(), 3u);
+  std::vector<core::Plot> back;
+  dds::append_plots(wire, back);
+  ASSERT_EQ(back.size(), 3u);
+  for (std::size_t k = 0; k < back.size(); ++k) {
+    EXPECT_EQ(back[k].pressure_altitude_m, plots[k].pressure_altitude_m);
+    EXPECT_EQ(back[k].range_m, plots[k].range_m);
+  }
+  EXPECT_EQ(dds::to_core(dds::to_wire(plots[0])).pressure_altitude_m, plots[0].pressure_altitude_m);
+  // A batch whose altitudes do not match its plots is refused by name.
+  radreg::PlotBatch bad = wire;
+  bad.pressure_altitudes_m().pop_back();
+  back.clear();
+  EXPECT_THROW(dds::append_plots(bad, back), std::invalid_argument);
+  // The descriptor carries the day's atmosphere; a writer before it gives the defaults.
+  core::SiteDescriptor d;
+  d.site_id = "R";
+  d.kind = core::SiteKind::radar_2d;
+  d.bias_model = core::BiasModel{0b011};
+  d.atmosphere.qnh_hpa = 998;
+  d.atmosphere.temperature_offset_c = -12;
+  d.atmosphere.geoid_undulation_m = 47;
+  d.sigma_baro_m = 25;
+  d.altitude_resolution_m = 30.48;
+  const core::SiteDescriptor e = dds::to_core(dds::to_wire(d));
+  EXPECT_EQ(e.atmosphere, d.atmosphere);
+  EXPECT_EQ(e.sigma_baro_m, 25);
+  EXPECT_EQ(e.altitude_resolution_m, 30.48);
+  radreg::SiteDescriptor old = dds::to_wire(d);
+  old.qnh_hpa(0);
+  old.sigma_baro_m(0);
+  old.altitude_resolution_m(0);
+  EXPECT_EQ(dds::to_core(old).atmosphere.qnh_hpa, 1013.25);
+  EXPECT_EQ(dds::to_core(old).sigma_baro_m, 30);
+  EXPECT_EQ(dds::to_core(old).altitude_resolution_m, 7.62);
+}
+
 TEST(PlotBatchWire, RoundTripKeepsEveryPlotAndNumbersThemFromTheFirst) {
   std::vector<core::Plot> plots;
   for (std::uint64_t s = 41; s <= 44; ++s) plots.push_back(plot(s));

@@ -181,7 +181,7 @@ TEST(Radar2d, ADescriptorSaysWhatIsWrongWithIt) {
   EXPECT_NE(problems[0].why.find("qnh_hpa"), std::string::npos) << problems[0].why;
 }
 
-constexpr const char* kScenario = R"(version: 1
+constexpr const char* k2dScenario = R"(version: 1
 atmosphere: {qnh_hpa: 1021, sigma_baro_m: 40}
 sites:
   - {id: A, kind: 2d, lat_deg: 50, lon_deg: 8, height_m: 100, sigma_range_m: 30,
@@ -195,7 +195,7 @@ sampling: {period_s: 1, steps: 10}
 )";
 
 TEST(Radar2d, AScenarioGivesItsSitesTheDaysAtmosphere) {
-  const sim::Scenario sc = sim::parse_scenario(kScenario, "2d.yaml");
+  const sim::Scenario sc = sim::parse_scenario(k2dScenario, "2d.yaml");
   EXPECT_EQ(sc.sigma_baro_m, 40.0);
   const SiteDescriptor& a = sc.sites[0].descriptor;
   const SiteDescriptor& b = sc.sites[1].descriptor;
@@ -211,7 +211,7 @@ TEST(Radar2d, AScenarioGivesItsSitesTheDaysAtmosphere) {
 
 TEST(Radar2d, AScenarioSaysWhatIsWrongWithA2dSite) {
   const auto error_of = [](const std::string& from, const std::string& to) {
-    std::string text = kScenario;
+    std::string text = k2dScenario;
     text.replace(text.find(from), from.size(), to);
     try {
       sim::parse_scenario(text, "2d.yaml");

@@ -20,10 +20,21 @@ namespace {
 
 using config::ConfigError;
 
-constexpr const char* kPlotColumns[] = {"run",      "site",    "target",      "k",
-                                        "stamp_ns", "range_m", "azimuth_rad", "elevation_rad",
-                                        "lat_deg",  "lon_deg", "height_m",    "horizontal_sd_m"};
+constexpr const char* kPlotColumns[] = {"run",
+                                        "site",
+                                        "target",
+                                        "k",
+                                        "stamp_ns",
+                                        "range_m",
+                                        "azimuth_rad",
+                                        "elevation_rad",
+                                        "lat_deg",
+                                        "lon_deg",
+                                        "height_m",
+                                        "horizontal_sd_m",
+                                        "pressure_altitude_m"};
 constexpr std::size_t kRadarColumnCount = 8;
+constexpr std::size_t kAdsbColumnCount = 12;
 
 [[noreturn]] void cell_fail(const std::string& path, std::size_t line, const char* column,
                             const std::string& value, const std::string& why) {
@@ -74,9 +85,10 @@ std::string visible(std::string_view text) {
 
 void append_plot_row(std::string& out, int run, int k, const core::Plot& p) {
   fmt::format_to(std::back_inserter(out),
-                 "{},{},{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", run,
-                 p.site_id, p.target_id, k, p.stamp_ns, p.range_m, p.azimuth_rad, p.elevation_rad,
-                 p.lat_deg, p.lon_deg, p.height_m, p.horizontal_sd_m);
+                 "{},{},{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+                 run, p.site_id, p.target_id, k, p.stamp_ns, p.range_m, p.azimuth_rad,
+                 p.elevation_rad, p.lat_deg, p.lon_deg, p.height_m, p.horizontal_sd_m,
+                 p.pressure_altitude_m);
 }
 
 void append_estimate_rows(std::string& out, int run, int k, std::string_view estimate,
@@ -101,11 +113,13 @@ void for_each_plot_row(const std::string& path, Row&& row) {
   std::getline(in, line);
   strip_line_end(line);
   if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a spreadsheet's byte order mark
-  if (line != kPlotsCsvHeader && line != kPlotsCsvRadarHeader) {
+  if (line != kPlotsCsvHeader && line != kPlotsCsvAdsbHeader && line != kPlotsCsvRadarHeader) {
     throw ConfigError(path + ":1: expected the header \"" + std::string(kPlotsCsvHeader) +
-                      "\" (or its first 8 columns alone), got \"" + visible(line) + "\"");
+                      "\" (or its first 12 or 8 columns alone), got \"" + visible(line) + "\"");
   }
-  const std::size_t columns = line == kPlotsCsvHeader ? std::size(kPlotColumns) : kRadarColumnCount;
+  const std::size_t columns = line == kPlotsCsvHeader       ? std::size(kPlotColumns)
+                              : line == kPlotsCsvAdsbHeader ? kAdsbColumnCount
+                                                            : kRadarColumnCount;
   std::size_t number = 1;
   while (std::getline(in, line)) {
     ++number;
@@ -152,6 +166,7 @@ void for_each_plot_row(const std::string& path, Row&& row) {
       p.height_m = real(10);
       p.horizontal_sd_m = real(11);
     }
+    if (columns > kAdsbColumnCount) p.pressure_altitude_m = real(12);
     row(static_cast<int>(run), std::move(p), number, cells[4]);
   }
 }

@@ -15,11 +15,16 @@
 
 namespace radreg::sim {
 
-// What radreg writes: a radar's polar measurement and an ADS-B report's position (lat_deg,
-// lon_deg, height_m above the WGS-84 ellipsoid, horizontal_sd_m per axis, 0: the site's); the
-// columns a plot's site kind does not use are 0. Files of radar plots only may have the first
-// eight columns alone (kPlotsCsvRadarHeader, what radreg wrote before ADS-B).
+// What radreg writes: a 3d radar's polar measurement, a 2d radar's slant range, azimuth and
+// the target's altitude report (pressure_altitude_m, the flight level x 100 ft in metres) and an
+// ADS-B report's position (lat_deg, lon_deg, height_m above the WGS-84 ellipsoid,
+// horizontal_sd_m per axis, 0: the site's); the columns a plot's site kind does not use are 0.
+// Older files are read too: the first twelve columns (kPlotsCsvAdsbHeader, what radreg wrote
+// before 2d radars) or the first eight (kPlotsCsvRadarHeader, before ADS-B).
 inline constexpr std::string_view kPlotsCsvHeader =
+    "run,site,target,k,stamp_ns,range_m,azimuth_rad,elevation_rad,lat_deg,lon_deg,height_m,"
+    "horizontal_sd_m,pressure_altitude_m";
+inline constexpr std::string_view kPlotsCsvAdsbHeader =
     "run,site,target,k,stamp_ns,range_m,azimuth_rad,elevation_rad,lat_deg,lon_deg,height_m,"
     "horizontal_sd_m";
 inline constexpr std::string_view kPlotsCsvRadarHeader =
