@@ -103,7 +103,8 @@ const std::vector<config::SectionKey<SiteConfig>>& site_section_keys() {
       {"descriptor", "",
        "the site as a SiteDescriptor (lat_deg, lon_deg, height_m, sigma_range_m, "
        "sigma_azimuth_deg, sigma_elevation_deg, scan_period_s, kind, bias_model, "
-       "sigma_horizontal_m, sigma_vertical_m); overrides the scenario's",
+       "sigma_horizontal_m, sigma_vertical_m (adsb), atmosphere, altitude_resolution_m (2d)); "
+       "overrides the scenario's",
        [](const config::YamlField& f, SiteConfig& c) {
          f.only_keys(config::site_descriptor_keys());
          c.descriptor = config::read_site_descriptor(f, c.id);
