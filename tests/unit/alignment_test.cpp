@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <map>
+#include <string>
 
+#include "radreg/core/atmosphere.hpp"
 #include "radreg/core/registrar.hpp"
 #include "radreg/sim/aligned_bound.hpp"
 #include "radreg/sim/monte_carlo.hpp"
@@ -28,9 +30,23 @@ std::vector<core::Plot> noise_free(const Scenario& sc, const std::vector<core::P
                                                s.descriptor.lon_deg * core::kDegToRad,
                                                s.descriptor.height_m});
     const Eigen::Vector3d polar = core::enu_to_polar(frame.ecef_to_enu(*x));
+    const core::Geodetic truth = core::ecef_to_geodetic(*x);
+    if (s.descriptor.kind == core::SiteKind::adsb) {
+      p.lat_deg = truth.lat_rad / core::kDegToRad;
+      p.lon_deg = truth.lon_rad / core::kDegToRad;
+      p.height_m = truth.height_m;
+      out.push_back(p);
+      continue;
+    }
     p.range_m = polar[0] + s.true_bias.range_m;
     p.azimuth_rad = core::wrap_two_pi(polar[1] + s.true_bias.azimuth_rad);
-    p.elevation_rad = polar[2] + s.true_bias.elevation_rad;
+    if (s.descriptor.kind == core::SiteKind::radar_2d) {
+      // An exact altimeter, unquantised.
+      p.pressure_altitude_m =
+          core::pressure_altitude_of_height(truth.height_m, s.descriptor.atmosphere);
+    } else {
+      p.elevation_rad = polar[2] + s.true_bias.elevation_rad;
+    }
     out.push_back(p);
   }
   return out;
@@ -39,8 +55,8 @@ std::vector<core::Plot> noise_free(const Scenario& sc, const std::vector<core::P
 // The engine's information about the biases from noise-free plots, linearised at the truth,
 // is the bound's: the interpolation, the knot choice and the whitening of the correlated
 // co-observations are what the bound's joint Fisher information says.
-void expect_information_is_the_bound(const char* scenario) {
-  const Scenario sc = load_scenario(test::scenario_path(scenario));
+void expect_information_is_the_bound(const Scenario& sc, const std::string& scenario,
+                                     double tolerance = 1e-6) {
   const auto plots = test::run_plots(sc, 0);
   core::RegistrarConfig cfg = registrar_config_for(sc);
   cfg.gate.enabled = false;
@@ -48,7 +64,9 @@ void expect_information_is_the_bound(const char* scenario) {
   // The prior at the truth: every co-observation is linearised there.
   cfg.prior_mean = sc.sites[0].true_bias;
   for (const auto& s : sc.sites) {
+    if (s.descriptor.kind == core::SiteKind::adsb) continue;  // no bias: nothing to linearise
     ASSERT_EQ(s.true_bias.range_m, cfg.prior_mean.range_m) << "the test needs equal biases";
+    ASSERT_EQ(s.true_bias.azimuth_rad, cfg.prior_mean.azimuth_rad) << "the test needs equal biases";
   }
   Scenario bound_sc = sc;
   bound_sc.registrar = cfg;
@@ -61,11 +79,20 @@ void expect_information_is_the_bound(const char* scenario) {
   const Eigen::VectorXd engine = reg.latest()->fused.covariance.diagonal();
   const Eigen::VectorXd error = reg.latest()->fused.bias - sc.true_bias_vector();
   for (int i = 0; i < engine.size(); ++i) {
-    EXPECT_NEAR(std::sqrt(engine[i]) / std::sqrt(bound(sc.steps - 1, i)), 1.0, 1e-6)
+    if (bound(sc.steps - 1, i) == 0.0) {  // fixed by the site's bias model: 0 in both
+      EXPECT_EQ(engine[i], 0.0) << scenario << " column " << i;
+      EXPECT_EQ(error[i], 0.0) << scenario << " column " << i;
+      continue;
+    }
+    EXPECT_NEAR(std::sqrt(engine[i]) / std::sqrt(bound(sc.steps - 1, i)), 1.0, tolerance)
         << scenario << " column " << i;
     // Without noise the estimate stays at the truth (to the model's second-order terms).
     EXPECT_LT(std::abs(error[i]), 1e-3 * std::sqrt(engine[i])) << scenario << " column " << i;
   }
+}
+
+void expect_information_is_the_bound(const char* scenario) {
+  expect_information_is_the_bound(load_scenario(test::scenario_path(scenario)), scenario);
 }
 
 TEST(Alignment, InformationOfTwoSitesOneAfterTheOtherIsTheBound) {
@@ -74,6 +101,26 @@ TEST(Alignment, InformationOfTwoSitesOneAfterTheOtherIsTheBound) {
 
 TEST(Alignment, InformationOfDifferentScanRatesIsTheBound) {
   expect_information_is_the_bound("scan-rates.yaml");
+}
+
+// A 2d radar against ADS-B: each aircraft's altimeter offset a nuisance of its own in the
+// engine's units and in the bound's joint Fisher information alike.
+TEST(Alignment, InformationOfA2dRadarAgainstAdsbIsTheBound) {
+  expect_information_is_the_bound("single-radar-adsb.yaml");
+}
+
+// Four 2d radars and ADS-B (their biases made equal, which the test needs): units of 2d plots
+// interpolated between 2d or ADS-B knots, conditioned on the unit before, the offset's column
+// through all of it. Measured: to 3e-5 everywhere but R2's range (1.001), not 1e-6 as the 3d
+// scenarios: the engine linearises each 2d plot at its reported height, the bound at the truth;
+// R2's 0.1 % is not explained yet (docs/design.md §4.6), and far from the Monte Carlo's 10 %.
+TEST(Alignment, InformationOfA2dNetworkWithAdsbIsTheBound) {
+  Scenario sc = load_scenario(test::scenario_path("atc-2d-adsb.yaml"));
+  sc.steps = 200;
+  for (ScenarioSite& s : sc.sites) {
+    if (s.descriptor.kind != core::SiteKind::adsb) s.true_bias = sc.sites[0].true_bias;
+  }
+  expect_information_is_the_bound(sc, "atc-2d-adsb.yaml, equal biases", 2e-3);
 }
 
 // From the default prior (every bias 0) the first co-observations are linearised far from the

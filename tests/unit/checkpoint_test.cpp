@@ -145,7 +145,9 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, CheckpointRoundTrip,
                                            Case{"zhang2013.yaml", EstimatorKind::paper},
                                            Case{"scan-rates.yaml", EstimatorKind::relinearized},
                                            Case{"outliers.yaml", EstimatorKind::relinearized},
-                                           Case{"drift.yaml", EstimatorKind::relinearized}),
+                                           Case{"drift.yaml", EstimatorKind::relinearized},
+                                           Case{"single-radar-adsb.yaml",
+                                                EstimatorKind::relinearized}),
                          [](const auto& param_info) {
                            std::string name = std::string(param_info.param.scenario) + "_" +
                                               std::string(to_string(param_info.param.estimator));

@@ -251,7 +251,9 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, ShardedRegistrar,
                                            Case{"scan-rates.yaml", EstimatorKind::relinearized, 4},
                                            Case{"outliers.yaml", EstimatorKind::relinearized, 2},
                                            Case{"outliers.yaml", EstimatorKind::relinearized, 4},
-                                           Case{"drift.yaml", EstimatorKind::relinearized, 4}),
+                                           Case{"drift.yaml", EstimatorKind::relinearized, 4},
+                                           Case{"single-radar-adsb.yaml",
+                                                EstimatorKind::relinearized, 2}),
                          [](const auto& param_info) {
                            std::string name = std::string(param_info.param.scenario) + "_" +
                                               std::string(to_string(param_info.param.estimator)) +
