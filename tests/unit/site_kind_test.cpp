@@ -187,6 +187,19 @@ void submit_pair(Registrar& reg, const SiteModel& radar_model, const Eigen::Vect
 }
 
 // A 1 s epoch, the prior of the shipped scenarios.
+// A radar R and an ADS-B station registered, with the radar's bias and the plots' sequence.
+struct RadarAndStation {
+  SiteDescriptor radar_site = radar("R", 50.0, 8.0);
+  SiteDescriptor station = adsb_station("ADSB", 50.3, 8.4);
+  SiteModel radar_model{radar_site, 0};
+  Eigen::Vector3d bias{150, 0.002, -0.003};
+  std::uint64_t sequence = 0;
+  explicit RadarAndStation(Registrar& reg) {
+    reg.register_site(radar_site);
+    reg.register_site(station);
+  }
+};
+
 RegistrarConfig one_second_epochs() {
   RegistrarConfig cfg;
   cfg.epoch_ns = 1'000'000'000;
@@ -202,19 +215,17 @@ TEST(SiteKind, OneRadarIsRegisteredAgainstAdsbAlone) {
   const RegistrarConfig cfg = one_second_epochs();
   std::vector<EpochEstimate> epochs;
   Registrar reg(cfg, [&](const EpochEstimate& e) { epochs.push_back(e); });
-  const SiteDescriptor rd = radar("R", 50.0, 8.0);
-  const SiteDescriptor ad = adsb_station("ADSB", 50.3, 8.4);
-  reg.register_site(rd);
-  reg.register_site(ad);
-  const SiteModel r(rd, 0);
-  const Eigen::Vector3d bias(150, 0.002, -0.003);
-  std::uint64_t sequence = 0;
+  RadarAndStation net(reg);
+  const SiteDescriptor& rd = net.radar_site;
+  const SiteDescriptor& ad = net.station;
+  const Eigen::Vector3d& bias = net.bias;
   for (int k = 1; k <= 6; ++k) {
     for (int t = 0; t < 3; ++t) {
       const Geodetic where{(50.4 + 0.2 * t) * kDegToRad, (8.6 + 0.3 * t + 0.01 * k) * kDegToRad,
                            9000.0 + 1000 * t};
       const Eigen::Vector3d x = geodetic_to_ecef(where);
-      submit_pair(reg, r, bias, static_cast<TargetId>(t + 1), k * cfg.epoch_ns, x, x, sequence);
+      submit_pair(reg, net.radar_model, bias, static_cast<TargetId>(t + 1), k * cfg.epoch_ns, x, x,
+                  net.sequence);
     }
   }
   reg.flush();
@@ -255,13 +266,8 @@ TEST(SiteKind, OneRadarIsRegisteredAgainstAdsbAlone) {
 TEST(SiteKind, AnAircraftWhoseAdsbDisagreesWithTheRadarIsNamed) {
   const RegistrarConfig cfg = one_second_epochs();
   Registrar reg(cfg, [](const EpochEstimate&) {});
-  const SiteDescriptor rd = radar("R", 50.0, 8.0);
-  const SiteDescriptor ad = adsb_station("ADSB", 50.3, 8.4);
-  reg.register_site(rd);
-  reg.register_site(ad);
-  const SiteModel r(rd, 0);
-  const Eigen::Vector3d bias(150, 0.002, -0.003);
-  std::uint64_t sequence = 0;
+  RadarAndStation net(reg);
+  const Eigen::Vector3d& bias = net.bias;
   for (int k = 1; k <= 120; ++k) {
     for (int t = 0; t < 4; ++t) {
       const Geodetic where{(50.4 + 0.2 * t) * kDegToRad, (8.6 + 0.3 * t + 0.002 * k) * kDegToRad,
@@ -271,8 +277,8 @@ TEST(SiteKind, AnAircraftWhoseAdsbDisagreesWithTheRadarIsNamed) {
       const Eigen::Vector3d reported =
           t == 3 ? Eigen::Vector3d(x + enu_to_ecef_rotation(where) * Eigen::Vector3d(200, 0, 0))
                  : x;
-      submit_pair(reg, r, bias, static_cast<TargetId>(t + 1), k * cfg.epoch_ns, x, reported,
-                  sequence);
+      submit_pair(reg, net.radar_model, bias, static_cast<TargetId>(t + 1), k * cfg.epoch_ns, x,
+                  reported, net.sequence);
     }
   }
   reg.flush();

@@ -51,8 +51,7 @@ int place_columns(const UnitRecipe& recipe, Scratch<K>& scratch) {
   for (std::size_t p = 0; p < recipe.plots.size(); ++p) {
     terms.push_back(detail::site_terms(recipe.plots[p]));
     column[p] = column_of(recipe.plots[p].site->slot);
-    const double info = recipe.plots[p].site->altimeter_prior_information;
-    if (info > 0.0 && (prior == 0.0 || info < prior)) prior = info;
+    prior = weaker_offset_prior(prior, recipe.plots[p].site->altimeter_prior_information);
   }
   if (recipe.previous && recipe.shared_knot >= 0) {
     // The shared knot's noise as the previous unit had it: the joint covariance of the two

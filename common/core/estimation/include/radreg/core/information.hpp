@@ -98,8 +98,8 @@ class SiteInformation {
     }
     nuisance_information_ += sign * term.information;
     nuisance_vector_ += sign * term.vector;
-    if (nuisance_prior_information_ == 0.0 || term.prior_information < nuisance_prior_information_)
-      nuisance_prior_information_ = term.prior_information;
+    nuisance_prior_information_ =
+        weaker_offset_prior(nuisance_prior_information_, term.prior_information);
   }
   // Adds it to a dense information over every site (whose slots it must hold), the altimeter
   // offset eliminated.

@@ -7,13 +7,14 @@
 #include <optional>
 
 #include "radreg/core/geodesy.hpp"
+#include "radreg/core/types.hpp"
 
 namespace radreg::core {
 
 // A 2d radar's plot more than this far above the site's horizon (its cone of silence) is not
 // used: a height error moves it sideways by tan(elevation) times itself, and near the zenith
 // the derived elevation's sensitivity to height has no bound.
-inline constexpr double kMax2dElevationRad = 60.0 * 3.14159265358979323846 / 180.0;
+inline constexpr double kMax2dElevationRad = 60.0 * kDegToRad;
 
 // The elevation (rad) at which a target at `range_m` and `azimuth_rad` from the site of
 // `frame` is at `height_m` above the ellipsoid; nothing when no elevation in [-pi/2, pi/2]

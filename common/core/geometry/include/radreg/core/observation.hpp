@@ -60,6 +60,14 @@ struct CoObservation {
 using PairObservation = CoObservation<2>;
 using GroupObservation = CoObservation<Eigen::Dynamic>;
 
+// The prior information of a target's altimeter offset when one more 2d site's (`candidate`)
+// joins what is held (`current`; 0: none yet): the least informative, the largest sigma_baro,
+// where sites disagree. A candidate of 0 (no 2d site) changes nothing.
+inline double weaker_offset_prior(double current, double candidate) {
+  if (candidate <= 0.0) return current;
+  return current == 0.0 || candidate < current ? candidate : current;
+}
+
 namespace detail {
 // Per site: ECEF position implied by the corrected measurement, A_s = T_s H_s on the site's
 // estimated parameters (zero columns for those its bias model fixes), and the noise in ECEF.
@@ -114,11 +122,8 @@ void build_co_observation(std::span<const SiteMeasurement> measurements, CoObser
   }
   out.nuisance_prior_information = 0.0;
   for (const SiteMeasurement& m : measurements) {
-    const double info = m.site->altimeter_prior_information;
-    // Sites of different sigma_baro: the largest (least informative) prior.
-    if (info > 0.0 &&
-        (out.nuisance_prior_information == 0.0 || info < out.nuisance_prior_information))
-      out.nuisance_prior_information = info;
+    out.nuisance_prior_information =
+        weaker_offset_prior(out.nuisance_prior_information, m.site->altimeter_prior_information);
   }
   if (out.nuisance_prior_information > 0.0) out.nuisance.setZero(3 * (k - 1));
   const detail::SiteTerms ref = detail::site_terms(measurements[0]);
