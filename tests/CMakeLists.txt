@@ -19,6 +19,7 @@ add_executable(radreg-unit-tests
   unit/group_information_test.cpp
   unit/geodesy_test.cpp
   unit/observation_test.cpp
+  unit/polar_conversion_test.cpp
   unit/publication_policy_test.cpp
   unit/radar_2d_test.cpp
   unit/real_network_test.cpp

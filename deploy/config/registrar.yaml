@@ -65,6 +65,11 @@ engine:
   target_timeout_s: 300      # a target without a plot for this long (event time) is evicted:
                              # its information stays in the estimate, its memory is freed; a
                              # later plot of it starts a new target. 0 = never; else > epoch_s
+  debias_conversion: true    # correct each radar plot's point by the second-order mean of eq.
+                             # 3's residual: angle noise makes a plot compared along its measured
+                             # direction come out short (0.19 m at 100 km for 0.05 deg / 0.1 deg),
+                             # which an unbiased reference (ADS-B) would read as a range bias.
+                             # false: eq. 3 as printed (docs/design.md §4.7)
   gate:                      # chi-square gate on co-observations (relinearized only)
     enabled: true            # refuse a co-observation whose normalised innovation at the
     probability: 0.999       # fused estimate is beyond this chi-square quantile (corrupted or

@@ -191,9 +191,31 @@ TEST(Accuracy, OneRadarAgainstAdsbAloneOnTheBound) {
                       1.10);
 }
 
+// One 3d radar against ADS-B (deploy/scenarios/radar-3d-adsb.yaml), 500 runs with the plots'
+// points debiased (the default) and 500 as eq. 3 prints them (docs/design.md §4.7). Against an
+// unbiased reference the conversion's second-order residual reads as a range bias: measured,
+// mean (error / sd) of the range 0.180 as printed, -0.011 debiased; its standard error is 0.045.
+TEST(Accuracy, A3dRadarAgainstAdsbIsUnbiasedWithTheDebiasedConversion) {
+  Scenario sc = load_scenario(scenario_path("radar-3d-adsb.yaml"));
+  ASSERT_TRUE(sc.registrar.debias_conversion);
+  const MonteCarloResult debiased = run(sc, EstimatorKind::relinearized, 500);
+  sc.registrar.debias_conversion = false;
+  const MonteCarloResult as_printed = run(sc, EstimatorKind::relinearized, 500);
+  const int k = sc.steps;
+  for (int c = 0; c < 3; ++c) {
+    const double with = debiased.fused().mean_normalized_error(k, c);
+    const double without = as_printed.fused().mean_normalized_error(k, c);
+    fmt::print("component {}: mean (error / sd) {:.3f} debiased, {:.3f} as printed\n", c, with,
+               without);
+    EXPECT_LT(std::abs(with), 0.13) << "component " << c;
+  }
+  EXPECT_GT(as_printed.fused().mean_normalized_error(k, 0), 0.13) << "the effect is gone";
+  expect_on_the_bound(debiased, "relinearized, aligned, 3d against ADS-B (radar-3d-adsb)", k, 1.10);
+}
+
 // Four 2d Mode S radars and an ADS-B station, 40 aircraft each with its own altimeter offset
 // (deploy/scenarios/atc-2d-adsb.yaml), 500 runs. Not yet within the 1.10 everywhere: the
-// two fastest radars' range biases are 1.10-1.13 x the bound and the mean NEES 3-5 % above dim
+// two fastest radars' range biases are 1.10-1.12 x the bound and the mean NEES 3-5 % above dim
 // (docs/measurements.md), which a 3d network of the same geometry shows too. The limits here are
 // what is measured, so that a regression fails.
 TEST(Accuracy, AirTrafficNetworkOf2dRadarsAndAdsbNearTheBound) {

@@ -61,6 +61,8 @@ void expect_information_is_the_bound(const Scenario& sc, const std::string& scen
   core::RegistrarConfig cfg = registrar_config_for(sc);
   cfg.gate.enabled = false;
   cfg.alignment.manoeuvre_accel_mps2 = 0.0;  // the bound's targets fly straight
+  // A noise-free plot's point is eq. 3 as printed; the debiasing would move it.
+  cfg.debias_conversion = false;
   // The prior at the truth: every co-observation is linearised there.
   cfg.prior_mean = sc.sites[0].true_bias;
   for (const auto& s : sc.sites) {

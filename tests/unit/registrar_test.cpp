@@ -504,6 +504,7 @@ TEST(RegistrarManySites, SixtyFourSitesAreRegisteredAndEstimated) {
   cfg.epoch_offset_ns = -2'000'000'000;
   cfg.prior_sd = {500.0, 0.01, 0.01};
   cfg.per_target_estimates = false;  // 192 x 192 per target and epoch: not what is tested
+  cfg.debias_conversion = false;     // a noise-free plot's point is eq. 3 as printed
   Registrar reg(cfg, nullptr);
   for (const SiteDescriptor& d : sites) ASSERT_EQ(reg.register_site(d), SiteRegistration::added);
   for (const Plot& p : plots) ASSERT_FALSE(reg.submit(p).has_value());

@@ -47,6 +47,7 @@ std::vector<EstimateStatistics> empty_statistics(const Scenario& sc) {
     s.name = std::move(name);
     s.target = target;
     s.squared_error = Eigen::MatrixXd::Zero(sc.steps, n);
+    s.normalized_error = Eigen::MatrixXd::Zero(sc.steps, n);
     s.nees_sum = Eigen::VectorXd::Zero(sc.steps);
     s.count = Eigen::VectorXd::Zero(sc.steps);
     stats.push_back(std::move(s));
@@ -71,6 +72,10 @@ std::vector<StepReport> empty_steps(const Scenario& sc) {
 void record(EstimateStatistics& s, int k, const Estimate& e, const Eigen::VectorXd& truth) {
   const Eigen::VectorXd error = e.bias - truth;
   s.squared_error.row(k - 1) += error.cwiseAbs2().transpose();
+  for (Eigen::Index c = 0; c < error.size(); ++c) {
+    const double variance = e.covariance(c, c);
+    if (variance > 0.0) s.normalized_error(k - 1, c) += error[c] / std::sqrt(variance);
+  }
   s.nees_sum[k - 1] += nees(error, e.covariance);
   s.count[k - 1] += 1.0;
 }
@@ -230,6 +235,11 @@ double EstimateStatistics::rmse(int k, int column) const {
   return n > 0 ? std::sqrt(squared_error(k - 1, column) / n) : std::nan("");
 }
 
+double EstimateStatistics::mean_normalized_error(int k, int column) const {
+  const double n = count[k - 1];
+  return n > 0 ? normalized_error(k - 1, column) / n : std::nan("");
+}
+
 double EstimateStatistics::mean_nees(int k) const {
   const double n = count[k - 1];
   return n > 0 ? nees_sum[k - 1] / n : std::nan("");
@@ -279,6 +289,7 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
           Block& ready = *done[static_cast<std::size_t>(next_merge)];
           for (std::size_t i = 0; i < result.estimates.size(); ++i) {
             result.estimates[i].squared_error += ready.stats[i].squared_error;
+            result.estimates[i].normalized_error += ready.stats[i].normalized_error;
             result.estimates[i].nees_sum += ready.stats[i].nees_sum;
             result.estimates[i].count += ready.stats[i].count;
           }

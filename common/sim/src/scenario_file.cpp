@@ -183,10 +183,11 @@ Scenario parse_scenario_field(const YamlField& root) {
   }
   if (auto f = root.optional("filter")) {
     // The epoch and its offset are the sampling's; the rest as in the registrar's engine:.
-    config::read_engine_section(*f,
-                                {"estimator", "prior", "pairing_tolerance_s", "workers", "gate",
-                                 "alignment", "process_noise", "change_detection"},
-                                sc.registrar, where);
+    config::read_engine_section(
+        *f,
+        {"estimator", "prior", "pairing_tolerance_s", "workers", "gate", "alignment",
+         "process_noise", "change_detection", "debias_conversion"},
+        sc.registrar, where);
   }
   where.raise_first(core::check(registrar_config_for(sc)), root);
   if (auto o = root.optional("outliers")) sc.outliers = parse_outliers(*o);

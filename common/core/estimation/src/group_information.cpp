@@ -16,7 +16,7 @@ void build_group_information(std::span<const SiteMeasurement> measurements, Grou
     GroupSiteTerms& t = out.sites[static_cast<std::size_t>(s)];
     Eigen::Vector3d enu;
     Eigen::Matrix3d h;
-    polar_to_enu_with_jacobian(m.polar - m.lin_bias, enu, h);
+    detail::convert_plot(*m.site, m.polar - m.lin_bias, enu, h);
     const Eigen::Matrix3d& rot = m.site->frame.rotation();
     out.slots[static_cast<std::size_t>(s)] = m.site->slot;
     t.a.noalias() = rot * h;

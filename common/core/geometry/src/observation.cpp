@@ -45,7 +45,7 @@ SiteTerms radar_2d_terms(const SiteMeasurement& m) {
   const double elevation = reached.value_or(0.0);
   Eigen::Vector3d enu;
   Eigen::Matrix3d h;  // -d enu / d (range, azimuth, elevation), eq. 7
-  polar_to_enu_with_jacobian(Eigen::Vector3d(range, azimuth, elevation), enu, h);
+  convert_plot(site, Eigen::Vector3d(range, azimuth, elevation), enu, h);
   const ElevationSensitivity e = elevation_sensitivity(site.frame, range, azimuth, elevation);
   // The elevation is the one at which the point has the reported height: d (range, azimuth,
   // elevation) / d (range, azimuth, height).

@@ -85,14 +85,16 @@ SiteRegistration Registrar::Impl::register_site(const SiteDescriptor& d) {
     if (e.lat_deg == d.lat_deg && e.lon_deg == d.lon_deg && e.height_m == d.height_m &&
         e.sigma_range_m == d.sigma_range_m && e.sigma_azimuth_rad == d.sigma_azimuth_rad &&
         e.sigma_elevation_rad == d.sigma_elevation_rad && e.scan_period_s == d.scan_period_s &&
-        e.sigma_horizontal_m == d.sigma_horizontal_m && e.sigma_vertical_m == d.sigma_vertical_m) {
+        e.sigma_horizontal_m == d.sigma_horizontal_m && e.sigma_vertical_m == d.sigma_vertical_m &&
+        e.atmosphere == d.atmosphere && e.sigma_baro_m == d.sigma_baro_m &&
+        e.altitude_resolution_m == d.altitude_resolution_m) {
       return SiteRegistration::unchanged;
     }
-    existing = SiteModel(d, existing.slot);
+    existing = SiteModel(d, existing.slot, conversion());
     return SiteRegistration::updated;
   }
   const int slot = static_cast<int>(sites_.size());
-  sites_.push_back(std::make_unique<SiteModel>(d, slot));
+  sites_.push_back(std::make_unique<SiteModel>(d, slot, conversion()));
   slot_by_id_.emplace(d.site_id, static_cast<std::size_t>(slot));
   clocks_.emplace_back();
   rebuild_prior();

@@ -18,7 +18,7 @@ namespace {
 // 3: sites' kind and bias model, ADS-B plots' sd, position_out_of_range, observability's count,
 // ADS-B disagreements. 4: 2d sites (atmosphere, sigma_baro, altitude resolution), targets'
 // altimeter offsets, altitude_out_of_range.
-constexpr std::uint64_t kEngineFormat = 4;
+constexpr std::uint64_t kEngineFormat = 5;
 
 std::string shown(double v) {
   std::ostringstream s;

@@ -107,6 +107,9 @@ class Registrar::Impl {
            registrar_shard_of(target, config_.shard_count) == config_.shard_index;
   }
   void rebuild_prior();
+  PolarConversion conversion() const {
+    return config_.debias_conversion ? PolarConversion::debiased : PolarConversion::as_printed;
+  }
   void wait_idle();
   void send_outbox(std::size_t partition);
   std::size_t partition_of(TargetId target) const;

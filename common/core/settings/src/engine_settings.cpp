@@ -53,6 +53,11 @@ const std::array kSettings = {
     EngineSetting{"", "per_target_estimates", K::flag, "",
                   "per-target estimates are formed (the registrar's publish.target_bias)", true,
                   false, 0, 0, RADREG_REF(per_target_estimates)},
+    EngineSetting{"debias_conversion", "debias_conversion", K::flag, "",
+                  "a radar plot's point is corrected by the second-order mean of eq. 3's "
+                  "residual, which angle noise makes (docs/design.md §4.7); false: eq. 3 as "
+                  "printed",
+                  true, false, 0, 0, RADREG_REF(debias_conversion)},
     EngineSetting{"gate.enabled", "gate.enabled", K::flag, "",
                   "the chi-square gate on co-observations (relinearized only)", true, false, 0, 0,
                   RADREG_REF(gate.enabled)},

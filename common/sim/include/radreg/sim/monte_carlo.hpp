@@ -39,11 +39,16 @@ struct EstimateStatistics {
   std::string name;                // "fused" or "target/<id>"
   std::optional<TargetId> target;  // nothing for the fused estimate
   Eigen::MatrixXd squared_error;   // steps x 3N: sum over runs of (estimate - truth)^2
-  Eigen::VectorXd nees_sum;        // steps
-  Eigen::VectorXd count;           // steps: runs that had this estimate at that step
+  // steps x 3N: sum over runs of (estimate - truth) / sd, 0 for a component fixed at 0
+  Eigen::MatrixXd normalized_error;
+  Eigen::VectorXd nees_sum;  // steps
+  Eigen::VectorXd count;     // steps: runs that had this estimate at that step
 
   double rmse(int k, int column) const;  // k = 1..steps
   double mean_nees(int k) const;
+  // The mean of (estimate - truth) / sd over the runs: 0 for an unbiased estimator, whose
+  // standard error is 1 / sqrt(runs).
+  double mean_normalized_error(int k, int column) const;
 };
 
 // A bias step of the scenario as the runs saw it (change detection on).

@@ -69,6 +69,15 @@ inline double weaker_offset_prior(double current, double candidate) {
 }
 
 namespace detail {
+// A radar plot's local point as the site converts (SiteModel::conversion_gain) and h = -d enu /
+// d polar of eq. 3 (eq. 7). The correction moves the point only: the linearisation is eq. 7's at
+// the measured coordinates, which is what the correction is the second-order mean of.
+inline void convert_plot(const SiteModel& site, const Eigen::Vector3d& polar, Eigen::Vector3d& enu,
+                         Eigen::Matrix3d& h) {
+  polar_to_enu_with_jacobian(polar, enu, h);
+  if (!site.converts_as_printed) enu.array() *= site.conversion_gain.array();
+}
+
 // Per site: ECEF position implied by the corrected measurement, A_s = T_s H_s on the site's
 // estimated parameters (zero columns for those its bias model fixes), and the noise in ECEF.
 struct SiteTerms {
@@ -91,7 +100,7 @@ inline SiteTerms site_terms(const SiteMeasurement& m) {
   if (m.site->kind() == SiteKind::radar_2d) return radar_2d_terms(m);
   Eigen::Vector3d enu;
   Eigen::Matrix3d h;
-  polar_to_enu_with_jacobian(m.polar - m.lin_bias, enu, h);
+  convert_plot(*m.site, m.polar - m.lin_bias, enu, h);
   SiteTerms t;
   const Eigen::Matrix3d& rot = m.site->frame.rotation();
   t.position_ecef = m.site->frame.origin_ecef() + rot * enu;

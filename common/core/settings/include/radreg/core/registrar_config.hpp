@@ -35,6 +35,9 @@ struct RegistrarConfig {
   SiteBias prior_mean{};                  // beta0, the same for every site
   SiteBias prior_sd{2000.0, 0.02, 0.03};  // sqrt(diag(P0)) per site
   bool per_target_estimates = true;
+  // A radar plot's point is corrected by the second-order mean of eq. 3's residual (SiteModel,
+  // PolarConversion::debiased); false: eq. 3 as printed.
+  bool debias_conversion = true;
   // The chi-square gate; it applies to the relinearized estimator (the paper's estimator is
   // the method as printed, nothing added).
   GateSettings gate;
