@@ -161,6 +161,23 @@ TEST(Radar2d, APlotsAltitudeIsChecked) {
       2u);
 }
 
+// The day's QNH changes while the radar runs: a site re-announced with another atmosphere (or
+// altimeter sd, or altitude resolution) is an updated site, whose later plots get the new
+// heights, not an unchanged one.
+TEST(Radar2d, ANewAtmosphereUpdatesTheSite) {
+  Registrar registrar(RegistrarConfig{}, [](const EpochEstimate&) {});
+  SiteDescriptor d = mode_s_radar("R", 50.0, 8.5);
+  ASSERT_EQ(registrar.register_site(d), SiteRegistration::added);
+  EXPECT_EQ(registrar.register_site(d), SiteRegistration::unchanged);
+  d.atmosphere.qnh_hpa = 1009;
+  EXPECT_EQ(registrar.register_site(d), SiteRegistration::updated);
+  d.sigma_baro_m = 45;
+  EXPECT_EQ(registrar.register_site(d), SiteRegistration::updated);
+  d.altitude_resolution_m = 30.48;
+  EXPECT_EQ(registrar.register_site(d), SiteRegistration::updated);
+  EXPECT_EQ(registrar.register_site(d), SiteRegistration::unchanged);
+}
+
 TEST(Radar2d, ADescriptorSaysWhatIsWrongWithIt) {
   SiteDescriptor d = mode_s_radar("R", 50.0, 8.5);
   EXPECT_TRUE(check(d).empty());
