@@ -82,8 +82,8 @@ std::vector<AsterixExportCounts> export_asterix(const Scenario& sc, const Asteri
         try {
           file.add(asterix::kCat048, asterix::write_cat048(asterix::report_of(p, source)));
           ++n.written;
-        } catch (const std::out_of_range&) {
-          ++n.beyond_format;  // counted, never wrapped
+        } catch (const std::out_of_range& what) {
+          if (n.beyond_format++ == 0) n.first_beyond_format = what.what();  // never wrapped
         }
       }
     }

@@ -23,6 +23,7 @@ struct AsterixExport {
 struct AsterixExportCounts {
   std::uint64_t written = 0;
   std::uint64_t beyond_format = 0;  // plots CAT048 cannot hold (range beyond 256 NM, ...)
+  std::string first_beyond_format;  // why the first of them was left out
   std::uint64_t north_markers = 0;
 };
 

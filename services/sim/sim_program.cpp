@@ -102,14 +102,16 @@ void add_sim_options(CLI::App& cli, SimOptions& o) {
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
   cli.add_option("--out", o.out_dir, "output directory")->capture_default_str();
-  cli.add_flag("--dump", o.dump, "also write plots.csv and estimates.csv (every run and step)");
+  auto* dump =
+      cli.add_flag("--dump", o.dump, "also write plots.csv and estimates.csv (every run and step)");
   cli.add_flag("--no-figures", o.no_figures, "do not draw the PNG figures");
   auto* asterix_out =
       cli.add_option("--asterix-out", o.asterix_out,
                      "instead of the Monte Carlo: write each site's plots of run --asterix-run as "
                      "the radar would send them, DIR/<site>.ast (ASTERIX CAT034 north markers and "
                      "CAT048 target reports), for radreg-site's source: asterix")
-          ->excludes(replay);
+          ->excludes(replay)
+          ->excludes(dump);
   cli.add_option("--asterix-run", o.asterix_run, "the run --asterix-out writes")
       ->check(CLI::Range(0, 10000000))
       ->needs(asterix_out)
@@ -156,9 +158,8 @@ int SimProgram::run() {
           scenario_.sites[i].descriptor.site_id, e.sac, i + 1, e.out_dir,
           scenario_.sites[i].descriptor.site_id, n.written, n.north_markers,
           n.beyond_format > 0
-              ? fmt::format("; {} plots beyond what CAT048 can hold (range beyond 256 NM) left "
-                            "out",
-                            n.beyond_format)
+              ? fmt::format("; {} plots beyond what CAT048 can hold left out (the first: {})",
+                            n.beyond_format, n.first_beyond_format)
               : "");
     }
     return app::kOk;

@@ -12,6 +12,13 @@ scenario=$TOP/deploy/scenarios/three-site.yaml
 "$BIN/radreg-sim" --scenario "$scenario" --asterix-out "$WORK/ast" --asterix-run 1 \
   >"$WORK/export.log" 2>&1 || fail "radreg-sim --asterix-out: $(tail -3 "$WORK/export.log")"
 grep -o "site .*" "$WORK/export.log"
+# --dump writes the Monte Carlo's plots.csv, which --asterix-out does not run: refused, by name.
+if "$BIN/radreg-sim" --scenario "$scenario" --asterix-out "$WORK/ast2" --dump \
+  >"$WORK/pair.log" 2>&1; then
+  fail "radreg-sim --asterix-out with --dump was not refused"
+fi
+grep -q -- "--dump" "$WORK/pair.log" || fail "the refusal does not name --dump: $(cat "$WORK/pair.log")"
+[ ! -e "$WORK/ast2" ] || fail "the refused --asterix-out wrote $WORK/ast2"
 sic=0
 for s in A B C; do
   sic=$((sic + 1))

@@ -34,7 +34,7 @@ PY
   tshark -r "$WORK/$s.pcap" -Y 'asterix.category == 48' -T fields -E separator=';' \
     -E occurrence=a -E aggregator=' ' -e asterix.048_010_SAC -e asterix.048_010_SIC \
     -e asterix.048_140_VALUE -e asterix.048_040_RHO -e asterix.048_040_THETA \
-    -e asterix.048_110_3DH -e asterix.048_220_VALUE >"$WORK/$s.tshark" 2>"$WORK/$s.tshark.err" ||
+    -e asterix.048_110_3DH -e asterix.048_220_VALUE -e asterix.048_020_TYP >"$WORK/$s.tshark" 2>"$WORK/$s.tshark.err" ||
     fail "tshark failed: $(cat "$WORK/$s.tshark.err")"
   cat >"$WORK/site-$s.yaml" <<YAML
 version: 1
@@ -58,7 +58,9 @@ records = []
 for line in open(tshark_file):
     cols = [c.split(" ") for c in line.strip().split(";")]
     for i in range(len(cols[0])):
-        sac_, sic_, tod, rho, theta, h, addr = (c[i] for c in cols)
+        sac_, sic_, tod, rho, theta, h, addr, typ = (c[i] for c in cols)
+        # A report with a Mode S address is a Mode S detection: TYP 5, single Roll-Call.
+        assert int(typ, 0) == 5, ("I048/020 TYP", typ)
         records.append((int(sac_, 16), int(sic_, 16), float(tod), float(rho) * NM,
                         wrap(math.radians(float(theta))), float(h) * FT, int(addr, 16)))
 ours = list(csv.DictReader(open(radreg_file)))

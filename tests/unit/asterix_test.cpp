@@ -250,6 +250,56 @@ TEST(RadarPlots, TimesOfDayRollOverAtMidnight) {
   EXPECT_EQ(late.stamp_ns - before.stamp_ns, 500'000'000);
 }
 
+// 2 ms before midnight rounds to the next day's 0 (1/128 s counts), in CAT048 and CAT034 alike,
+// and the reader rolls the day over: the plot is 2 ms later, within half an LSB, not refused
+// and not a day earlier.
+TEST(RadarPlots, APlotJustBeforeMidnightIsWrittenAsTheNextDaysStart) {
+  RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0};
+  const std::int64_t day = 20'000LL * 86'400'000'000'000;
+  src.first_day_ns = day;
+  core::Plot p;
+  p.site_id = "A";
+  p.target_id = 0x123456;
+  p.range_m = 150'000.0;
+  p.azimuth_rad = 1.0;
+  p.elevation_rad = 0.05;
+  PlotReader reader(src);
+  for (const std::int64_t before_midnight_ns : {10'000'000'000LL, 2'000'000LL}) {
+    p.stamp_ns = day + 86'400'000'000'000 - before_midnight_ns;
+    Datagram d;
+    ASSERT_NO_THROW(append_block(kCat048, {write_cat048(report_of(p, src))}, d));
+    const auto got = reader.plot_of(decode(d).reports.at(0));
+    ASSERT_TRUE(std::holds_alternative<core::Plot>(got));
+    EXPECT_NEAR(static_cast<double>(std::get<core::Plot>(got).stamp_ns - p.stamp_ns) * 1e-9, 0.0,
+                kTimeLsbS / 2);
+  }
+  Cat034Message north;
+  north.type = static_cast<std::uint8_t>(Cat034Message::Type::north_marker);
+  north.time_of_day_s = 86'399.998;
+  Datagram d;
+  ASSERT_NO_THROW(append_block(kCat034, {write_cat034(north)}, d));
+  EXPECT_EQ(*decode(d).messages.at(0).time_of_day_s, 0.0);
+  north.time_of_day_s = 86'400.0;  // not a time of day
+  EXPECT_THROW(write_cat034(north), std::out_of_range);
+  Cat048Report r = sample_report();
+  r.time_of_day_s = -0.5;
+  EXPECT_THROW(write_cat048(r), std::out_of_range);
+}
+
+// Every plot carries the aircraft's Mode S address, so its report is a Mode S detection.
+TEST(RadarPlots, AnAddressedReportIsAModeSRollCall) {
+  const RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0};
+  core::Plot p;
+  p.site_id = "A";
+  p.target_id = 0x4ca1f3;
+  p.range_m = 90'000.0;
+  p.elevation_rad = 0.05;
+  EXPECT_EQ(report_of(p, src).detection_type, kTypeModeSRollCall);
+  Datagram d;
+  append_block(kCat048, {write_cat048(report_of(p, src))}, d);
+  EXPECT_EQ(decode(d).reports.at(0).detection_type, 5);
+}
+
 TEST(RadarPlots, WhatCannotBeAPlotIsIgnoredByReason) {
   PlotReader reader({7, 42, "A", 0.0, EarthModel::four_thirds, 0});
   const auto reason = [&](Cat048Report r) { return std::get<Ignored>(reader.plot_of(r)); };

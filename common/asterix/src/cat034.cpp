@@ -72,8 +72,7 @@ std::vector<std::uint8_t> write_cat034(const Cat034Message& m) {
   w.add(kI034_010, bytes_of((static_cast<std::uint32_t>(m.sac) << 8) | m.sic, 2));
   w.add(kI034_000, bytes_of(m.type, 1));
   if (m.time_of_day_s)
-    w.add(kI034_030,
-          bytes_of(quantise(*m.time_of_day_s, 1.0 / 128, 86400.0 * 128 - 1, "time of day (s)"), 3));
+    w.add(kI034_030, bytes_of(item::time_of_day_counts(*m.time_of_day_s, "CAT034"), 3));
   if (m.sector_rad) {
     const double s = std::fmod(std::fmod(*m.sector_rad, kTurn) + kTurn, kTurn);
     w.add(kI034_020, bytes_of(quantise(s, kTurn / 256, 256, "sector") & 0xff, 1));

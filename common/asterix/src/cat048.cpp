@@ -104,10 +104,7 @@ std::vector<std::uint8_t> write_cat048(const Cat048Report& r) {
   put(item, r.sic, 1);
   add(kI048_010);
   if (r.time_of_day_s) {
-    put(item,
-        static_cast<std::uint32_t>(
-            quantise(*r.time_of_day_s, kTimeLsbS, 0, 86400 * 128 - 1, "time of day (s)")),
-        3);
+    put(item, item::time_of_day_counts(*r.time_of_day_s, "CAT048"), 3);
     add(kI048_140);
   }
   const bool extension = r.test;

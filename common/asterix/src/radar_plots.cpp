@@ -97,7 +97,9 @@ Cat048Report report_of(const core::Plot& plot, const RadarSource& source) {
   r.sac = source.sac;
   r.sic = source.sic;
   r.time_of_day_s = static_cast<double>(plot.stamp_ns - utc_day_ns(plot.stamp_ns)) * 1e-9;
-  r.detection_type = 2;
+  // A plot of an aircraft by its Mode S address is a Mode S detection (TYP 4-7), not TYP 2's
+  // single SSR (Mode A/C); an interrogated, addressed reply is a Roll-Call.
+  r.detection_type = kTypeModeSRollCall;
   r.range_m = plot.range_m;
   r.azimuth_rad = plot.azimuth_rad;
   r.height_m = height_from_elevation(plot.range_m, plot.elevation_rad, source.site_height_m,

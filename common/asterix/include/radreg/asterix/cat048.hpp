@@ -24,6 +24,10 @@ inline constexpr double kTimeLsbS = 1.0 / 128.0;                       // I048/1
 inline constexpr double kMaxRangeM = 65535.0 * kRangeLsbM;             // RHO < 256 NM
 inline constexpr double kMaxHeightM = 8191.0 * kHeightLsbM;            // 14 bits signed
 
+// I048/020 TYP: 0 no detection, 1 single PSR, 2 single SSR, 3 SSR + PSR, 4 single Mode S
+// All-Call, 5 single Mode S Roll-Call, 6 Mode S All-Call + PSR, 7 Mode S Roll-Call + PSR.
+inline constexpr std::uint8_t kTypeModeSRollCall = 5;
+
 const Uap& cat048_uap();
 
 struct Cat048Report {
