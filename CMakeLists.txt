@@ -35,6 +35,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# Packet captures of ASTERIX feeds (common/asterix's capture.hpp); Debian's libpcap-dev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET GLOBAL libpcap)
 
 add_subdirectory(common)
 add_subdirectory(services)

@@ -17,6 +17,8 @@ build=(
   # engine libraries
   libeigen3-dev libgeographiclib-dev libspdlog-dev libfmt-dev libyaml-cpp-dev
   libcli11-dev nlohmann-json3-dev libconcurrentqueue-dev
+  # packet captures of ASTERIX feeds (pcap, pcapng)
+  libpcap-dev
   # radreg-web's HTTP server
   libcpp-httplib-dev
   # the tests and benchmarks are targets of every build

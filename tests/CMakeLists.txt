@@ -14,6 +14,7 @@ add_executable(radreg-unit-tests
   unit/atmosphere_test.cpp
   unit/elevation_of_height_test.cpp
   unit/asterix_test.cpp
+  unit/capture_test.cpp
   unit/checkpoint_test.cpp
   unit/gate_test.cpp
   unit/group_information_test.cpp
@@ -29,7 +30,9 @@ add_executable(radreg-unit-tests
   unit/site_kind_test.cpp
   unit/startup_hold_test.cpp
 )
-target_link_libraries(radreg-unit-tests PRIVATE radreg_sim radreg_asterix GTest::gtest_main)
+# libpcap: the capture tests write their captures with its writer.
+target_link_libraries(radreg-unit-tests PRIVATE radreg_sim radreg_asterix PkgConfig::PCAP
+                                                GTest::gtest_main)
 target_compile_definitions(radreg-unit-tests PRIVATE RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(radreg-unit-tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -138,6 +141,7 @@ radreg_integration(failover failover.sh)
 radreg_integration(late_site late_site.sh)
 radreg_integration(asterix_replay asterix_replay.sh)
 radreg_integration(asterix_tshark asterix_tshark.sh)
+radreg_integration(asterix_pcap asterix_pcap.sh)
 radreg_integration(asterix_udp asterix_udp.sh)
 set_tests_properties(integration.asterix_udp PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(integration.asterix_tshark PROPERTIES SKIP_RETURN_CODE 77)

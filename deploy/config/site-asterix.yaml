@@ -21,7 +21,11 @@ site:
     udp: "239.255.48.1:8600" # (example) ADDRESS:PORT to listen on; a multicast group (224/4)
                              # is joined on `interface`. Or, instead of udp:
     # file: recording.ast    # a recording (concatenated data blocks, as radreg-sim
-                             # --asterix-out writes), paced by `speed` as a CSV replay
+                             # --asterix-out writes), paced by `speed` as a CSV replay. Or:
+    # pcap: lines.pcapng     # a packet capture (pcap or pcapng: Ethernet, VLAN, Linux
+                             # cooked, raw IPv4), each UDP datagram as it was received
+    # destination: "239.255.48.1:8600"  # pcap only: use the datagrams to this ADDRESS:PORT,
+                             # ADDRESS or :PORT; default: every UDP datagram (both lines)
     interface: 127.0.0.1     # (example) the interface's IPv4 address for the multicast group;
                              # default: any
     sac: 0                   # (example) the radar's System Area Code and System Identification
@@ -31,6 +35,9 @@ site:
     earth_model: four_thirds # how the radar turns its elevation into I048/110's height:
                              # four_thirds (R = 4/3 x 6 371 km) or spherical (6 371 km); the
                              # height is taken on the datum of the site's height_m
+    duplicate_window_s: 2    # a report equal to one this long before (source, time of day,
+                             # position, height, address) is a redundant line's copy:
+                             # counted as duplicate, used once. 0: every report used
   descriptor:                # (example) where the radar stands and how noisy it is (or
     lat_deg: 68.92           # `scenario:` naming a scenario with a site of this id); the
     lon_deg: -137.25         # sds published add CAT048's quantisation (docs/asterix.md)

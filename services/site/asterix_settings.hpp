@@ -10,13 +10,18 @@
 namespace radreg::site {
 
 struct AsterixSettings {
-  std::string file;               // a recording, or
-  std::string udp;                // "ADDRESS:PORT" to listen on (a multicast group is joined)
+  std::string file;  // a recording of data blocks, or
+  std::string pcap;  // a packet capture (pcap, pcapng) of the feed, or
+  std::string udp;   // "ADDRESS:PORT" to listen on (a multicast group is joined)
+  // pcap: the datagrams to use, to this address and/or port; empty: every UDP datagram.
+  std::string destination;
   std::string interface_address;  // the interface's IPv4 address for a multicast group
   std::uint8_t sac = 0;
   std::uint8_t sic = 0;
   std::optional<std::int64_t> date_ns;  // UTC midnight of the first report's day; else today
   asterix::EarthModel earth_model = asterix::EarthModel::four_thirds;
+  // A report equal to one this much earlier (time of day) is a redundant line's copy; 0: off.
+  double duplicate_window_s = 2.0;
 };
 
 }  // namespace radreg::site

@@ -23,6 +23,7 @@
 
 #include "radreg/asterix/cat034.hpp"
 #include "radreg/asterix/cat048.hpp"
+#include "radreg/asterix/duplicates.hpp"
 #include "radreg/config/yaml_field.hpp"
 
 namespace radreg::site {
@@ -35,6 +36,7 @@ class Decoder {
           std::shared_ptr<AsterixCounts> counts, std::int64_t first_day_ns)
       : settings_(s),
         reader_({s.sac, s.sic, site.site_id, site.height_m, s.earth_model, first_day_ns}),
+        copies_(s.duplicate_window_s),
         counts_(std::move(counts)) {}
 
   void datagram(asterix::Bytes bytes, std::vector<core::Plot>& out) {
@@ -46,6 +48,11 @@ class Decoder {
             return;
           }
           const asterix::Cat048Report report = asterix::read_cat048(record);
+          if (report.sac == settings_.sac && report.sic == settings_.sic &&
+              copies_.is_copy(report)) {
+            ++counts_->duplicates;
+            return;
+          }
           auto plot = reader_.plot_of(report);
           if (auto* reason = std::get_if<asterix::Ignored>(&plot)) {
             ++counts_->ignored[static_cast<std::size_t>(*reason)];
@@ -85,6 +92,7 @@ class Decoder {
 
   AsterixSettings settings_;
   asterix::PlotReader reader_;
+  asterix::DuplicateFilter copies_;
   std::shared_ptr<AsterixCounts> counts_;
   std::optional<double> last_north_s_;
 };
@@ -108,22 +116,12 @@ class RecordingSource : public PlotSource {
  public:
   RecordingSource(const AsterixSettings& s, const core::SiteDescriptor& site,
                   std::shared_ptr<AsterixCounts> counts) {
-    std::ifstream in(s.file, std::ios::binary);
-    if (!in) throw config::ConfigError(s.file + ": cannot open the ASTERIX recording");
-    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                          std::istreambuf_iterator<char>());
     Decoder decoder(s, site, counts, s.date_ns.value_or(today_ns()));
     std::vector<core::Plot> plots;
-    // A recording is a stream of blocks: fed block by block, so one bad block loses itself.
-    std::size_t at = 0;
-    while (at < bytes.size()) {
-      std::size_t n = bytes.size() - at;
-      if (n >= 3) {
-        const std::size_t len = (static_cast<std::size_t>(bytes[at + 1]) << 8) | bytes[at + 2];
-        if (len >= 3 && len <= n) n = len;
-      }
-      decoder.datagram(asterix::Bytes(bytes.data() + at, n), plots);
-      at += n;
+    if (!s.pcap.empty()) {
+      read_capture(s, decoder, *counts, plots);
+    } else {
+      read_blocks(s.file, decoder, plots);
     }
     std::uint64_t sequence = 0;
     for (auto& g : group_by_stamp(std::move(plots))) {
@@ -139,6 +137,40 @@ class RecordingSource : public PlotSource {
   std::size_t size_hint() const override { return size_; }
 
  private:
+  // A recording is a stream of blocks: fed block by block, so one bad block loses itself.
+  static void read_blocks(const std::string& file, Decoder& decoder,
+                          std::vector<core::Plot>& plots) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw config::ConfigError(file + ": cannot open the ASTERIX recording");
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                          std::istreambuf_iterator<char>());
+    std::size_t at = 0;
+    while (at < bytes.size()) {
+      std::size_t n = bytes.size() - at;
+      if (n >= 3) {
+        const std::size_t len = (static_cast<std::size_t>(bytes[at + 1]) << 8) | bytes[at + 2];
+        if (len >= 3 && len <= n) n = len;
+      }
+      decoder.datagram(asterix::Bytes(bytes.data() + at, n), plots);
+      at += n;
+    }
+  }
+  // A capture: each UDP datagram to the destination as it was received.
+  static void read_capture(const AsterixSettings& s, Decoder& decoder, AsterixCounts& counts,
+                           std::vector<core::Plot>& plots) {
+    asterix::UdpDestination destination;
+    if (!s.destination.empty()) destination = *asterix::parse_udp_destination(s.destination);
+    counts.capture.emplace();
+    try {
+      asterix::read_udp_capture(
+          s.pcap, destination,
+          [&](const asterix::UdpDatagram& d) { decoder.datagram(d.payload, plots); },
+          *counts.capture);
+    } catch (const asterix::CaptureError& e) {
+      throw config::ConfigError(e.what());
+    }
+  }
+
   std::vector<std::vector<core::Plot>> groups_;
   std::size_t at_ = 0;
   std::size_t size_ = 0;
@@ -236,7 +268,8 @@ std::unique_ptr<PlotSource> open_asterix_source(const AsterixSettings& settings,
                                                 const core::SiteDescriptor& site,
                                                 const std::atomic<bool>* stop,
                                                 std::shared_ptr<AsterixCounts> counts) {
-  if (!settings.file.empty()) return std::make_unique<RecordingSource>(settings, site, counts);
+  if (!settings.file.empty() || !settings.pcap.empty())
+    return std::make_unique<RecordingSource>(settings, site, counts);
   return std::make_unique<UdpSource>(settings, site, stop, counts);
 }
 
@@ -251,6 +284,20 @@ std::string describe(const AsterixCounts& c) {
     if (c.ignored[i] > 0)
       parts.push_back(
           fmt::format("{} {}", c.ignored[i], asterix::to_string(static_cast<asterix::Ignored>(i))));
+  }
+  if (c.duplicates > 0)
+    parts.push_back(fmt::format("{} duplicate (a redundant line's copy, used once)", c.duplicates));
+  if (c.capture) {
+    const asterix::CaptureCounts& k = *c.capture;
+    const std::pair<std::uint64_t, const char*> frames[] = {
+        {k.other_traffic, "frames not IPv4 UDP"},
+        {k.other_destination, "datagrams to another destination"},
+        {k.fragments, "IPv4 fragments (not reassembled)"},
+        {k.truncated, "frames cut short by the capture"},
+        {k.malformed, "frames with malformed headers"}};
+    for (const auto& [n, what] : frames) {
+      if (n > 0) parts.push_back(fmt::format("{} {}", n, what));
+    }
   }
   if (c.clock_disagreements > 0)
     parts.push_back(

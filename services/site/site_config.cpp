@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dds/dds_config.hpp"
+#include "radreg/asterix/capture.hpp"
 #include "radreg/config/engine_reader.hpp"
 #include "radreg/config/section_table.hpp"
 #include "radreg/config/yaml_field.hpp"
@@ -45,12 +46,24 @@ std::int64_t read_date(const config::YamlField& f) {
 }
 
 AsterixSettings read_asterix_settings(const config::YamlField& a) {
-  a.only_keys({"file", "udp", "interface", "sac", "sic", "date", "earth_model"});
+  a.only_keys({"file", "pcap", "destination", "udp", "interface", "sac", "sic", "date",
+               "earth_model", "duplicate_window_s"});
   AsterixSettings s;
   if (auto f = a.optional("file")) s.file = f->path_relative_to_file();
+  if (auto f = a.optional("pcap")) s.pcap = f->path_relative_to_file();
   if (auto f = a.optional("udp")) s.udp = f->text();
-  if (s.file.empty() == s.udp.empty())
-    a.fail("needs exactly one of 'file' (a recording) and 'udp' (ADDRESS:PORT to listen on)");
+  if (int{!s.file.empty()} + int{!s.pcap.empty()} + int{!s.udp.empty()} != 1)
+    a.fail(
+        "needs exactly one of 'file' (a recording of data blocks), 'pcap' (a packet capture) and "
+        "'udp' (ADDRESS:PORT to listen on)");
+  if (auto f = a.optional("destination")) {
+    if (s.pcap.empty()) f->fail("only with 'pcap': which of its datagrams to use");
+    if (!asterix::parse_udp_destination(f->text()))
+      f->fail_value("must be ADDRESS:PORT, ADDRESS or :PORT (IPv4), the datagrams' destination");
+    s.destination = f->text();
+  }
+  if (auto f = a.optional("duplicate_window_s"))
+    s.duplicate_window_s = f->number_in(0.0, 60.0, "0 (no filtering) to 60 s");
   if (auto f = a.optional("interface")) s.interface_address = f->text();
   s.sac = static_cast<std::uint8_t>(a["sac"].integer_in(0, 255));
   s.sic = static_cast<std::uint8_t>(a["sic"].integer_in(0, 255));
@@ -97,7 +110,8 @@ const std::vector<config::SectionKey<SiteConfig>>& site_section_keys() {
       config::path_key<SiteConfig>("csv", "a plots.csv of radreg-sim --dump (source: csv)",
                                    &SiteConfig::csv),
       {"asterix", "",
-       "source: asterix: {file or udp, interface, sac, sic, date, earth_model} (docs/asterix.md)",
+       "source: asterix: {file, pcap (+ destination) or udp (+ interface), sac, sic, date, "
+       "earth_model, duplicate_window_s} (docs/asterix.md)",
        [](const config::YamlField& f, SiteConfig& c) { c.asterix = read_asterix_settings(f); },
        [](const SiteConfig&) { return std::string(); }},
       {"descriptor", "",

@@ -9,8 +9,7 @@ BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
 scenario=$TOP/deploy/scenarios/three-site.yaml
-"$BIN/radreg-sim" --scenario "$scenario" --asterix-out "$WORK/ast" --asterix-run 1 \
-  >"$WORK/export.log" 2>&1 || fail "radreg-sim --asterix-out: $(tail -3 "$WORK/export.log")"
+export_three_site_asterix
 grep -o "site .*" "$WORK/export.log"
 # --dump writes the Monte Carlo's plots.csv, which --asterix-out does not run: refused, by name.
 if "$BIN/radreg-sim" --scenario "$scenario" --asterix-out "$WORK/ast2" --dump \

@@ -26,8 +26,7 @@ ip -n "$ns" route add 224.0.0.0/4 dev lo
 in_ns() { ip netns exec "$ns" "$@"; }
 export RUN_MONITOR="ip netns exec $ns"
 scenario=$TOP/deploy/scenarios/three-site.yaml
-"$BIN/radreg-sim" --scenario "$scenario" --asterix-out "$WORK/ast" --asterix-run 1 >/dev/null 2>&1 ||
-  fail "radreg-sim --asterix-out failed"
+export_three_site_asterix
 sic=0
 for s in A B C; do
   sic=$((sic + 1))
