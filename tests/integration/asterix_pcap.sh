@@ -5,7 +5,8 @@
 # TCP between them (python below writes the pcap file). radreg-site reads it with asterix.pcap:
 # every plot once, equal to those of the block recording, each copy counted as duplicate;
 # with duplicate_window_s: 0 every plot twice (what using both lines did); with destination
-# set to one line, no copies at all. A capture that is none is refused by name.
+# set to one line, no copies at all; the same capture as pcapng alike. A capture that is none
+# is refused by name.
 BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
@@ -70,6 +71,17 @@ grep -q "frames not IPv4 UDP" "$WORK/both.log" || fail "the ARP and TCP frames w
 cmp -s "$WORK/blocks.csv" "$WORK/line_b.csv" || fail "line B alone differs from the recording"
 [ -z "$(duplicates line_b)" ] || fail "line B alone: $(duplicates line_b) duplicates"
 grep -q "datagrams to another destination" "$WORK/line_b.log" || fail "line A's datagrams were not counted as another destination"
+
+# The same capture as pcapng (Wireshark's editcap, with tshark in the test packages).
+if command -v editcap >/dev/null; then
+  editcap -F pcapng "$WORK/lines.pcap" "$WORK/lines.pcapng" || fail "editcap failed"
+  site_config pcapng "pcap: $WORK/lines.pcapng"
+  print_plots pcapng
+  cmp -s "$WORK/blocks.csv" "$WORK/pcapng.csv" || fail "the pcapng capture's plots differ"
+  [ "$(duplicates pcapng)" = "$n" ] || fail "pcapng: $(duplicates pcapng) duplicates, $n expected"
+else
+  echo "editcap not installed: the pcapng case not run"
+fi
 
 echo "not a capture" >"$WORK/bad.pcap"
 site_config bad "pcap: $WORK/bad.pcap"
