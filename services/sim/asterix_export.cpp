@@ -54,14 +54,18 @@ std::vector<AsterixExportCounts> export_asterix(const Scenario& sc, const Asteri
   std::vector<AsterixExportCounts> counts(sc.sites.size());
   for (std::size_t i = 0; i < sc.sites.size(); ++i) {
     const core::SiteDescriptor& d = sc.sites[i].descriptor;
+    AsterixExportCounts& n = counts[i];
+    if (d.kind == core::SiteKind::adsb) {
+      n.not_written = "an ADS-B station's reports are CAT021, which radreg does not write yet";
+      continue;
+    }
     const asterix::RadarSource source{
-        e.sac, static_cast<std::uint8_t>(i + 1), d.site_id, d.height_m, e.earth_model, 0};
+        e.sac, static_cast<std::uint8_t>(i + 1), d.site_id, d.height_m, e.earth_model, 0, d.kind};
     const double period_s = d.scan_period_s > 0 ? d.scan_period_s : sc.period_s;
     const auto period_ns = std::llround(period_s * 1e9);
     BlockFile file((std::filesystem::path(e.out_dir) / (d.site_id + ".ast")).string());
     PlotGenerator generator(sc, e.seed, e.run, static_cast<int>(i));
     std::optional<std::int64_t> scan;
-    AsterixExportCounts& n = counts[i];
     for (int k = 1; k <= sc.steps; ++k) {
       for (const core::Plot& p : generator.step(k)) {
         // A north marker when the antenna starts a new turn: at the first plot of each scan.

@@ -25,6 +25,7 @@ struct AsterixExportCounts {
   std::uint64_t beyond_format = 0;  // plots CAT048 cannot hold (range beyond 256 NM, ...)
   std::string first_beyond_format;  // why the first of them was left out
   std::uint64_t north_markers = 0;
+  std::string not_written;  // why this site has no file (an ADS-B station); empty: written
 };
 
 // Writes OUT/<site>.ast for every site; returns the counts per site, in scenario order.

@@ -153,6 +153,11 @@ int SimProgram::run() {
     const auto counts = export_asterix(scenario_, e);
     for (std::size_t i = 0; i < counts.size(); ++i) {
       const auto& n = counts[i];
+      if (!n.not_written.empty()) {
+        spdlog::warn("site {}: no file written: {}", scenario_.sites[i].descriptor.site_id,
+                     n.not_written);
+        continue;
+      }
       spdlog::info(
           "site {} (SAC {} SIC {}): {}/{}.ast, {} CAT048 reports, {} CAT034 north markers{}",
           scenario_.sites[i].descriptor.site_id, e.sac, i + 1, e.out_dir,

@@ -35,7 +35,8 @@ class Decoder {
   Decoder(const AsterixSettings& s, const core::SiteDescriptor& site,
           std::shared_ptr<AsterixCounts> counts, std::int64_t first_day_ns)
       : settings_(s),
-        reader_({s.sac, s.sic, site.site_id, site.height_m, s.earth_model, first_day_ns}),
+        reader_(
+            {s.sac, s.sic, site.site_id, site.height_m, s.earth_model, first_day_ns, site.kind}),
         copies_(s.duplicate_window_s),
         counts_(std::move(counts)) {}
 
@@ -268,6 +269,10 @@ std::unique_ptr<PlotSource> open_asterix_source(const AsterixSettings& settings,
                                                 const core::SiteDescriptor& site,
                                                 const std::atomic<bool>* stop,
                                                 std::shared_ptr<AsterixCounts> counts) {
+  if (site.kind == core::SiteKind::adsb)
+    throw config::ConfigError("site " + site.site_id +
+                              ": kind adsb with source: asterix needs CAT021, which radreg-site "
+                              "does not read yet (a 3d or 2d radar's CAT048 only)");
   if (!settings.file.empty() || !settings.pcap.empty())
     return std::make_unique<RecordingSource>(settings, site, counts);
   return std::make_unique<UdpSource>(settings, site, stop, counts);

@@ -238,10 +238,11 @@ class PlotPrinter : public app::Program {
   int run() override {
     fmt::print("{}\n", sim::kPlotsCsvHeader);
     while (auto group = input_.source->next()) {
-      for (const core::Plot& p : *group) {
-        fmt::print("{},{},{},{},{},{:.17g},{:.17g},{:.17g}\n", config_.run, p.site_id, p.target_id,
-                   p.sequence, p.stamp_ns, p.range_m, p.azimuth_rad, p.elevation_rad);
-      }
+      // Every column of the header: a 2d site's pressure altitude, an ADS-B site's position.
+      std::string rows;
+      for (const core::Plot& p : *group)
+        sim::append_plot_row(rows, config_.run, static_cast<int>(p.sequence), p);
+      std::fwrite(rows.data(), 1, rows.size(), stdout);
       std::fflush(stdout);
       if (stop_requested()) break;
     }

@@ -8,6 +8,7 @@
 BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/asterix_lib.sh"
 scenario=$TOP/deploy/scenarios/three-site.yaml
 export_three_site_asterix
 grep -o "site .*" "$WORK/export.log"
@@ -21,15 +22,8 @@ grep -q -- "--dump" "$WORK/pair.log" || fail "the refusal does not name --dump: 
 sic=0
 for s in A B C; do
   sic=$((sic + 1))
-  cat >"$WORK/site-$s.yaml" <<YAML
-version: 1
-site:
-  id: $s
-  source: asterix
-  scenario: $scenario
-  asterix: {file: $WORK/ast/$s.ast, sac: 0, sic: $sic, date: 1970-01-01}
-  speed: 20
-YAML
+  asterix_site_yaml "$WORK/site-$s.yaml" "$s" "$scenario" "file: $WORK/ast/$s.ast, sac: 0, sic: $sic" \
+    "  speed: 20"
 done
 start registrar "$BIN/radreg-registrar" --config "$TOP/deploy/config/three-site-registrar.yaml" --domain "$DOMAIN"
 sleep 1

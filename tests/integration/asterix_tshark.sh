@@ -10,6 +10,7 @@ rm -rf "$WORK" && mkdir -p "$WORK"
 command -v tshark >/dev/null && command -v text2pcap >/dev/null ||
   { echo "SKIPPED: tshark and text2pcap are not installed (deploy/install-deps.sh)" >&2; exit 77; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/asterix_lib.sh"
 scenario=$TOP/deploy/scenarios/three-site.yaml
 "$BIN/radreg-sim" --scenario "$scenario" --asterix-out "$WORK/ast" --asterix-run 1 >/dev/null 2>&1 ||
   fail "radreg-sim --asterix-out failed"
@@ -18,32 +19,13 @@ scenario=$TOP/deploy/scenarios/three-site.yaml
 sic=0
 for s in A B C; do
   sic=$((sic + 1))
-  # Each data block as one UDP datagram to Wireshark's ASTERIX port, in a capture file.
-  python3 - "$WORK/ast/$s.ast" "$WORK/$s.txt" <<'PY'
-import sys
-data = open(sys.argv[1], "rb").read()
-with open(sys.argv[2], "w") as out:
-    at = 0
-    while at < len(data):
-        n = (data[at + 1] << 8) | data[at + 2]
-        out.write("0000 " + " ".join(f"{b:02x}" for b in data[at:at + n]) + "\n\n")
-        at += n
-PY
-  text2pcap -q -4 127.0.0.1,127.0.0.1 -u 8600,8600 "$WORK/$s.txt" "$WORK/$s.pcap" ||
-    fail "text2pcap failed"
+  ast_to_pcap "$WORK/ast/$s.ast" "$WORK/$s.pcap" || fail "text2pcap failed"
   tshark -r "$WORK/$s.pcap" -Y 'asterix.category == 48' -T fields -E separator=';' \
     -E occurrence=a -E aggregator=' ' -e asterix.048_010_SAC -e asterix.048_010_SIC \
     -e asterix.048_140_VALUE -e asterix.048_040_RHO -e asterix.048_040_THETA \
     -e asterix.048_110_3DH -e asterix.048_220_VALUE -e asterix.048_020_TYP >"$WORK/$s.tshark" 2>"$WORK/$s.tshark.err" ||
     fail "tshark failed: $(cat "$WORK/$s.tshark.err")"
-  cat >"$WORK/site-$s.yaml" <<YAML
-version: 1
-site:
-  id: $s
-  source: asterix
-  scenario: $scenario
-  asterix: {file: $WORK/ast/$s.ast, sac: 0, sic: $sic, date: 1970-01-01}
-YAML
+  asterix_site_yaml "$WORK/site-$s.yaml" "$s" "$scenario" "file: $WORK/ast/$s.ast, sac: 0, sic: $sic"
   "$BIN/radreg-site" --config "$WORK/site-$s.yaml" --print-plots >"$WORK/$s.radreg.csv" \
     2>"$WORK/$s.radreg.err" || fail "radreg-site --print-plots: $(cat "$WORK/$s.radreg.err")"
   height=$(grep -A4 "id: $s\$" "$scenario" | awk '/height_m:/ {print $2; exit}')

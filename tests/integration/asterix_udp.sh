@@ -9,6 +9,7 @@
 BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/asterix_lib.sh"
 if [ "$(id -u)" -ne 0 ] || ! command -v ip >/dev/null; then
   echo "SKIP: network namespaces need root and iproute2"
   exit 77
@@ -30,14 +31,8 @@ export_three_site_asterix
 sic=0
 for s in A B C; do
   sic=$((sic + 1))
-  cat >"$WORK/site-$s.yaml" <<YAML
-version: 1
-site:
-  id: $s
-  source: asterix
-  scenario: $scenario
-  asterix: {udp: "239.255.48.1:$((8600 + sic))", interface: 127.0.0.1, sac: 0, sic: $sic, date: 1970-01-01}
-YAML
+  asterix_site_yaml "$WORK/site-$s.yaml" "$s" "$scenario" \
+    "udp: \"239.255.48.1:$((8600 + sic))\", interface: 127.0.0.1, sac: 0, sic: $sic"
 done
 start registrar ip netns exec "$ns" "$BIN/radreg-registrar" --config "$TOP/deploy/config/three-site-registrar.yaml" --domain "$DOMAIN"
 for s in A B C; do

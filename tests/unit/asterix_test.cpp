@@ -211,7 +211,7 @@ TEST(RadarPlots, HeightAndElevationAreInverse) {
 }
 
 TEST(RadarPlots, APlotBecomesAReportAndBackWithinTheQuantisation) {
-  RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0};
+  RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0, core::SiteKind::radar_3d};
   const std::int64_t day = 20'000LL * 86'400'000'000'000;  // a UTC midnight in 2024
   src.first_day_ns = day;
   core::Plot p;
@@ -238,7 +238,7 @@ TEST(RadarPlots, APlotBecomesAReportAndBackWithinTheQuantisation) {
 
 TEST(RadarPlots, TimesOfDayRollOverAtMidnight) {
   const std::int64_t day = 20'000LL * 86'400'000'000'000;
-  PlotReader reader({7, 42, "A", 0.0, EarthModel::four_thirds, day});
+  PlotReader reader({7, 42, "A", 0.0, EarthModel::four_thirds, day, core::SiteKind::radar_3d});
   Cat048Report r = sample_report();
   r.time_of_day_s = 86'399.0;
   const auto before = std::get<core::Plot>(reader.plot_of(r));
@@ -254,7 +254,7 @@ TEST(RadarPlots, TimesOfDayRollOverAtMidnight) {
 // and the reader rolls the day over: the plot is 2 ms later, within half an LSB, not refused
 // and not a day earlier.
 TEST(RadarPlots, APlotJustBeforeMidnightIsWrittenAsTheNextDaysStart) {
-  RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0};
+  RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0, core::SiteKind::radar_3d};
   const std::int64_t day = 20'000LL * 86'400'000'000'000;
   src.first_day_ns = day;
   core::Plot p;
@@ -288,7 +288,7 @@ TEST(RadarPlots, APlotJustBeforeMidnightIsWrittenAsTheNextDaysStart) {
 
 // Every plot carries the aircraft's Mode S address, so its report is a Mode S detection.
 TEST(RadarPlots, AnAddressedReportIsAModeSRollCall) {
-  const RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0};
+  const RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0, core::SiteKind::radar_3d};
   core::Plot p;
   p.site_id = "A";
   p.target_id = 0x4ca1f3;
@@ -300,8 +300,70 @@ TEST(RadarPlots, AnAddressedReportIsAModeSRollCall) {
   EXPECT_EQ(decode(d).reports.at(0).detection_type, 5);
 }
 
+TEST(Cat048, FlightLevelsAndTheirFlagsRoundTrip) {
+  Cat048Report r = sample_report();
+  r.height_m.reset();
+  for (const double pa : {10'972.8, -304.8, 3.0}) {  // FL 360, FL -10, and between two LSBs
+    r.pressure_altitude_m = pa;
+    Datagram d;
+    append_block(kCat048, {write_cat048(r)}, d);
+    const Cat048Report got = decode(d).reports.at(0);
+    ASSERT_TRUE(got.pressure_altitude_m);
+    EXPECT_NEAR(*got.pressure_altitude_m, pa, kFlightLevelLsbM / 2) << pa;
+    EXPECT_FALSE(got.height_m);
+    EXPECT_FALSE(got.altitude_not_validated);
+    EXPECT_FALSE(got.altitude_garbled);
+  }
+  r.altitude_not_validated = true;
+  r.altitude_garbled = true;
+  Datagram d;
+  append_block(kCat048, {write_cat048(r)}, d);
+  const Cat048Report got = decode(d).reports.at(0);
+  EXPECT_TRUE(got.altitude_not_validated);
+  EXPECT_TRUE(got.altitude_garbled);
+  r.pressure_altitude_m = 70'000.0;  // beyond FL 2047.75
+  EXPECT_THROW(write_cat048(r), std::out_of_range);
+}
+
+// A 2d radar's report gives the aircraft's flight level, no height: the plot carries it as its
+// pressure altitude. Reports without a usable one are counted by reason.
+TEST(RadarPlots, A2dSitesPlotCarriesTheFlightLevel) {
+  const RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0, core::SiteKind::radar_2d};
+  core::Plot p;
+  p.site_id = "A";
+  p.target_id = 0x4ca1f3;
+  p.stamp_ns = 3'600'000'000'000;
+  p.range_m = 120'000.0;
+  p.azimuth_rad = 0.4;
+  p.pressure_altitude_m = 11'277.6;  // FL 370
+  const Cat048Report report = report_of(p, src);
+  EXPECT_FALSE(report.height_m);
+  Datagram d;
+  append_block(kCat048, {write_cat048(report)}, d);
+  const Cat048Report got = decode(d).reports.at(0);
+  PlotReader reader(src);
+  const auto plot = reader.plot_of(got);
+  ASSERT_TRUE(std::holds_alternative<core::Plot>(plot));
+  EXPECT_NEAR(std::get<core::Plot>(plot).pressure_altitude_m, 11'277.6, kFlightLevelLsbM / 2);
+  EXPECT_NEAR(std::get<core::Plot>(plot).range_m, p.range_m, kRangeLsbM / 2);
+
+  Cat048Report psr = got;
+  psr.pressure_altitude_m.reset();
+  psr.detection_type = 1;
+  EXPECT_EQ(std::get<Ignored>(reader.plot_of(psr)), Ignored::psr_only);
+  psr.detection_type = 5;
+  EXPECT_EQ(std::get<Ignored>(reader.plot_of(psr)), Ignored::no_altitude);
+  Cat048Report garbled = got;
+  garbled.altitude_garbled = true;
+  EXPECT_EQ(std::get<Ignored>(reader.plot_of(garbled)), Ignored::altitude_not_valid);
+  // A 3d site's reader refuses the same report: it has no height.
+  PlotReader reader_3d({7, 42, "A", 218.9, EarthModel::four_thirds, 0, core::SiteKind::radar_3d});
+  EXPECT_EQ(std::get<Ignored>(reader_3d.plot_of(got)), Ignored::no_height);
+  EXPECT_EQ(to_string(Ignored::altitude_not_valid), "altitude_not_valid");
+}
+
 TEST(RadarPlots, WhatCannotBeAPlotIsIgnoredByReason) {
-  PlotReader reader({7, 42, "A", 0.0, EarthModel::four_thirds, 0});
+  PlotReader reader({7, 42, "A", 0.0, EarthModel::four_thirds, 0, core::SiteKind::radar_3d});
   const auto reason = [&](Cat048Report r) { return std::get<Ignored>(reader.plot_of(r)); };
   Cat048Report r = sample_report();
   r.sic = 43;

@@ -18,8 +18,14 @@ using item::put;
 using item::repetitive;
 
 // FRNs of the items radreg uses, named by item.
-constexpr std::size_t kI048_010 = 1, kI048_140 = 2, kI048_020 = 3, kI048_040 = 4, kI048_220 = 8,
-                      kI048_110 = 19;
+constexpr std::size_t kI048_010 = 1, kI048_140 = 2, kI048_020 = 3, kI048_040 = 4, kI048_090 = 6,
+                      kI048_220 = 8, kI048_110 = 19;
+
+// A 14-bit two's complement field (I048/090, I048/110).
+std::int32_t signed14(std::uint32_t v) {
+  std::int32_t x = static_cast<std::int32_t>(v & 0x3fff);
+  return (x & 0x2000) != 0 ? x - 0x4000 : x;
+}
 
 long long quantise(double value, double lsb, long long lo, long long hi, const char* what) {
   const double q = std::nearbyint(value / lsb);
@@ -84,12 +90,14 @@ Cat048Report read_cat048(const Record& record) {
     r.azimuth_rad = static_cast<double>(be(b, 2, 2)) * kAzimuthLsbRad;
   }
   if (Bytes b = record.item(kI048_220); !b.empty()) r.aircraft_address = be(b, 0, 3);
-  if (Bytes b = record.item(kI048_110); !b.empty()) {
-    // 14 bits, two's complement.
-    std::int32_t h = static_cast<std::int32_t>(be(b, 0, 2) & 0x3fff);
-    if ((h & 0x2000) != 0) h -= 0x4000;
-    r.height_m = static_cast<double>(h) * kHeightLsbM;
+  if (Bytes b = record.item(kI048_090); !b.empty()) {
+    const std::uint32_t v = be(b, 0, 2);
+    r.altitude_not_validated = (v & 0x8000) != 0;
+    r.altitude_garbled = (v & 0x4000) != 0;
+    r.pressure_altitude_m = static_cast<double>(signed14(v)) * kFlightLevelLsbM;
   }
+  if (Bytes b = record.item(kI048_110); !b.empty())
+    r.height_m = static_cast<double>(signed14(be(b, 0, 2))) * kHeightLsbM;
   return r;
 }
 
@@ -123,6 +131,15 @@ std::vector<std::uint8_t> write_cat048(const Cat048Report& r) {
     put(item,
         static_cast<std::uint32_t>(quantise(az, kAzimuthLsbRad, 0, 65536, "azimuth")) & 0xffff, 2);
     add(kI048_040);
+  }
+  if (r.pressure_altitude_m) {
+    const long long fl =
+        quantise(*r.pressure_altitude_m, kFlightLevelLsbM, -8192, 8191, "flight level (m)");
+    put(item,
+        (static_cast<std::uint32_t>(fl) & 0x3fff) | (r.altitude_not_validated ? 0x8000u : 0u) |
+            (r.altitude_garbled ? 0x4000u : 0u),
+        2);
+    add(kI048_090);
   }
   if (r.aircraft_address) {
     if (*r.aircraft_address > 0xffffff)

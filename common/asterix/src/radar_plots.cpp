@@ -10,7 +10,8 @@ namespace {
 constexpr std::int64_t kDayNs = 86'400'000'000'000;
 constexpr std::array<std::string_view, kIgnoredCount> kIgnoredNames = {
     "other_source", "no_detection", "test_or_simulated", "no_address",
-    "no_time",      "no_position",  "no_height",         "height_unreachable"};
+    "no_time",      "no_position",  "no_height",         "height_unreachable",
+    "psr_only",     "no_altitude",  "altitude_not_valid"};
 
 }  // namespace
 
@@ -67,10 +68,18 @@ std::variant<core::Plot, Ignored> PlotReader::plot_of(const Cat048Report& r) {
   if (!r.aircraft_address) return Ignored::no_address;
   if (!r.time_of_day_s) return Ignored::no_time;
   if (!r.range_m || !r.azimuth_rad) return Ignored::no_position;
-  if (!r.height_m) return Ignored::no_height;
-  const auto elevation =
-      elevation_from_height(*r.range_m, *r.height_m, source_.site_height_m, source_.earth_model);
-  if (!elevation) return Ignored::height_unreachable;
+  std::optional<double> elevation;
+  if (source_.kind == core::SiteKind::radar_2d) {
+    if (!r.pressure_altitude_m)
+      return r.detection_type == 1 ? Ignored::psr_only : Ignored::no_altitude;
+    if (r.altitude_not_validated || r.altitude_garbled) return Ignored::altitude_not_valid;
+    elevation = 0.0;  // a 2d radar measures none: the engine derives it from the altitude
+  } else {
+    if (!r.height_m) return Ignored::no_height;
+    elevation =
+        elevation_from_height(*r.range_m, *r.height_m, source_.site_height_m, source_.earth_model);
+    if (!elevation) return Ignored::height_unreachable;
+  }
   const double tod = *r.time_of_day_s;
   if (last_time_of_day_s_) {
     if (tod < *last_time_of_day_s_ - 43'200.0) day_ns_ += kDayNs;
@@ -86,6 +95,7 @@ std::variant<core::Plot, Ignored> PlotReader::plot_of(const Cat048Report& r) {
   p.azimuth_rad =
       *r.azimuth_rad > 3.141592653589793 ? *r.azimuth_rad - 6.283185307179586 : *r.azimuth_rad;
   p.elevation_rad = *elevation;
+  if (source_.kind == core::SiteKind::radar_2d) p.pressure_altitude_m = *r.pressure_altitude_m;
   return p;
 }
 
@@ -102,8 +112,12 @@ Cat048Report report_of(const core::Plot& plot, const RadarSource& source) {
   r.detection_type = kTypeModeSRollCall;
   r.range_m = plot.range_m;
   r.azimuth_rad = plot.azimuth_rad;
-  r.height_m = height_from_elevation(plot.range_m, plot.elevation_rad, source.site_height_m,
-                                     source.earth_model);
+  if (source.kind == core::SiteKind::radar_2d) {
+    r.pressure_altitude_m = plot.pressure_altitude_m;
+  } else {
+    r.height_m = height_from_elevation(plot.range_m, plot.elevation_rad, source.site_height_m,
+                                       source.earth_model);
+  }
   r.aircraft_address = static_cast<std::uint32_t>(plot.target_id);
   return r;
 }

@@ -42,6 +42,10 @@ enum class Ignored : std::size_t {
   no_position,         // no I048/040
   no_height,           // no I048/110: a 2D report gives no elevation
   height_unreachable,  // no elevation gives the reported height at the reported range
+  // A 2d site's (the aircraft's altitude is its third coordinate):
+  psr_only,            // I048/020 TYP 1, a primary radar's detection: no altitude
+  no_altitude,         // no I048/090
+  altitude_not_valid,  // I048/090 V (not validated) or G (garbled) set
   count_
 };
 inline constexpr std::size_t kIgnoredCount = static_cast<std::size_t>(Ignored::count_);
@@ -55,6 +59,9 @@ struct RadarSource {
   EarthModel earth_model = EarthModel::four_thirds;
   // UTC midnight (ns since the epoch) of the day the first report belongs to.
   std::int64_t first_day_ns = 0;
+  // 3d: the height (I048/110) gives the elevation. 2d: the plot carries the flight level
+  // (I048/090) as its pressure altitude, and the report no I048/110.
+  core::SiteKind kind = core::SiteKind::radar_3d;
 };
 
 // Turns the reports of one radar, in arrival order, into plots (without sequence numbers,
@@ -72,7 +79,8 @@ class PlotReader {
 };
 
 // The report a radar at `source` would send for a plot (the inverse of PlotReader), with
-// detection type 2 (single SSR detection) and the target id as the Mode S address. Throws
+// detection type 5 (Mode S Roll-Call) and the target id as the Mode S address; a 3d site's with
+// its height (I048/110), a 2d site's with its flight level (I048/090). Throws
 // std::out_of_range for a plot the format cannot hold.
 Cat048Report report_of(const core::Plot& plot, const RadarSource& source);
 

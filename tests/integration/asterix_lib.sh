@@ -1,0 +1,32 @@
+# Shared by the ASTERIX integration tests (no DDS, no processes: source it anywhere).
+
+# asterix_site_yaml OUT ID SCENARIO ASTERIX [MORE]: a radreg-site config with source: asterix,
+# the site described by SCENARIO, ASTERIX the asterix: mapping's keys ("file: X, sac: 0, sic:
+# 1"), MORE extra lines of the site: section (e.g. "  speed: 20").
+asterix_site_yaml() {
+  cat >"$1" <<YAML
+version: 1
+site:
+  id: $2
+  source: asterix
+  scenario: $3
+  asterix: {$4, date: 1970-01-01}
+${5:-}
+YAML
+}
+
+# ast_to_pcap AST PCAP: each data block of a recording as one UDP datagram to Wireshark's
+# ASTERIX port (8600) on loopback, in a capture file (text2pcap).
+ast_to_pcap() {
+  python3 - "$1" "$2.txt" <<'PY'
+import sys
+data = open(sys.argv[1], "rb").read()
+with open(sys.argv[2], "w") as out:
+    at = 0
+    while at < len(data):
+        n = (data[at + 1] << 8) | data[at + 2]
+        out.write("0000 " + " ".join(f"{b:02x}" for b in data[at:at + n]) + "\n\n")
+        at += n
+PY
+  text2pcap -q -4 127.0.0.1,127.0.0.1 -u 8600,8600 "$2.txt" "$2"
+}
