@@ -1,5 +1,6 @@
 // libFuzzer target: any datagram through the ASTERIX decoder, every record read as CAT048 or
-// CAT034 and turned into a plot. Must never crash, read out of bounds or hang.
+// CAT034 and turned into a plot of a 3d and of a 2d site. Must never crash, read out of bounds
+// or hang.
 
 #include <cstddef>
 #include <cstdint>
@@ -12,7 +13,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace radreg::asterix;  // NOLINT(google-build-using-namespace)
-  static PlotReader reader({0, 1, "A", 100.0, EarthModel::four_thirds, 0});
+  static PlotReader reader(
+      {0, 1, "A", 100.0, EarthModel::four_thirds, 0, radreg::core::SiteKind::radar_3d});
+  static PlotReader reader_2d(
+      {0, 1, "B", 100.0, EarthModel::four_thirds, 0, radreg::core::SiteKind::radar_2d});
   DecodeCounts counts;
   decode_datagram(
       Bytes(data, size), {&cat048_uap(), &cat034_uap()},
@@ -25,6 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         r.sac = 0;
         r.sic = 1;
         (void)reader.plot_of(r);
+        (void)reader_2d.plot_of(r);
       },
       counts);
   return 0;

@@ -125,15 +125,15 @@ std::string to_string(const UdpDestination& d) {
   return out.empty() ? "any" : out;
 }
 
-void read_udp_capture(const std::string& path, const UdpDestination& destination,
-                      const std::function<void(const UdpDatagram&)>& on_datagram,
-                      CaptureCounts& counts) {
-  std::array<char, PCAP_ERRBUF_SIZE> error{};
-  // Nanosecond stamps where the file has them; microseconds are scaled.
-  std::unique_ptr<pcap_t, PcapClose> pcap(pcap_open_offline_with_tstamp_precision(
-      path.c_str(), PCAP_TSTAMP_PRECISION_NANO, error.data()));
+namespace {
+
+void read_opened(pcap_t* opened, const char* error, const std::string& path,
+                 const UdpDestination& destination,
+                 const std::function<void(const UdpDatagram&)>& on_datagram,
+                 CaptureCounts& counts) {
+  std::unique_ptr<pcap_t, PcapClose> pcap(opened);
   if (!pcap)
-    throw CaptureError(fmt::format("{}: not a capture libpcap can read ({})", path, error.data()));
+    throw CaptureError(fmt::format("{}: not a capture libpcap can read ({})", path, error));
   const int link = pcap_datalink(pcap.get());
   if (!known_link(link)) {
     const char* name = pcap_datalink_val_to_name(link);
@@ -206,6 +206,28 @@ void read_udp_capture(const std::string& path, const UdpDestination& destination
   if (got == PCAP_ERROR)
     throw CaptureError(
         fmt::format("{}: {} after {} frames", path, pcap_geterr(pcap.get()), counts.frames));
+}
+
+}  // namespace
+
+void read_udp_capture(const std::string& path, const UdpDestination& destination,
+                      const std::function<void(const UdpDatagram&)>& on_datagram,
+                      CaptureCounts& counts) {
+  std::array<char, PCAP_ERRBUF_SIZE> error{};
+  // Nanosecond stamps where the file has them; microseconds are scaled.
+  pcap_t* pcap = pcap_open_offline_with_tstamp_precision(path.c_str(), PCAP_TSTAMP_PRECISION_NANO,
+                                                         error.data());
+  read_opened(pcap, error.data(), path, destination, on_datagram, counts);
+}
+
+void read_udp_capture(std::FILE* stream, const std::string& name, const UdpDestination& destination,
+                      const std::function<void(const UdpDatagram&)>& on_datagram,
+                      CaptureCounts& counts) {
+  std::array<char, PCAP_ERRBUF_SIZE> error{};
+  pcap_t* pcap =
+      pcap_fopen_offline_with_tstamp_precision(stream, PCAP_TSTAMP_PRECISION_NANO, error.data());
+  if (pcap == nullptr) std::fclose(stream);  // libpcap owns it only once it is open
+  read_opened(pcap, error.data(), name, destination, on_datagram, counts);
 }
 
 }  // namespace radreg::asterix

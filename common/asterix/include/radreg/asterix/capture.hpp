@@ -5,6 +5,7 @@
 // checked and stripped. What is not a whole UDP datagram is counted by reason, not used.
 
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -49,6 +50,10 @@ struct CaptureCounts {
 // Throws CaptureError naming the file: it cannot be opened or is no capture libpcap reads, its
 // link type is none of the above, or it ends in the middle of a frame.
 void read_udp_capture(const std::string& path, const UdpDestination& destination,
+                      const std::function<void(const UdpDatagram&)>& on_datagram,
+                      CaptureCounts& counts);
+// The same from an open stream, which it closes; `name` for the errors (the fuzzer's entry).
+void read_udp_capture(std::FILE* stream, const std::string& name, const UdpDestination& destination,
                       const std::function<void(const UdpDatagram&)>& on_datagram,
                       CaptureCounts& counts);
 
