@@ -145,16 +145,7 @@ class RecordingSource : public PlotSource {
     if (!in) throw config::ConfigError(file + ": cannot open the ASTERIX recording");
     const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                           std::istreambuf_iterator<char>());
-    std::size_t at = 0;
-    while (at < bytes.size()) {
-      std::size_t n = bytes.size() - at;
-      if (n >= 3) {
-        const std::size_t len = (static_cast<std::size_t>(bytes[at + 1]) << 8) | bytes[at + 2];
-        if (len >= 3 && len <= n) n = len;
-      }
-      decoder.datagram(asterix::Bytes(bytes.data() + at, n), plots);
-      at += n;
-    }
+    asterix::for_each_block(bytes, [&](asterix::Bytes block) { decoder.datagram(block, plots); });
   }
   // A capture: each UDP datagram to the destination as it was received.
   static void read_capture(const AsterixSettings& s, Decoder& decoder, AsterixCounts& counts,

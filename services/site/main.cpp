@@ -23,9 +23,18 @@ int main(int argc, char** argv) {
   std::optional<int> run;
   std::optional<int> batch;
   bool print_plots = false;
-  cli.add_option("--config", config_file, "site configuration YAML (see deploy/config/site-a.yaml)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  std::string print_sources;
+  auto* config_option =
+      cli.add_option("--config", config_file,
+                     "site configuration YAML (see deploy/config/site-a.yaml); required unless "
+                     "--print-sources")
+          ->check(CLI::ExistingFile);
+  cli.add_option("--print-sources", print_sources,
+                 "list what an ASTERIX recording (data blocks, or a pcap/pcapng capture) holds: "
+                 "each source's category, SAC/SIC, records, time span and items, a capture's UDP "
+                 "destinations; then exit, without a config and without DDS")
+      ->check(CLI::ExistingFile)
+      ->excludes(config_option);
   radreg::dds::add_domain_option(cli, domain);
   cli.add_option("--speed", speed, "times real time, or \"max\"; overrides site.speed");
   cli.add_option("--run", run, "Monte Carlo run to publish; overrides site.run")
@@ -42,6 +51,8 @@ int main(int argc, char** argv) {
   app::add_common_options(cli, common);
   cli.footer(radreg::config::section_help("site", radreg::site::site_section_keys()));
   return app::run_main(cli, argc, argv, common, [&]() -> std::unique_ptr<app::Program> {
+    if (!print_sources.empty()) return site::make_source_printer(print_sources);
+    if (config_file.empty()) throw app::UsageError("--config is required (or --print-sources)");
     site::SiteConfig config = site::load_site_config(config_file);
     if (domain) config.dds.domain = *domain;
     if (run) config.run = *run;

@@ -5,10 +5,13 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <string>
@@ -19,6 +22,8 @@
 #include "asterix_source.hpp"
 #include "dds/convert.hpp"
 #include "plot_batcher.hpp"
+#include "radreg/asterix/survey.hpp"
+#include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/csv_formats.hpp"
 
 namespace radreg::site {
@@ -262,10 +267,62 @@ class PlotPrinter : public app::Program {
   SiteInput input_;
 };
 
+// A capture begins with the pcap magic (either byte order, micro- or nanoseconds) or a pcapng
+// section header block; anything else is taken for data blocks.
+bool is_capture(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::array<unsigned char, 4> m{};
+  if (!in.read(reinterpret_cast<char*>(m.data()), 4)) return false;
+  const std::uint32_t be =
+      (std::uint32_t{m[0]} << 24) | (std::uint32_t{m[1]} << 16) | (std::uint32_t{m[2]} << 8) | m[3];
+  for (const std::uint32_t magic : {0xa1b2c3d4u, 0xa1b23c4du, 0x0a0d0d0au}) {
+    const std::uint32_t swapped =
+        ((magic & 0xff) << 24) | ((magic & 0xff00) << 8) | ((magic >> 8) & 0xff00) | (magic >> 24);
+    if (be == magic || be == swapped) return true;
+  }
+  return false;
+}
+
+class SourcePrinter : public app::Program {
+ public:
+  explicit SourcePrinter(std::string recording) : recording_(std::move(recording)) {}
+  int run() override {
+    asterix::SourceSurvey survey;
+    std::string kind;
+    if (is_capture(recording_)) {
+      asterix::CaptureCounts counts;
+      try {
+        asterix::read_udp_capture(
+            recording_, {}, [&](const asterix::UdpDatagram& d) { survey.datagram(d); }, counts);
+      } catch (const asterix::CaptureError& e) {
+        throw config::ConfigError(e.what());
+      }
+      kind = fmt::format("a packet capture: {} frames, {} UDP datagrams", counts.frames,
+                         counts.datagrams);
+    } else {
+      std::ifstream in(recording_, std::ios::binary);
+      if (!in) throw config::ConfigError(recording_ + ": cannot open the recording");
+      const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                            std::istreambuf_iterator<char>());
+      asterix::for_each_block(bytes, [&](asterix::Bytes block) { survey.datagram(block); });
+      kind = fmt::format("data blocks: {} octets", bytes.size());
+    }
+    fmt::print("{}: {}\n{}", recording_, kind, survey.report());
+    return app::kOk;
+  }
+
+ private:
+  std::string recording_;
+};
+
 }  // namespace
 
 std::unique_ptr<app::Program> make_plot_printer(SiteConfig config) {
   return std::make_unique<PlotPrinter>(std::move(config));
+}
+
+std::unique_ptr<app::Program> make_source_printer(std::string recording) {
+  return std::make_unique<SourcePrinter>(std::move(recording));
 }
 
 }  // namespace radreg::site

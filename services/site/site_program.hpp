@@ -51,5 +51,8 @@ class SiteProgram : public app::Program {
 // radreg-site --print-plots: the site's input as plots.csv rows on stdout, and for ASTERIX
 // input what it saw on stderr; no DDS.
 std::unique_ptr<app::Program> make_plot_printer(SiteConfig config);
+// radreg-site --print-sources FILE: what an ASTERIX recording (data blocks, or a pcap/pcapng
+// capture, told apart by its first octets) holds, on stdout; no config, no DDS.
+std::unique_ptr<app::Program> make_source_printer(std::string recording);
 
 }  // namespace radreg::site

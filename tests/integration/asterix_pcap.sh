@@ -83,6 +83,19 @@ else
   echo "editcap not installed: the pcapng case not run"
 fi
 
+# What the capture and the recording hold, as a user's first look at them.
+"$BIN/radreg-site" --print-sources "$WORK/lines.pcap" >"$WORK/sources.txt" 2>&1 ||
+  fail "radreg-site --print-sources: $(cat "$WORK/sources.txt")"
+cat "$WORK/sources.txt"
+for line in "239.1.1.1:8600" "239.2.2.2:8600"; do
+  grep -Eq "^  $line +[0-9]+ datagrams" "$WORK/sources.txt" || fail "--print-sources does not list $line"
+done
+grep -Eq "^048 +0/1 +$((2 * n)) .*I048/040 \($((2 * n))\)" "$WORK/sources.txt" ||
+  fail "--print-sources does not count CAT048 0/1's $((2 * n)) records and their I048/040"
+"$BIN/radreg-site" --print-sources "$WORK/ast/A.ast" >"$WORK/sources-ast.txt" 2>&1 ||
+  fail "radreg-site --print-sources (blocks): $(cat "$WORK/sources-ast.txt")"
+grep -Eq "^048 +0/1 +$n " "$WORK/sources-ast.txt" || fail "--print-sources (blocks): not $n CAT048 records: $(cat "$WORK/sources-ast.txt")"
+
 echo "not a capture" >"$WORK/bad.pcap"
 site_config bad "pcap: $WORK/bad.pcap"
 if "$BIN/radreg-site" --config "$WORK/bad.yaml" --print-plots >/dev/null 2>"$WORK/bad.log"; then

@@ -108,6 +108,20 @@ std::uint64_t DecodeCounts::errors_total() const {
   return n;
 }
 
+void for_each_block(Bytes recording, const std::function<void(Bytes)>& on_block) {
+  std::size_t at = 0;
+  while (at < recording.size()) {
+    std::size_t n = recording.size() - at;
+    if (n >= 3) {
+      const std::size_t len =
+          (static_cast<std::size_t>(recording[at + 1]) << 8) | recording[at + 2];
+      if (len >= 3 && len <= n) n = len;
+    }
+    on_block(recording.subspan(at, n));
+    at += n;
+  }
+}
+
 void decode_datagram(Bytes datagram, const std::vector<const Uap*>& uaps,
                      const std::function<void(std::uint8_t, const Record&)>& on_record,
                      DecodeCounts& counts) {

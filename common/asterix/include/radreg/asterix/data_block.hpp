@@ -72,6 +72,10 @@ void decode_datagram(Bytes datagram, const std::vector<const Uap*>& uaps,
                      const std::function<void(std::uint8_t, const Record&)>& on_record,
                      DecodeCounts& counts);
 
+// A recording of concatenated data blocks, cut at each block's LEN so that one bad block loses
+// only itself: on_block gets each block (or, where LEN cannot be right, the rest).
+void for_each_block(Bytes recording, const std::function<void(Bytes)>& on_block);
+
 // Writing: a record from its items by FRN, and blocks of records.
 class RecordWriter {
  public:
