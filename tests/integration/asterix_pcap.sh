@@ -11,7 +11,7 @@ BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
 scenario=$TOP/deploy/scenarios/three-site.yaml
-export_three_site_asterix
+export_asterix "$scenario"
 python3 - "$WORK/ast/A.ast" "$WORK/lines.pcap" <<'PY'
 import struct, sys
 data = open(sys.argv[1], "rb").read()

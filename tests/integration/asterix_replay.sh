@@ -5,12 +5,23 @@
 # unquantised (radreg-sim, the CSV path) within 0.25 of its sd: CAT048's quantisation (LSB
 # 7.2 m, 0.0055 deg, 25 ft; sd LSB/sqrt 12 = 2.1 m, 2.8e-5 rad, 2.2 m) is 1-3 % of these radars'
 # noise (120-200 m, 0.05-0.08 deg), so it moves the estimate by a few percent of its sd.
+#   asterix_replay.sh BIN TOP WORK [SCENARIO LIMIT SITE...]: another scenario of the same engine
+#   settings, the limit in sd, and its sites. atc-2d.yaml 0.5 R1 R2 R3 R4: four 2d radars, each
+#   report's flight level in I048/090 and no height; a parameter a site's bias model fixes is 0
+#   both ways. Its radars are precise (30-40 m, range sd 1 m after 10 min), and I048/140's 1/128
+#   s moves a plot up to 1 m along its track at 250 m/s, nearly the same for a target's
+#   successive plots (the scan periods are multiples of the LSB): measured, the time's
+#   quantisation alone moves R3's range by 0.29 sd, range and azimuth's by 0.05; both together
+#   give the ASTERIX estimate to 0.002 sd (docs/asterix.md).
 BIN=$1 TOP=$2 WORK=$3
+scenario=$TOP/deploy/scenarios/${4:-three-site.yaml}
+limit=${5:-0.25}
+sites=("${@:6}")
+[ ${#sites[@]} -gt 0 ] || sites=(A B C)
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/asterix_lib.sh"
-scenario=$TOP/deploy/scenarios/three-site.yaml
-export_three_site_asterix
+export_asterix "$scenario"
 grep -o "site .*" "$WORK/export.log"
 # --dump writes the Monte Carlo's plots.csv, which --asterix-out does not run: refused, by name.
 if "$BIN/radreg-sim" --scenario "$scenario" --asterix-out "$WORK/ast2" --dump \
@@ -20,17 +31,20 @@ fi
 grep -q -- "--dump" "$WORK/pair.log" || fail "the refusal does not name --dump: $(cat "$WORK/pair.log")"
 [ ! -e "$WORK/ast2" ] || fail "the refused --asterix-out wrote $WORK/ast2"
 sic=0
-for s in A B C; do
+for s in "${sites[@]}"; do
   sic=$((sic + 1))
   asterix_site_yaml "$WORK/site-$s.yaml" "$s" "$scenario" "file: $WORK/ast/$s.ast, sac: 0, sic: $sic" \
     "  speed: 20"
 done
-start registrar "$BIN/radreg-registrar" --config "$TOP/deploy/config/three-site-registrar.yaml" --domain "$DOMAIN"
+expected=$(IFS=,; echo "${sites[*]}")
+sed "s|^  expected_sites: .*|  expected_sites: [${expected//,/, }]|" \
+  "$TOP/deploy/config/three-site-registrar.yaml" >"$WORK/registrar.yaml"
+start registrar "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN"
 sleep 1
-for s in A B C; do
+for s in "${sites[@]}"; do
   start "site$s" "$BIN/radreg-site" --config "$WORK/site-$s.yaml" --domain "$DOMAIN"
 done
-for s in A B C; do
+for s in "${sites[@]}"; do
   pid=pid_site$s
   wait "${!pid}" || fail "site $s: $(tail -3 "$WORK/site$s.log")"
   grep -o "ASTERIX .*" "$WORK/site$s.log" | tail -1
@@ -41,23 +55,30 @@ done
 ok=0
 for _ in $(seq 10); do
   "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" || fail "no BiasEstimate"
-  if python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" <<'PY'
+  if python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$limit" <<'PY'
 import csv, json, sys
 bias = json.load(open(sys.argv[1]))
+limit = float(sys.argv[3])
 rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == "1" and r["estimate"] == "fused"]
 last = max(int(r["k"]) for r in rows)
-if bias["epoch_index"] < last - 1:
+# The last epoch with co-observations (the registrar publishes those); radreg-sim's step k is
+# epoch k - 1.
+if bias["epoch_index"] < last - 4:
     sys.exit(3)  # not the final epoch yet
-sim = {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == last}
+k = min(last, bias["epoch_index"] + 1)
+sim = {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == k}
 worst = 0.0
 for s in bias["sites"]:
     for c in ("range_m", "azimuth_rad", "elevation_rad"):
         v, sd = sim[(s["site_id"], c)]
+        if sd == 0:  # fixed by the site's bias model: 0 both ways
+            assert s[c] == 0 and v == 0, (s["site_id"], c, s[c], v)
+            continue
         off = abs(s[c] - v) / sd
         worst = max(worst, off)
-        assert off <= 0.25, (s["site_id"], c, s[c], v, sd, off)
+        assert off <= limit, (s["site_id"], c, s[c], v, sd, off)
         assert abs(s["sd_" + c] / sd - 1) < 0.05, (s["site_id"], c, s["sd_" + c], sd)
-print(f"estimate from ASTERIX equals the unquantised one within {worst:.3f} sd (limit 0.25)")
+print(f"estimate from ASTERIX equals the unquantised one within {worst:.3f} sd (limit {limit})")
 PY
   then ok=1; break; fi
   sleep 1

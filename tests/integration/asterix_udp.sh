@@ -27,7 +27,7 @@ ip -n "$ns" route add 224.0.0.0/4 dev lo
 in_ns() { ip netns exec "$ns" "$@"; }
 export RUN_MONITOR="ip netns exec $ns"
 scenario=$TOP/deploy/scenarios/three-site.yaml
-export_three_site_asterix
+export_asterix "$scenario"
 sic=0
 for s in A B C; do
   sic=$((sic + 1))

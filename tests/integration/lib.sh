@@ -168,10 +168,9 @@ print(f"estimate equals radreg-sim: worst relative difference {worst:.3g}")
 PY
 }
 
-# The three-site scenario's run 1 as its radars would send it (radreg-sim --asterix-out), into
-# $WORK/ast/<site>.ast; the export's log in $WORK/export.log.
-export_three_site_asterix() {
-  "$BIN/radreg-sim" --scenario "$TOP/deploy/scenarios/three-site.yaml" --asterix-out "$WORK/ast" \
-    --asterix-run 1 >"$WORK/export.log" 2>&1 ||
-    fail "radreg-sim --asterix-out: $(tail -3 "$WORK/export.log")"
+# export_asterix SCENARIO: its run 1 as its radars would send it (radreg-sim --asterix-out),
+# into $WORK/ast/<site>.ast; the export's log in $WORK/export.log.
+export_asterix() {
+  "$BIN/radreg-sim" --scenario "$1" --asterix-out "$WORK/ast" --asterix-run 1 \
+    >"$WORK/export.log" 2>&1 || fail "radreg-sim --asterix-out: $(tail -3 "$WORK/export.log")"
 }
