@@ -8,8 +8,7 @@ add_library(radreg_asterix STATIC
   src/radar_plots.cpp
   src/duplicates.cpp
   src/capture.cpp
-  src/survey.cpp
 )
 
 target_include_directories(radreg_asterix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(radreg_asterix PUBLIC radreg_core PRIVATE PkgConfig::PCAP fmt::fmt)
+target_link_libraries(radreg_asterix PUBLIC radreg_core PRIVATE PkgConfig::PCAP)

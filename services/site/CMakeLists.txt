@@ -8,7 +8,7 @@ if(NOT RADREG_WITH_DDS)
 endif()
 
 add_library(radreg_site_program STATIC asterix_source.cpp plot_batcher.cpp plot_source.cpp
-  site_program.cpp)
+  site_program.cpp source_survey.cpp)
 target_include_directories(radreg_site_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radreg_site_program PUBLIC radreg_site_config radreg_dds radreg_sim radreg_asterix radreg_app)
 add_executable(radreg-site main.cpp)

@@ -22,7 +22,7 @@
 #include "asterix_source.hpp"
 #include "dds/convert.hpp"
 #include "plot_batcher.hpp"
-#include "radreg/asterix/survey.hpp"
+#include "source_survey.hpp"
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/csv_formats.hpp"
 
@@ -287,7 +287,7 @@ class SourcePrinter : public app::Program {
  public:
   explicit SourcePrinter(std::string recording) : recording_(std::move(recording)) {}
   int run() override {
-    asterix::SourceSurvey survey;
+    SourceSurvey survey;
     std::string kind;
     if (is_capture(recording_)) {
       asterix::CaptureCounts counts;

@@ -5,8 +5,7 @@
 
 #include <array>
 #include <memory>
-
-#include <fmt/format.h>
+#include <sstream>
 
 namespace radreg::asterix {
 namespace {
@@ -84,6 +83,14 @@ bool known_link(int link) {
   }
 }
 
+// A message of its parts, streamed (gcc 12's -Wrestrict misreads chains of string +).
+template <typename... Parts>
+std::string said(const Parts&... parts) {
+  std::ostringstream out;
+  (out << ... << parts);
+  return out.str();
+}
+
 struct PcapClose {
   void operator()(pcap_t* p) const { pcap_close(p); }
 };
@@ -121,7 +128,11 @@ std::string to_string(const UdpDestination& d) {
     ::inet_ntop(AF_INET, &a, text.data(), text.size());
     out = text.data();
   }
-  if (d.port) out = fmt::format("{}:{}", out, *d.port);
+  if (d.port) {
+    std::ostringstream text;
+    text << out << ':' << *d.port;
+    out = text.str();
+  }
   return out.empty() ? "any" : out;
 }
 
@@ -132,14 +143,12 @@ void read_opened(pcap_t* opened, const char* error, const std::string& path,
                  const std::function<void(const UdpDatagram&)>& on_datagram,
                  CaptureCounts& counts) {
   std::unique_ptr<pcap_t, PcapClose> pcap(opened);
-  if (!pcap)
-    throw CaptureError(fmt::format("{}: not a capture libpcap can read ({})", path, error));
+  if (!pcap) throw CaptureError(said(path, ": not a capture libpcap can read (", error, ")"));
   const int link = pcap_datalink(pcap.get());
   if (!known_link(link)) {
     const char* name = pcap_datalink_val_to_name(link);
-    throw CaptureError(
-        fmt::format("{}: link type {} ({}) is not Ethernet, Linux cooked, raw IPv4 or loopback",
-                    path, link, name != nullptr ? name : "unknown"));
+    throw CaptureError(said(path, ": link type ", link, " (", name != nullptr ? name : "unknown",
+                            ") is not Ethernet, Linux cooked, raw IPv4 or loopback"));
   }
   pcap_pkthdr* header = nullptr;
   const std::uint8_t* frame = nullptr;
@@ -205,7 +214,7 @@ void read_opened(pcap_t* opened, const char* error, const std::string& path,
   }
   if (got == PCAP_ERROR)
     throw CaptureError(
-        fmt::format("{}: {} after {} frames", path, pcap_geterr(pcap.get()), counts.frames));
+        said(path, ": ", pcap_geterr(pcap.get()), " after ", counts.frames, " frames"));
 }
 
 }  // namespace

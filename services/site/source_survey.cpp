@@ -1,4 +1,4 @@
-#include "radreg/asterix/survey.hpp"
+#include "source_survey.hpp"
 
 #include <array>
 #include <cmath>
@@ -6,11 +6,12 @@
 
 #include <fmt/format.h>
 
-#include "item_fields.hpp"
 #include "radreg/asterix/cat034.hpp"
 #include "radreg/asterix/cat048.hpp"
 
-namespace radreg::asterix {
+namespace radreg::site {
+
+using namespace asterix;  // NOLINT(google-build-using-namespace): this file reads its records
 namespace {
 
 // Items by FRN - 1, as the UAPs (cat048.cpp, cat034.cpp) list them.
@@ -27,7 +28,8 @@ constexpr std::array<std::string_view, 14> kCat034Items = {
 std::optional<double> time_of_day(std::uint8_t category, const Record& r) {
   const Bytes b = r.item(category == kCat048 ? 2 : 3);
   if (b.size() != 3) return std::nullopt;
-  return static_cast<double>(item::be(b, 0, 3)) / 128.0;
+  const std::uint32_t counts = (std::uint32_t{b[0]} << 16) | (std::uint32_t{b[1]} << 8) | b[2];
+  return static_cast<double>(counts) / 128.0;
 }
 
 std::string clock_text(double s) {
@@ -118,4 +120,4 @@ std::string SourceSurvey::report() const {
   return out;
 }
 
-}  // namespace radreg::asterix
+}  // namespace radreg::site
