@@ -13,7 +13,8 @@ cfg=$TOP/deploy/config
 scenario=$TOP/deploy/scenarios/single-radar-adsb.yaml
 sed "s|^  expected_sites: .*|  expected_sites: [R, ADSB]|" "$cfg/three-site-registrar.yaml" >"$WORK/registrar.yaml"
 start registrar "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN"
-pids=()
+# Not lib.sh's pids: the registrar started above is in it, for the cleanup to stop.
+site_pids=()
 for s in R ADSB; do
   sed -e "s|^  id: .*|  id: $s|" -e "s|^  scenario: .*|  scenario: $scenario|" \
     "$cfg/three-site-a.yaml" >"$WORK/site-$s.yaml"
@@ -21,9 +22,9 @@ for s in R ADSB; do
   [ "$s" = ADSB ] && batch=64
   "$BIN/radreg-site" --config "$WORK/site-$s.yaml" --domain "$DOMAIN" --speed 30 --run 1 \
     --batch "$batch" >"$WORK/$s.log" 2>&1 &
-  pids+=($!)
+  site_pids+=($!)
 done
-for i in 0 1; do wait "${pids[$i]}" || fail "site $i failed: $(tail -3 "$WORK"/*.log)"; done
+for i in 0 1; do wait "${site_pids[$i]}" || fail "site $i failed: $(tail -3 "$WORK"/*.log)"; done
 total=$(cat "$WORK"/R.log "$WORK"/ADSB.log | grep -o 'source ended, [0-9]* plots published' | awk '{s += $3} END {print s}')
 [ "${total:-0}" -gt 0 ] || fail "no plots published"
 wait_status 30 "s['accepted'] == $total and s['sites'] == 2" || fail "not every plot accepted ($total sent)"
