@@ -22,9 +22,9 @@
 #include "asterix_source.hpp"
 #include "dds/convert.hpp"
 #include "plot_batcher.hpp"
-#include "source_survey.hpp"
 #include "radreg/config/yaml_field.hpp"
 #include "radreg/sim/csv_formats.hpp"
+#include "source_survey.hpp"
 
 namespace radreg::site {
 namespace {
