@@ -53,6 +53,16 @@ Cat048Report sample_report() {
   return r;
 }
 
+// A plot of site A's aircraft 0x4ca1f3 at `range_m`; a test sets what else it looks at.
+core::Plot sample_plot(double range_m) {
+  core::Plot p;
+  p.site_id = "A";
+  p.target_id = 0x4ca1f3;
+  p.range_m = range_m;
+  p.elevation_rad = 0.05;
+  return p;
+}
+
 TEST(Cat048, WrittenAndReadBackWithinHalfAnLsb) {
   Datagram d;
   append_block(kCat048, {write_cat048(sample_report())}, d);
@@ -289,11 +299,7 @@ TEST(RadarPlots, APlotJustBeforeMidnightIsWrittenAsTheNextDaysStart) {
 // Every plot carries the aircraft's Mode S address, so its report is a Mode S detection.
 TEST(RadarPlots, AnAddressedReportIsAModeSRollCall) {
   const RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0, core::SiteKind::radar_3d};
-  core::Plot p;
-  p.site_id = "A";
-  p.target_id = 0x4ca1f3;
-  p.range_m = 90'000.0;
-  p.elevation_rad = 0.05;
+  const core::Plot p = sample_plot(90'000.0);
   EXPECT_EQ(report_of(p, src).detection_type, kTypeModeSRollCall);
   Datagram d;
   append_block(kCat048, {write_cat048(report_of(p, src))}, d);
@@ -329,11 +335,8 @@ TEST(Cat048, FlightLevelsAndTheirFlagsRoundTrip) {
 // pressure altitude. Reports without a usable one are counted by reason.
 TEST(RadarPlots, A2dSitesPlotCarriesTheFlightLevel) {
   const RadarSource src{7, 42, "A", 218.9, EarthModel::four_thirds, 0, core::SiteKind::radar_2d};
-  core::Plot p;
-  p.site_id = "A";
-  p.target_id = 0x4ca1f3;
+  core::Plot p = sample_plot(120'000.0);  // its elevation a 2d site does not look at
   p.stamp_ns = 3'600'000'000'000;
-  p.range_m = 120'000.0;
   p.azimuth_rad = 0.4;
   p.pressure_altitude_m = 11'277.6;  // FL 370
   const Cat048Report report = report_of(p, src);
