@@ -16,6 +16,7 @@ add_executable(radreg-unit-tests
   unit/asterix_test.cpp
   unit/capture_test.cpp
   unit/checkpoint_test.cpp
+  unit/gain_time_test.cpp
   unit/gate_test.cpp
   unit/group_information_test.cpp
   unit/geodesy_test.cpp

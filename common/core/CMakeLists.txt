@@ -38,6 +38,7 @@ add_library(radreg_core STATIC
   pipeline/src/registrar.cpp
   pipeline/src/registrar_checkpoint.cpp
   pipeline/src/startup_hold.cpp
+  pipeline/src/track_history.cpp
   pipeline/src/target_partition.cpp
   pipeline/src/target_partition_checkpoint.cpp
   pipeline/src/worker_pool.cpp

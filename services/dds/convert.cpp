@@ -16,7 +16,7 @@ std::vector<radreg::SiteBias> site_biases(
     const std::vector<core::BiasModel>& models = {}) {
   std::vector<radreg::SiteBias> out;
   for (std::size_t i = 0; i < sites.size(); ++i) {
-    const int r = 3 * static_cast<int>(i);
+    const int r = core::kBiasPerSite * static_cast<int>(i);
     radreg::SiteBias b;
     b.site_id(sites[i]);
     b.range_m(e.bias[r]);
@@ -34,6 +34,38 @@ std::vector<radreg::SiteBias> site_biases(
     out.push_back(std::move(b));
   }
   return out;
+}
+
+// The polar offsets' rows and columns of a covariance on beta: the 3N x 3N of the first wire
+// version.
+Eigen::MatrixXd polar_covariance(const Eigen::MatrixXd& full) {
+  const Eigen::Index sites = full.rows() / core::kBiasPerSite;
+  Eigen::MatrixXd out(3 * sites, 3 * sites);
+  for (Eigen::Index a = 0; a < sites; ++a)
+    for (Eigen::Index b = 0; b < sites; ++b)
+      out.block<3, 3>(3 * a, 3 * b) =
+          full.block<3, 3>(core::kBiasPerSite * a, core::kBiasPerSite * b);
+  return out;
+}
+
+// The appended fields of BiasEstimate and TargetBias.
+template <class Wire>
+void set_gain_and_time(const core::Estimate& e, Wire& w) {
+  const Eigen::Index sites = e.bias.size() / core::kBiasPerSite;
+  std::vector<double> gain, sd_gain, time, sd_time;
+  for (Eigen::Index s = 0; s < sites; ++s) {
+    const Eigen::Index g = core::kBiasPerSite * s + core::kRangeGainParameter;
+    const Eigen::Index t = core::kBiasPerSite * s + core::kTimeParameter;
+    gain.push_back(e.bias[g]);
+    sd_gain.push_back(std::sqrt(e.covariance(g, g)));
+    time.push_back(e.bias[t]);
+    sd_time.push_back(std::sqrt(e.covariance(t, t)));
+  }
+  w.range_gain(gain);
+  w.sd_range_gain(sd_gain);
+  w.time_s(time);
+  w.sd_time_s(sd_time);
+  w.full_covariance(row_major(e.covariance));
 }
 
 }  // namespace
@@ -222,7 +254,8 @@ radreg::BiasEstimate to_wire(const core::EpochEstimate& e, const std::string& es
   b.stamp_ns(e.stamp_ns);
   b.estimator(estimator);
   b.sites(site_biases(e.fused, e.sites, e.observability, e.bias_models));
-  b.covariance(row_major(e.fused.covariance));
+  b.covariance(row_major(polar_covariance(e.fused.covariance)));
+  set_gain_and_time(e.fused, b);
   b.targets_used(static_cast<std::uint32_t>(e.targets_used));
   b.pairs_used(e.co_observations_used);
   b.epoch_index(e.epoch_index);
@@ -235,7 +268,8 @@ radreg::TargetBias to_wire(const core::TargetEstimate& t, const std::vector<core
   b.target_id(t.target_id);
   b.stamp_ns(stamp_ns);
   b.sites(site_biases(t.estimate, sites, {}, models));
-  b.covariance(row_major(t.estimate.covariance));
+  b.covariance(row_major(polar_covariance(t.estimate.covariance)));
+  set_gain_and_time(t.estimate, b);
   b.pairs_used(static_cast<std::uint32_t>(t.co_observations));
   return b;
 }

@@ -18,7 +18,7 @@ void expect_size(const char* what, std::size_t size, std::size_t expected, std::
 }
 
 Eigen::MatrixXd square(const char* what, const std::vector<double>& v, std::size_t sites) {
-  const std::size_t n = 3 * sites;
+  const std::size_t n = core::kBiasPerSite * sites;
   expect_size(what, v.size(), n * n, sites);
   Eigen::MatrixXd m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   for (std::size_t r = 0; r < n; ++r) {
@@ -29,7 +29,7 @@ Eigen::MatrixXd square(const char* what, const std::vector<double>& v, std::size
 }
 
 Eigen::VectorXd column(const char* what, const std::vector<double>& v, std::size_t sites) {
-  expect_size(what, v.size(), 3 * sites, sites);
+  expect_size(what, v.size(), core::kBiasPerSite * sites, sites);
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
@@ -57,11 +57,13 @@ radreg::EpochInformation to_wire(const core::EpochInformation& p, const std::str
       std::vector<std::uint64_t>(p.excluded_in_epoch.begin(), p.excluded_in_epoch.end()));
   std::vector<double> fisher;
   std::vector<double> score;
-  for (const Eigen::Matrix3d& f : p.change_fisher) {
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) fisher.push_back(f(r, c));
+  constexpr int kB = core::kBiasPerSite;
+  for (const core::SiteFisher& f : p.change_fisher) {
+    for (int r = 0; r < kB; ++r)
+      for (int c = 0; c < kB; ++c) fisher.push_back(f(r, c));
   }
-  for (const Eigen::Vector3d& s : p.change_score) score.insert(score.end(), s.data(), s.data() + 3);
+  for (const core::BiasVector& s : p.change_score)
+    score.insert(score.end(), s.data(), s.data() + kB);
   w.change_fisher(fisher);
   w.change_score(score);
   w.registrar_id(registrar);
@@ -91,17 +93,20 @@ core::EpochInformation to_core(const radreg::EpochInformation& w) {
   p.changed = w.changed();
   p.excluded_in_epoch.assign(w.excluded_in_epoch().begin(), w.excluded_in_epoch().end());
   if (!w.change_fisher().empty() || !w.change_score().empty()) {
-    expect_size("change_fisher", w.change_fisher().size(), 9 * n, n);
-    expect_size("change_score", w.change_score().size(), 3 * n, n);
+    constexpr std::size_t kB = core::kBiasPerSite;
+    expect_size("change_fisher", w.change_fisher().size(), kB * kB * n, n);
+    expect_size("change_score", w.change_score().size(), kB * n, n);
     for (std::size_t s = 0; s < n; ++s) {
-      Eigen::Matrix3d f;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c)
-          f(r, c) = w.change_fisher()[9 * s + 3 * static_cast<std::size_t>(r) +
-                                      static_cast<std::size_t>(c)];
+      core::SiteFisher f;
+      core::BiasVector score;
+      for (std::size_t r = 0; r < kB; ++r) {
+        for (std::size_t c = 0; c < kB; ++c)
+          f(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
+              w.change_fisher()[kB * kB * s + kB * r + c];
+        score[static_cast<Eigen::Index>(r)] = w.change_score()[kB * s + r];
+      }
       p.change_fisher.push_back(f);
-      p.change_score.emplace_back(w.change_score()[3 * s], w.change_score()[3 * s + 1],
-                                  w.change_score()[3 * s + 2]);
+      p.change_score.push_back(score);
     }
   }
   if (!w.bias_models().empty()) {

@@ -31,14 +31,20 @@ std::string truth_table(const radreg::BiasEstimate& b, const sim::Scenario& trut
                   b.epoch_index(), b.pairs_used(), truth.name);
   out += fmt::format("{:<6} {:<14} {:>14} {:>12} {:>14} {:>10}\n", "site", "component", "estimate",
                      "sd", "true", "error/sd");
-  for (const auto& site : b.sites()) {
+  for (std::size_t n = 0; n < b.sites().size(); ++n) {
+    const auto& site = b.sites()[n];
     const int i = truth.site_index(site.site_id());
     if (i < 0) continue;
     const auto& t = truth.sites[static_cast<std::size_t>(i)].true_bias;
-    const double est[] = {site.range_m(), site.azimuth_rad(), site.elevation_rad()};
-    const double sd[] = {site.sd_range_m(), site.sd_azimuth_rad(), site.sd_elevation_rad()};
-    const double tru[] = {t.range_m, t.azimuth_rad, t.elevation_rad};
+    // Range gain and time from the appended fields (a registrar before them sends none).
+    const auto appended = [n](const std::vector<double>& v) { return n < v.size() ? v[n] : 0.0; };
+    const double est[] = {site.range_m(), site.azimuth_rad(), site.elevation_rad(),
+                          appended(b.range_gain()), appended(b.time_s())};
+    const double sd[] = {site.sd_range_m(), site.sd_azimuth_rad(), site.sd_elevation_rad(),
+                         appended(b.sd_range_gain()), appended(b.sd_time_s())};
+    const double tru[] = {t.range_m, t.azimuth_rad, t.elevation_rad, t.range_gain, t.time_s};
     for (int c = 0; c < core::kBiasPerSite; ++c) {
+      if (sd[c] == 0.0) continue;  // fixed by the site's model
       out += fmt::format("{:<6} {:<14} {:>14.6g} {:>12.4g} {:>14.6g} {:>+10.2f}\n", site.site_id(),
                          sim::component_name(c), est[c], sd[c], tru[c], (est[c] - tru[c]) / sd[c]);
     }
@@ -61,6 +67,20 @@ std::string bias_table(const radreg::BiasEstimate& b,
                     site.site_id(), site.range_m(), site.sd_range_m(), site.azimuth_rad(),
                     site.sd_azimuth_rad(), site.elevation_rad(), site.sd_elevation_rad(),
                     site.information_ratio());
+  }
+  // Range gain and time bias, for the sites that estimate either.
+  bool header = false;
+  for (std::size_t n = 0; n < b.sites().size(); ++n) {
+    const auto at = [n](const std::vector<double>& v) { return n < v.size() ? v[n] : 0.0; };
+    if (at(b.sd_range_gain()) == 0.0 && at(b.sd_time_s()) == 0.0) continue;
+    if (!header) {
+      out += fmt::format("\n{:<8} {:>14} {:>12} {:>12} {:>10}\n", "site", "range_gain", "sd",
+                         "time_s", "sd");
+      header = true;
+    }
+    out +=
+        fmt::format("{:<8} {:>14.3e} {:>12.3e} {:>12.5f} {:>10.5f}\n", b.sites()[n].site_id(),
+                    at(b.range_gain()), at(b.sd_range_gain()), at(b.time_s()), at(b.sd_time_s()));
   }
   if (s) {
     std::uint64_t rejected = 0;

@@ -112,10 +112,11 @@ const std::vector<config::SectionKey<RegistrarServiceConfig>>& publish_section_k
        [](const C& c) { return std::string(c.publish_target_bias ? "true" : "false"); }},
       config::seconds_key<C>("status_period_s", "radreg/status period", &C::status_period_s, 1e-2,
                              3600),
-      {"converged_sd", "m, rad, rad",
+      {"converged_sd", "m, rad, rad, 1, s",
        "converged needs every site's sd at or below these (and min_information_ratio)",
        [](const config::YamlField& f, C& c) {
-         c.publication.converged_sd = config::read_site_bias(f, core::BiasRole::sd);
+         c.publication.converged_sd = config::read_site_bias(
+             f, core::BiasRole::sd, true, core::PublicationSettings{}.converged_sd);
        },
        [](const C& c) { return core::bias_text(c.publication.converged_sd); }},
       {"min_information_ratio", "",

@@ -245,7 +245,9 @@ void SimProgram::print_summary(const MonteCarloResult& result) const {
       const double rmse = result.fused().rmse(k, col);
       const double bound = result.crlb(k - 1, col);
       if (bound == 0.0 && rmse == 0.0) {
-        // Fixed by the site's bias model (an ADS-B reference's every component).
+        // Fixed by the site's bias model (an ADS-B reference's every component); range gain and
+        // time, which most sites do not estimate, are left out.
+        if (c >= core::kPolarParameters) continue;
         fmt::print("{:<6} {:<14} {:>14} {:>14} {:>10}\n", result.sites[i], component_name(c),
                    "fixed", "fixed", "");
         continue;

@@ -23,6 +23,14 @@ std::string scenario_path(const char* name) {
   return std::string(RADREG_SOURCE_DIR) + "/deploy/scenarios/" + name;
 }
 
+// The columns of every site's polar offsets (range, azimuth, elevation) in beta.
+std::vector<int> polar_columns(int sites) {
+  std::vector<int> out;
+  for (int s = 0; s < sites; ++s)
+    for (int c = 0; c < kPolarParameters; ++c) out.push_back(kBiasPerSite * s + c);
+  return out;
+}
+
 MonteCarloResult run(const Scenario& sc, EstimatorKind estimator, int runs) {
   MonteCarloOptions opt;
   opt.runs = runs;
@@ -38,8 +46,9 @@ void print_table(const MonteCarloResult& r, const char* estimator, int k) {
   for (std::size_t t = 1; t < r.estimates.size(); ++t) fmt::print(" {:>12}", r.estimates[t].name);
   fmt::print("\n");
   for (std::size_t i = 0; i < r.sites.size(); ++i) {
-    for (int c = 0; c < 3; ++c) {
-      const int col = 3 * static_cast<int>(i) + c;
+    for (int c = 0; c < kBiasPerSite; ++c) {
+      const int col = kBiasPerSite * static_cast<int>(i) + c;
+      if (c >= kPolarParameters && r.crlb(k - 1, col) == 0.0) continue;  // not estimated
       fmt::print("{:<5} {:<14} {:>12.5g} {:>12.5g} {:>9.3f}", r.sites[i], component_name(c),
                  r.fused().rmse(k, col), r.crlb(k - 1, col),
                  r.fused().rmse(k, col) / r.crlb(k - 1, col));
@@ -84,8 +93,8 @@ void expect_on_the_bound(const MonteCarloResult& r, const char* what, int steps,
         continue;
       }
       EXPECT_LE(r.fused().rmse(k, col) / r.crlb(k - 1, col), limit)
-          << what << ": site " << r.sites[static_cast<std::size_t>(col / 3)] << " "
-          << component_name(col % 3) << " k=" << k;
+          << what << ": site " << r.sites[static_cast<std::size_t>(col / kBiasPerSite)] << " "
+          << component_name(col % kBiasPerSite) << " k=" << k;
     }
     expect_nees_in_band(r, k);
   }
@@ -96,9 +105,10 @@ TEST(Accuracy, RelinearizedSitsOnTheCramerRaoBoundWithAConsistentCovariance) {
   const MonteCarloResult r = run(sc, EstimatorKind::relinearized, 4000);
   for (int k : {50, 100}) {
     print_table(r, "relinearized", k);
-    for (int col = 0; col < 6; ++col) {
+    for (int col : polar_columns(2)) {
       EXPECT_LE(r.fused().rmse(k, col) / r.crlb(k - 1, col), 1.05)
-          << "site " << r.sites[col / 3] << " " << component_name(col % 3) << " k=" << k;
+          << "site " << r.sites[static_cast<std::size_t>(col / kBiasPerSite)] << " "
+          << component_name(col % kBiasPerSite) << " k=" << k;
     }
     expect_nees_in_band(r, k);
   }
@@ -111,13 +121,14 @@ TEST(Accuracy, PaperFusionBeatsEverySingleTargetFromStepTen) {
   print_table(r, "paper", 100);
   int violations = 0;
   for (int k = 10; k <= sc.steps; ++k) {
-    for (int col = 0; col < 6; ++col) {
+    for (int col : polar_columns(2)) {
       for (std::size_t t = 1; t < r.estimates.size(); ++t) {
         if (r.fused().rmse(k, col) >= r.estimates[t].rmse(k, col)) {
           ++violations;
-          ADD_FAILURE() << "k=" << k << " " << r.sites[col / 3] << " " << component_name(col % 3)
-                        << ": fused " << r.fused().rmse(k, col) << " >= " << r.estimates[t].name
-                        << " " << r.estimates[t].rmse(k, col);
+          ADD_FAILURE() << "k=" << k << " " << r.sites[static_cast<std::size_t>(col / kBiasPerSite)]
+                        << " " << component_name(col % kBiasPerSite) << ": fused "
+                        << r.fused().rmse(k, col) << " >= " << r.estimates[t].name << " "
+                        << r.estimates[t].rmse(k, col);
         }
       }
     }
@@ -131,7 +142,7 @@ TEST(Accuracy, ThreeSitesRelinearizedOnTheBound) {
   const MonteCarloResult r = run(sc, EstimatorKind::relinearized, runs);
   const int k = sc.steps;
   print_table(r, "relinearized (three-site)", k);
-  for (int col = 0; col < 9; ++col) {
+  for (int col : polar_columns(3)) {
     // 2000 runs: the Monte Carlo noise on an RMSE is about 1.6 %.
     EXPECT_LE(r.fused().rmse(k, col) / r.crlb(k - 1, col), 1.06) << col;
   }
@@ -189,6 +200,22 @@ TEST(Accuracy, OneRadarAgainstAdsbAloneOnTheBound) {
   EXPECT_EQ(r.estimated_dimension, 2);  // a 2d radar: range and azimuth
   expect_on_the_bound(r, "relinearized, aligned, 2d against ADS-B (single-radar-adsb)", sc.steps,
                       1.10);
+}
+
+// One 2d radar with a range gain (2e-4) and a time bias (0.3 s) against ADS-B
+// (deploy/scenarios/single-radar-adsb-gain-time.yaml), 500 runs: every parameter, the gain and
+// the time included, on the aligned bound half-way and at the end, and consistent.
+TEST(Accuracy, RangeGainAndTimeBiasAgainstAdsbOnTheBound) {
+  const Scenario sc = load_scenario(scenario_path("single-radar-adsb-gain-time.yaml"));
+  const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
+  EXPECT_EQ(r.estimated_dimension, 4);  // range, azimuth, range gain, time
+  expect_on_the_bound(r, "relinearized, aligned, gain and time against ADS-B", sc.steps, 1.10);
+  const int k = sc.steps;
+  for (int c : {kRangeParameter, kAzimuthParameter, kRangeGainParameter, kTimeParameter}) {
+    const double z = r.fused().mean_normalized_error(k, c);
+    fmt::print("{}: mean (error / sd) {:.3f}\n", component_name(c), z);
+    EXPECT_LT(std::abs(z), 0.15) << component_name(c);  // standard error 0.045 over 500 runs
+  }
 }
 
 // One 3d radar against ADS-B (deploy/scenarios/radar-3d-adsb.yaml), 500 runs with the plots'

@@ -32,13 +32,17 @@ SiteDescriptor make_site(int i) {
   return d;
 }
 
+// With `gain_and_time`, every site estimates its range gain and time bias too (issue 20).
 struct Network {
-  explicit Network(int site_count) {
-    for (int i = 0; i < site_count; ++i)
-      sites.push_back(std::make_unique<SiteModel>(make_site(i), i));
-    prior.mean = Eigen::VectorXd::Zero(3 * site_count);
-    prior.variance = Eigen::VectorXd::Constant(3 * site_count, 1.0);
-    for (int i = 0; i < site_count; ++i) prior.variance[3 * i] = 4e6;
+  explicit Network(int site_count, bool gain_and_time = false) {
+    std::vector<BiasModel> models;
+    for (int i = 0; i < site_count; ++i) {
+      SiteDescriptor d = make_site(i);
+      if (gain_and_time) d.bias_model = BiasModel{0b11111};
+      models.push_back(d.bias_model);
+      sites.push_back(std::make_unique<SiteModel>(d, i));
+    }
+    prior = make_prior({}, {2000.0, 1.0, 1.0, 1.0, 1.0}, models);
   }
   // Measurements of one random aircraft by every site.
   std::vector<Eigen::Vector3d> measure(std::mt19937_64& rng) const {
@@ -53,20 +57,24 @@ struct Network {
   Prior prior;
 };
 
-void pair_update(benchmark::State& state, int site_count) {
-  const Network net(site_count);
+void pair_update(benchmark::State& state, int site_count, bool gain_and_time) {
+  const Network net(site_count, gain_and_time);
+  // An aircraft's speed, for the time bias's column.
+  const Eigen::Vector3d velocity =
+      gain_and_time ? Eigen::Vector3d(180, -120, 2) : Eigen::Vector3d::Zero();
   std::mt19937_64 rng(1);
   std::vector<std::array<SiteMeasurement, 2>> pairs;
   for (int i = 0; i < 1024; ++i) {
     const auto m = net.measure(rng);
     const int a = i % site_count,
               b = (i * 7 + 1) % site_count == a ? (a + 1) % site_count : (i * 7 + 1) % site_count;
-    pairs.push_back({SiteMeasurement{net.sites[static_cast<std::size_t>(std::min(a, b))].get(),
-                                     m[static_cast<std::size_t>(std::min(a, b))],
-                                     Eigen::Vector3d(100, 1e-3, 2e-3)},
-                     SiteMeasurement{net.sites[static_cast<std::size_t>(std::max(a, b))].get(),
-                                     m[static_cast<std::size_t>(std::max(a, b))],
-                                     Eigen::Vector3d(-50, 2e-3, 1e-3)}});
+    pairs.push_back(
+        {SiteMeasurement{net.sites[static_cast<std::size_t>(std::min(a, b))].get(),
+                         m[static_cast<std::size_t>(std::min(a, b))],
+                         polar_bias(Eigen::Vector3d(100, 1e-3, 2e-3)), 0.0, velocity, 0.0},
+         SiteMeasurement{net.sites[static_cast<std::size_t>(std::max(a, b))].get(),
+                         m[static_cast<std::size_t>(std::max(a, b))],
+                         polar_bias(Eigen::Vector3d(-50, 2e-3, 1e-3)), 0.0, velocity, 0.0}});
   }
   TargetFilter filter(EstimatorKind::relinearized, net.prior);
   PairObservation obs;
@@ -79,8 +87,10 @@ void pair_update(benchmark::State& state, int site_count) {
   benchmark::DoNotOptimize(filter.co_observations_applied());
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
-BENCHMARK_CAPTURE(pair_update, 2_sites, 2);
-BENCHMARK_CAPTURE(pair_update, 8_sites, 8);
+BENCHMARK_CAPTURE(pair_update, 2_sites, 2, false);
+BENCHMARK_CAPTURE(pair_update, 8_sites, 8, false);
+BENCHMARK_CAPTURE(pair_update, 2_sites_gain_time, 2, true);
+BENCHMARK_CAPTURE(pair_update, 8_sites_gain_time, 8, true);
 
 // A 2D radar's plot: the elevation derived from the target's height (issue 20), against the
 // cost of one pair update above.
@@ -110,8 +120,8 @@ void pair_update_paper(benchmark::State& state) {
   std::vector<std::array<SiteMeasurement, 2>> pairs;
   for (int i = 0; i < 1024; ++i) {
     const auto m = net.measure(rng);
-    pairs.push_back({SiteMeasurement{net.sites[0].get(), m[0], Eigen::Vector3d::Zero()},
-                     SiteMeasurement{net.sites[1].get(), m[1], Eigen::Vector3d::Zero()}});
+    pairs.push_back({SiteMeasurement{net.sites[0].get(), m[0], BiasVector::Zero()},
+                     SiteMeasurement{net.sites[1].get(), m[1], BiasVector::Zero()}});
   }
   TargetFilter filter(EstimatorKind::paper, net.prior);
   PairObservation obs;
@@ -133,7 +143,7 @@ std::vector<std::vector<SiteMeasurement>> all_sites_groups(const Network& net) {
     const auto m = net.measure(rng);
     std::vector<SiteMeasurement> g;
     for (std::size_t s = 0; s < net.sites.size(); ++s)
-      g.push_back({net.sites[s].get(), m[s], Eigen::Vector3d::Zero()});
+      g.push_back({net.sites[s].get(), m[s], BiasVector::Zero()});
     groups.push_back(g);
   }
   return groups;
@@ -182,8 +192,8 @@ void fusion(benchmark::State& state) {
   for (auto& f : filters) {
     for (int k = 0; k < 3; ++k) {
       const auto m = net.measure(rng);
-      const SiteMeasurement two[] = {{net.sites[0].get(), m[0], Eigen::Vector3d::Zero()},
-                                     {net.sites[1].get(), m[1], Eigen::Vector3d::Zero()}};
+      const SiteMeasurement two[] = {{net.sites[0].get(), m[0], BiasVector::Zero()},
+                                     {net.sites[1].get(), m[1], BiasVector::Zero()}};
       build_co_observation<2>(two, obs);
       f.apply(obs);
     }

@@ -24,7 +24,9 @@ std::vector<core::Plot> noise_free(const Scenario& sc, const std::vector<core::P
   std::vector<core::Plot> out;
   for (core::Plot p : plots) {
     const ScenarioSite& s = *site_of.at(p.site_id);
-    const double t_s = static_cast<double>(p.stamp_ns - sc.start_stamp_ns) * 1e-9;
+    // A radar's plot stamped t + time_s is of the position at t.
+    const double time_bias = s.descriptor.kind == core::SiteKind::adsb ? 0.0 : s.true_bias.time_s;
+    const double t_s = static_cast<double>(p.stamp_ns - sc.start_stamp_ns) * 1e-9 - time_bias;
     const auto x = sc.target_position_at(*target_of.at(p.target_id), t_s);
     const core::SiteFrame frame(core::Geodetic{s.descriptor.lat_deg * core::kDegToRad,
                                                s.descriptor.lon_deg * core::kDegToRad,
@@ -38,7 +40,7 @@ std::vector<core::Plot> noise_free(const Scenario& sc, const std::vector<core::P
       out.push_back(p);
       continue;
     }
-    p.range_m = polar[0] + s.true_bias.range_m;
+    p.range_m = (1.0 + s.true_bias.range_gain) * polar[0] + s.true_bias.range_m;
     p.azimuth_rad = core::wrap_two_pi(polar[1] + s.true_bias.azimuth_rad);
     if (s.descriptor.kind == core::SiteKind::radar_2d) {
       // An exact altimeter, unquantised.
@@ -69,6 +71,8 @@ void expect_information_is_the_bound(const Scenario& sc, const std::string& scen
     if (s.descriptor.kind == core::SiteKind::adsb) continue;  // no bias: nothing to linearise
     ASSERT_EQ(s.true_bias.range_m, cfg.prior_mean.range_m) << "the test needs equal biases";
     ASSERT_EQ(s.true_bias.azimuth_rad, cfg.prior_mean.azimuth_rad) << "the test needs equal biases";
+    ASSERT_EQ(s.true_bias.range_gain, cfg.prior_mean.range_gain) << "the test needs equal biases";
+    ASSERT_EQ(s.true_bias.time_s, cfg.prior_mean.time_s) << "the test needs equal biases";
   }
   Scenario bound_sc = sc;
   bound_sc.registrar = cfg;
@@ -111,6 +115,17 @@ TEST(Alignment, InformationOfA2dRadarAgainstAdsbIsTheBound) {
   expect_information_is_the_bound("single-radar-adsb.yaml");
 }
 
+// A 2d radar with range gain and time bias against ADS-B: the gain's column (rho times the
+// range's) and the time's (the target's velocity from its knot plots) as the bound has them.
+// Measured: the sds 0.2-0.5 % above the bound's, which uses every plot: the engine forms no
+// co-observation of a target until its track has two points older than the unit (target_partition
+// .hpp, TrackHistory), which costs each target its first 5-8 s.
+TEST(Alignment, InformationOfARadarWithRangeGainAndTimeBiasIsTheBound) {
+  expect_information_is_the_bound(
+      load_scenario(test::scenario_path("single-radar-adsb-gain-time.yaml")),
+      "single-radar-adsb-gain-time.yaml", 6e-3);
+}
+
 // Four 2d radars and ADS-B (their biases made equal, which the test needs): units of 2d plots
 // interpolated between 2d or ADS-B knots, conditioned on the unit before, the offset's column
 // through all of it. Measured: to 3e-5 everywhere but R2's range (1.001), not 1e-6 as the 3d
@@ -139,6 +154,10 @@ TEST(Alignment, NoiseFreePlotsFromAWrongPriorEndAtTheTruth) {
     const Eigen::VectorXd error = reg.latest()->fused.bias - sc.true_bias_vector();
     const Eigen::VectorXd sd = reg.latest()->fused.covariance.diagonal().cwiseSqrt();
     for (int i = 0; i < error.size(); ++i) {
+      if (sd[i] == 0.0) {  // a parameter the site's model fixes
+        EXPECT_EQ(error[i], 0.0) << name << " column " << i;
+        continue;
+      }
       EXPECT_LT(std::abs(error[i]), 0.05 * sd[i]) << name << " column " << i;
     }
   }

@@ -140,21 +140,22 @@ TEST_P(CheckpointRoundTrip, RestoredWithAnotherWorkerCount) {
   EXPECT_EQ(whole.counters.accepted, resharded.counters.accepted);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, CheckpointRoundTrip,
-                         ::testing::Values(Case{"zhang2013.yaml", EstimatorKind::relinearized},
-                                           Case{"zhang2013.yaml", EstimatorKind::paper},
-                                           Case{"scan-rates.yaml", EstimatorKind::relinearized},
-                                           Case{"outliers.yaml", EstimatorKind::relinearized},
-                                           Case{"drift.yaml", EstimatorKind::relinearized},
-                                           Case{"single-radar-adsb.yaml",
-                                                EstimatorKind::relinearized}),
-                         [](const auto& param_info) {
-                           std::string name = std::string(param_info.param.scenario) + "_" +
-                                              std::string(to_string(param_info.param.estimator));
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, CheckpointRoundTrip,
+    ::testing::Values(Case{"zhang2013.yaml", EstimatorKind::relinearized},
+                      Case{"zhang2013.yaml", EstimatorKind::paper},
+                      Case{"scan-rates.yaml", EstimatorKind::relinearized},
+                      Case{"outliers.yaml", EstimatorKind::relinearized},
+                      Case{"drift.yaml", EstimatorKind::relinearized},
+                      Case{"single-radar-adsb.yaml", EstimatorKind::relinearized},
+                      Case{"single-radar-adsb-gain-time.yaml", EstimatorKind::relinearized}),
+    [](const auto& param_info) {
+      std::string name = std::string(param_info.param.scenario) + "_" +
+                         std::string(to_string(param_info.param.estimator));
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
 
 class CheckpointDamage : public ::testing::Test {
  protected:

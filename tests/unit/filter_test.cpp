@@ -36,7 +36,7 @@ class PaperSites : public ::testing::Test {
       Eigen::Vector3d p = enu_to_polar(sites_[i]->frame.ecef_to_enu(ecef));
       p += bias_;
       for (int c = 0; c < 3; ++c) p[c] += std::sqrt(sites_[i]->noise_variance[c]) * normal_(rng_);
-      m[i] = {sites_[i].get(), p, Eigen::Vector3d::Zero()};
+      m[i] = {sites_[i].get(), p, BiasVector::Zero()};
     }
     PairObservation obs;
     build_co_observation<2>(m, obs);
@@ -86,18 +86,18 @@ TEST_F(PaperSites, FusionWithThePriorOnceEqualsOneCentralFilter) {
   }
   Information fused = prior_.information();
   for (const auto& f : per_target) f.add_fusion_terms(fused);
-  const Estimate a = solve_information(fused);
+  const Estimate a = solve_information(fused, prior_.fixed);
   const Estimate c = central.estimate(prior_);
   EXPECT_LT(relative(a.covariance, c.covariance), 1e-9);
   EXPECT_LT((a.bias - c.bias).norm() / c.bias.norm(), 1e-9);
 
   // Eq. 10-11 as printed hold M priors: removing M-1 of them gives the central filter again.
-  Information printed(6);
+  Information printed(2 * kBiasPerSite);
   for (const auto& f : paper) f.add_fusion_terms(printed);
   const Information one_prior = prior_.information();
   printed.matrix -= (targets - 1) * one_prior.matrix;
   printed.vector -= (targets - 1) * one_prior.vector;
-  const Estimate p = solve_information(printed);
+  const Estimate p = solve_information(printed, prior_.fixed);
   EXPECT_LT(relative(p.covariance, c.covariance), 1e-6);
   EXPECT_LT((p.bias - c.bias).norm() / c.bias.norm(), 1e-6);
 }
@@ -127,16 +127,17 @@ TEST_F(PaperSites, ResizeKeepsEstimatesAndAddsThePriorForTheNewSite) {
   kalman.apply(observe(0, 1));
   const Estimate before = kalman.estimate(prior_);
   Prior bigger = prior_;
-  bigger.mean.conservativeResize(9);
-  bigger.variance.conservativeResize(9);
-  bigger.mean.tail(3).setZero();
-  bigger.variance.tail(3) = prior_.variance.head(3);
+  constexpr int kB = kBiasPerSite;
+  bigger.mean.conservativeResize(3 * kB);
+  bigger.variance.conservativeResize(3 * kB);
+  bigger.mean.tail(kB).setZero();
+  bigger.variance.tail(kB) = prior_.variance.head(kB);
   kalman.resize(bigger);
   const Estimate after = kalman.estimate(bigger);
-  EXPECT_EQ(after.bias.size(), 9);
-  EXPECT_LT((after.bias.head(6) - before.bias).norm(), 1e-12);
-  EXPECT_DOUBLE_EQ(after.covariance(6, 6), prior_.variance[0]);
-  EXPECT_DOUBLE_EQ(after.covariance(0, 6), 0.0);
+  EXPECT_EQ(after.bias.size(), 3 * kB);
+  EXPECT_LT((after.bias.head(2 * kB) - before.bias).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(after.covariance(2 * kB, 2 * kB), prior_.variance[0]);
+  EXPECT_DOUBLE_EQ(after.covariance(0, 2 * kB), 0.0);
 }
 
 TEST(Estimator, ParsesNames) {

@@ -19,8 +19,8 @@ core::EpochInformation part() {
   p.stamp_ns = 42'500'000'000;
   p.previous_epoch = 40;
   p.sites = {"A", "B"};
-  p.information.matrix = Eigen::MatrixXd::Random(6, 6);
-  p.information.vector = Eigen::VectorXd::Random(6);
+  p.information.matrix = Eigen::MatrixXd::Random(2 * core::kBiasPerSite, 2 * core::kBiasPerSite);
+  p.information.vector = Eigen::VectorXd::Random(2 * core::kBiasPerSite);
   p.site_co_observations = {7, 9};
   p.co_observations = 16;
   p.co_observations_in_epoch = 3;
@@ -28,8 +28,8 @@ core::EpochInformation part() {
   p.targets_used = 5;
   p.changed = true;
   p.excluded_in_epoch = {1234567890123ULL};
-  p.change_fisher = {Eigen::Matrix3d::Random(), Eigen::Matrix3d::Random()};
-  p.change_score = {Eigen::Vector3d::Random(), Eigen::Vector3d::Random()};
+  p.change_fisher = {core::SiteFisher::Random(), core::SiteFisher::Random()};
+  p.change_score = {core::BiasVector::Random(), core::BiasVector::Random()};
   p.bias_models = {core::BiasModel{}, core::BiasModel{0}};
   return p;
 }
@@ -52,7 +52,7 @@ TEST(FusionWire, APartRoundTripsBitForBit) {
   EXPECT_TRUE(q.changed);
   EXPECT_EQ(q.bias_models, p.bias_models);
   radreg::EpochInformation bad = to_wire(p, "r");
-  bad.bias_models()[1] = 8;  // no bias parameter has bit 3
+  bad.bias_models()[1] = 1u << core::kBiasPerSite;  // no bias parameter has that bit
   EXPECT_THROW(to_core(bad), std::invalid_argument);
   core::EpochInformation first = p;
   first.previous_epoch.reset();
@@ -63,8 +63,8 @@ TEST(FusionWire, AStateRoundTripsAndBadShapesAreNamed) {
   core::FusedState s;
   s.epoch_index = 9;
   s.sites = {"A", "B"};
-  s.bias = Eigen::VectorXd::Random(6);
-  s.covariance = Eigen::MatrixXd::Random(6, 6);
+  s.bias = Eigen::VectorXd::Random(2 * core::kBiasPerSite);
+  s.covariance = Eigen::MatrixXd::Random(2 * core::kBiasPerSite, 2 * core::kBiasPerSite);
   s.site_co_observations = {1, 2};
   s.consistency_generation = 3;
   radreg::FusedState wire = to_wire(s, "fusion");
@@ -77,7 +77,7 @@ TEST(FusionWire, AStateRoundTripsAndBadShapesAreNamed) {
     to_core(wire);
     FAIL() << "a short covariance was taken";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("covariance holds 35 numbers where 2 sites need 36"),
+    EXPECT_NE(std::string(e.what()).find("covariance holds 99 numbers where 2 sites need 100"),
               std::string::npos)
         << e.what();
   }

@@ -29,15 +29,17 @@ TEST(WhitenedGate, TheInversionLemmaGivesTheDirectNormalisedInnovation) {
   std::normal_distribution<double> normal;
   GroupObservation obs;
   obs.slots = {4, 1, 3, 0};
-  obs.design = Eigen::MatrixXd::NullaryExpr(15, 12, [&] { return normal(rng); });
+  constexpr int kB = kBiasPerSite;
+  obs.design = Eigen::MatrixXd::NullaryExpr(15, 4 * kB, [&] { return normal(rng); });
   obs.pseudo_measurement = Eigen::VectorXd::NullaryExpr(15, [&] { return 3.0 * normal(rng); });
   obs.noise_cov.setIdentity(15, 15);
   obs.noise_is_identity = true;
-  const Eigen::MatrixXd root = Eigen::MatrixXd::NullaryExpr(18, 18, [&] { return normal(rng); });
-  const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(18, [&] { return normal(rng); });
+  const Eigen::MatrixXd root =
+      Eigen::MatrixXd::NullaryExpr(6 * kB, 6 * kB, [&] { return normal(rng); });
+  const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(6 * kB, [&] { return normal(rng); });
   const InformationTerm term = information_term_of(obs);
   for (double scale : {1e-4, 1e-1, 10.0}) {
-    const Eigen::MatrixXd p = scale * (root * root.transpose() / 18.0);
+    const Eigen::MatrixXd p = scale * (root * root.transpose() / (6.0 * kB));
     const double expected = normalized_innovation(obs, b, p);
     const double nis = whitened_normalized_innovation(obs, term, b, site_precision(obs.slots, p));
     EXPECT_NEAR(nis, expected, 1e-9 * expected) << "covariance scale " << scale;
@@ -107,8 +109,11 @@ TEST_F(GateOnPaper, GrossErrorsAreRefusedAndCounted) {
   EXPECT_EQ(gated.counters.co_observations + gated.counters.gated,
             clean.counters.co_observations + clean.counters.gated);
   // Site B's range bias: the gated estimate stays with the clean one; the ungated is pulled off.
-  EXPECT_LT(std::abs(error_in_sd(gated.last, 3) - error_in_sd(clean.last, 3)), 0.2);
-  EXPECT_GT(std::abs(error_in_sd(ungated.last, 3) - error_in_sd(clean.last, 3)), 1.0);
+  EXPECT_LT(std::abs(error_in_sd(gated.last, kBiasPerSite) - error_in_sd(clean.last, kBiasPerSite)),
+            0.2);
+  EXPECT_GT(
+      std::abs(error_in_sd(ungated.last, kBiasPerSite) - error_in_sd(clean.last, kBiasPerSite)),
+      1.0);
 }
 
 // At step 2 each site has 4 co-observations, fewer than after_co_observations (30): the gate
@@ -120,11 +125,12 @@ TEST_F(GateOnPaper, EarlyCoObservationsAreTestedAgainOnceTheGateActs) {
   const GateOutcome early = feed(cfg_, corrupted({2}, 8000.0));
   EXPECT_EQ(early.counters.gated, clean.counters.gated + 1);
   EXPECT_EQ(early.counters.co_observations + 1, clean.counters.co_observations);
-  EXPECT_LT(std::abs(error_in_sd(early.last, 3) - error_in_sd(clean.last, 3)), 0.2);
+  EXPECT_LT(std::abs(error_in_sd(early.last, kBiasPerSite) - error_in_sd(clean.last, kBiasPerSite)),
+            0.2);
   RegistrarConfig off = cfg_;
   off.gate.enabled = false;
-  EXPECT_GT(std::abs(error_in_sd(feed(off, corrupted({2}, 8000.0)).last, 3) -
-                     error_in_sd(feed(off, plots_).last, 3)),
+  EXPECT_GT(std::abs(error_in_sd(feed(off, corrupted({2}, 8000.0)).last, kBiasPerSite) -
+                     error_in_sd(feed(off, plots_).last, kBiasPerSite)),
             0.5);
 }
 
@@ -159,12 +165,15 @@ TEST_P(WrongIdentity, ATargetWhoseInnovationsStayInconsistentIsExcluded) {
     if (p.target_id != 2) without.push_back(p);
   }
   const GateOutcome three = feed(cfg_, without);
-  EXPECT_LT(std::abs(error_in_sd(epochs.back(), 3) - error_in_sd(three.last, 3)), 0.5);
+  EXPECT_LT(
+      std::abs(error_in_sd(epochs.back(), kBiasPerSite) - error_in_sd(three.last, kBiasPerSite)),
+      0.5);
   RegistrarConfig off = cfg_;
   off.gate.consistency_window = 0;
   const GateOutcome kept = feed(off, wrong);
   EXPECT_EQ(kept.counters.excluded_targets, 0u);
-  EXPECT_GT(std::abs(error_in_sd(kept.last, 3) - error_in_sd(three.last, 3)), 1.0);
+  EXPECT_GT(std::abs(error_in_sd(kept.last, kBiasPerSite) - error_in_sd(three.last, kBiasPerSite)),
+            1.0);
   // Clean plots: nobody is excluded.
   EXPECT_EQ(feed(cfg_, plots_).counters.excluded_targets, 0u);
 }

@@ -38,16 +38,24 @@ class GroupForm : public ::testing::TestWithParam<int> {
       for (int c = 0; c < 3; ++c)
         polar[c] += std::sqrt(sites_.back()->noise_variance[c]) * normal(rng);
       const Eigen::Vector3d lin = 0.8 * bias + Eigen::Vector3d(20 * u(rng), 1e-4 * u(rng), 0);
-      plots_.push_back({sites_.back().get(), polar, lin});
+      plots_.push_back(
+          {sites_.back().get(), polar, polar_bias(lin), 0.0, Eigen::Vector3d::Zero(), 0.0});
     }
     // A fused covariance with correlations, as after some epochs.
     Eigen::MatrixXd root(3 * k, 3 * k);
     for (int i = 0; i < 3 * k; ++i)
       for (int j = 0; j < 3 * k; ++j) root(i, j) = u(rng) * (i % 3 == 0 ? 20.0 : 2e-4);
-    covariance_ = root * root.transpose() / (3.0 * k);
-    estimate_.resize(3 * k);
+    // On beta (kBiasPerSite per site): zero on the range gain and time rows, which these
+    // sites' models fix.
+    const Eigen::MatrixXd polar = root * root.transpose() / (3.0 * k);
+    constexpr int kB = kBiasPerSite;
+    covariance_ = Eigen::MatrixXd::Zero(kB * k, kB * k);
+    for (int a = 0; a < k; ++a)
+      for (int b = 0; b < k; ++b)
+        covariance_.block<3, 3>(kB * a, kB * b) = polar.block<3, 3>(3 * a, 3 * b);
+    estimate_.resize(kB * k);
     for (int s = 0; s < k; ++s)
-      estimate_.segment<3>(3 * s) = plots_[static_cast<std::size_t>(s)].lin_bias;
+      estimate_.segment<kB>(kB * s) = plots_[static_cast<std::size_t>(s)].lin_bias;
   }
   std::vector<std::unique_ptr<SiteModel>> sites_;
   std::vector<SiteMeasurement> plots_;
@@ -59,11 +67,11 @@ TEST_P(GroupForm, InformationEqualsTheStackedDifferences) {
   const int k = GetParam();
   GroupObservation stacked;
   build_co_observation<Eigen::Dynamic>(plots_, stacked);
-  Information expected(3 * k);
+  Information expected(kBiasPerSite * k);
   add_co_observation(stacked, expected);
   GroupInformation group;
   build_group_information(plots_, group);
-  ASSERT_EQ(group.matrix.rows(), 3 * k);
+  ASSERT_EQ(group.matrix.rows(), kBiasPerSite * k);
   EXPECT_LT((group.matrix - expected.matrix).norm(), 1e-9 * expected.matrix.norm());
   EXPECT_LT((group.vector - expected.vector).norm(), 1e-9 * expected.vector.norm());
   EXPECT_EQ(group.rows(), stacked.pseudo_measurement.size());

@@ -68,35 +68,36 @@ TEST_F(ThreeSites, NoiseFreeDifferencesAreDesignTimesBiasWhenLinearisedAtTheTrut
   // Linearised at the true bias, the corrected measurements are the true ones and d = H' beta.
   std::vector<SiteMeasurement> m;
   for (int i = 0; i < 3; ++i)
-    m.push_back({sites_[i].get(), measured(i, true), bias_.segment<3>(3 * i)});
+    m.push_back({sites_[i].get(), measured(i, true), polar_bias(bias_.segment<3>(3 * i))});
   GroupObservation obs;
   build_co_observation<Eigen::Dynamic>(m, obs);
   ASSERT_EQ(obs.design.rows(), 6);
-  ASSERT_EQ(obs.design.cols(), 9);
-  const Eigen::VectorXd predicted = obs.design * bias_;
+  ASSERT_EQ(obs.design.cols(), 3 * kBiasPerSite);
+  const Eigen::VectorXd predicted = obs.design * polar_beta(bias_);
   EXPECT_LT((obs.pseudo_measurement - predicted).norm(), 1e-6 * predicted.norm());
 }
 
 TEST_F(ThreeSites, StackedCovarianceIsTheDesignTimesSiteNoise) {
   std::vector<SiteMeasurement> m;
   for (int i = 0; i < 3; ++i)
-    m.push_back({sites_[i].get(), measured(i, false), Eigen::Vector3d::Zero()});
+    m.push_back({sites_[i].get(), measured(i, false), BiasVector::Zero()});
   GroupObservation obs;
   build_co_observation<Eigen::Dynamic>(m, obs);
   // Noise enters exactly as the bias does, so R = H' Sigma H'^T with Sigma block-diagonal.
   Eigen::VectorXd sigma(9);
   for (int i = 0; i < 3; ++i) sigma.segment<3>(3 * i) = sites_[i]->noise_variance;
-  const Eigen::MatrixXd expected = obs.design * sigma.asDiagonal() * obs.design.transpose();
+  const Eigen::MatrixXd expected =
+      obs.design * polar_beta(sigma).asDiagonal() * obs.design.transpose();
   EXPECT_LT((obs.noise_cov - expected).norm(), 1e-9 * expected.norm());
 }
 
 TEST_F(ThreeSites, InformationDoesNotDependOnTheReferenceSite) {
   auto info_with_reference = [&](std::vector<int> order) {
     std::vector<SiteMeasurement> m;
-    for (int i : order) m.push_back({sites_[i].get(), measured(i, true), Eigen::Vector3d::Zero()});
+    for (int i : order) m.push_back({sites_[i].get(), measured(i, true), BiasVector::Zero()});
     GroupObservation obs;
     build_co_observation<Eigen::Dynamic>(m, obs);
-    Information info(9);
+    Information info(3 * kBiasPerSite);
     add_co_observation(obs, info);
     return info;
   };
@@ -119,7 +120,7 @@ TEST_F(ThreeSites, StackedCovarianceMatchesTheSampledDifferences) {
     for (int i = 0; i < 3; ++i) {
       Eigen::Vector3d p = measured(i, false);
       for (int c = 0; c < 3; ++c) p[c] += std::sqrt(sites_[i]->noise_variance[c]) * normal(rng);
-      m[i] = {sites_[i].get(), p, Eigen::Vector3d::Zero()};
+      m[i] = {sites_[i].get(), p, BiasVector::Zero()};
     }
     build_co_observation<Eigen::Dynamic>(m, obs);
     d.col(s) = obs.pseudo_measurement;
@@ -127,7 +128,7 @@ TEST_F(ThreeSites, StackedCovarianceMatchesTheSampledDifferences) {
   const Eigen::VectorXd mean = d.rowwise().mean();
   const Eigen::MatrixXd centred = d.colwise() - mean;
   const Eigen::MatrixXd sample = centred * centred.transpose() / (samples - 1);
-  for (int i = 0; i < 3; ++i) m[i] = {sites_[i].get(), measured(i, false), Eigen::Vector3d::Zero()};
+  for (int i = 0; i < 3; ++i) m[i] = {sites_[i].get(), measured(i, false), BiasVector::Zero()};
   build_co_observation<Eigen::Dynamic>(m, obs);
   // Compare in the whitened frame: R^-1/2 S R^-1/2 should be the identity within sampling noise.
   const Eigen::LLT<Eigen::MatrixXd> llt(obs.noise_cov);
@@ -140,13 +141,14 @@ TEST_F(ThreeSites, StackedCovarianceMatchesTheSampledDifferences) {
 }
 
 TEST_F(ThreeSites, PairFastPathEqualsTheGeneralPath) {
-  const SiteMeasurement two[] = {{sites_[0].get(), measured(0, true), bias_.segment<3>(0) * 0.5},
-                                 {sites_[2].get(), measured(2, true), bias_.segment<3>(6) * 0.5}};
+  const SiteMeasurement two[] = {
+      {sites_[0].get(), measured(0, true), polar_bias(bias_.segment<3>(0) * 0.5)},
+      {sites_[2].get(), measured(2, true), polar_bias(bias_.segment<3>(6) * 0.5)}};
   PairObservation fixed;
   GroupObservation dynamic;
   build_co_observation<2>(two, fixed);
   build_co_observation<Eigen::Dynamic>(two, dynamic);
-  Information a(9), b(9);
+  Information a(3 * kBiasPerSite), b(3 * kBiasPerSite);
   add_co_observation(fixed, a);
   add_co_observation(dynamic, b);
   EXPECT_LT((a.matrix - b.matrix).norm(), 1e-12 * a.matrix.norm());

@@ -117,7 +117,7 @@ TEST(PlotBatchWire, AnAdsbStationsReportsRoundTripAsPositions) {
   old.kind("");
   old.bias_model({});
   EXPECT_EQ(dds::to_core(old).kind, core::SiteKind::radar_3d);
-  EXPECT_TRUE(dds::to_core(old).bias_model.estimates_all());
+  EXPECT_TRUE(dds::to_core(old).bias_model.polar_only());
   old.kind("4d");
   EXPECT_THROW(dds::to_core(old), std::invalid_argument);
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "radreg/core/observation.hpp"
+
 namespace radreg::core {
 namespace {
 
@@ -9,10 +11,12 @@ namespace {
 EpochEstimate estimate(double range_m, double sd_range_m, double sd_angle_rad = 0.001) {
   EpochEstimate e;
   e.sites = {"A"};
-  e.fused.bias = Eigen::Vector3d(range_m, 0.001, 0.002);
-  e.fused.covariance = Eigen::Vector3d(sd_range_m * sd_range_m, sd_angle_rad * sd_angle_rad,
-                                       sd_angle_rad * sd_angle_rad)
-                           .asDiagonal();
+  // Range gain and time fixed (0, no variance), as a 3d radar's default model has them.
+  e.fused.bias = polar_beta(Eigen::Vector3d(range_m, 0.001, 0.002));
+  e.fused.covariance =
+      polar_beta(Eigen::Vector3d(sd_range_m * sd_range_m, sd_angle_rad * sd_angle_rad,
+                                 sd_angle_rad * sd_angle_rad))
+          .asDiagonal();
   e.observability.resize(1);
   e.observability[0].information_ratio = 50.0;
   return e;
@@ -46,8 +50,8 @@ TEST(PublicationPolicy, ZeroFractionPublishesEveryChangeAndANewSiteAlways) {
   EXPECT_TRUE(policy.should_publish(estimate(100.001, 10)));
   EpochEstimate two = estimate(100, 10);
   two.sites.push_back("B");
-  two.fused.bias = Eigen::VectorXd::Zero(6);
-  two.fused.covariance = Eigen::MatrixXd::Identity(6, 6);
+  two.fused.bias = Eigen::VectorXd::Zero(2 * kBiasPerSite);
+  two.fused.covariance = Eigen::MatrixXd::Identity(2 * kBiasPerSite, 2 * kBiasPerSite);
   EXPECT_TRUE(policy.should_publish(two));  // the bias vector grew
 }
 
@@ -62,7 +66,7 @@ TEST(PublicationPolicy, ThePeriodIsMeasuredFromTheLastPublication) {
 
 TEST(PublicationPolicy, ConvergedWhenEverySdIsAtOrBelowItsLimit) {
   PublicationSettings s;
-  s.converged_sd = {100.0, 0.002, 0.002};
+  s.converged_sd = {100.0, 0.002, 0.002, 1e-4, 0.05};
   const PublicationPolicy policy(s);
   EXPECT_TRUE(policy.converged(estimate(5, 100, 0.002)));
   EXPECT_FALSE(policy.converged(estimate(5, 100.1, 0.002)));

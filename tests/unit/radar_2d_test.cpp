@@ -50,7 +50,8 @@ TEST(Radar2d, APlotIsThePointOfItsRangeAzimuthAndHeight) {
   const Eigen::Vector3d target = geodetic_to_ecef({50.6 * kDegToRad, 9.3 * kDegToRad, 10'500.0});
   const Eigen::Vector3d m = measurement_of(site, target);
   EXPECT_NEAR(m[2], 10'500.0, 1e-6);
-  const detail::SiteTerms t = detail::site_terms({&site, m, Eigen::Vector3d::Zero(), 0.0});
+  const detail::SiteTerms t =
+      detail::site_terms({&site, m, BiasVector::Zero(), 0.0, Eigen::Vector3d::Zero(), 0.0});
   EXPECT_LT((t.position_ecef - target).norm(), 1e-5);
 }
 
@@ -63,7 +64,8 @@ TEST(Radar2d, ItsColumnsAreTheDerivativesOfThePosition) {
         geodetic_to_ecef({51.7 * kDegToRad, 8.6 * kDegToRad, 12'000.0})}) {
     const Eigen::Vector3d m = measurement_of(site, target);
     const Eigen::Vector3d lin(35.0, 1e-3, 0.0);
-    const detail::SiteTerms t = detail::site_terms({&site, m, lin, 0.0});
+    const detail::SiteTerms t =
+        detail::site_terms({&site, m, polar_bias(lin), 0.0, Eigen::Vector3d::Zero(), 0.0});
     // a = -d position / d (range, azimuth) at the corrected measurement; the offset's column
     // is -d position / d height.
     const Eigen::Vector3d steps(1.0, 1e-6, 1.0);
@@ -93,7 +95,7 @@ TEST(Radar2d, TheAltimeterOffsetIsEliminatedExactly) {
   const SiteModel a(mode_s_radar("A", 50.0, 8.5), 0);
   const SiteModel b(mode_s_radar("B", 50.9, 9.1), 1);
   SiteInformation info;
-  const int n = 6;
+  const int n = 2 * kBiasPerSite;
   Eigen::MatrixXd joint = Eigen::MatrixXd::Zero(n + 1, n + 1);
   Eigen::VectorXd joint_vector = Eigen::VectorXd::Zero(n + 1);
   double prior = 0.0;
@@ -101,16 +103,16 @@ TEST(Radar2d, TheAltimeterOffsetIsEliminatedExactly) {
     const Eigen::Vector3d target =
         geodetic_to_ecef({(50.3 + 0.02 * k) * kDegToRad, (8.9 - 0.03 * k) * kDegToRad, 10'000.0});
     std::vector<SiteMeasurement> ms = {
-        {&a, measurement_of(a, target) + Eigen::Vector3d(40, 1e-3, 25), Eigen::Vector3d::Zero(),
-         0.0},
-        {&b, measurement_of(b, target) + Eigen::Vector3d(-20, 2e-4, 25), Eigen::Vector3d::Zero(),
-         0.0}};
+        {&a, measurement_of(a, target) + Eigen::Vector3d(40, 1e-3, 25), BiasVector::Zero(), 0.0,
+         Eigen::Vector3d::Zero(), 0.0},
+        {&b, measurement_of(b, target) + Eigen::Vector3d(-20, 2e-4, 25), BiasVector::Zero(), 0.0,
+         Eigen::Vector3d::Zero(), 0.0}};
     PairObservation obs;
     build_co_observation<2>(ms, obs);
     ASSERT_GT(obs.nuisance_prior_information, 0.0);
     prior = obs.nuisance_prior_information;
     add_co_observation(obs, info);
-    Eigen::Matrix<double, 3, 7> g;
+    Eigen::Matrix<double, 3, 2 * kBiasPerSite + 1> g;
     g << obs.design, obs.nuisance;
     const Eigen::Matrix3d w = obs.noise_cov.inverse();
     joint += g.transpose() * w * g;

@@ -372,7 +372,7 @@ TEST_F(RegistrarBasics, ASiteRegisteredLaterGrowsTheBiasVector) {
   for (const Plot& p : plots) reg.submit(p);
   reg.flush();
   ASSERT_FALSE(out.empty());
-  EXPECT_EQ(out.back().fused.bias.size(), 6);
+  EXPECT_EQ(out.back().fused.bias.size(), 2 * kBiasPerSite);
   SiteDescriptor c = sc_.sites[0].descriptor;
   c.site_id = "C";
   c.lat_deg = 69.5;
@@ -380,10 +380,10 @@ TEST_F(RegistrarBasics, ASiteRegisteredLaterGrowsTheBiasVector) {
   const auto more = test::run_plots(sc_, 0, 12);
   for (std::size_t i = plots.size(); i < more.size(); ++i) reg.submit(more[i]);
   reg.flush();
-  EXPECT_EQ(out.back().fused.bias.size(), 9);
+  EXPECT_EQ(out.back().fused.bias.size(), 3 * kBiasPerSite);
   EXPECT_EQ(out.back().sites, (std::vector<SiteId>{"A", "B", "C"}));
   // C has no plots: its bias stays at the prior, and the data say nothing about it.
-  EXPECT_DOUBLE_EQ(out.back().fused.covariance(6, 6),
+  EXPECT_DOUBLE_EQ(out.back().fused.covariance(2 * kBiasPerSite, 2 * kBiasPerSite),
                    cfg_.prior_sd.range_m * cfg_.prior_sd.range_m);
   ASSERT_EQ(out.back().observability.size(), 3u);
   EXPECT_NEAR(out.back().observability[2].information_ratio, 0.0, 1e-6);
@@ -502,7 +502,7 @@ TEST(RegistrarManySites, SixtyFourSitesAreRegisteredAndEstimated) {
   RegistrarConfig cfg;
   cfg.epoch_ns = 4'000'000'000;
   cfg.epoch_offset_ns = -2'000'000'000;
-  cfg.prior_sd = {500.0, 0.01, 0.01};
+  cfg.prior_sd = {500.0, 0.01, 0.01, 0.01, 10.0};
   cfg.per_target_estimates = false;  // 192 x 192 per target and epoch: not what is tested
   cfg.debias_conversion = false;     // a noise-free plot's point is eq. 3 as printed
   Registrar reg(cfg, nullptr);
@@ -511,12 +511,13 @@ TEST(RegistrarManySites, SixtyFourSitesAreRegisteredAndEstimated) {
   reg.flush();
   ASSERT_TRUE(reg.latest().has_value());
   const Estimate& fused = reg.latest()->fused;
-  ASSERT_EQ(fused.bias.size(), 3 * 64);
+  ASSERT_EQ(fused.bias.size(), kBiasPerSite * 64);
   for (int i = 0; i < 64; ++i) {
-    EXPECT_NEAR(fused.bias[3 * i], truth[3 * i], 0.5) << sites[static_cast<std::size_t>(i)].site_id;
-    EXPECT_NEAR(fused.bias[3 * i + 1], truth[3 * i + 1], 1e-5)
+    const int b = kBiasPerSite * i;
+    EXPECT_NEAR(fused.bias[b], truth[3 * i], 0.5) << sites[static_cast<std::size_t>(i)].site_id;
+    EXPECT_NEAR(fused.bias[b + 1], truth[3 * i + 1], 1e-5)
         << sites[static_cast<std::size_t>(i)].site_id;
-    EXPECT_NEAR(fused.bias[3 * i + 2], truth[3 * i + 2], 1e-5)
+    EXPECT_NEAR(fused.bias[b + 2], truth[3 * i + 2], 1e-5)
         << sites[static_cast<std::size_t>(i)].site_id;
   }
   EXPECT_EQ(reg.counters().gated, 0u);

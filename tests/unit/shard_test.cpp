@@ -244,24 +244,25 @@ TEST_P(ShardedRegistrar, AMissingShardHoldsTheFusionAndIsNamed) {
   expect_close(whole_, net.epochs);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ShardedRegistrar,
-                         ::testing::Values(Case{"zhang2013.yaml", EstimatorKind::relinearized, 2},
-                                           Case{"zhang2013.yaml", EstimatorKind::relinearized, 4},
-                                           Case{"zhang2013.yaml", EstimatorKind::paper, 2},
-                                           Case{"scan-rates.yaml", EstimatorKind::relinearized, 4},
-                                           Case{"outliers.yaml", EstimatorKind::relinearized, 2},
-                                           Case{"outliers.yaml", EstimatorKind::relinearized, 4},
-                                           Case{"drift.yaml", EstimatorKind::relinearized, 4},
-                                           Case{"single-radar-adsb.yaml",
-                                                EstimatorKind::relinearized, 2}),
-                         [](const auto& param_info) {
-                           std::string name = std::string(param_info.param.scenario) + "_" +
-                                              std::string(to_string(param_info.param.estimator)) +
-                                              "_" + std::to_string(param_info.param.shards);
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, ShardedRegistrar,
+    ::testing::Values(Case{"zhang2013.yaml", EstimatorKind::relinearized, 2},
+                      Case{"zhang2013.yaml", EstimatorKind::relinearized, 4},
+                      Case{"zhang2013.yaml", EstimatorKind::paper, 2},
+                      Case{"scan-rates.yaml", EstimatorKind::relinearized, 4},
+                      Case{"outliers.yaml", EstimatorKind::relinearized, 2},
+                      Case{"outliers.yaml", EstimatorKind::relinearized, 4},
+                      Case{"drift.yaml", EstimatorKind::relinearized, 4},
+                      Case{"single-radar-adsb.yaml", EstimatorKind::relinearized, 2},
+                      Case{"single-radar-adsb-gain-time.yaml", EstimatorKind::relinearized, 2}),
+    [](const auto& param_info) {
+      std::string name = std::string(param_info.param.scenario) + "_" +
+                         std::string(to_string(param_info.param.estimator)) + "_" +
+                         std::to_string(param_info.param.shards);
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
 
 TEST(FusionNode, RefusesAPartOfAnotherShardCount) {
   RegistrarConfig cfg;

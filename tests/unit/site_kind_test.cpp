@@ -125,10 +125,13 @@ TEST(SiteKind, FixedRowsAreConditionedOnExactly) {
     EXPECT_EQ(e.covariance.row(f).norm(), 0.0);
     EXPECT_EQ(e.covariance.col(f).norm(), 0.0);
   }
-  const Prior prior = make_prior({}, {1000, 0.01, 0.01}, {BiasModel{}, BiasModel{0b011}});
-  EXPECT_EQ(prior.fixed, std::vector<int>{5});
-  EXPECT_EQ(prior.information().matrix(5, 5), 0.0);
-  EXPECT_EQ(prior.variance[5], 0.0);
+  const Prior prior =
+      make_prior({}, {1000, 0.01, 0.01, 1e-3, 1.0}, {BiasModel{}, BiasModel{0b011}});
+  // Site 0 fixes its range gain and time (rows 3, 4), site 1 its elevation too (7, 8, 9).
+  EXPECT_EQ(prior.fixed, (std::vector<int>{3, 4, 7, 8, 9}));
+  EXPECT_EQ(prior.information().matrix(7, 7), 0.0);
+  EXPECT_EQ(prior.variance[7], 0.0);
+  EXPECT_GT(prior.variance[5], 0.0);
 }
 
 // One radar plot and one ADS-B report of the same target, noise-free: three equations in the
@@ -140,13 +143,13 @@ TEST(SiteKind, AnAdsbReportPinsARadarsBiasAbsolutely) {
   const Eigen::Vector3d x = geodetic_to_ecef(where);
   const Eigen::Vector3d bias(150, 0.002, -0.003);
   const std::vector<SiteMeasurement> group = {
-      {&r, measurement_of(r, x) + bias, bias, 0.0},
-      {&a, measurement_of(a, x), Eigen::Vector3d::Zero(), 12.0}};
+      {&r, measurement_of(r, x) + bias, polar_bias(bias), 0.0, Eigen::Vector3d::Zero(), 0.0},
+      {&a, measurement_of(a, x), BiasVector::Zero(), 12.0, Eigen::Vector3d::Zero(), 0.0}};
   EXPECT_NEAR(measurement_of(a, x)[2], 10500, 1e-6);
   PairObservation obs;
   build_co_observation<2>(group, obs);
   // The report's columns are zero: an ADS-B station has no bias.
-  EXPECT_EQ(obs.design.rightCols<3>().norm(), 0.0);
+  EXPECT_EQ(obs.design.rightCols<kBiasPerSite>().norm(), 0.0);
   const Eigen::Vector3d solved = obs.design.leftCols<3>().lu().solve(obs.pseudo_measurement);
   EXPECT_LT((solved - bias).cwiseQuotient(Eigen::Vector3d(1, 1e-5, 1e-5)).norm(), 1e-3)
       << solved.transpose();
@@ -204,7 +207,7 @@ RegistrarConfig one_second_epochs() {
   RegistrarConfig cfg;
   cfg.epoch_ns = 1'000'000'000;
   cfg.pairing_tolerance_ns = 100'000'000;
-  cfg.prior_sd = {2000, 0.02, 0.03};
+  cfg.prior_sd = {2000, 0.02, 0.03, 0.01, 10.0};
   return cfg;
 }
 
@@ -331,9 +334,10 @@ sampling: {period_s: 4, steps: 30}
   reg.flush();
   ASSERT_FALSE(epochs.empty());
   const Estimate& f = epochs.back().fused;
-  EXPECT_EQ(f.bias[5], 0.0);
-  EXPECT_EQ(f.covariance(5, 5), 0.0);
-  EXPECT_GT(f.covariance(4, 4), 0.0);
+  const int elevation_b = kBiasPerSite + kElevationParameter;
+  EXPECT_EQ(f.bias[elevation_b], 0.0);
+  EXPECT_EQ(f.covariance(elevation_b, elevation_b), 0.0);
+  EXPECT_GT(f.covariance(kBiasPerSite + kAzimuthParameter, kBiasPerSite + kAzimuthParameter), 0.0);
   EXPECT_EQ(epochs.back().observability[1].estimated_parameters, 2);
   EXPECT_EQ(epochs.back().observability[1].weakest_direction[2], 0.0);
 }

@@ -23,18 +23,31 @@ struct BiasReading {
   std::map<std::string, YamlField> where;  // "range_m" -> its key
 };
 
+// range_m and azimuth_rad are required, elevation_rad when asked; range_gain and time_s, newer,
+// keep `defaults`' when not given (a file written before them still reads the same).
 BiasReading read_bias_values(const YamlField& f, bool only_these = true,
-                             bool elevation_required = true) {
-  if (only_these) f.only_keys({"range_m", "azimuth_rad", "elevation_rad"});
+                             bool elevation_required = true,
+                             const core::SiteBias& defaults = core::SiteBias{}) {
+  if (only_these) f.only_keys({"range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s"});
   BiasReading r;
   const YamlField range = f["range_m"], azimuth = f["azimuth_rad"];
-  r.bias = {range.number(), azimuth.number(), 0.0};
+  r.bias = defaults;
+  r.bias.range_m = range.number();
+  r.bias.azimuth_rad = azimuth.number();
+  r.bias.elevation_rad = 0.0;
   r.where.emplace("range_m", range);
   r.where.emplace("azimuth_rad", azimuth);
   if (elevation_required || f.has("elevation_rad")) {
     const YamlField elevation = f["elevation_rad"];
     r.bias.elevation_rad = elevation.number();
     r.where.emplace("elevation_rad", elevation);
+  }
+  for (const auto& [key, value] :
+       {std::pair{"range_gain", &r.bias.range_gain}, std::pair{"time_s", &r.bias.time_s}}) {
+    if (!f.has(key)) continue;
+    const YamlField given = f[key];
+    *value = given.number();
+    r.where.emplace(key, given);
   }
   return r;
 }
@@ -175,8 +188,9 @@ core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId
   return d;
 }
 
-core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role, bool elevation_required) {
-  const BiasReading r = read_bias_values(f, true, elevation_required);
+core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role, bool elevation_required,
+                              const core::SiteBias& defaults) {
+  const BiasReading r = read_bias_values(f, true, elevation_required, defaults);
   FieldMap map;
   for (const auto& [name, where] : r.where) map.bind(name, where);
   map.raise_first(core::check(r.bias, role, ""), f);
@@ -218,7 +232,7 @@ void read_setting(const core::EngineSetting& s, const YamlField& f, core::Regist
       *std::get<bool*>(ref) = f.boolean();
       break;
     case core::SettingKind::bias: {
-      const BiasReading r = read_bias_values(f);
+      const BiasReading r = read_bias_values(f, true, true, *std::get<core::SiteBias*>(ref));
       *std::get<core::SiteBias*>(ref) = r.bias;
       for (const auto& [name, where] : r.where) map.bind(field + "." + name, where);
       return;

@@ -19,11 +19,29 @@ struct BoundPlot {
   // d measurement / d ECEF position at the truth: a radar's polar coordinates, an ADS-B
   // report's ECEF position itself (I).
   Eigen::Matrix3d position_jacobian;
-  Eigen::Matrix3d bias_jacobian;  // d measurement / d bias: I on the estimated parameters
+  // d measurement / d bias: I on the estimated polar offsets, rho e_range for the range gain,
+  // -(d measurement / d position) v for the time bias (the plot is of the position dt earlier).
+  Eigen::Matrix<double, 3, core::kBiasPerSite> bias_jacobian;
   // d measurement / d the target's altimeter offset: a 2d plot's height moves with it.
   Eigen::Vector3d offset_jacobian = Eigen::Vector3d::Zero();
   Eigen::Matrix3d weight;  // Sigma^-1
 };
+
+// d (measured coordinates) / d bias of a radar plot at range `range_m` whose coordinates move
+// with the target's position by `position_jacobian`, the target flying at `velocity_ecef`.
+Eigen::Matrix<double, 3, core::kBiasPerSite> bias_jacobian_of(
+    const SiteDescriptor& d, double range_m, const Eigen::Matrix3d& position_jacobian,
+    const Eigen::Vector3d& velocity_ecef) {
+  Eigen::Matrix<double, 3, core::kBiasPerSite> j =
+      Eigen::Matrix<double, 3, core::kBiasPerSite>::Zero();
+  for (int k = 0; k < core::kPolarParameters; ++k) j(k, k) = 1.0;
+  j(core::kRangeParameter, core::kRangeGainParameter) = range_m;
+  j.col(core::kTimeParameter) = -position_jacobian * velocity_ecef;
+  for (int k = 0; k < core::kBiasPerSite; ++k) {
+    if (!d.bias_model.estimates(k)) j.col(k).setZero();
+  }
+  return j;
+}
 
 // The index of a target's altimeter offset in the matrices below: after the n bias rows, before
 // the knot positions.
@@ -58,18 +76,19 @@ Eigen::MatrixXd eliminate(const Eigen::MatrixXd& m, int at) {
 // `offset`, coefficient * G on a knot position].
 void add_plot(Eigen::MatrixXd& m, const BoundPlot& p, int offset,
               std::initializer_list<std::pair<int, double>> positions) {
-  const int b = 3 * p.slot;
-  m.block<3, 3>(b, b) += p.bias_jacobian.transpose() * p.weight * p.bias_jacobian;
+  constexpr int kB = core::kBiasPerSite;
+  const int b = kB * p.slot;
+  m.block<kB, kB>(b, b) += p.bias_jacobian.transpose() * p.weight * p.bias_jacobian;
   const Eigen::Vector3d wo = p.weight * p.offset_jacobian;
-  const Eigen::Vector3d bwo = p.bias_jacobian.transpose() * wo;
-  m.block<3, 1>(b, offset) += bwo;
-  m.block<1, 3>(offset, b) += bwo.transpose();
+  const core::BiasVector bwo = p.bias_jacobian.transpose() * wo;
+  m.block<kB, 1>(b, offset) += bwo;
+  m.block<1, kB>(offset, b) += bwo.transpose();
   m(offset, offset) += p.offset_jacobian.dot(wo);
   for (const auto& [at, c] : positions) {
     const Eigen::Matrix3d wg = c * p.weight * p.position_jacobian;
-    const Eigen::Matrix3d bwg = p.bias_jacobian.transpose() * wg;
-    m.block<3, 3>(b, at) += bwg;
-    m.block<3, 3>(at, b) += bwg.transpose();
+    const Eigen::Matrix<double, kB, 3> bwg = p.bias_jacobian.transpose() * wg;
+    m.block<kB, 3>(b, at) += bwg;
+    m.block<3, kB>(at, b) += bwg.transpose();
     const Eigen::RowVector3d owg = p.offset_jacobian.transpose() * wg;
     m.block<1, 3>(offset, at) += owg;
     m.block<3, 1>(at, offset) += owg.transpose();
@@ -83,7 +102,7 @@ void add_plot(Eigen::MatrixXd& m, const BoundPlot& p, int offset,
 
 Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<core::Plot>& plots) {
   const int sites = static_cast<int>(sc.sites.size());
-  const int n = 3 * sites;
+  const int n = core::kBiasPerSite * sites;
   const core::RegistrarConfig cfg = registrar_config_for(sc);
   std::vector<core::SiteFrame> frames;
   std::map<SiteId, int> slot_of;
@@ -100,10 +119,14 @@ Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<cor
   for (const core::Plot& p : plots) {
     const auto target = target_of.find(p.target_id);
     if (target == target_of.end()) continue;
-    const double t_s = static_cast<double>(p.stamp_ns - sc.start_stamp_ns) * 1e-9;
+    const int slot = slot_of.at(p.site_id);
+    // A radar's plot stamped t + time_s is of the position at t.
+    const ScenarioSite& site = sc.sites[static_cast<std::size_t>(slot)];
+    const double time_bias =
+        site.descriptor.kind == core::SiteKind::adsb ? 0.0 : site.true_bias.time_s;
+    const double t_s = static_cast<double>(p.stamp_ns - sc.start_stamp_ns) * 1e-9 - time_bias;
     const auto position = sc.target_position_at(*target->second, t_s);
     if (!position) continue;
-    const int slot = slot_of.at(p.site_id);
     const core::SiteFrame& frame = frames[static_cast<std::size_t>(slot)];
     const auto& d = sc.sites[static_cast<std::size_t>(slot)].descriptor;
     BoundPlot b;
@@ -129,8 +152,8 @@ Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<cor
       const core::Geodetic at = core::ecef_to_geodetic(*position);
       b.position_jacobian.topRows<2>() = polar_of_position.topRows<2>();
       b.position_jacobian.row(2) = core::enu_to_ecef_rotation(at).col(2).transpose();
-      b.bias_jacobian.setZero();
-      for (int k = 0; k < 2; ++k) b.bias_jacobian(k, k) = d.bias_model.estimates(k) ? 1.0 : 0.0;
+      b.bias_jacobian = bias_jacobian_of(d, polar[0], b.position_jacobian,
+                                         sc.target_velocity_at(*target->second, t_s));
       b.offset_jacobian << 0.0, 0.0, 1.0;
       b.weight = Eigen::Vector3d(1.0 / (d.sigma_range_m * d.sigma_range_m),
                                  1.0 / (d.sigma_azimuth_rad * d.sigma_azimuth_rad),
@@ -142,9 +165,8 @@ Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<cor
       Eigen::Matrix3d h;
       core::polar_to_enu_with_jacobian(polar, enu, h);  // h = -d enu / d polar (eq. 7)
       b.position_jacobian = (-(frame.rotation() * h)).inverse();
-      b.bias_jacobian.setZero();
-      for (int k = 0; k < core::kBiasPerSite; ++k)
-        b.bias_jacobian(k, k) = d.bias_model.estimates(k) ? 1.0 : 0.0;
+      b.bias_jacobian = bias_jacobian_of(d, polar[0], b.position_jacobian,
+                                         sc.target_velocity_at(*target->second, t_s));
       b.weight = Eigen::Vector3d(1.0 / (d.sigma_range_m * d.sigma_range_m),
                                  1.0 / (d.sigma_azimuth_rad * d.sigma_azimuth_rad),
                                  1.0 / (d.sigma_elevation_rad * d.sigma_elevation_rad))

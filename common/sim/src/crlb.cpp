@@ -26,7 +26,7 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
   for (std::size_t i = 0; i < sc.sites.size(); ++i) {
     sites.push_back(std::make_unique<SiteModel>(sc.sites[i].descriptor, static_cast<int>(i)));
   }
-  const int n = 3 * static_cast<int>(sites.size());
+  const int n = core::kBiasPerSite * static_cast<int>(sites.size());
   const core::RegistrarConfig cfg = registrar_config_for(sc);
   // J starts at P0^-1; its vector part is not used. A parameter a bias model fixes has no
   // information and no variance: the bound is conditioned on it (core::solve_information).
@@ -48,9 +48,8 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
   // the true geometry, which is the posterior Cramér-Rao bound of a linear Gaussian model).
   Eigen::VectorXd walk_variance = Eigen::VectorXd::Zero(n);
   for (std::size_t i = 0; i < sc.sites.size(); ++i) {
-    const SiteBias& q = sc.sites[i].bias_drift_sd;
-    walk_variance.segment<3>(3 * static_cast<int>(i)) << q.range_m * q.range_m,
-        q.azimuth_rad * q.azimuth_rad, q.elevation_rad * q.elevation_rad;
+    walk_variance.segment<core::kBiasPerSite>(core::kBiasPerSite * static_cast<int>(i)) =
+        core::bias_vector_of(sc.sites[i].bias_drift_sd).cwiseAbs2();
   }
   walk_variance *= sc.period_s;
   // A bias step (maintenance) is the model's change: the bound knows when it happens (an oracle
@@ -62,9 +61,8 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
     for (std::size_t i = 0; i < sc.sites.size(); ++i) {
       for (const BiasStep& step : sc.sites[i].bias_steps) {
         if (step.t_s > (k - 1) * sc.period_s && step.t_s <= k * sc.period_s) {
-          grow.segment<3>(3 * static_cast<int>(i)) += Eigen::Vector3d(
-              change.range_m * change.range_m, change.azimuth_rad * change.azimuth_rad,
-              change.elevation_rad * change.elevation_rad);
+          grow.segment<core::kBiasPerSite>(core::kBiasPerSite * static_cast<int>(i)) +=
+              core::bias_vector_of(change).cwiseAbs2();
         }
       }
     }
@@ -87,9 +85,11 @@ Eigen::MatrixXd crlb_sd(const Scenario& sc) {
         if (sites[i]->kind() == core::SiteKind::adsb &&
             !sc.equipped(static_cast<int>(i), target.id))
           continue;
+        // At the truth: the target's true velocity is the time bias's column.
         group.push_back({sites[i].get(), core::measurement_of(*sites[i], *position),
-                         Eigen::Vector3d::Zero(),
-                         core::nacp_horizontal_sd_m(sc.sites[i].nacp).value_or(0.0)});
+                         core::BiasVector::Zero(),
+                         core::nacp_horizontal_sd_m(sc.sites[i].nacp).value_or(0.0),
+                         sc.target_velocity_at(target, k * sc.period_s), 0.0});
       }
       if (group.size() < 2) continue;
       build_co_observation<Eigen::Dynamic>(group, obs);

@@ -60,7 +60,8 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 std::string_view component_name(int c) {
-  static constexpr std::string_view names[] = {"range_m", "azimuth_rad", "elevation_rad"};
+  static constexpr std::string_view names[core::kBiasPerSite] = {
+      "range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s"};
   return names[c];
 }
 

@@ -40,7 +40,7 @@ struct Block {
 };
 
 std::vector<EstimateStatistics> empty_statistics(const Scenario& sc) {
-  const int n = 3 * static_cast<int>(sc.sites.size());
+  const int n = core::kBiasPerSite * static_cast<int>(sc.sites.size());
   std::vector<EstimateStatistics> stats;
   auto make = [&](std::string name, std::optional<TargetId> target) {
     EstimateStatistics s;
@@ -121,14 +121,12 @@ void record_steps(const Scenario& sc, const std::vector<EpochEstimate>& epochs,
           continue;
         }
         if (!detected || !sd_before || t < step.t_s + *detected || t >= next_t) continue;
-        const SiteBias truth = generators[i].true_bias_at(t);
-        const double truth_v[3] = {truth.range_m, truth.azimuth_rad, truth.elevation_rad};
-        const double moved[3] = {step.change.range_m, step.change.azimuth_rad,
-                                 step.change.elevation_rad};
+        const core::BiasVector truth_v = core::bias_vector_of(generators[i].true_bias_at(t));
+        const core::BiasVector moved = core::bias_vector_of(step.change);
         bool within = true;
-        for (int c = 0; c < 3; ++c) {
+        for (int c = 0; c < core::kBiasPerSite; ++c) {
           if (moved[c] == 0.0) continue;
-          const int col = 3 * static_cast<int>(i) + c;
+          const int col = core::kBiasPerSite * static_cast<int>(i) + c;
           if (std::abs(e.fused.bias[col] - truth_v[c]) > 2.0 * (*sd_before)[col]) within = false;
         }
         if (within) {
@@ -174,8 +172,8 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
   Eigen::VectorXd truth = sc.true_bias_vector();
   const auto truth_at = [&](int k) {
     for (std::size_t i = 0; i < generators.size(); ++i) {
-      const SiteBias b = generators[i].true_bias_at(k * sc.period_s);
-      truth.segment<3>(3 * static_cast<int>(i)) << b.range_m, b.azimuth_rad, b.elevation_rad;
+      truth.segment<core::kBiasPerSite>(core::kBiasPerSite * static_cast<int>(i)) =
+          core::bias_vector_of(generators[i].true_bias_at(k * sc.period_s));
     }
   };
   const std::vector<SiteId> sites = registrar.site_ids();
@@ -256,7 +254,7 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
   const bool aligned_bound = !sc.scans_synchronous();
   if (!aligned_bound) result.crlb = crlb_sd(sc);
   Eigen::MatrixXd bound_variance_sum =
-      Eigen::MatrixXd::Zero(sc.steps, 3 * static_cast<int>(sc.sites.size()));
+      Eigen::MatrixXd::Zero(sc.steps, core::kBiasPerSite * static_cast<int>(sc.sites.size()));
 
   const int blocks = (opt.runs + kRunsPerBlock - 1) / kRunsPerBlock;
   std::vector<std::optional<Block>> done(static_cast<std::size_t>(blocks));
@@ -273,7 +271,7 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
         block.stats = empty_statistics(sc);
         block.steps_seen = empty_steps(sc);
         block.bound_variance_sum =
-            Eigen::MatrixXd::Zero(sc.steps, 3 * static_cast<int>(sc.sites.size()));
+            Eigen::MatrixXd::Zero(sc.steps, core::kBiasPerSite * static_cast<int>(sc.sites.size()));
         const int first = b * kRunsPerBlock;
         const int last = std::min(opt.runs, first + kRunsPerBlock);
         for (int run = first; run < last; ++run) {

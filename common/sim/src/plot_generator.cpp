@@ -8,6 +8,7 @@
 #include "radreg/core/adsb_accuracy.hpp"
 #include "radreg/core/atmosphere.hpp"
 #include "radreg/core/hash.hpp"
+#include "radreg/core/observation.hpp"
 
 namespace radreg::sim {
 
@@ -68,36 +69,34 @@ PlotGenerator::PlotGenerator(const Scenario& scenario, std::uint64_t seed, int r
   const ScenarioSite& site = scenario_.sites[static_cast<std::size_t>(site_index_)];
   if (site.drifts()) {
     NoiseSource walk(run_seed(seed, run, site_index) ^ kWalkStream);
-    const Eigen::Vector3d sd =
-        Eigen::Vector3d(site.bias_drift_sd.range_m, site.bias_drift_sd.azimuth_rad,
-                        site.bias_drift_sd.elevation_rad) *
-        std::sqrt(scenario_.period_s);
-    walk_.assign(static_cast<std::size_t>(scenario_.steps) + 1, Eigen::Vector3d::Zero());
+    const core::BiasVector sd =
+        core::bias_vector_of(site.bias_drift_sd) * std::sqrt(scenario_.period_s);
+    // Range gain and time walk only when asked to: the polar walk's draws stay those of before.
+    const bool walks_more = sd[core::kRangeGainParameter] > 0.0 || sd[core::kTimeParameter] > 0.0;
+    walk_.assign(static_cast<std::size_t>(scenario_.steps) + 1, core::BiasVector::Zero());
     for (std::size_t j = 1; j < walk_.size(); ++j) {
-      walk_[j] = walk_[j - 1] +
-                 Eigen::Vector3d(walk.normal(), walk.normal(), walk.normal()).cwiseProduct(sd);
+      core::BiasVector step = core::BiasVector::Zero();
+      for (int c = 0; c < (walks_more ? core::kBiasPerSite : core::kPolarParameters); ++c)
+        step[c] = walk.normal();
+      walk_[j] = walk_[j - 1] + step.cwiseProduct(sd);
     }
   }
 }
 
 SiteBias PlotGenerator::true_bias_at(double t_s) const {
   const ScenarioSite& site = scenario_.sites[static_cast<std::size_t>(site_index_)];
-  SiteBias b = site.true_bias;
+  core::BiasVector b = core::bias_vector_of(site.true_bias);
   for (const BiasStep& step : site.bias_steps) {
     if (step.t_s > t_s) break;
-    b.range_m += step.change.range_m;
-    b.azimuth_rad += step.change.azimuth_rad;
-    b.elevation_rad += step.change.elevation_rad;
+    b += core::bias_vector_of(step.change);
   }
   if (!walk_.empty()) {
     // The walk is constant between sampling instants: its value at the last one at or before t.
     const auto j = static_cast<std::size_t>(std::clamp(std::floor(t_s / scenario_.period_s), 0.0,
                                                        static_cast<double>(walk_.size() - 1)));
-    b.range_m += walk_[j][0];
-    b.azimuth_rad += walk_[j][1];
-    b.elevation_rad += walk_[j][2];
+    b += walk_[j];
   }
-  return b;
+  return core::site_bias_of(b);
 }
 
 void PlotGenerator::adsb_report(const Eigen::Vector3d& position_ecef, core::Plot& p) {
@@ -158,7 +157,10 @@ std::vector<core::Plot> PlotGenerator::step(int k) {
       }
       const SiteBias bias = true_bias_at(t_s);
       p.sequence = ++sequence_;
-      p.range_m = truth[0] + bias.range_m + d.sigma_range_m * noise_.normal();
+      // The radar's clock is off by the time bias: it stamps what it saw at t as t + dt.
+      if (bias.time_s != 0.0) p.stamp_ns = scenario_.start_stamp_ns + to_ns(t_s + bias.time_s);
+      p.range_m =
+          (1.0 + bias.range_gain) * truth[0] + bias.range_m + d.sigma_range_m * noise_.normal();
       p.azimuth_rad =
           core::wrap_two_pi(truth[1] + bias.azimuth_rad + d.sigma_azimuth_rad * noise_.normal());
       if (d.kind == core::SiteKind::radar_2d) {

@@ -29,8 +29,8 @@ ReplaySites load_replay_sites(const std::string& path) {
       f["id"].fail("duplicate site id \"" + s.descriptor.site_id + "\"");
     out.sites.push_back(s.descriptor);
     every_bias = every_bias && f.has("bias");
-    truth.conservativeResize(truth.size() + 3);
-    truth.tail<3>() << s.true_bias.range_m, s.true_bias.azimuth_rad, s.true_bias.elevation_rad;
+    truth.conservativeResize(truth.size() + core::kBiasPerSite);
+    truth.tail<core::kBiasPerSite>() = core::bias_vector_of(s.true_bias);
   }
   if (every_bias) out.truth = truth;
   return out;

@@ -87,11 +87,26 @@ std::optional<Eigen::Vector3d> Scenario::target_position_at(const ScenarioTarget
   return a + u * (b - a);
 }
 
+Eigen::Vector3d Scenario::target_velocity_at(const ScenarioTarget& target, double t) const {
+  const Trajectory& tr = target.trajectory;
+  if (tr.kind == Trajectory::Kind::linear) {
+    const SiteDescriptor& s = sites[static_cast<std::size_t>(tr.frame_site)].descriptor;
+    const core::SiteFrame frame(
+        core::Geodetic{s.lat_deg * core::kDegToRad, s.lon_deg * core::kDegToRad, s.height_m});
+    return frame.rotation() * tr.velocity_mps;
+  }
+  const auto& w = tr.waypoints;
+  std::size_t i = 1;
+  while (i + 1 < w.size() && w[i].t_s < t) ++i;
+  return (core::geodetic_to_ecef(w[i].position) - core::geodetic_to_ecef(w[i - 1].position)) /
+         (w[i].t_s - w[i - 1].t_s);
+}
+
 Eigen::VectorXd Scenario::true_bias_vector() const {
-  Eigen::VectorXd b(3 * static_cast<int>(sites.size()));
+  Eigen::VectorXd b(core::kBiasPerSite * static_cast<int>(sites.size()));
   for (std::size_t i = 0; i < sites.size(); ++i) {
-    const SiteBias& s = sites[i].true_bias;
-    b.segment<3>(3 * static_cast<int>(i)) << s.range_m, s.azimuth_rad, s.elevation_rad;
+    b.segment<core::kBiasPerSite>(core::kBiasPerSite * static_cast<int>(i)) =
+        core::bias_vector_of(sites[i].true_bias);
   }
   return b;
 }

@@ -68,7 +68,7 @@ ScenarioSite parse_site(const YamlField& f, bool bias_required,
     s.bias_drift_sd = config::read_site_bias(*d, core::BiasRole::rate);
   if (auto steps = f.optional("bias_steps")) {
     for (const YamlField& st : steps->sequence()) {
-      st.only_keys({"t_s", "range_m", "azimuth_rad", "elevation_rad"});
+      st.only_keys({"t_s", "range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s"});
       BiasStep step;
       const YamlField t = st["t_s"];
       step.t_s = t.number_in(0, 1e7, "0 to 1e7 s");

@@ -6,8 +6,8 @@
 namespace radreg::core {
 namespace {
 constexpr std::array<std::string_view, 3> kKindNames{"3d", "2d", "adsb"};
-constexpr std::array<std::string_view, kBiasPerSite> kParameterNames{"range", "azimuth",
-                                                                     "elevation"};
+constexpr std::array<std::string_view, kBiasPerSite> kParameterNames{
+    "range", "azimuth", "elevation", "range_gain", "time"};
 
 template <std::size_t N>
 std::string joined(const std::array<std::string_view, N>& names) {

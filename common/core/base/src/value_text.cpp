@@ -14,7 +14,8 @@ std::string number_text(double v) {
 
 std::string bias_text(const SiteBias& b) {
   return "{range_m: " + number_text(b.range_m) + ", azimuth_rad: " + number_text(b.azimuth_rad) +
-         ", elevation_rad: " + number_text(b.elevation_rad) + "}";
+         ", elevation_rad: " + number_text(b.elevation_rad) +
+         ", range_gain: " + number_text(b.range_gain) + ", time_s: " + number_text(b.time_s) + "}";
 }
 
 }  // namespace radreg::core

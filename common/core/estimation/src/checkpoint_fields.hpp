@@ -62,10 +62,10 @@ inline void load_nuisance_term(CheckpointReader& r, const char* what, NuisanceTe
     r.fail(std::string(what) + ": without a positive prior");
 }
 
-// On at most dim / 3 sites, their slots ascending and below dim / 3.
+// On at most dim / kBiasPerSite sites, their slots ascending and below that.
 inline void load_site_information(CheckpointReader& r, const char* what, SiteInformation& info,
                                   int dim) {
-  const auto sites = static_cast<std::uint64_t>(dim / 3);
+  const auto sites = static_cast<std::uint64_t>(dim / kBiasPerSite);
   const std::uint64_t k = r.u64(what);
   if (k > sites) r.fail(std::string(what) + ": on more sites than are registered");
   std::vector<int> slots;
@@ -77,7 +77,7 @@ inline void load_site_information(CheckpointReader& r, const char* what, SiteInf
   }
   Eigen::MatrixXd matrix;
   Eigen::VectorXd vector;
-  const auto rows = static_cast<Eigen::Index>(3 * k);
+  const auto rows = static_cast<Eigen::Index>(kBiasPerSite * k);
   read_matrix_of(r, what, matrix, rows, rows);
   read_matrix_of(r, what, vector, rows, 1);
   info.assign(std::move(slots), std::move(matrix), std::move(vector));

@@ -34,20 +34,20 @@ void FusedFilter::resize(const Prior& prior) {
 }
 
 std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, double dt_s,
-                                                const std::vector<Eigen::Matrix3d>& change_fisher,
-                                                const std::vector<Eigen::Vector3d>& change_score,
+                                                const std::vector<SiteFisher>& change_fisher,
+                                                const std::vector<BiasVector>& change_score,
                                                 const std::vector<bool>& testable) {
   const int n = target_sum.dim();
-  const int sites = n / 3;
+  const int sites = n / kBiasPerSite;
   const auto is_fixed = [this](int row) {
     return std::binary_search(fixed_.begin(), fixed_.end(), row);
   };
   // Adds per-parameter variances to each estimated parameter of a site.
   const auto inflate = [&](Eigen::MatrixXd& p, int s, const SiteBias& sd, double scale) {
-    const double v[kBiasPerSite] = {sd.range_m * sd.range_m, sd.azimuth_rad * sd.azimuth_rad,
-                                    sd.elevation_rad * sd.elevation_rad};
+    const BiasVector v = bias_vector_of(sd).cwiseAbs2();
     for (int k = 0; k < kBiasPerSite; ++k) {
-      if (!is_fixed(3 * s + k)) p(3 * s + k, 3 * s + k) += v[k] * scale;
+      const int r = kBiasPerSite * s + k;
+      if (!is_fixed(r)) p(r, r) += v[k] * scale;
     }
   };
   // Predict: P += Q dt (the random walk of every site's bias).
@@ -68,8 +68,8 @@ std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, d
     if (static_cast<int>(window_.size()) == detection_.window_epochs) {
       for (int s = 0; s < sites; ++s) {
         if (!testable[static_cast<std::size_t>(s)]) continue;
-        Eigen::Matrix3d fisher = Eigen::Matrix3d::Zero();
-        Eigen::Vector3d score = Eigen::Vector3d::Zero();
+        SiteFisher fisher = SiteFisher::Zero();
+        BiasVector score = BiasVector::Zero();
         for (const WindowEntry& w : window_) {
           fisher += w.fisher[static_cast<std::size_t>(s)];
           score += w.score[static_cast<std::size_t>(s)];
@@ -77,7 +77,7 @@ std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, d
         // The test is on the parameters the site's model estimates.
         int dof = 0;
         for (int k = 0; k < kBiasPerSite; ++k) {
-          if (!is_fixed(3 * s + k)) {
+          if (!is_fixed(kBiasPerSite * s + k)) {
             ++dof;
             continue;
           }
@@ -87,7 +87,7 @@ std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, d
           score[k] = 0.0;
         }
         if (dof == 0) continue;
-        const Eigen::LLT<Eigen::Matrix3d> f(fisher);
+        const Eigen::LLT<SiteFisher> f(fisher);
         if (f.info() != Eigen::Success) continue;
         const double glr = score.dot(f.solve(score));
         if (glr > threshold_by_dof_[static_cast<std::size_t>(dof)]) changes.push_back({s, glr});
@@ -137,7 +137,8 @@ void FusedFilter::load(CheckpointReader& r, int dim) {
   for (std::size_t i = 0; i < entries; ++i) {
     WindowEntry e;
     const std::size_t sites = r.count("a window entry's sites");
-    if (sites != static_cast<std::size_t>(dim / 3)) r.fail("a window entry of another site count");
+    if (sites != static_cast<std::size_t>(dim / kBiasPerSite))
+      r.fail("a window entry of another site count");
     e.fisher.resize(sites);
     e.score.resize(sites);
     for (auto& f : e.fisher) r.matrix("a window entry's Fisher information", f);

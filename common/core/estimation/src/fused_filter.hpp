@@ -33,8 +33,8 @@ class FusedFilter {
   // bias (gate.hpp: add_change_evidence) and whether the site is informed enough to test.
   // Returns the changes detected in it.
   std::vector<DetectedChange> update(const Information& target_sum, double dt_s,
-                                     const std::vector<Eigen::Matrix3d>& change_fisher,
-                                     const std::vector<Eigen::Vector3d>& change_score,
+                                     const std::vector<SiteFisher>& change_fisher,
+                                     const std::vector<BiasVector>& change_score,
                                      const std::vector<bool>& testable);
   const Estimate& estimate() const { return estimate_; }
 
@@ -45,8 +45,8 @@ class FusedFilter {
 
  private:
   struct WindowEntry {
-    std::vector<Eigen::Matrix3d> fisher;
-    std::vector<Eigen::Vector3d> score;
+    std::vector<SiteFisher> fisher;
+    std::vector<BiasVector> score;
   };
 
   DriftSettings drift_;

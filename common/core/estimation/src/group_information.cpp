@@ -16,11 +16,12 @@ void build_group_information(std::span<const SiteMeasurement> measurements, Grou
     GroupSiteTerms& t = out.sites[static_cast<std::size_t>(s)];
     Eigen::Vector3d enu;
     Eigen::Matrix3d h;
-    detail::convert_plot(*m.site, m.polar - m.lin_bias, enu, h);
+    detail::convert_plot(*m.site, m.polar - m.lin_bias.head<kPolarParameters>(), enu, h);
     const Eigen::Matrix3d& rot = m.site->frame.rotation();
     out.slots[static_cast<std::size_t>(s)] = m.site->slot;
     t.a.noalias() = rot * h;
-    t.pseudo_position = m.site->frame.origin_ecef() + rot * enu - t.a * m.lin_bias;
+    t.pseudo_position = m.site->frame.origin_ecef() + rot * enu + motion_of(m) -
+                        t.a * m.lin_bias.head<kPolarParameters>();
     t.noise_variance = m.site->noise_variance;
     const Eigen::Matrix3d a_inverse = h.inverse() * rot.transpose();
     t.weight_design.noalias() = -(t.noise_variance.cwiseInverse().asDiagonal() * a_inverse);
@@ -35,12 +36,14 @@ void build_group_information(std::span<const SiteMeasurement> measurements, Grou
   const Eigen::Vector3d mean_offset = position.solve(weighted_offset);  // x^ - q_0
   // F_s = C^-1 L_s^T with X = C C^T, so that L_s X^-1 L_t^T = F_s^T F_t.
   std::vector<Eigen::Matrix3d> f(static_cast<std::size_t>(k));
-  out.matrix.resize(3 * k, 3 * k);
-  out.vector.resize(3 * k);
+  // Each site's rows of beta: the polar offsets' three, then range gain and time, which a
+  // site in this form does not estimate (zero).
+  out.matrix.setZero(kBiasPerSite * k, kBiasPerSite * k);
+  out.vector.setZero(kBiasPerSite * k);
   for (int s = 0; s < k; ++s) {
     const GroupSiteTerms& t = out.sites[static_cast<std::size_t>(s)];
     f[static_cast<std::size_t>(s)] = position.matrixL().solve(t.weight_design.transpose());
-    out.vector.segment<3>(3 * s).noalias() =
+    out.vector.segment<3>(kBiasPerSite * s).noalias() =
         t.weight_design * (t.pseudo_position - out.sites[0].pseudo_position - mean_offset);
   }
   for (int s = 0; s < k; ++s) {
@@ -50,10 +53,10 @@ void build_group_information(std::span<const SiteMeasurement> measurements, Grou
           -f[static_cast<std::size_t>(s)].transpose() * f[static_cast<std::size_t>(u)];
       if (u == s) {
         block.diagonal() += out.sites[static_cast<std::size_t>(s)].noise_variance.cwiseInverse();
-        out.matrix.block<3, 3>(3 * s, 3 * s) = block;
+        out.matrix.block<3, 3>(kBiasPerSite * s, kBiasPerSite * s) = block;
       } else {
-        out.matrix.block<3, 3>(3 * s, 3 * u) = block;
-        out.matrix.block<3, 3>(3 * u, 3 * s) = block.transpose();
+        out.matrix.block<3, 3>(kBiasPerSite * s, kBiasPerSite * u) = block;
+        out.matrix.block<3, 3>(kBiasPerSite * u, kBiasPerSite * s) = block.transpose();
       }
     }
   }
@@ -66,7 +69,8 @@ Eigen::MatrixXd group_gain(const GroupInformation& group, const Eigen::MatrixXd&
   for (int s = 0; s < k; ++s) {
     noise.segment<3>(3 * s) = group.sites[static_cast<std::size_t>(s)].noise_variance;
     for (int u = 0; u < k; ++u)
-      p_sub.block<3, 3>(3 * s, 3 * u) = p.block<3, 3>(3 * group.slot(s), 3 * group.slot(u));
+      p_sub.block<3, 3>(3 * s, 3 * u) =
+          p.block<3, 3>(kBiasPerSite * group.slot(s), kBiasPerSite * group.slot(u));
   }
   Eigen::MatrixXd sum = p_sub;
   sum.diagonal() += noise;
@@ -88,8 +92,8 @@ double group_normalized_innovation(const GroupInformation& group, const Eigen::V
     const GroupSiteTerms& t = group.sites[static_cast<std::size_t>(s)];
     const GroupSiteTerms& ref = group.sites[0];
     residual[static_cast<std::size_t>(s)] = (t.pseudo_position - ref.pseudo_position) +
-                                            t.a * b.segment<3>(3 * group.slot(s)) -
-                                            ref.a * b.segment<3>(3 * group.slot(0));
+                                            t.a * b.segment<3>(kBiasPerSite * group.slot(s)) -
+                                            ref.a * b.segment<3>(kBiasPerSite * group.slot(0));
     weighted.noalias() += t.weight * residual[static_cast<std::size_t>(s)];
   }
   const Eigen::Vector3d mean = group.position_information.llt().solve(weighted);

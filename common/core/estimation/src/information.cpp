@@ -27,25 +27,27 @@ Information& Information::operator+=(const Information& other) {
 void SiteInformation::add_to(Information& total) const {
   const int k = static_cast<int>(slots_.size());
   for (int a = 0; a < k; ++a) {
-    const int ra = 3 * slots_[static_cast<std::size_t>(a)];
+    const int ra = kBiasPerSite * slots_[static_cast<std::size_t>(a)];
     for (int b = 0; b < k; ++b) {
-      total.matrix.block<3, 3>(ra, 3 * slots_[static_cast<std::size_t>(b)]) +=
-          matrix_.block<3, 3>(3 * a, 3 * b);
+      total.matrix.block<kBiasPerSite, kBiasPerSite>(
+          ra, kBiasPerSite * slots_[static_cast<std::size_t>(b)]) +=
+          matrix_.block<kBiasPerSite, kBiasPerSite>(kBiasPerSite * a, kBiasPerSite * b);
     }
-    total.vector.segment<3>(ra) += vector_.segment<3>(3 * a);
+    total.vector.segment<kBiasPerSite>(ra) += vector_.segment<kBiasPerSite>(kBiasPerSite * a);
   }
   if (!has_nuisance()) return;
   // The altimeter offset eliminated: minus c c^T / s and c u / s, s its information with the
   // prior's (mean 0).
   const double s = nuisance_information_ + nuisance_prior_information_;
   for (int a = 0; a < k; ++a) {
-    const int ra = 3 * slots_[static_cast<std::size_t>(a)];
-    const Eigen::Vector3d ca = nuisance_cross_.segment<3>(3 * a) / s;
+    const int ra = kBiasPerSite * slots_[static_cast<std::size_t>(a)];
+    const BiasVector ca = nuisance_cross_.segment<kBiasPerSite>(kBiasPerSite * a) / s;
     for (int b = 0; b < k; ++b) {
-      total.matrix.block<3, 3>(ra, 3 * slots_[static_cast<std::size_t>(b)]).noalias() -=
-          ca * nuisance_cross_.segment<3>(3 * b).transpose();
+      total.matrix
+          .block<kBiasPerSite, kBiasPerSite>(ra, kBiasPerSite * slots_[static_cast<std::size_t>(b)])
+          .noalias() -= ca * nuisance_cross_.segment<kBiasPerSite>(kBiasPerSite * b).transpose();
     }
-    total.vector.segment<3>(ra) -= ca * nuisance_vector_;
+    total.vector.segment<kBiasPerSite>(ra) -= ca * nuisance_vector_;
   }
 }
 
@@ -71,21 +73,21 @@ int SiteInformation::index_of(int slot) const {
 void SiteInformation::insert(int slot) {
   const auto at = std::lower_bound(slots_.begin(), slots_.end(), slot);
   if (at != slots_.end() && *at == slot) return;
-  const int p = 3 * static_cast<int>(at - slots_.begin());
+  const int p = kBiasPerSite * static_cast<int>(at - slots_.begin());
   const int n = static_cast<int>(vector_.size());
   slots_.insert(at, slot);
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n + 3, n + 3);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n + kBiasPerSite, n + kBiasPerSite);
   m.topLeftCorner(p, p) = matrix_.topLeftCorner(p, p);
   m.topRightCorner(p, n - p) = matrix_.topRightCorner(p, n - p);
   m.bottomLeftCorner(n - p, p) = matrix_.bottomLeftCorner(n - p, p);
   m.bottomRightCorner(n - p, n - p) = matrix_.bottomRightCorner(n - p, n - p);
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(n + 3);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(n + kBiasPerSite);
   v.head(p) = vector_.head(p);
   v.tail(n - p) = vector_.tail(n - p);
   matrix_ = std::move(m);
   vector_ = std::move(v);
   if (nuisance_cross_.size() > 0) {
-    Eigen::VectorXd c = Eigen::VectorXd::Zero(n + 3);
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(n + kBiasPerSite);
     c.head(p) = nuisance_cross_.head(p);
     c.tail(n - p) = nuisance_cross_.tail(n - p);
     nuisance_cross_ = std::move(c);
@@ -94,7 +96,7 @@ void SiteInformation::insert(int slot) {
 
 void SiteInformation::assign(std::vector<int> slots, Eigen::MatrixXd matrix,
                              Eigen::VectorXd vector) {
-  const auto k = static_cast<Eigen::Index>(3 * slots.size());
+  const auto k = static_cast<Eigen::Index>(kBiasPerSite * slots.size());
   for (std::size_t i = 0; i < slots.size(); ++i) {
     if (slots[i] < 0 || (i > 0 && slots[i] <= slots[i - 1]))
       throw std::invalid_argument("site slots not ascending and non-negative");
@@ -128,14 +130,13 @@ Prior make_prior(const SiteBias& mean, const SiteBias& sd, const std::vector<Bia
   p.mean.resize(kBiasPerSite * sites);
   p.variance.resize(kBiasPerSite * sites);
   for (int i = 0; i < sites; ++i) {
-    p.mean.segment<3>(3 * i) << mean.range_m, mean.azimuth_rad, mean.elevation_rad;
-    p.variance.segment<3>(3 * i) << sd.range_m * sd.range_m, sd.azimuth_rad * sd.azimuth_rad,
-        sd.elevation_rad * sd.elevation_rad;
+    p.mean.segment<kBiasPerSite>(kBiasPerSite * i) = bias_vector_of(mean);
+    p.variance.segment<kBiasPerSite>(kBiasPerSite * i) = bias_vector_of(sd).cwiseAbs2();
     for (int k = 0; k < kBiasPerSite; ++k) {
       if (models[static_cast<std::size_t>(i)].estimates(k)) continue;
-      p.mean[3 * i + k] = 0.0;
-      p.variance[3 * i + k] = 0.0;
-      p.fixed.push_back(3 * i + k);
+      p.mean[kBiasPerSite * i + k] = 0.0;
+      p.variance[kBiasPerSite * i + k] = 0.0;
+      p.fixed.push_back(kBiasPerSite * i + k);
     }
   }
   return p;

@@ -1,6 +1,7 @@
 #include "radreg/core/target_filter.hpp"
 
 #include <stdexcept>
+#include <vector>
 
 #include "checkpoint_fields.hpp"
 
@@ -19,11 +20,19 @@ void TargetFilter::add_fusion_terms(Information& total) const {
     information_.add_to(total);
     return;
   }
-  // Eq. 10-11: P_i^-1 and P_i^-1 beta_i.
-  Eigen::LLT<Eigen::MatrixXd> llt(covariance_);
+  // Eq. 10-11: P_i^-1 and P_i^-1 beta_i, on the rows the sites' models estimate (the fixed
+  // ones have no variance, and no information to give).
+  std::vector<int> fixed;
+  for (int r = 0; r < static_cast<int>(covariance_.rows()); ++r) {
+    if (covariance_(r, r) == 0.0) fixed.push_back(r);
+  }
+  Eigen::MatrixXd covariance = covariance_;
+  isolate_fixed(covariance, fixed, 1.0);
+  Eigen::LLT<Eigen::MatrixXd> llt(covariance);
   if (llt.info() != Eigen::Success) throw std::runtime_error("target covariance lost definiteness");
-  const Eigen::MatrixXd inverse =
+  Eigen::MatrixXd inverse =
       llt.solve(Eigen::MatrixXd::Identity(covariance_.rows(), covariance_.cols()));
+  isolate_fixed(inverse, fixed, 0.0);
   total.matrix += inverse;
   total.vector += inverse * bias_;
 }

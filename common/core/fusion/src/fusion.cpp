@@ -106,11 +106,11 @@ std::optional<EpochEstimate> Fusion::fuse(std::int64_t epoch, std::int64_t stamp
     // Moving biases: the targets' information since the last epoch updates the filter, after
     // the prediction over the time since then.
     Information sum(n);
-    std::vector<Eigen::Matrix3d> change_fisher;
-    std::vector<Eigen::Vector3d> change_score;
+    std::vector<SiteFisher> change_fisher;
+    std::vector<BiasVector> change_score;
     if (config_.change_detection.enabled) {
-      change_fisher.assign(sites_.size(), Eigen::Matrix3d::Zero());
-      change_score.assign(sites_.size(), Eigen::Vector3d::Zero());
+      change_fisher.assign(sites_.size(), SiteFisher::Zero());
+      change_score.assign(sites_.size(), BiasVector::Zero());
     }
     for (const EpochInformation* p : parts) {
       sum += p->information.dim() == n ? p->information : grown(p->information);
@@ -190,7 +190,7 @@ void Fusion::save(CheckpointWriter& w) const {
 
 void Fusion::load(CheckpointReader& r, int sites) {
   r.tag("fusion");
-  const int dim = 3 * sites;
+  const int dim = kBiasPerSite * sites;
   if (static_cast<int>(sites_.size()) != sites) r.fail("a fusion of another site count");
   read_matrix_of(r, "the linearisation point", bias_, dim, 1);
   read_matrix_of(r, "the linearisation covariance", covariance_, dim, dim);

@@ -16,10 +16,22 @@ Eigen::Vector3d measurement_of(const SiteModel& site, const Eigen::Vector3d& pos
 
 namespace detail {
 
+void fill_site_design(const SiteModel& site, const Eigen::Matrix3d& a_polar, double range_m,
+                      const Eigen::Vector3d& velocity_ecef, SiteDesign& a) {
+  a.leftCols<kPolarParameters>() = a_polar;
+  a.col(kRangeGainParameter) = a_polar.col(kRangeParameter) * range_m;
+  a.col(kTimeParameter) = velocity_ecef;
+  for (int p = 0; p < kBiasPerSite; ++p) {
+    if (!site.estimates(p)) a.col(p).setZero();
+  }
+}
+
 SiteTerms adsb_terms(const SiteMeasurement& m) {
   const Geodetic reported{m.polar[0], m.polar[1], m.polar[2]};
   SiteTerms t;
-  t.position_ecef = geodetic_to_ecef(reported);
+  // An ADS-B report's time is the aircraft's own (GNSS): no time bias, but a lead to the
+  // co-observation's time.
+  t.position_ecef = geodetic_to_ecef(reported) + m.velocity_ecef * m.lead_s;
   t.a.setZero();
   const double horizontal =
       m.horizontal_sd_m > 0.0 ? m.horizontal_sd_m : m.site->descriptor.sigma_horizontal_m;
@@ -34,8 +46,9 @@ SiteTerms adsb_terms(const SiteMeasurement& m) {
 
 SiteTerms radar_2d_terms(const SiteMeasurement& m) {
   const SiteModel& site = *m.site;
-  const double range = m.polar[0] - m.lin_bias[0];
-  const double azimuth = m.polar[1] - m.lin_bias[1];
+  const Eigen::Vector3d offset = polar_offset(m.lin_bias, m.polar[0]);
+  const double range = m.polar[0] - offset[0];
+  const double azimuth = m.polar[1] - offset[1];
   const double height = m.polar[2];
   // The plot's check (registrar) made sure its height is in reach at its measured range, below
   // kMax2dElevationRad: a linearisation bias cannot take it out of reach unless it is a good
@@ -53,16 +66,14 @@ SiteTerms radar_2d_terms(const SiteMeasurement& m) {
   chain.row(2) << e.per_range, e.per_azimuth, e.per_height;
   const Eigen::Matrix3d& rot = site.frame.rotation();
   SiteTerms t;
-  t.position_ecef = site.frame.origin_ecef() + rot * enu;
-  t.a.noalias() = rot * (h * chain);
-  t.noise_cov.noalias() = t.a * site.noise_variance.asDiagonal() * t.a.transpose();
+  t.position_ecef = site.frame.origin_ecef() + rot * enu + motion_of(m);
+  const Eigen::Matrix3d a_polar = rot * (h * chain);
+  t.noise_cov.noalias() = a_polar * site.noise_variance.asDiagonal() * a_polar.transpose();
   // The height's error is the aircraft's altimeter offset (a nuisance of the target) and the
-  // report's quantisation (in noise_cov): it is no bias of the site.
-  t.nuisance = t.a.col(2);
-  t.a.col(2).setZero();
-  for (int p = 0; p < 2; ++p) {
-    if (!site.estimates(p)) t.a.col(p).setZero();
-  }
+  // report's quantisation (in noise_cov): it is no bias of the site, and its bias model holds no
+  // elevation (site_kind.hpp), which zeroes that column.
+  t.nuisance = a_polar.col(2);
+  fill_site_design(site, a_polar, range, m.velocity_ecef, t.a);
   return t;
 }
 

@@ -64,7 +64,7 @@ int place_columns(const UnitRecipe& recipe, Scratch<K>& scratch) {
   if (recipe.previous) {
     for (int s : recipe.previous->slots) previous_column.push_back(column_of(s));
   }
-  return 3 * static_cast<int>(slots.size());
+  return kBiasPerSite * static_cast<int>(slots.size());
 }
 
 // Phase 2: each row block, its plot minus its knots' interpolation (eq. 8 with the aligned
@@ -90,7 +90,7 @@ void stack_rows(const UnitRecipe& recipe, int rows, int cols, Scratch<K>& scratc
     const auto own = static_cast<std::size_t>(row.own);
     const SiteMeasurement& m = recipe.plots[own];
     pseudo.template segment<3>(3 * r) = terms[own].position_ecef - terms[own].a * m.lin_bias;
-    design.template block<3, 3>(3 * r, 3 * column[own]) -= terms[own].a;
+    design.template block<3, kBiasPerSite>(3 * r, kBiasPerSite * column[own]) -= terms[own].a;
     if (nuisance) scratch.nuisance.template segment<3>(3 * r) -= terms[own].nuisance;
     weight(r, row.own) -= 1.0;
     for (int i = 0; i < row.ref_count; ++i) {
@@ -98,7 +98,7 @@ void stack_rows(const UnitRecipe& recipe, int rows, int cols, Scratch<K>& scratc
       const double c = row.coefficient[static_cast<std::size_t>(i)];
       pseudo.template segment<3>(3 * r) -=
           c * (terms[q].position_ecef - terms[q].a * recipe.plots[q].lin_bias);
-      design.template block<3, 3>(3 * r, 3 * column[q]) += c * terms[q].a;
+      design.template block<3, kBiasPerSite>(3 * r, kBiasPerSite * column[q]) += c * terms[q].a;
       if (nuisance) scratch.nuisance.template segment<3>(3 * r) += c * terms[q].nuisance;
       weight(r, static_cast<int>(q)) += c;
     }
@@ -151,8 +151,9 @@ void condition_on_previous(const UnitRecipe& recipe, Scratch<K>& scratch) {
     if (scratch.nuisance_prior_information > 0.0)
       scratch.nuisance.template segment<3>(3 * r) -= ur * prev.knot_nuisance;
     for (std::size_t i = 0; i < scratch.previous_column.size(); ++i) {
-      scratch.design.template block<3, 3>(3 * r, 3 * scratch.previous_column[i]) -=
-          ur * prev.knot_design.middleCols<3>(3 * static_cast<int>(i));
+      scratch.design.template block<3, kBiasPerSite>(3 * r,
+                                                     kBiasPerSite * scratch.previous_column[i]) -=
+          ur * prev.knot_design.middleCols<kBiasPerSite>(kBiasPerSite * static_cast<int>(i));
     }
   }
 }

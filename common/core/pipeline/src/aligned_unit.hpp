@@ -36,7 +36,7 @@ struct UnitRow {
 // the projections below, so a unit passes on O(k) numbers, not its whitened rows.
 struct WhitenedUnit {
   std::vector<int> slots;
-  Eigen::MatrixXd knot_design;  // Z^T (whitened design), on slots (3 x 3|slots|)
+  Eigen::MatrixXd knot_design;  // Z^T (whitened design), on slots (3 x kBiasPerSite |slots|)
   Eigen::Vector3d knot_pseudo;  // Z^T (whitened pseudo-measurement)
   Eigen::Matrix3d knot_gram;    // Z^T Z
   Eigen::Matrix3d knot_noise;   // the closing knot's A Sigma A^T, as this unit used it

@@ -1,5 +1,7 @@
 #include "radreg/core/publication_policy.hpp"
 
+#include "radreg/core/observation.hpp"
+
 #include <cmath>
 
 namespace radreg::core {
@@ -23,10 +25,9 @@ void PublicationPolicy::published(const EpochEstimate& e, std::int64_t now_ns) {
 }
 
 bool PublicationPolicy::converged(const EpochEstimate& e) const {
-  const double limit[3] = {settings_.converged_sd.range_m, settings_.converged_sd.azimuth_rad,
-                           settings_.converged_sd.elevation_rad};
+  const BiasVector limit = bias_vector_of(settings_.converged_sd);
   for (int i = 0; i < e.fused.bias.size(); ++i) {
-    if (std::sqrt(e.fused.covariance(i, i)) > limit[i % 3]) return false;
+    if (std::sqrt(e.fused.covariance(i, i)) > limit[i % kBiasPerSite]) return false;
   }
   if (e.observability.size() * kBiasPerSite != static_cast<std::size_t>(e.fused.bias.size()))
     return false;

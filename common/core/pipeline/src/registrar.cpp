@@ -67,7 +67,7 @@ void Registrar::Impl::rebuild_prior() {
 
 SiteRegistration Registrar::Impl::register_site(const SiteDescriptor& d) {
   validate(d);
-  if (config_.estimator == EstimatorKind::paper && !d.bias_model.estimates_all())
+  if (config_.estimator == EstimatorKind::paper && !d.bias_model.polar_only())
     throw std::invalid_argument("site " + d.site_id + ": bias_model " + to_string(d.bias_model) +
                                 " needs the relinearized estimator (the paper's per-target "
                                 "filter estimates every parameter of every site)");
@@ -356,8 +356,8 @@ EpochInformation Registrar::Impl::start_part(std::int64_t epoch,
   part.sites = site_ids();
   part.bias_models = bias_models();
   if (command.change_evidence) {
-    part.change_fisher.assign(sites_.size(), Eigen::Matrix3d::Zero());
-    part.change_score.assign(sites_.size(), Eigen::Vector3d::Zero());
+    part.change_fisher.assign(sites_.size(), SiteFisher::Zero());
+    part.change_score.assign(sites_.size(), BiasVector::Zero());
   }
   return part;
 }
@@ -492,7 +492,7 @@ bool Registrar::Impl::apply_fused_state(const FusedState& state) {
   const std::vector<SiteId> ids = site_ids();
   const std::size_t k = std::min(ids.size(), state.sites.size());
   if (!std::equal(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(k), state.sites.begin()) ||
-      state.bias.size() != static_cast<Eigen::Index>(3 * state.sites.size()) ||
+      state.bias.size() != static_cast<Eigen::Index>(kBiasPerSite * state.sites.size()) ||
       state.covariance.rows() != state.bias.size() ||
       state.covariance.cols() != state.bias.size() ||
       state.site_co_observations.size() != state.sites.size()) {
@@ -501,7 +501,7 @@ bool Registrar::Impl::apply_fused_state(const FusedState& state) {
                         "the same registrar.expected_sites");
   }
   // Sites this shard registered after the fusion last heard of them keep their prior.
-  const auto rows = static_cast<Eigen::Index>(3 * k);
+  const auto rows = static_cast<Eigen::Index>(kBiasPerSite * k);
   if (config_.estimator == EstimatorKind::relinearized) {
     linearization_.head(rows) = state.bias.head(rows);
     linearization_covariance_.topLeftCorner(rows, rows) =

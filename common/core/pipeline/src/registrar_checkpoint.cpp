@@ -17,8 +17,9 @@ namespace {
 
 // 3: sites' kind and bias model, ADS-B plots' sd, position_out_of_range, observability's count,
 // ADS-B disagreements. 4: 2d sites (atmosphere, sigma_baro, altitude resolution), targets'
-// altimeter offsets, altitude_out_of_range.
-constexpr std::uint64_t kEngineFormat = 5;
+// altimeter offsets, altitude_out_of_range. 5: debias_conversion. 6: five bias parameters per
+// site (range gain and time), plots' velocity in aligned chains.
+constexpr std::uint64_t kEngineFormat = 6;
 
 std::string shown(double v) {
   std::ostringstream s;
@@ -112,7 +113,7 @@ EpochEstimate load_epoch(CheckpointReader& r) {
   e.stamp_ns = r.i64("the latest epoch's stamp");
   e.sites.resize(r.count("the latest epoch's sites"));
   for (auto& s : e.sites) s = r.text("the latest epoch's site");
-  const auto dim = static_cast<int>(3 * e.sites.size());
+  const auto dim = static_cast<int>(kBiasPerSite * e.sites.size());
   load_estimate(r, "the latest fused estimate", e.fused, dim);
   e.targets_used = r.u64("the latest epoch's targets");
   e.co_observations_used = r.u64("the latest epoch's co-observations");
@@ -197,7 +198,8 @@ EpochInformation load_part(CheckpointReader& r, int dim) {
   p.stamp_ns = r.i64("the awaited part's stamp");
   p.previous_epoch = r.optional_i64("the awaited part's previous epoch");
   p.sites.resize(r.count("the awaited part's sites"));
-  if (static_cast<int>(3 * p.sites.size()) != dim) r.fail("an awaited part of other sites");
+  if (static_cast<int>(kBiasPerSite * p.sites.size()) != dim)
+    r.fail("an awaited part of other sites");
   for (auto& s : p.sites) s = r.text("the awaited part's site");
   p.bias_models.resize(r.count("the awaited part's bias models"));
   for (BiasModel& m : p.bias_models)
@@ -216,8 +218,8 @@ EpochInformation load_part(CheckpointReader& r, int dim) {
   p.change_fisher.resize(evidence);
   p.change_score.resize(evidence);
   for (std::size_t s = 0; s < evidence; ++s) {
-    read_matrix_of(r, "a site's change evidence", p.change_fisher[s], 3, 3);
-    read_matrix_of(r, "a site's change score", p.change_score[s], 3, 1);
+    read_matrix_of(r, "a site's change evidence", p.change_fisher[s], kBiasPerSite, kBiasPerSite);
+    read_matrix_of(r, "a site's change score", p.change_score[s], kBiasPerSite, 1);
   }
   return p;
 }
@@ -354,7 +356,7 @@ void Registrar::Impl::restore(CheckpointReader& r) {
   }
 
   r.tag("pipeline");
-  const int dim = static_cast<int>(3 * sites_.size());
+  const int dim = static_cast<int>(kBiasPerSite * sites_.size());
   counters_ = load_counters(r);
   if (r.boolean("the latest estimate's presence")) {
     latest_ = load_epoch(r);

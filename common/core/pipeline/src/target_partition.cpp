@@ -10,7 +10,39 @@ namespace radreg::core {
 TargetPartition::TargetPartition(EstimatorKind kind,
                                  const std::vector<std::unique_ptr<SiteModel>>* sites,
                                  const Prior* prior)
-    : kind_(kind), sites_(sites), prior_(prior) {}
+    : kind_(kind), sites_(sites), prior_(prior) {
+  resize_filters();
+}
+
+bool TargetPartition::track_velocity(TargetState& state, const PendingPlot* plot,
+                                     std::int64_t before_ns,
+                                     std::span<SiteMeasurement> plots) const {
+  if (!tracks_velocity_) return true;
+  if (plot != nullptr) {
+    // Where the plot puts the target, uncorrected: a site's constant bias cancels in the track.
+    const SiteMeasurement m{(*sites_)[static_cast<std::size_t>(plot->slot)].get(),
+                            plot->polar,
+                            BiasVector::Zero(),
+                            plot->horizontal_sd_m,
+                            Eigen::Vector3d::Zero(),
+                            0.0};
+    state.track.add(plot->slot, plot->stamp_ns, detail::site_terms(m).position_ecef);
+  }
+  const std::optional<Eigen::Vector3d> v = state.track.velocity(before_ns);
+  for (SiteMeasurement& m : plots) m.velocity_ecef = v.value_or(Eigen::Vector3d::Zero());
+  // Without a velocity, a plot of a site that estimates its time bias cannot be moved by it.
+  return v.has_value() || std::none_of(plots.begin(), plots.end(), [](const SiteMeasurement& m) {
+           return m.site->estimates(kTimeParameter);
+         });
+}
+
+const PendingPlot* TargetPartition::track_plot(const TargetState& state) const {
+  if (!tracks_velocity_ || group_index_.empty()) return nullptr;
+  for (std::size_t g : group_index_) {
+    if (state.pending[g].slot == state.track.slot) return &state.pending[g];
+  }
+  return &state.pending[group_index_.front()];  // the lowest slot (group_plots sorted them)
+}
 
 void TargetPartition::add_plot(TargetId target, const PendingPlot& plot) {
   auto it = targets_.find(target);
@@ -76,7 +108,8 @@ void TargetPartition::review_provisional(const EpochCommand& command,
         group_.clear();
         for (const MeasuredPlot& m : p.plots) {
           group_.push_back({sites[static_cast<std::size_t>(m.slot)].get(), m.polar,
-                            lin_bias(m.slot, command), m.horizontal_sd_m});
+                            lin_bias(m.slot, command), m.horizontal_sd_m, m.velocity_ecef,
+                            m.lead_s});
         }
       }
       const bool eliminated = !p.aligned && uses_group_information();
@@ -132,8 +165,8 @@ void TargetPartition::close_epoch(const EpochCommand& command, PartitionEpochRes
   result = PartitionEpochResult{};
   result.site_co_observations.assign(sites_->size(), 0);
   if (command.change_evidence) {
-    result.change_fisher.assign(sites_->size(), Eigen::Matrix3d::Zero());
-    result.change_score.assign(sites_->size(), Eigen::Vector3d::Zero());
+    result.change_fisher.assign(sites_->size(), SiteFisher::Zero());
+    result.change_score.assign(sites_->size(), BiasVector::Zero());
   }
   gains_.clear();  // the fused covariance changed since the last epoch
   precisions_.clear();
@@ -268,10 +301,10 @@ double TargetPartition::gate_threshold(int rows, const EpochCommand& command) co
   return chi_square_quantile(rows, command.gate->probability);
 }
 
-Eigen::Vector3d TargetPartition::lin_bias(int slot, const EpochCommand& command) const {
+BiasVector TargetPartition::lin_bias(int slot, const EpochCommand& command) const {
   return command.linearization != nullptr
-             ? Eigen::Vector3d(command.linearization->segment<3>(3 * slot))
-             : Eigen::Vector3d::Zero();
+             ? BiasVector(command.linearization->segment<kBiasPerSite>(kBiasPerSite * slot))
+             : BiasVector::Zero();
 }
 
 int TargetPartition::adsb_slot_of(const std::vector<SiteMeasurement>& plots) {
@@ -307,20 +340,26 @@ void TargetPartition::group_plots(const std::vector<PendingPlot>& pending,
   std::sort(group_index_.begin(), group_index_.end(),
             [&](std::size_t a, std::size_t b) { return pending[a].slot < pending[b].slot; });
   group_.clear();
+  const std::int64_t reference_ns = pending[group_index_.front()].stamp_ns;
   for (std::size_t g : group_index_) {
     const PendingPlot& p = pending[g];
+    // Compared at the reference plot's stamp: each plot moves there along the target's velocity
+    // (track_velocity; none unless a site estimates its time bias).
+    const double lead_s = static_cast<double>(reference_ns - p.stamp_ns) * 1e-9;
     group_.push_back({(*sites_)[static_cast<std::size_t>(p.slot)].get(), p.polar,
-                      lin_bias(p.slot, command), p.horizontal_sd_m});
+                      lin_bias(p.slot, command), p.horizontal_sd_m, Eigen::Vector3d::Zero(),
+                      lead_s});
   }
 }
 
 bool TargetPartition::uses_group_information() const {
   // The paper's estimator is the covariance-form filter of eq. 9 on the stacked differences.
   // The position is eliminated through each site's A_s^-1 and diagonal noise: 3d radars that
-  // estimate every parameter only.
+  // estimate the polar offsets only (with range gain or time bias, a site's own term depends on
+  // the plot and the gain is no longer one per set of sites).
   if (group_.size() < 3 || kind_ != EstimatorKind::relinearized) return false;
   return std::all_of(group_.begin(), group_.end(), [](const SiteMeasurement& m) {
-    return m.site->kind() == SiteKind::radar_3d && m.site->estimates_all();
+    return m.site->kind() == SiteKind::radar_3d && m.site->polar_only();
   });
 }
 
@@ -368,7 +407,7 @@ bool TargetPartition::offer_group(TargetState& state, const EpochCommand& comman
       p.applied = information_term_of(group_observation_);
     }
     for (const SiteMeasurement& m : group_) {
-      p.plots.push_back({m.site->slot, m.polar, m.horizontal_sd_m});
+      p.plots.push_back({m.site->slot, m.polar, m.horizontal_sd_m, m.velocity_ecef, m.lead_s});
       p.counted_slots.push_back(m.site->slot);
     }
     state.provisional.push_back(std::move(p));
@@ -463,6 +502,11 @@ void TargetPartition::apply_co_observations(TargetState& state, const EpochComma
       continue;
     }
     group_plots(pending, command);
+    // The velocity of the track before the group's earliest plot.
+    if (!track_velocity(state, track_plot(state), pending[anchor].stamp_ns, group_)) {
+      result.unpaired_plots += group_.size();
+      continue;
+    }
     offer_group(state, command, result);
   }
   if (consumed > 0) {
@@ -552,7 +596,11 @@ void TargetPartition::apply_aligned(TargetState& state, const EpochCommand& comm
       if (group_index_.size() >= 2) {
         for (std::size_t g : group_index_) used_[g] = true;
         group_plots(pending, command);
-        offer_group(state, command, result);
+        if (track_velocity(state, nullptr, pending[a].stamp_ns, group_)) {
+          offer_group(state, command, result);
+        } else {
+          result.unpaired_plots += group_.size();
+        }
       }
     }
     a = b;
@@ -574,6 +622,8 @@ void TargetPartition::close_unit(TargetState& state, std::size_t run_begin, std:
                                  std::size_t knot, const EpochCommand& command,
                                  PartitionEpochResult& result) {
   const PendingPlot right = state.pending[knot];
+  // The knot site's plots make the target's track.
+  track_velocity(state, &right, right.stamp_ns, {});
   const std::size_t interpolated =
       gather_unit_plots(state, run_begin, run_end, knot, command, result);
   if (interpolated == 0) {
@@ -642,6 +692,10 @@ void TargetPartition::close_simultaneous_unit(TargetState& state, std::size_t kn
   if (!group_index_.empty()) {
     group_index_.push_back(knot);
     group_plots(pending, command);
+    if (!track_velocity(state, nullptr, pending[knot].stamp_ns, group_)) {
+      result.unpaired_plots += group_.size() - 1;  // the knot goes on as the chain's last
+      return;
+    }
     const int closing = static_cast<int>(std::find(group_index_.begin(), group_index_.end(), knot) -
                                          group_index_.begin());
     if (offer_group(state, command, result)) {
@@ -681,13 +735,16 @@ void TargetPartition::close_interpolated_unit(TargetState& state, const PendingP
   // linearisation error included, is then one quantity in both units, which the whitening
   // conditions on; at the current estimate instead, that estimate (which the knot's noise
   // has moved) would bias the pair.
-  r.plots.push_back({site_of(left), left.polar, chain.last_knot_lin, left.horizontal_sd_m});
+  const Eigen::Vector3d unknown = Eigen::Vector3d::Zero();  // set below (track_velocity)
   r.plots.push_back(
-      {site_of(right), right.polar, lin_bias(right.slot, command), right.horizontal_sd_m});
+      {site_of(left), left.polar, chain.last_knot_lin, left.horizontal_sd_m, unknown, 0.0});
+  r.plots.push_back({site_of(right), right.polar, lin_bias(right.slot, command),
+                     right.horizontal_sd_m, unknown, 0.0});
   const double span_s = static_cast<double>(right.stamp_ns - left.stamp_ns) * 1e-9;
   for (std::size_t n = 0; n < group_index_.size(); ++n) {
     const PendingPlot& p = pending[group_index_[n]];
-    r.plots.push_back({site_of(p), p.polar, lin_bias(p.slot, command), p.horizontal_sd_m});
+    r.plots.push_back(
+        {site_of(p), p.polar, lin_bias(p.slot, command), p.horizontal_sd_m, unknown, 0.0});
     UnitRow row;
     row.own = static_cast<int>(r.plots.size()) - 1;
     if (n < interpolated) {
@@ -706,6 +763,12 @@ void TargetPartition::close_interpolated_unit(TargetState& state, const PendingP
     r.rows.push_back(row);
   }
   r.closing_knot = 1;
+  if (!track_velocity(state, nullptr, left.stamp_ns, r.plots)) {
+    result.unpaired_plots += r.plots.size() - 2;  // the knots go on in the chain
+    chain.whitened.reset();
+    chain.tail = AlignmentChain::Tail::none;
+    return;
+  }
   if (chain.tail == AlignmentChain::Tail::plain) {
     auto w = std::make_shared<WhitenedUnit>();
     form_unit(chain.plain, 0.0, group_observation_, w.get());
@@ -728,6 +791,8 @@ void TargetPartition::close_interpolated_unit(TargetState& state, const PendingP
 
 void TargetPartition::resize_filters() {
   for (auto& [id, state] : targets_) state.filter.resize(*prior_);
+  tracks_velocity_ = std::any_of(sites_->begin(), sites_->end(),
+                                 [](const auto& site) { return site->estimates(kTimeParameter); });
 }
 
 }  // namespace radreg::core

@@ -3,11 +3,14 @@
 // co-observations, and their filters. A partition is touched by one thread at a time only.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
+#include <span>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -20,6 +23,7 @@
 #include "radreg/core/information.hpp"
 #include "radreg/core/site_model.hpp"
 #include "radreg/core/target_filter.hpp"
+#include "radreg/core/track_history.hpp"
 
 namespace radreg::core {
 
@@ -37,6 +41,8 @@ struct MeasuredPlot {
   int slot = 0;
   Eigen::Vector3d polar = Eigen::Vector3d::Zero();
   double horizontal_sd_m = 0.0;
+  Eigen::Vector3d velocity_ecef = Eigen::Vector3d::Zero();
+  double lead_s = 0.0;
 };
 
 // A co-observation applied before the gate could act on its sites, and its plots, to form it
@@ -56,7 +62,7 @@ struct AlignmentChain {
   int knot_slot = -1;  // -1: not chosen yet
   bool has_knot = false;
   PendingPlot last_knot;
-  Eigen::Vector3d last_knot_lin = Eigen::Vector3d::Zero();  // the bias it was linearised at
+  BiasVector last_knot_lin = BiasVector::Zero();  // the bias it was linearised at
   Tail tail = Tail::none;
   UnitRecipe plain;  // Tail::plain: the unit, whitened only if the next one shares its knot
   std::shared_ptr<const WhitenedUnit> whitened;  // Tail::whitened
@@ -78,6 +84,7 @@ struct TargetState {
   // target whose provisional ones were all taken back stays there, with no information).
   bool in_fusion = false;
   AlignmentChain chain;
+  TrackHistory track;  // kept when a site estimates its time bias
   int co_observations_in_epoch = 0;
   // Applied before the gate could act on their sites: tested again once it can.
   std::vector<ProvisionalCoObservation> provisional;
@@ -109,8 +116,8 @@ struct PartitionEpochResult {
   std::vector<std::int64_t> site_co_observations;  // per slot: applied minus taken back
   // Change detection on: per slot, the evidence of a step in its bias (gate.hpp), from every
   // co-observation formed, refused ones included.
-  std::vector<Eigen::Matrix3d> change_fisher;
-  std::vector<Eigen::Vector3d> change_score;
+  std::vector<SiteFisher> change_fisher;
+  std::vector<BiasVector> change_score;
 };
 
 struct EpochCommand {
@@ -212,10 +219,19 @@ class TargetPartition {
   double whitened_nis(const GroupObservation& whitened, const InformationTerm& term,
                       const EpochCommand& command);
   double gate_threshold(int rows, const EpochCommand& command) const;
-  Eigen::Vector3d lin_bias(int slot, const EpochCommand& command) const;
+  BiasVector lin_bias(int slot, const EpochCommand& command) const;
+  // With a site that estimates its time bias: adds `plot` (if any) to the target's track and
+  // sets every plot's velocity in `plots` from the track's points stamped before `before_ns`.
+  // False when there is no velocity yet and a plot's site estimates its time bias: the
+  // co-observation cannot be formed.
+  bool track_velocity(TargetState& state, const PendingPlot* plot, std::int64_t before_ns,
+                      std::span<SiteMeasurement> plots) const;
+  // The plot of group_index_ the track follows (its site), or nullptr.
+  const PendingPlot* track_plot(const TargetState& state) const;
 
   EstimatorKind kind_;
   const std::vector<std::unique_ptr<SiteModel>>* sites_;
+  bool tracks_velocity_ = false;  // some site estimates its time bias
   const Prior* prior_;
   // Node-based: TargetState addresses stay valid, so with_pending_ and the registrar's fusion
   // list can point at them.

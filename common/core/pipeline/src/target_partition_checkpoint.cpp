@@ -61,6 +61,8 @@ class TargetWriter {
       w_.matrix(m.polar);
       w_.matrix(m.lin_bias);
       w_.f64(m.horizontal_sd_m);
+      w_.matrix(m.velocity_ecef);
+      w_.f64(m.lead_s);
     }
     w_.u64(r.rows.size());
     for (const UnitRow& row : r.rows) {
@@ -107,7 +109,7 @@ class TargetReader {
       u->slots = slots("an aligned unit's sites");
       r_.matrix("an aligned unit's design", u->knot_design);
       if (u->knot_design.rows() != 3 ||
-          u->knot_design.cols() != 3 * static_cast<Eigen::Index>(u->slots.size()))
+          u->knot_design.cols() != kBiasPerSite * static_cast<Eigen::Index>(u->slots.size()))
         r_.fail("an aligned unit's design of the wrong shape");
       r_.matrix("an aligned unit's pseudo-measurement", u->knot_pseudo);
       r_.matrix("an aligned unit's Gram matrix", u->knot_gram);
@@ -131,6 +133,8 @@ class TargetReader {
       r_.matrix("an aligned unit's plot", m.polar);
       r_.matrix("an aligned unit's linearisation", m.lin_bias);
       m.horizontal_sd_m = r_.f64("an aligned unit's plot's horizontal sd");
+      r_.matrix("an aligned unit's plot's velocity", m.velocity_ecef);
+      m.lead_s = r_.f64("an aligned unit's plot's lead");
     }
     const std::size_t plots = out.plots.size();
     const auto plot_index = [&](const char* what, bool allow_none) {
@@ -197,6 +201,12 @@ void TargetPartition::save_target(const TargetState& s, CheckpointWriter& w) {
   w.u64(static_cast<std::uint64_t>(c.tail));
   units.recipe(c.plain);
   units.ref(c.whitened);
+  w.i64(s.track.slot);
+  w.i64(s.track.count);
+  for (int i = 0; i < s.track.count; ++i) {
+    w.i64(s.track.points[static_cast<std::size_t>(i)].stamp_ns);
+    w.matrix(s.track.points[static_cast<std::size_t>(i)].position_ecef);
+  }
 
   w.u64(s.provisional.size());
   for (const ProvisionalCoObservation& p : s.provisional) {
@@ -209,6 +219,8 @@ void TargetPartition::save_target(const TargetState& s, CheckpointWriter& w) {
       w.i64(m.slot);
       w.matrix(m.polar);
       w.f64(m.horizontal_sd_m);
+      w.matrix(m.velocity_ecef);
+      w.f64(m.lead_s);
     }
     w.boolean(p.aligned != nullptr);
     if (p.aligned) units.recipe(*p.aligned);
@@ -252,11 +264,18 @@ const TargetState& TargetPartition::restore_target(TargetId id, CheckpointReader
   c.whitened = in.ref("a chain's last unit");
   if (c.tail == AlignmentChain::Tail::whitened && !c.whitened)
     r.fail("a chain that ends in a whitened unit without one");
+  s.track.slot = r.index("a track's site", sites_->size(), true);
+  s.track.count = static_cast<int>(r.index("a track's points", TrackHistory::kPoints + 1, false));
+  for (int i = 0; i < s.track.count; ++i) {
+    auto& point = s.track.points[static_cast<std::size_t>(i)];
+    point.stamp_ns = r.i64("a track point's stamp");
+    r.matrix("a track point's position", point.position_ecef);
+  }
 
   s.provisional.resize(r.count("a target's provisional co-observations"));
   for (ProvisionalCoObservation& p : s.provisional) {
     p.applied.slots = in.slots("a provisional co-observation's sites");
-    const auto dim = 3 * static_cast<Eigen::Index>(p.applied.slots.size());
+    const auto dim = kBiasPerSite * static_cast<Eigen::Index>(p.applied.slots.size());
     r.matrix("a provisional co-observation's information", p.applied.matrix);
     r.matrix("a provisional co-observation's information vector", p.applied.vector);
     if (p.applied.matrix.rows() != dim || p.applied.matrix.cols() != dim ||
@@ -269,6 +288,8 @@ const TargetState& TargetPartition::restore_target(TargetId id, CheckpointReader
       m.slot = in.slot("a provisional co-observation's plot site");
       r.matrix("a provisional co-observation's plot", m.polar);
       m.horizontal_sd_m = r.f64("a provisional co-observation's plot's horizontal sd");
+      r.matrix("a provisional co-observation's plot's velocity", m.velocity_ecef);
+      m.lead_s = r.f64("a provisional co-observation's plot's lead");
     }
     if (r.boolean("a provisional co-observation's alignment"))
       p.aligned = std::make_shared<const UnitRecipe>(in.recipe());

@@ -45,9 +45,9 @@ const std::array kSettings = {
                   "a target without a plot for this long (event time) is evicted, its "
                   "information kept; 0: never, else more than epoch_s",
                   true, false, 0, 0, RADREG_REF(target_timeout_ns)},
-    EngineSetting{"prior.beta0", "prior_mean", K::bias, "m, rad, rad",
+    EngineSetting{"prior.beta0", "prior_mean", K::bias, "m, rad, rad, 1, s",
                   "the prior mean of every site's bias", true, true, 0, 0, RADREG_REF(prior_mean)},
-    EngineSetting{"prior.sd", "prior_sd", K::bias, "m, rad, rad",
+    EngineSetting{"prior.sd", "prior_sd", K::bias, "m, rad, rad, 1, s",
                   "the prior sd of every site's bias (sqrt of diag P0)", true, true, 0, 0,
                   RADREG_REF(prior_sd)},
     EngineSetting{"", "per_target_estimates", K::flag, "",
@@ -85,7 +85,7 @@ const std::array kSettings = {
     EngineSetting{"alignment.manoeuvre_accel_mps2", "alignment.manoeuvre_accel_mps2", K::number,
                   "m/s^2", "sd of a target's acceleration: the interpolation's error in R", true,
                   false, 0, 0, RADREG_REF(alignment.manoeuvre_accel_mps2)},
-    EngineSetting{"process_noise", "drift.process_noise", K::bias, "m, rad, rad per sqrt(s)",
+    EngineSetting{"process_noise", "drift.process_noise", K::bias, "m, rad, rad, 1, s per sqrt(s)",
                   "each site's bias as a random walk (relinearized, docs/design.md §4.4); all 0: "
                   "a constant bias",
                   true, false, 0, 0, RADREG_REF(drift.process_noise)},
@@ -100,8 +100,8 @@ const std::array kSettings = {
                   "beyond this chi-square(3) quantile a change is declared", true, false, 0, 0,
                   RADREG_REF(change_detection.probability)},
     EngineSetting{"change_detection.reinflate_sd", "change_detection.reinflate_sd", K::bias,
-                  "m, rad, rad", "a changed site's covariance grows by these sds", true, false, 0,
-                  0, RADREG_REF(change_detection.reinflate_sd)},
+                  "m, rad, rad, 1, s", "a changed site's covariance grows by these sds", true,
+                  false, 0, 0, RADREG_REF(change_detection.reinflate_sd)},
     EngineSetting{"", "shard_count", K::integer, "",
                   "0: a whole registrar; N: one of N shards (radreg-registrar --shard I/N)", true,
                   false, 0, 256, RADREG_REF(shard_count)},
@@ -183,6 +183,8 @@ std::vector<std::pair<std::string, double>> checkpointed_values(const RegistrarC
         out.emplace_back(field + ".range_m", b.range_m);
         out.emplace_back(field + ".azimuth_rad", b.azimuth_rad);
         out.emplace_back(field + ".elevation_rad", b.elevation_rad);
+        out.emplace_back(field + ".range_gain", b.range_gain);
+        out.emplace_back(field + ".time_s", b.time_s);
         break;
       }
     }

@@ -53,7 +53,9 @@ std::vector<ConfigProblem> check(const SiteBias& b, BiasRole role, const std::st
     const char* unit;
   } parts[] = {{"range_m", b.range_m, 1e5, "m"},
                {"azimuth_rad", b.azimuth_rad, 0.5, "rad"},
-               {"elevation_rad", b.elevation_rad, 0.5, "rad"}};
+               {"elevation_rad", b.elevation_rad, 0.5, "rad"},
+               {"range_gain", b.range_gain, 0.1, ""},
+               {"time_s", b.time_s, 60.0, "s"}};
   for (const auto& p : parts) {
     if (role == BiasRole::sd) {
       if (!(std::isfinite(p.value) && p.value > 0.0))

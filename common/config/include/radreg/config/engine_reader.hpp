@@ -44,11 +44,13 @@ SiteWeather read_atmosphere(const YamlField& f, const SiteWeather& defaults = {}
 core::SiteDescriptor read_site_descriptor(const YamlField& f, const core::SiteId& id,
                                           const SiteWeather& weather = {});
 
-// {range_m, azimuth_rad, elevation_rad}, checked as a bias, an sd or a rate; elevation_rad may
-// be left out (0) unless `elevation_required` (a 2d radar has none).
+// {range_m, azimuth_rad, elevation_rad, range_gain, time_s}, checked as a bias, an sd or a rate;
+// elevation_rad may be left out (0) unless `elevation_required` (a 2d radar has none);
+// range_gain and time_s may be left out (those of `defaults`).
 core::SiteBias read_site_bias(const YamlField& f, core::BiasRole role,
-                              bool elevation_required = true);
-// The same three keys of a mapping that holds others too (the caller checks its keys).
+                              bool elevation_required = true,
+                              const core::SiteBias& defaults = core::SiteBias{});
+// The same keys of a mapping that holds others too (the caller checks its keys).
 core::SiteBias read_site_bias_fields(const YamlField& f, core::BiasRole role);
 
 // Reads the settings (core/engine_settings.hpp) of `section` whose top-level keys are in

@@ -31,7 +31,8 @@ inline constexpr std::string_view kPlotsCsvRadarHeader =
     "run,site,target,k,stamp_ns,range_m,azimuth_rad,elevation_rad";
 inline constexpr std::string_view kEstimatesCsvHeader = "run,k,estimate,site,component,value,sd";
 
-// "range_m", "azimuth_rad", "elevation_rad" for c = 0, 1, 2.
+// "range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s" for c = 0 ... 4 (beta's
+// order within a site).
 std::string_view component_name(int c);
 
 // Appends one plots.csv row (with its newline).

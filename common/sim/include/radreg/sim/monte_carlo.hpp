@@ -75,7 +75,7 @@ std::string describe(const StepReport& report);
 
 struct MonteCarloResult {
   std::vector<SiteId> sites;
-  int estimated_dimension = 0;  // 3 per site less the parameters their bias models fix
+  int estimated_dimension = 0;  // kBiasPerSite per site less the parameters their models fix
   int steps = 0;
   int runs = 0;
   std::vector<EstimateStatistics> estimates;  // fused first, then targets by id

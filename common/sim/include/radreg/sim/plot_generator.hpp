@@ -54,7 +54,7 @@ class PlotGenerator {
   core::SiteFrame frame_;
   NoiseSource noise_;
   NoiseSource events_;
-  std::vector<Eigen::Vector3d> walk_;  // random walk at j * period, j = 0..steps (if drifting)
+  std::vector<core::BiasVector> walk_;  // random walk at j * period, j = 0..steps (if drifting)
   std::uint64_t seed_ = 0;
   int run_ = 0;
   int next_scan_ = 1;

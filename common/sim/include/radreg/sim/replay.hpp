@@ -19,7 +19,7 @@ namespace radreg::sim {
 // optional). With every site's bias given, the replay's statistics compare with it.
 struct ReplaySites {
   std::vector<core::SiteDescriptor> sites;
-  std::optional<Eigen::VectorXd> truth;  // 3 per site, when every site has a bias
+  std::optional<Eigen::VectorXd> truth;  // kBiasPerSite per site, when every site has a bias
 };
 // Throws config::ConfigError (file, line, key path, value).
 ReplaySites load_replay_sites(const std::string& path);

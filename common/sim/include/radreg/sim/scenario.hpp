@@ -42,8 +42,8 @@ struct ScenarioSite {
   // (the radar knows when it looked).
   double time_jitter_s = 0.0;
   double detection_probability = 1.0;
-  SiteBias bias_drift_sd{0.0, 0.0, 0.0};  // random walk, sd per sqrt(s), per component
-  std::vector<BiasStep> bias_steps;       // in time order
+  SiteBias bias_drift_sd{0.0, 0.0, 0.0, 0.0, 0.0};  // random walk, sd per sqrt(s), per component
+  std::vector<BiasStep> bias_steps;                 // in time order
   // adsb: the fraction of targets that carry ADS-B (which ones: a hash of the scenario's seed
   // and the target's id, the same in every run), and the NACp their reports give (0: none,
   // the noise then has the site's sigma_horizontal_m).
@@ -55,7 +55,8 @@ struct ScenarioSite {
   }
   bool drifts() const {
     return bias_drift_sd.range_m > 0 || bias_drift_sd.azimuth_rad > 0 ||
-           bias_drift_sd.elevation_rad > 0;
+           bias_drift_sd.elevation_rad > 0 || bias_drift_sd.range_gain > 0 ||
+           bias_drift_sd.time_s > 0;
   }
 };
 
@@ -111,12 +112,14 @@ struct Scenario {
   // is not flying then.
   std::optional<Eigen::Vector3d> target_position(const ScenarioTarget& target, int k) const;
   std::optional<Eigen::Vector3d> target_position_at(const ScenarioTarget& target, double t_s) const;
+  // Its ECEF velocity at t_s (a waypoint trajectory's: that of the leg it is on).
+  Eigen::Vector3d target_velocity_at(const ScenarioTarget& target, double t_s) const;
   // Whether site i sees a target at `polar` (range, azimuth, elevation in its frame).
   bool visible(int site, const Eigen::Vector3d& polar) const;
-  Eigen::VectorXd true_bias_vector() const;  // 3 per site at t = 0, in site order
+  Eigen::VectorXd true_bias_vector() const;  // kBiasPerSite per site at t = 0, in site order
   // The engine's prior for the scenario's sites: their bias models' fixed parameters.
   core::Prior prior() const;
-  int estimated_dimension() const;  // 3 per site less the fixed parameters
+  int estimated_dimension() const;  // kBiasPerSite per site less the fixed parameters
   // Whether an adsb site's reports carry this target.
   bool equipped(int site, TargetId target) const;
   // True when every site scans on the sampling grid, without jitter or missed detections, and

@@ -17,10 +17,11 @@ std::optional<SiteKind> parse_site_kind(std::string_view text);
 // "3d, 2d, adsb": for error messages and --help.
 std::string site_kind_names();
 
-// The parameter names in beta's order within a site: range, azimuth, elevation.
+// The parameter names in beta's order within a site: range, azimuth, elevation, range_gain,
+// time.
 std::string_view bias_parameter_name(int parameter);
 std::optional<int> parse_bias_parameter(std::string_view text);
-// "range, azimuth, elevation".
+// "range, azimuth, elevation, range_gain, time".
 std::string bias_parameter_names();
 
 // 3d: range, azimuth, elevation; 2d: range, azimuth; adsb: none (it is the reference).

@@ -43,18 +43,25 @@ struct Plot {
   double pressure_altitude_m = 0.0;
 };
 
-// The parameters of one site's bias in beta's order: measured = true + bias + noise.
+// The parameters of one site's bias in beta's order (docs/design.md §4.8): a radar reports
+// range (1 + range_gain) rho + range_m, azimuth theta + azimuth_rad, elevation eta +
+// elevation_rad, and a report stamped t + time_s is of the target's position at t.
 inline constexpr int kRangeParameter = 0;
 inline constexpr int kAzimuthParameter = 1;
 inline constexpr int kElevationParameter = 2;
-inline constexpr int kBiasPerSite = 3;
+inline constexpr int kRangeGainParameter = 3;
+inline constexpr int kTimeParameter = 4;
+inline constexpr int kBiasPerSite = 5;
+// The parameters that are polar coordinates' offsets, first in beta's order.
+inline constexpr int kPolarParameters = 3;
 
 // Which of a site's bias parameters the engine estimates: bit p for parameter p. The others
 // are fixed at zero.
 struct BiasModel {
-  std::uint8_t estimated = 0b111;
+  std::uint8_t estimated = 0b00111;  // range, azimuth, elevation
   bool estimates(int parameter) const { return ((estimated >> parameter) & 1u) != 0; }
-  bool estimates_all() const { return estimated == (1u << kBiasPerSite) - 1; }
+  // Exactly the polar offsets (range, azimuth, elevation): the paper's model.
+  bool polar_only() const { return estimated == 0b00111u; }
   friend bool operator==(const BiasModel&, const BiasModel&) = default;
 };
 
@@ -95,11 +102,13 @@ struct SiteDescriptor {
   double altitude_resolution_m = 7.62;
 };
 
-// The three systematic errors of one site: measured = true + bias + noise.
+// The systematic errors of one site, in the conventions above.
 struct SiteBias {
   double range_m = 0.0;
   double azimuth_rad = 0.0;
   double elevation_rad = 0.0;
+  double range_gain = 0.0;
+  double time_s = 0.0;
 };
 
 inline constexpr double kPi = 3.14159265358979323846;

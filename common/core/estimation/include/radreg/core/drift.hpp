@@ -12,10 +12,11 @@ struct DriftSettings {
   // Each site's bias as a random walk of this sd per sqrt(s), per component (the same for every
   // site). Any component above 0 makes the fused estimate a Kalman filter with prediction
   // between epochs instead of a sum of information; all 0 (the default) keeps the bias constant.
-  SiteBias process_noise{0.0, 0.0, 0.0};
+  SiteBias process_noise{0.0, 0.0, 0.0, 0.0, 0.0};
   bool drifts() const {
     return process_noise.range_m > 0.0 || process_noise.azimuth_rad > 0.0 ||
-           process_noise.elevation_rad > 0.0;
+           process_noise.elevation_rad > 0.0 || process_noise.range_gain > 0.0 ||
+           process_noise.time_s > 0.0;
   }
 };
 
@@ -23,14 +24,14 @@ struct ChangeDetectionSettings {
   // Off by default: it needs the fused estimate as a filter (as process noise does), which is
   // the sum of information only up to rounding.
   bool enabled = false;
-  // A site's bias changed when the generalised likelihood ratio of a step in its three
+  // A site's bias changed when the generalised likelihood ratio of a step in its estimated
   // components, over the innovations of the last `window_epochs` epochs, exceeds the
-  // chi-square(3) quantile of `probability`.
+  // chi-square quantile of `probability` for that many degrees of freedom.
   int window_epochs = 20;
   double probability = 1.0 - 1e-6;
   // Then the site's covariance grows by these variances (sd^2), so that the estimate follows
   // the new bias, and the window restarts.
-  SiteBias reinflate_sd{500.0, 0.005, 0.005};
+  SiteBias reinflate_sd{500.0, 0.005, 0.005, 1e-3, 1.0};
 };
 
 }  // namespace radreg::core

@@ -42,21 +42,26 @@ void innovation_of(const CoObservation<K>& obs, const Eigen::VectorXd& b, const 
   s = obs.noise_cov;
   if constexpr (K == 2) {
     for (int a = 0; a < k; ++a) {
-      const auto ga = obs.design.template middleCols<3>(3 * a);
-      innovation.noalias() -= ga * b.segment<3>(3 * obs.slots[a]);
+      const auto ga = obs.design.template middleCols<kBiasPerSite>(kBiasPerSite * a);
+      innovation.noalias() -= ga * b.segment<kBiasPerSite>(kBiasPerSite * obs.slots[a]);
       for (int c = 0; c < k; ++c) {
-        s.noalias() += ga * p.block<3, 3>(3 * obs.slots[a], 3 * obs.slots[c]) *
-                       obs.design.template middleCols<3>(3 * c).transpose();
+        s.noalias() += ga *
+                       p.block<kBiasPerSite, kBiasPerSite>(kBiasPerSite * obs.slots[a],
+                                                           kBiasPerSite * obs.slots[c]) *
+                       obs.design.template middleCols<kBiasPerSite>(kBiasPerSite * c).transpose();
       }
     }
   } else {
     // G P G^T as two dense products over the involved sites: block by block it would cost
     // k^2 products of the full row height.
-    Eigen::MatrixXd p_sites(3 * k, 3 * k);
+    Eigen::MatrixXd p_sites(kBiasPerSite * k, kBiasPerSite * k);
     for (int a = 0; a < k; ++a) {
-      innovation.noalias() -= obs.design.middleCols(3 * a, 3) * b.segment<3>(3 * obs.slots[a]);
+      innovation.noalias() -= obs.design.middleCols(kBiasPerSite * a, kBiasPerSite) *
+                              b.segment<kBiasPerSite>(kBiasPerSite * obs.slots[a]);
       for (int c = 0; c < k; ++c)
-        p_sites.block<3, 3>(3 * a, 3 * c) = p.block<3, 3>(3 * obs.slots[a], 3 * obs.slots[c]);
+        p_sites.block<kBiasPerSite, kBiasPerSite>(kBiasPerSite * a, kBiasPerSite * c) =
+            p.block<kBiasPerSite, kBiasPerSite>(kBiasPerSite * obs.slots[a],
+                                                kBiasPerSite * obs.slots[c]);
     }
     const Eigen::MatrixXd gp = obs.design * p_sites;
     s.noalias() += gp * obs.design.transpose();
@@ -82,32 +87,42 @@ double normalized_innovation(const CoObservation<K>& obs, const Eigen::VectorXd&
 }
 
 // The inverse of the covariance P on the given sites' rows and columns: what
-// whitened_normalized_innovation needs, the same for every co-observation on those sites.
-// Empty when that block is not numerically positive definite.
+// whitened_normalized_innovation needs, the same for every co-observation on those sites. A
+// parameter its site's model fixes has a zero row and column in P and none in a co-observation's
+// design: it gets 1 on the diagonal, which leaves the lemma on the other rows exact. Empty when
+// that block is not numerically positive definite.
 template <class Slots>
 Eigen::MatrixXd site_precision(const Slots& slots, const Eigen::MatrixXd& p) {
   const int k = static_cast<int>(slots.size());
-  Eigen::MatrixXd sub(3 * k, 3 * k);
+  const int n = kBiasPerSite * k;
+  Eigen::MatrixXd sub(n, n);
   for (int a = 0; a < k; ++a)
     for (int c = 0; c < k; ++c)
-      sub.block<3, 3>(3 * a, 3 * c) = p.block<3, 3>(3 * slots[static_cast<std::size_t>(a)],
-                                                    3 * slots[static_cast<std::size_t>(c)]);
+      sub.block<kBiasPerSite, kBiasPerSite>(kBiasPerSite * a, kBiasPerSite * c) =
+          p.block<kBiasPerSite, kBiasPerSite>(kBiasPerSite * slots[static_cast<std::size_t>(a)],
+                                              kBiasPerSite * slots[static_cast<std::size_t>(c)]);
+  std::vector<int> fixed;
+  for (int r = 0; r < n; ++r) {
+    if (sub(r, r) == 0.0) fixed.push_back(r);
+  }
+  isolate_fixed(sub, fixed, 1.0);
   const Eigen::LLT<Eigen::MatrixXd> llt(sub);
   if (llt.info() != Eigen::Success) return {};  // not positive definite: use the direct form
-  return llt.solve(Eigen::MatrixXd::Identity(3 * k, 3 * k));
+  return llt.solve(Eigen::MatrixXd::Identity(n, n));
 }
 
 // normalized_innovation for a whitened co-observation (R = I) whose compact information
 // Y = G^T G is at hand: by the matrix inversion lemma
 //   nu^T (I + G P G^T)^-1 nu = nu^T nu - u^T (P^-1 + Y)^-1 u,   u = G^T nu,
-// with P^-1 = site_precision of its sites. O((3k)^3) once instead of three dense products
+// with P^-1 = site_precision of its sites. O((5k)^3) once instead of three dense products
 // of the row height.
 inline double whitened_normalized_innovation(const GroupObservation& obs,
                                              const InformationTerm& term, const Eigen::VectorXd& b,
                                              const Eigen::MatrixXd& precision) {
   Eigen::VectorXd innovation = obs.pseudo_measurement;
   for (int a = 0; a < obs.site_count(); ++a)
-    innovation.noalias() -= obs.design.middleCols(3 * a, 3) * b.segment<3>(3 * obs.slots[a]);
+    innovation.noalias() -= obs.design.middleCols(kBiasPerSite * a, kBiasPerSite) *
+                            b.segment<kBiasPerSite>(kBiasPerSite * obs.slots[a]);
   if (term.nuisance.empty()) {
     const Eigen::VectorXd u = obs.design.transpose() * innovation;
     const Eigen::LLT<Eigen::MatrixXd> llt(precision + term.matrix);
@@ -132,8 +147,8 @@ inline double whitened_normalized_innovation(const GroupObservation& obs,
 // G_a^T S^-1 G_a to that site's Fisher information and G_a^T S^-1 nu to its score.
 template <int K>
 void add_change_evidence(const CoObservation<K>& obs, const Eigen::VectorXd& b,
-                         const Eigen::MatrixXd& p, std::vector<Eigen::Matrix3d>& fisher,
-                         std::vector<Eigen::Vector3d>& score) {
+                         const Eigen::MatrixXd& p, std::vector<SiteFisher>& fisher,
+                         std::vector<BiasVector>& score) {
   constexpr int kRows = CoObservation<K>::kRows;
   Eigen::Matrix<double, kRows, 1> innovation;
   Eigen::Matrix<double, kRows, kRows> s;
@@ -141,7 +156,7 @@ void add_change_evidence(const CoObservation<K>& obs, const Eigen::VectorXd& b,
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(s);
   const Eigen::VectorXd s_nu = ldlt.solve(Eigen::VectorXd(innovation));
   for (int a = 0; a < obs.site_count(); ++a) {
-    const Eigen::MatrixXd ga = obs.design.middleCols(3 * a, 3);
+    const Eigen::MatrixXd ga = obs.design.middleCols(kBiasPerSite * a, kBiasPerSite);
     const auto slot = static_cast<std::size_t>(obs.slots[a]);
     fisher[slot] += ga.transpose() * ldlt.solve(ga);
     score[slot] += ga.transpose() * s_nu;

@@ -35,19 +35,22 @@ struct GroupInformation {
   std::vector<GroupSiteTerms> sites;  // in the order of the measurements (reference first)
   std::vector<int> slots;             // their beta slots, in that order
   Eigen::Matrix3d position_information = Eigen::Matrix3d::Zero();  // X
-  Eigen::MatrixXd matrix;  // Y on the involved sites (3k x 3k)
-  Eigen::VectorXd vector;  // y
+  // Y and y on the involved sites (kBiasPerSite k square): the polar offsets' rows of each
+  // site, zero on its range gain and time rows.
+  Eigen::MatrixXd matrix;
+  Eigen::VectorXd vector;
 
   int site_count() const { return static_cast<int>(sites.size()); }
   int rows() const { return 3 * (site_count() - 1); }  // of the equivalent differences
   int slot(int a) const { return slots[static_cast<std::size_t>(a)]; }
 };
 
-// Builds the information of one target's simultaneous plots by measurements.size() >= 2 sites.
+// Builds the information of one target's simultaneous plots by measurements.size() >= 2 3d
+// sites that estimate the polar offsets only (BiasModel::polar_only).
 void build_group_information(std::span<const SiteMeasurement> measurements, GroupInformation& out);
 
 // The k-site gain K = (P_sub^-1 + blockdiag(Sigma_s^-1))^-1 of a set of sites, from the fused
-// covariance P (its rows and columns of those sites are P_sub). Computed as
+// covariance P (its rows and columns of those sites' polar offsets are P_sub; 3k x 3k). Computed as
 // P_sub (P_sub + Sigma)^-1 Sigma, which stays accurate however small P_sub is.
 Eigen::MatrixXd group_gain(const GroupInformation& group, const Eigen::MatrixXd& p);
 

@@ -18,8 +18,8 @@
 namespace radreg::core {
 
 struct Information {
-  Eigen::MatrixXd matrix;  // sum G^T R^-1 G  (3N x 3N)
-  Eigen::VectorXd vector;  // sum G^T R^-1 d  (3N)
+  Eigen::MatrixXd matrix;  // sum G^T R^-1 G  (5N x 5N: kBiasPerSite per site)
+  Eigen::VectorXd vector;  // sum G^T R^-1 d  (5N)
 
   explicit Information(int dim = 0)
       : matrix(Eigen::MatrixXd::Zero(dim, dim)), vector(Eigen::VectorXd::Zero(dim)) {}
@@ -33,7 +33,7 @@ struct Information {
 // the information of (beta, a) is [[G^T R^-1 G, cross], [cross^T, information]] and its vector
 // [G^T R^-1 d; vector]. Empty `cross`: no such unknown.
 struct NuisanceTerm {
-  Eigen::VectorXd cross;           // G^T R^-1 n (3k)
+  Eigen::VectorXd cross;           // G^T R^-1 n (5k)
   double information = 0.0;        // n^T R^-1 n
   double vector = 0.0;             // n^T R^-1 d
   double prior_information = 0.0;  // 1 / sigma_baro^2 (co-observation's nuisance prior)
@@ -44,14 +44,14 @@ struct NuisanceTerm {
 // it is provisional, so that it can be taken back exactly.
 struct InformationTerm {
   std::vector<int> slots;  // beta slot of each involved site
-  Eigen::MatrixXd matrix;  // G^T R^-1 G on those sites (3k x 3k)
+  Eigen::MatrixXd matrix;  // G^T R^-1 G on those sites (5k x 5k)
   Eigen::VectorXd vector;  // G^T R^-1 d
   NuisanceTerm nuisance;
 };
 
 // One target's information, on the sites it touches only (slots ascending; matrix and vector
-// on those, 3k x 3k and 3k). A target seen by k of the network's N sites holds (3k)^2 numbers,
-// not (3N)^2, and adds only those to the fusion (eq. 10-11): with 64 sites and 10 000 targets
+// on those, 5k x 5k and 3k). A target seen by k of the network's N sites holds (5k)^2 numbers,
+// not (5N)^2, and adds only those to the fusion (eq. 10-11): with 64 sites and 10 000 targets
 // the dense form held 3 GB and summed 368 M numbers every epoch. Each entry gets the same
 // additions in the same order as in a dense sum, so the estimate is the same to the bit.
 //
@@ -62,7 +62,7 @@ struct InformationTerm {
 // alone.
 class SiteInformation {
  public:
-  // Adds a compact information on the sites `slots` (3k x 3k, 3k), times `sign`.
+  // Adds a compact information on the sites `slots` (5k x 5k, 3k), times `sign`.
   template <class Slots, class Matrix, class Vector>
   void add(const Slots& slots, const Matrix& compact, const Vector& compact_vector,
            double sign = 1.0) {
@@ -76,12 +76,15 @@ class SiteInformation {
       row = more.data();
     }
     for (int a = 0; a < k; ++a) insert(slots[static_cast<std::size_t>(a)]);
-    for (int a = 0; a < k; ++a) row[a] = 3 * index_of(slots[static_cast<std::size_t>(a)]);
+    for (int a = 0; a < k; ++a)
+      row[a] = kBiasPerSite * index_of(slots[static_cast<std::size_t>(a)]);
     for (int a = 0; a < k; ++a) {
-      vector_.template segment<3>(row[a]) += sign * compact_vector.template segment<3>(3 * a);
+      vector_.template segment<kBiasPerSite>(row[a]) +=
+          sign * compact_vector.template segment<kBiasPerSite>(kBiasPerSite * a);
       for (int b = 0; b < k; ++b) {
-        matrix_.template block<3, 3>(row[a], row[b]) +=
-            sign * compact.template block<3, 3>(3 * a, 3 * b);
+        matrix_.template block<kBiasPerSite, kBiasPerSite>(row[a], row[b]) +=
+            sign *
+            compact.template block<kBiasPerSite, kBiasPerSite>(kBiasPerSite * a, kBiasPerSite * b);
       }
     }
   }
@@ -93,8 +96,9 @@ class SiteInformation {
     if (nuisance_cross_.size() != vector_.size()) nuisance_cross_.setZero(vector_.size());
     const int k = static_cast<int>(slots.size());
     for (int a = 0; a < k; ++a) {
-      nuisance_cross_.segment<3>(3 * index_of(slots[static_cast<std::size_t>(a)])) +=
-          sign * term.cross.segment<3>(3 * a);
+      nuisance_cross_.segment<kBiasPerSite>(kBiasPerSite *
+                                            index_of(slots[static_cast<std::size_t>(a)])) +=
+          sign * term.cross.segment<kBiasPerSite>(kBiasPerSite * a);
     }
     nuisance_information_ += sign * term.information;
     nuisance_vector_ += sign * term.vector;
@@ -112,10 +116,10 @@ class SiteInformation {
   double nuisance_information() const { return nuisance_information_; }
   double nuisance_vector() const { return nuisance_vector_; }
   double nuisance_prior_information() const { return nuisance_prior_information_; }
-  // Replaces the content (a checkpoint); slots ascending, shapes 3k. Throws
+  // Replaces the content (a checkpoint); slots ascending, shapes 5k. Throws
   // std::invalid_argument otherwise.
   void assign(std::vector<int> slots, Eigen::MatrixXd matrix, Eigen::VectorXd vector);
-  // The same with the altimeter offset's terms (cross of 3k; prior_information 0: none).
+  // The same with the altimeter offset's terms (cross of 5k; prior_information 0: none).
   void assign_nuisance(Eigen::VectorXd cross, double information, double vector,
                        double prior_information);
 
@@ -131,17 +135,20 @@ class SiteInformation {
   double nuisance_prior_information_ = 0.0;
 };
 
-// Adds a compact (3k x 3k, 3k) information on the sites `slots` to info, times `sign`.
+// Adds a compact (5k x 5k, 3k) information on the sites `slots` to info, times `sign`.
 template <class Slots, class Matrix, class Vector>
 void scatter_information(const Slots& slots, const Matrix& compact, const Vector& compact_vector,
                          Information& info, double sign = 1.0) {
   const int k = static_cast<int>(slots.size());
   for (int a = 0; a < k; ++a) {
-    const int ra = 3 * slots[static_cast<std::size_t>(a)];
-    info.vector.template segment<3>(ra) += sign * compact_vector.template segment<3>(3 * a);
+    const int ra = kBiasPerSite * slots[static_cast<std::size_t>(a)];
+    info.vector.template segment<kBiasPerSite>(ra) +=
+        sign * compact_vector.template segment<kBiasPerSite>(kBiasPerSite * a);
     for (int b = 0; b < k; ++b) {
-      info.matrix.template block<3, 3>(ra, 3 * slots[static_cast<std::size_t>(b)]) +=
-          sign * compact.template block<3, 3>(3 * a, 3 * b);
+      info.matrix.template block<kBiasPerSite, kBiasPerSite>(
+          ra, kBiasPerSite * slots[static_cast<std::size_t>(b)]) +=
+          sign *
+          compact.template block<kBiasPerSite, kBiasPerSite>(kBiasPerSite * a, kBiasPerSite * b);
     }
   }
 }
@@ -181,7 +188,14 @@ void compact_information(
           obs.noise_cov.ldlt().solve(Eigen::Matrix<double, kRows, kRows>::Identity(
               obs.noise_cov.rows(), obs.noise_cov.cols()));
   }
-  compact.noalias() = gtw * obs.design;
+  if constexpr (K != Eigen::Dynamic) {
+    // Coefficient-based: Eigen sends fixed products of 8 or more rows to its blocked GEMM, which
+    // for 10 x 3 x 10 costs four times the plain loops. Symmetric: the lower half, mirrored.
+    compact.template triangularView<Eigen::Lower>() = gtw.lazyProduct(obs.design);
+    compact.template triangularView<Eigen::StrictlyUpper>() = compact.transpose();
+  } else {
+    compact.noalias() = gtw * obs.design;
+  }
   compact_vector.noalias() = gtw * obs.pseudo_measurement;
 }
 

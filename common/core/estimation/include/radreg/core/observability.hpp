@@ -16,9 +16,9 @@ struct SiteObservability {
   // information about the site relative to the prior's, in its least informed direction
   // (0: the data say nothing there; 10: the data know it 10 times better than the prior).
   double information_ratio = 0.0;
-  // That direction, a unit vector in (range_m, azimuth_rad, elevation_rad) scaled by the
-  // prior sds.
-  Eigen::Vector3d weakest_direction = Eigen::Vector3d::Zero();
+  // That direction, a unit vector in beta's order (range_m, azimuth_rad, elevation_rad,
+  // range_gain, time_s) scaled by the prior sds.
+  BiasVector weakest_direction = BiasVector::Zero();
   // How many parameters the site's bias model estimates (its fixed ones are 0 in the
   // direction); 0: none (an ADS-B reference), nothing to observe, information_ratio 0.
   int estimated_parameters = kBiasPerSite;

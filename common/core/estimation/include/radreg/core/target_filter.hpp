@@ -36,7 +36,7 @@ class TargetFilter {
   bool excluded() const { return excluded_; }
   // This target's own estimate (with the prior).
   Estimate estimate(const Prior& prior) const;
-  // A site was registered: beta grows by 3 with the prior on the new rows.
+  // A site was registered: beta grows by kBiasPerSite with the prior on the new rows.
   void resize(const Prior& prior);
   // Co-observations applied (of 2 or more sites each).
   int co_observations_applied() const { return co_observations_applied_; }
@@ -98,15 +98,16 @@ void TargetFilter::kalman_update(const CoObservation<K>& obs) {
   Eigen::MatrixXd pht = Eigen::MatrixXd::Zero(n, rows);
   Eigen::Matrix<double, kRows, 1> predicted = Eigen::Matrix<double, kRows, 1>::Zero(rows);
   for (int a = 0; a < k; ++a) {
-    const int ra = 3 * obs.slots[a];
-    pht.noalias() +=
-        covariance_.middleCols<3>(ra) * obs.design.template middleCols<3>(3 * a).transpose();
-    predicted.noalias() += obs.design.template middleCols<3>(3 * a) * bias_.segment<3>(ra);
+    const int ra = kBiasPerSite * obs.slots[a];
+    pht.noalias() += covariance_.middleCols<kBiasPerSite>(ra) *
+                     obs.design.template middleCols<kBiasPerSite>(kBiasPerSite * a).transpose();
+    predicted.noalias() += obs.design.template middleCols<kBiasPerSite>(kBiasPerSite * a) *
+                           bias_.segment<kBiasPerSite>(ra);
   }
   Eigen::Matrix<double, kRows, kRows> innovation_cov = obs.noise_cov;
   for (int a = 0; a < k; ++a) {
-    innovation_cov.noalias() +=
-        obs.design.template middleCols<3>(3 * a) * pht.middleRows<3>(3 * obs.slots[a]);
+    innovation_cov.noalias() += obs.design.template middleCols<kBiasPerSite>(kBiasPerSite * a) *
+                                pht.middleRows<kBiasPerSite>(kBiasPerSite * obs.slots[a]);
   }
   const Eigen::MatrixXd gain =
       innovation_cov.ldlt().solve(pht.transpose()).transpose();  // P H'^T S^-1

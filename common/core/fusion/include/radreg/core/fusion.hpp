@@ -48,8 +48,8 @@ struct EpochInformation {
   bool changed = false;
   std::vector<TargetId> excluded_in_epoch;  // by id
   // Change detection on: per site, this epoch's evidence of a step (gate.hpp).
-  std::vector<Eigen::Matrix3d> change_fisher;
-  std::vector<Eigen::Vector3d> change_score;
+  std::vector<SiteFisher> change_fisher;
+  std::vector<BiasVector> change_score;
   // Targets with new co-observations in this epoch, by id: published by the shard itself (a
   // target's estimate is its own), not sent to the fusion.
   std::vector<TargetEstimate> targets;

@@ -20,15 +20,67 @@
 
 namespace radreg::core {
 
+// One site's bias parameters in beta's order (types.hpp), and a design's columns on them.
+using BiasVector = Eigen::Matrix<double, kBiasPerSite, 1>;
+using SiteDesign = Eigen::Matrix<double, 3, kBiasPerSite>;
+using SiteFisher = Eigen::Matrix<double, kBiasPerSite, kBiasPerSite>;  // one site's information
+
 struct SiteMeasurement {
   const SiteModel* site = nullptr;
   // A 3d radar's measured (range_m, azimuth_rad, elevation_rad); a 2d radar's measured
   // (range_m, azimuth_rad) and the height above the WGS-84 ellipsoid of the target's own
   // altitude report; an adsb site's reported (lat_rad, lon_rad, height_m).
   Eigen::Vector3d polar;
-  Eigen::Vector3d lin_bias;      // the bias the model is linearised at (zero for the paper)
+  BiasVector lin_bias;           // the bias the model is linearised at (zero for the paper)
   double horizontal_sd_m = 0.0;  // adsb: the report's sd per horizontal axis; 0: the site's
+  // The target's ECEF velocity at the plot's time (from its bracketing plots): the time bias's
+  // column (docs/design.md §4.8). Zero: not known, the plot says nothing of the time bias.
+  Eigen::Vector3d velocity_ecef = Eigen::Vector3d::Zero();
+  // How far the co-observation's common time is after the plot's stamp: plots paired within the
+  // tolerance are compared at the reference plot's stamp, each moved there along the velocity.
+  double lead_s = 0.0;
 };
+
+// Where a plot's implied position moves along the target's velocity: by its lead to the
+// co-observation's time and by the time bias it is linearised at (a report stamped t + dt is of
+// the position at t, so its position at its stamp is dt further on).
+inline Eigen::Vector3d motion_of(const SiteMeasurement& m) {
+  const double dt = m.lin_bias[kTimeParameter] + m.lead_s;
+  return dt == 0.0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(m.velocity_ecef * dt);
+}
+
+// A bias of the polar offsets (range_m, azimuth_rad, elevation_rad) only.
+inline BiasVector polar_bias(const Eigen::Vector3d& offsets) {
+  BiasVector v = BiasVector::Zero();
+  v.head<kPolarParameters>() = offsets;
+  return v;
+}
+// Every site's polar offsets (3 per site) as beta (kBiasPerSite per site), zero elsewhere.
+inline Eigen::VectorXd polar_beta(const Eigen::VectorXd& offsets) {
+  const Eigen::Index sites = offsets.size() / kPolarParameters;
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(sites * kBiasPerSite);
+  for (Eigen::Index s = 0; s < sites; ++s)
+    beta.segment<kPolarParameters>(s * kBiasPerSite) = offsets.segment<kPolarParameters>(3 * s);
+  return beta;
+}
+
+inline BiasVector bias_vector_of(const SiteBias& b) {
+  BiasVector v;
+  v << b.range_m, b.azimuth_rad, b.elevation_rad, b.range_gain, b.time_s;
+  return v;
+}
+inline SiteBias site_bias_of(const BiasVector& v) {
+  return {v[kRangeParameter], v[kAzimuthParameter], v[kElevationParameter], v[kRangeGainParameter],
+          v[kTimeParameter]};
+}
+
+// The polar offsets a bias b implies for a plot measured at range `range_m`: rho_reported =
+// (1 + g) rho + b_range, so the range's offset is rho_reported - (rho_reported - b_range) / (1 +
+// g), exactly; the angles' are b_azimuth and b_elevation.
+inline Eigen::Vector3d polar_offset(const BiasVector& b, double range_m) {
+  const double corrected = (range_m - b[kRangeParameter]) / (1.0 + b[kRangeGainParameter]);
+  return {range_m - corrected, b[kAzimuthParameter], b[kElevationParameter]};
+}
 
 // What a site measures of a target at `position_ecef`, without error: a 3d radar's polar
 // coordinates, a 2d radar's range, azimuth and the target's height, an adsb site's (lat_rad,
@@ -39,7 +91,7 @@ Eigen::Vector3d measurement_of(const SiteModel& site, const Eigen::Vector3d& pos
 template <int K>
 struct CoObservation {
   static constexpr int kRows = K == Eigen::Dynamic ? Eigen::Dynamic : 3 * (K - 1);
-  static constexpr int kCols = K == Eigen::Dynamic ? Eigen::Dynamic : 3 * K;
+  static constexpr int kCols = K == Eigen::Dynamic ? Eigen::Dynamic : kBiasPerSite * K;
   using Sites =
       std::conditional_t<K == Eigen::Dynamic, std::vector<int>, std::array<int, (K > 0 ? K : 1)>>;
 
@@ -82,12 +134,20 @@ inline void convert_plot(const SiteModel& site, const Eigen::Vector3d& polar, Ei
 // estimated parameters (zero columns for those its bias model fixes), and the noise in ECEF.
 struct SiteTerms {
   Eigen::Vector3d position_ecef;
-  Eigen::Matrix3d a;
+  SiteDesign a;
   Eigen::Matrix3d noise_cov;  // A_s Sigma_s A_s^T over every measured coordinate
   // 2d: the column of the target's altimeter offset (how the position moves with the height,
   // in A's sign); zero for the other kinds.
   Eigen::Vector3d nuisance = Eigen::Vector3d::Zero();
 };
+
+// A's columns from the polar part a_polar (d position / d polar offset, eq. 7) at a plot whose
+// corrected range is `range_m`: the polar offsets' own, the range gain's (rho times the range's:
+// the range's offset is b_range + g rho) and the time
+// bias's (the target's velocity: a report stamped t + dt is of the position at t); zero for what
+// the site's model fixes.
+void fill_site_design(const SiteModel& site, const Eigen::Matrix3d& a_polar, double range_m,
+                      const Eigen::Vector3d& velocity_ecef, SiteDesign& a);
 
 // An ADS-B report: the position itself, no bias (a = 0), the noise of its axes in ECEF.
 SiteTerms adsb_terms(const SiteMeasurement& m);
@@ -100,17 +160,14 @@ inline SiteTerms site_terms(const SiteMeasurement& m) {
   if (m.site->kind() == SiteKind::radar_2d) return radar_2d_terms(m);
   Eigen::Vector3d enu;
   Eigen::Matrix3d h;
-  convert_plot(*m.site, m.polar - m.lin_bias, enu, h);
+  const Eigen::Vector3d corrected = m.polar - polar_offset(m.lin_bias, m.polar[0]);
+  convert_plot(*m.site, corrected, enu, h);
   SiteTerms t;
   const Eigen::Matrix3d& rot = m.site->frame.rotation();
-  t.position_ecef = m.site->frame.origin_ecef() + rot * enu;
-  t.a.noalias() = rot * h;
-  t.noise_cov.noalias() = t.a * m.site->noise_variance.asDiagonal() * t.a.transpose();
-  if (!m.site->estimates_all()) {
-    for (int p = 0; p < kBiasPerSite; ++p) {
-      if (!m.site->estimates(p)) t.a.col(p).setZero();
-    }
-  }
+  t.position_ecef = m.site->frame.origin_ecef() + rot * enu + motion_of(m);
+  const Eigen::Matrix3d a_polar = rot * h;
+  t.noise_cov.noalias() = a_polar * m.site->noise_variance.asDiagonal() * a_polar.transpose();
+  fill_site_design(*m.site, a_polar, corrected[0], m.velocity_ecef, t.a);
   return t;
 }
 }  // namespace detail
@@ -123,7 +180,7 @@ void build_co_observation(std::span<const SiteMeasurement> measurements, CoObser
   out.noise_is_identity = false;
   if constexpr (K == Eigen::Dynamic) {
     out.slots.resize(k);
-    out.design.setZero(3 * (k - 1), 3 * k);
+    out.design.setZero(3 * (k - 1), kBiasPerSite * k);
     out.noise_cov.resize(3 * (k - 1), 3 * (k - 1));
     out.pseudo_measurement.resize(3 * (k - 1));
   } else {
@@ -142,8 +199,8 @@ void build_co_observation(std::span<const SiteMeasurement> measurements, CoObser
     const detail::SiteTerms other = detail::site_terms(measurements[j]);
     out.slots[j] = measurements[j].site->slot;
     const int row = 3 * (j - 1);
-    out.design.template block<3, 3>(row, 0) = ref.a;
-    out.design.template block<3, 3>(row, 3 * j) = -other.a;
+    out.design.template block<3, kBiasPerSite>(row, 0) = ref.a;
+    out.design.template block<3, kBiasPerSite>(row, kBiasPerSite * j) = -other.a;
     out.pseudo_measurement.template segment<3>(row) =
         other.position_ecef - ref_pseudo - other.a * measurements[j].lin_bias;
     if (out.nuisance_prior_information > 0.0)

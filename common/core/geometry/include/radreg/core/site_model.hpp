@@ -25,7 +25,7 @@ struct SiteModel {
   // coordinate is the target's height from its altitude report: the variance of its
   // quantisation, resolution^2 / 12.
   Eigen::Vector3d noise_variance;
-  int slot = 0;  // beta rows [3*slot, 3*slot+3)
+  int slot = 0;  // beta rows [kBiasPerSite*slot, kBiasPerSite*(slot+1))
   // 2d: 1 / sigma_baro^2, the prior information of a target's altimeter offset; 0 otherwise.
   double altimeter_prior_information = 0.0;
   // A radar plot's (east, north, up) from eq. 3 times these: ones as printed. Debiased, x +
@@ -38,7 +38,7 @@ struct SiteModel {
 
   SiteKind kind() const { return descriptor.kind; }
   bool estimates(int parameter) const { return descriptor.bias_model.estimates(parameter); }
-  bool estimates_all() const { return descriptor.bias_model.estimates_all(); }
+  bool polar_only() const { return descriptor.bias_model.polar_only(); }
 };
 
 }  // namespace radreg::core

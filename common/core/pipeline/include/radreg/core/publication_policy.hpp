@@ -15,7 +15,7 @@ namespace radreg::core {
 struct PublicationSettings {
   std::int64_t period_ns = 1'000'000'000;  // republish the latest at least this often
   double change_fraction = 0.25;           // 0: publish every epoch
-  SiteBias converged_sd{100.0, 0.002, 0.002};
+  SiteBias converged_sd{100.0, 0.002, 0.002, 1e-4, 0.05};
   // ...and every site observable: the data inform its weakest direction this many times more
   // than its prior does (SiteObservability::information_ratio).
   double min_information_ratio = 10.0;

@@ -32,8 +32,8 @@ struct RegistrarConfig {
   // fused sum, its filter and buffers are freed, so memory stays flat on a long run. A plot
   // of it after that starts a new target. 0 = never; else more than one epoch.
   std::int64_t target_timeout_ns = 300'000'000'000;
-  SiteBias prior_mean{};                  // beta0, the same for every site
-  SiteBias prior_sd{2000.0, 0.02, 0.03};  // sqrt(diag(P0)) per site
+  SiteBias prior_mean{};                              // beta0, the same for every site
+  SiteBias prior_sd{2000.0, 0.02, 0.03, 0.01, 10.0};  // sqrt(diag(P0)) per site
   bool per_target_estimates = true;
   // A radar plot's point is corrected by the second-order mean of eq. 3's residual (SiteModel,
   // PolarConversion::debiased); false: eq. 3 as printed.
