@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "radreg/sim/csv_formats.hpp"
 #include "radreg/sim/statistics.hpp"
@@ -55,18 +56,18 @@ void write_summary_json(const std::filesystem::path& file, const RunInfo& info,
   for (const auto& e : r.estimates) {
     nlohmann::json per_site;
     for (std::size_t i = 0; i < r.sites.size(); ++i) {
-      for (int c = 0; c < 3; ++c) {
+      for (int c = 0; c < core::kBiasPerSite; ++c) {
         per_site[r.sites[i]][std::string(component_name(c))] =
-            series(rmse_series(e, 3 * static_cast<int>(i) + c, r.steps));
+            series(rmse_series(e, core::kBiasPerSite * static_cast<int>(i) + c, r.steps));
       }
     }
     rmse[e.name] = per_site;
     nees[e.name] = series(nees_series(e, r.steps));
   }
   for (std::size_t i = 0; i < r.sites.size(); ++i) {
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; c < core::kBiasPerSite; ++c) {
       crlb[r.sites[i]][std::string(component_name(c))] =
-          series(r.crlb.col(3 * static_cast<int>(i) + c));
+          series(r.crlb.col(core::kBiasPerSite * static_cast<int>(i) + c));
     }
   }
   j["rmse"] = rmse;
@@ -98,8 +99,8 @@ void write_rmse_csv(const std::filesystem::path& file, const RunInfo& info,
   out.print("estimator,estimate,site,component,k,rmse,crlb\n");
   for (const auto& e : r.estimates) {
     for (std::size_t i = 0; i < r.sites.size(); ++i) {
-      for (int c = 0; c < 3; ++c) {
-        const int col = 3 * static_cast<int>(i) + c;
+      for (int c = 0; c < core::kBiasPerSite; ++c) {
+        const int col = core::kBiasPerSite * static_cast<int>(i) + c;
         for (int k = 1; k <= r.steps; ++k) {
           out.print("{},{},{},{},{},{:.9g},{:.9g}\n", info.estimator, e.name, r.sites[i],
                     component_name(c), k, e.rmse(k, col), r.crlb(k - 1, col));
@@ -118,15 +119,22 @@ std::vector<std::filesystem::path> draw_figures(const std::filesystem::path& dir
   std::string script =
       "set terminal pngcairo size 1500,450 font ',10'\nset datafile missing 'nan'\n";
   const char* labels[] = {"range bias RMSE (m)", "azimuth bias RMSE (rad)",
-                          "elevation bias RMSE (rad)"};
+                          "elevation bias RMSE (rad)", "range gain RMSE", "time bias RMSE (s)"};
   for (std::size_t i = 0; i < r.sites.size(); ++i) {
+    // One panel per parameter the site estimates (a bound above 0 at the end); the polar offsets
+    // always, as before (a fixed one is an empty panel).
+    std::vector<int> shown;
+    for (int c = 0; c < core::kBiasPerSite; ++c) {
+      const int col = core::kBiasPerSite * static_cast<int>(i) + c;
+      if (c < core::kPolarParameters || r.crlb(r.steps - 1, col) > 0.0) shown.push_back(c);
+    }
     const fs::path data = data_dir / fmt::format("rmse_{}.dat", r.sites[i]);
     {
       auto out = fmt::output_file(data.string());
       for (int k = 1; k <= r.steps; ++k) {
         out.print("{}", k);
-        for (int c = 0; c < 3; ++c) {
-          const int col = 3 * static_cast<int>(i) + c;
+        for (int c : shown) {
+          const int col = core::kBiasPerSite * static_cast<int>(i) + c;
           out.print(" {:.9g}", r.crlb(k - 1, col));
           for (const auto& e : r.estimates) out.print(" {:.9g}", e.rmse(k, col));
         }
@@ -137,11 +145,12 @@ std::vector<std::filesystem::path> draw_figures(const std::filesystem::path& dir
     pngs.push_back(png);
     const int per_component = 1 + static_cast<int>(r.estimates.size());
     script += fmt::format(
-        "set output '{}'\nset multiplot layout 1,3 title '{} — site {} ({}, {} runs)'\n",
-        png.string(), info.scenario, r.sites[i], info.estimator, info.runs);
+        "set output '{}'\nset multiplot layout 1,{} title '{} — site {} ({}, {} runs)'\n",
+        png.string(), shown.size(), info.scenario, r.sites[i], info.estimator, info.runs);
     script += "set logscale y\nset grid\nset key top right\nset xlabel 'k (step)'\n";
-    for (int c = 0; c < 3; ++c) {
-      const int base = 2 + c * per_component;
+    for (std::size_t n = 0; n < shown.size(); ++n) {
+      const int c = shown[n];
+      const int base = 2 + static_cast<int>(n) * per_component;
       script += fmt::format(
           "set ylabel '{}'\nplot '{}' using 1:{} with lines lw 2 dt 2 lc rgb 'black' title 'CRLB'",
           labels[c], data.string(), base);

@@ -202,7 +202,7 @@ void fusion(benchmark::State& state) {
   for (auto _ : state) {
     Information total = prior_info;
     for (const auto& f : filters) f.add_fusion_terms(total);
-    benchmark::DoNotOptimize(solve_information(total));
+    benchmark::DoNotOptimize(solve_information(total, net.prior.fixed));
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * targets);
 }

@@ -52,7 +52,7 @@ if [ "$NAME" = sim-dump ]; then
   rows=$(( $(wc -l <"$WORK/sim/plots.csv") - 1 ))
   [ "$rows" -eq $(( runs * 800 )) ] || fail "plots.csv holds $rows rows, not those of $runs runs"
   rows=$(( $(wc -l <"$WORK/sim/estimates.csv") - 1 ))
-  [ "$rows" -eq $(( runs * 100 * 30 )) ] || fail "estimates.csv holds $rows rows, not those of $runs runs"
+  [ "$rows" -eq $(( runs * 100 * 50 )) ] || fail "estimates.csv holds $rows rows, not those of $runs runs"
   echo "sim-dump: the CSV files hold the $runs runs it reported"
 fi
 echo "$NAME: $SIG -> exit $code in $ms ms"

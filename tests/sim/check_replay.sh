@@ -44,14 +44,17 @@ for r in sim:
     assert run["plots"] == 800 and run["accepted"] == 800 and run["co_observations"] == 400, run
     b = run["final"]["bias"][r["site"]]
     for got, want in ((b[r["component"]], float(r["value"])), (b["sd_" + r["component"]], float(r["sd"]))):
+        if want == 0.0:  # fixed by the site's model (range gain, time): 0 in both
+            assert got == 0.0, (r, got)
+            continue
         rel = abs(got - want) / abs(want)
         worst = max(worst, rel)
         assert rel <= 1e-12, (r, got, want)
-    assert len(run["final"]["covariance"]) == 36
+    assert len(run["final"]["covariance"]) == 100  # 2 sites x 5 parameters, squared
 assert j["epochs"][-1] == 100 and len(j["rmse"]["B"]["range_m"]) == len(j["epochs"])
 assert len(j["mean_nees"]) == len(j["epochs"]) and j["runs_counted"][-1] == 4
 rows = list(csv.DictReader(open(f"{out}/replay/estimates.csv")))
-assert len(rows) == 4 * 100 * 2 * 3, len(rows)
+assert len(rows) == 4 * 100 * 2 * 5, len(rows)
 k = json.load(open(f"{out}/replay-no-bias/summary.json"))
 assert "rmse" not in k and k["runs"][2]["final"] == j["runs"][2]["final"]
 print(f"replay equals radreg-sim for every run: worst relative difference {worst:.3g}")
@@ -104,7 +107,7 @@ for r in sim:
     for got, want in ((b[r["component"]], float(r["value"])), (b["sd_" + r["component"]], float(r["sd"]))):
         if want == 0.0:
             # fixed: the reference's, and the 2d radar's elevation (it measures none)
-            assert got == 0.0 and (r["site"] == "ADSB" or r["component"] == "elevation_rad"), (r, got)
+            assert got == 0.0 and (r["site"] == "ADSB" or r["component"] in ("elevation_rad", "range_gain", "time_s")), (r, got)
             continue
         rel = abs(got - want) / abs(want)
         worst = max(worst, rel)

@@ -38,7 +38,7 @@ assert len(plots) == 20 * 100 * 2 * 4, len(plots)
 assert list(plots[0]) == ["run", "site", "target", "k", "stamp_ns", "range_m", "azimuth_rad",
                           "elevation_rad", "lat_deg", "lon_deg", "height_m", "horizontal_sd_m", "pressure_altitude_m"]
 rows = sum(1 for _ in open(f"{d}/estimates.csv")) - 1
-assert rows == 20 * 100 * 5 * 2 * 3, rows
+assert rows == 20 * 100 * 5 * 2 * 5, rows  # 5 components per site
 head = next(csv.reader(open(f"{d}/rmse.csv")))
 assert head[:1] == ["estimator"] and "crlb" in head, head
 print("sim outputs ok")

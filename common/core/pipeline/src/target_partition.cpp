@@ -234,17 +234,24 @@ void TargetPartition::gather_evidence(const CoObservation<K>& obs, const EpochCo
 
 template <int K>
 double TargetPartition::gate_nis(const CoObservation<K>& obs, const EpochCommand& command) const {
+  last_offset_ = {};
   if (!gate_active(obs.slots, command)) return -1.0;
+  if (obs.nuisance_prior_information > 0.0) {
+    last_offset_ = offset_terms(obs, *command.linearization, *command.linearization_covariance);
+    return last_offset_.nis();
+  }
   return normalized_innovation(obs, *command.linearization, *command.linearization_covariance);
 }
 
 double TargetPartition::gate_nis(const GroupInformation& group, const EpochCommand& command) {
+  last_offset_ = {};
   if (!gate_active(group.slots, command)) return -1.0;
   return group_nis(group, command);
 }
 
 double TargetPartition::gate_nis(const GroupObservation& whitened, const InformationTerm& term,
                                  const EpochCommand& command) {
+  last_offset_ = {};
   if (!gate_active(whitened.slots, command)) return -1.0;
   return whitened_nis(whitened, term, command);
 }
@@ -258,6 +265,16 @@ double TargetPartition::whitened_nis(const GroupObservation& whitened, const Inf
                       site_precision(whitened.slots, *command.linearization_covariance))
              .first;
   }
+  if (whitened.nuisance_prior_information > 0.0) {
+    last_offset_ =
+        it->second.size() == 0
+            ? offset_terms(whitened, *command.linearization, *command.linearization_covariance)
+            : whitened_offset_terms(whitened, term,
+                                    whitened_innovation(whitened, *command.linearization),
+                                    it->second);
+    return last_offset_.nis();
+  }
+  last_offset_ = {};
   if (it->second.size() == 0) {
     return normalized_innovation(whitened, *command.linearization,
                                  *command.linearization_covariance);
@@ -278,21 +295,31 @@ bool TargetPartition::inconsistent(TargetState& state, double nis, int rows,
   if (window <= 0) return false;
   if (state.consistency_epoch != command.consistency_generation) {
     state.consistency.clear();
-    state.consistency_nis = 0.0;
-    state.consistency_dof = 0;
     state.consistency_epoch = command.consistency_generation;
   }
-  state.consistency.emplace_back(nis, rows);
-  state.consistency_nis += nis;
-  state.consistency_dof += rows;
-  if (static_cast<int>(state.consistency.size()) > window) {
-    state.consistency_nis -= state.consistency.front().first;
-    state.consistency_dof -= state.consistency.front().second;
-    state.consistency.pop_front();
-  }
+  state.consistency.push_back({nis, rows, last_offset_});
+  if (static_cast<int>(state.consistency.size()) > window) state.consistency.pop_front();
   if (static_cast<int>(state.consistency.size()) < window) return false;
-  return state.consistency_nis >
-         chi_square_quantile(state.consistency_dof, command.gate->consistency_probability);
+  // The window's innovations are independent but for the target's altimeter offset, which every
+  // 2d one shares: eliminated jointly (its prior the weakest of the window's), the sum is a
+  // chi-square of the summed dimension. Summed one by one, the offset counted once per
+  // innovation: aircraft whose altimeter was 2 sd off failed the test and were excluded
+  // (docs/design.md §4.2.3).
+  double statistic = 0.0, q = 0.0, u = 0.0, w = 0.0, prior = 0.0;
+  int dof = 0;
+  for (const TargetState::ConsistencyEntry& e : state.consistency) {
+    dof += e.dof;
+    if (e.offset.prior_information > 0.0) {
+      q += e.offset.q;
+      u += e.offset.u;
+      w += e.offset.w;
+      prior = weaker_offset_prior(prior, e.offset.prior_information);
+    } else {
+      statistic += e.nis;
+    }
+  }
+  if (prior > 0.0) statistic += q - u * u / (prior + w);
+  return statistic > chi_square_quantile(dof, command.gate->consistency_probability);
 }
 
 double TargetPartition::gate_threshold(int rows, const EpochCommand& command) const {

@@ -88,10 +88,15 @@ struct TargetState {
   int co_observations_in_epoch = 0;
   // Applied before the gate could act on their sites: tested again once it can.
   std::vector<ProvisionalCoObservation> provisional;
-  // The consistency test's window: the last gated innovations (NIS, its dimension).
-  std::deque<std::pair<double, int>> consistency;
-  double consistency_nis = 0.0;
-  int consistency_dof = 0;
+  // The consistency test's window: the last gated innovations, each its NIS and dimension
+  // and, with an altimeter offset, its OffsetTerms (gate.hpp): the offset is this target's for
+  // every innovation of the window, so the test eliminates it once for all of them.
+  struct ConsistencyEntry {
+    double nis = 0.0;
+    int dof = 0;
+    OffsetTerms offset;
+  };
+  std::deque<ConsistencyEntry> consistency;
   std::uint64_t consistency_epoch = 0;  // the generation the window belongs to
 };
 
@@ -232,6 +237,9 @@ class TargetPartition {
   EstimatorKind kind_;
   const std::vector<std::unique_ptr<SiteModel>>* sites_;
   bool tracks_velocity_ = false;  // some site estimates its time bias
+  // Of the co-observation the gate judged last: its terms on the altimeter offset (prior 0:
+  // none), for the consistency window.
+  mutable OffsetTerms last_offset_;
   const Prior* prior_;
   // Node-based: TargetState addresses stay valid, so with_pending_ and the registrar's fusion
   // list can point at them.

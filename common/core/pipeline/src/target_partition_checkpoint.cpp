@@ -229,12 +229,14 @@ void TargetPartition::save_target(const TargetState& s, CheckpointWriter& w) {
   }
 
   w.u64(s.consistency.size());
-  for (const auto& [nis, dof] : s.consistency) {
-    w.f64(nis);
-    w.i64(dof);
+  for (const TargetState::ConsistencyEntry& e : s.consistency) {
+    w.f64(e.nis);
+    w.i64(e.dof);
+    w.f64(e.offset.q);
+    w.f64(e.offset.u);
+    w.f64(e.offset.w);
+    w.f64(e.offset.prior_information);
   }
-  w.f64(s.consistency_nis);
-  w.i64(s.consistency_dof);
   w.u64(s.consistency_epoch);
 }
 
@@ -297,14 +299,18 @@ const TargetState& TargetPartition::restore_target(TargetId id, CheckpointReader
     p.counted_slots = in.slots("a provisional co-observation's counted sites");
   }
 
-  const std::size_t window = r.count("a target's consistency window", 16);
+  const std::size_t window = r.count("a target's consistency window", 48);
   for (std::size_t i = 0; i < window; ++i) {
-    const double nis = r.f64("a consistency entry");
-    const auto dof = static_cast<int>(r.i64("a consistency entry's dimension"));
-    s.consistency.emplace_back(nis, dof);
+    TargetState::ConsistencyEntry e;
+    e.nis = r.f64("a consistency entry");
+    e.dof = static_cast<int>(r.i64("a consistency entry's dimension"));
+    e.offset.q = r.f64("a consistency entry's offset terms");
+    e.offset.u = r.f64("a consistency entry's offset terms");
+    e.offset.w = r.f64("a consistency entry's offset terms");
+    e.offset.prior_information = r.f64("a consistency entry's offset prior");
+    if (!(e.offset.prior_information >= 0.0)) r.fail("a consistency entry's negative offset prior");
+    s.consistency.push_back(e);
   }
-  s.consistency_nis = r.f64("a target's consistency sum");
-  s.consistency_dof = static_cast<int>(r.i64("a target's consistency dimension"));
   s.consistency_epoch = r.u64("a target's consistency generation");
 
   auto [it, added] = targets_.emplace(id, std::move(s));

@@ -33,10 +33,12 @@ struct GateSettings {
 // The innovation nu = d - G b of a co-observation against the estimate (b, P) it was
 // linearised at, and its covariance S = R + G P G^T (+ n n^T sigma_baro^2 with a target's
 // altimeter offset: the gate judges against its prior, not the target's own estimate of it).
+// offset_prior false: S without the altimeter offset's term (offset_terms below).
 template <int K>
 void innovation_of(const CoObservation<K>& obs, const Eigen::VectorXd& b, const Eigen::MatrixXd& p,
                    Eigen::Matrix<double, CoObservation<K>::kRows, 1>& innovation,
-                   Eigen::Matrix<double, CoObservation<K>::kRows, CoObservation<K>::kRows>& s) {
+                   Eigen::Matrix<double, CoObservation<K>::kRows, CoObservation<K>::kRows>& s,
+                   bool offset_prior = true) {
   const int k = obs.site_count();
   innovation = obs.pseudo_measurement;
   s = obs.noise_cov;
@@ -66,8 +68,33 @@ void innovation_of(const CoObservation<K>& obs, const Eigen::VectorXd& b, const 
     const Eigen::MatrixXd gp = obs.design * p_sites;
     s.noalias() += gp * obs.design.transpose();
   }
-  if (obs.nuisance_prior_information > 0.0)
+  if (offset_prior && obs.nuisance_prior_information > 0.0)
     s.noalias() += obs.nuisance * obs.nuisance.transpose() / obs.nuisance_prior_information;
+}
+
+// A co-observation's innovation against S' = S without the target's altimeter offset: q =
+// nu^T S'^-1 nu, u = n^T S'^-1 nu, w = n^T S'^-1 n, with the offset's prior information. Its
+// normalised innovation is q - u^2 / (prior + w) (Sherman-Morrison); a window of one target's
+// innovations shares that offset, so their sum is a chi-square only with it eliminated jointly
+// (consistency_statistic).
+struct OffsetTerms {
+  double q = 0.0, u = 0.0, w = 0.0;
+  double prior_information = 0.0;  // 0: no offset
+  double nis() const { return q - u * u / (prior_information + w); }
+};
+
+template <int K>
+OffsetTerms offset_terms(const CoObservation<K>& obs, const Eigen::VectorXd& b,
+                         const Eigen::MatrixXd& p) {
+  constexpr int kRows = CoObservation<K>::kRows;
+  Eigen::Matrix<double, kRows, 1> innovation;
+  Eigen::Matrix<double, kRows, kRows> s;
+  innovation_of(obs, b, p, innovation, s, false);
+  const Eigen::LDLT<Eigen::Matrix<double, kRows, kRows>> ldlt(s);
+  const Eigen::Matrix<double, kRows, 1> s_nu = ldlt.solve(innovation);
+  const Eigen::Matrix<double, kRows, 1> s_n = ldlt.solve(obs.nuisance);
+  return {innovation.dot(s_nu), obs.nuisance.dot(s_nu), obs.nuisance.dot(s_n),
+          obs.nuisance_prior_information};
 }
 
 // nu^T S^-1 nu: chi-square with d's dimension when the estimate and the co-observation are
@@ -111,6 +138,31 @@ Eigen::MatrixXd site_precision(const Slots& slots, const Eigen::MatrixXd& p) {
   return llt.solve(Eigen::MatrixXd::Identity(n, n));
 }
 
+// The OffsetTerms of a whitened co-observation with an altimeter offset, by the same lemma:
+// q = nu^T nu - v^T M^-1 v, u = n^T nu - c^T M^-1 v, w = n^T n - c^T M^-1 c, with M = P^-1 + Y,
+// v = G^T nu and c = G^T n (the term's nuisance cross).
+inline OffsetTerms whitened_offset_terms(const GroupObservation& obs, const InformationTerm& term,
+                                         const Eigen::VectorXd& innovation,
+                                         const Eigen::MatrixXd& precision) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(precision + term.matrix);
+  const Eigen::VectorXd v = obs.design.transpose() * innovation;
+  const Eigen::VectorXd m_v = llt.solve(v);
+  const Eigen::VectorXd m_c = llt.solve(term.nuisance.cross);
+  return {innovation.squaredNorm() - v.dot(m_v),
+          obs.nuisance.dot(innovation) - term.nuisance.cross.dot(m_v),
+          term.nuisance.information - term.nuisance.cross.dot(m_c),
+          term.nuisance.prior_information};
+}
+
+// A whitened co-observation's innovation nu = d - G b.
+inline Eigen::VectorXd whitened_innovation(const GroupObservation& obs, const Eigen::VectorXd& b) {
+  Eigen::VectorXd innovation = obs.pseudo_measurement;
+  for (int a = 0; a < obs.site_count(); ++a)
+    innovation.noalias() -= obs.design.middleCols(kBiasPerSite * a, kBiasPerSite) *
+                            b.segment<kBiasPerSite>(kBiasPerSite * obs.slots[a]);
+  return innovation;
+}
+
 // normalized_innovation for a whitened co-observation (R = I) whose compact information
 // Y = G^T G is at hand: by the matrix inversion lemma
 //   nu^T (I + G P G^T)^-1 nu = nu^T nu - u^T (P^-1 + Y)^-1 u,   u = G^T nu,
@@ -119,27 +171,13 @@ Eigen::MatrixXd site_precision(const Slots& slots, const Eigen::MatrixXd& p) {
 inline double whitened_normalized_innovation(const GroupObservation& obs,
                                              const InformationTerm& term, const Eigen::VectorXd& b,
                                              const Eigen::MatrixXd& precision) {
-  Eigen::VectorXd innovation = obs.pseudo_measurement;
-  for (int a = 0; a < obs.site_count(); ++a)
-    innovation.noalias() -= obs.design.middleCols(kBiasPerSite * a, kBiasPerSite) *
-                            b.segment<kBiasPerSite>(kBiasPerSite * obs.slots[a]);
+  const Eigen::VectorXd innovation = whitened_innovation(obs, b);
   if (term.nuisance.empty()) {
     const Eigen::VectorXd u = obs.design.transpose() * innovation;
     const Eigen::LLT<Eigen::MatrixXd> llt(precision + term.matrix);
     return innovation.squaredNorm() - u.dot(llt.solve(u));
   }
-  // With the altimeter offset as one more column [G n] of prior precision 1 / sigma_baro^2.
-  const auto m = precision.rows();
-  Eigen::MatrixXd joint = Eigen::MatrixXd::Zero(m + 1, m + 1);
-  joint.topLeftCorner(m, m) = precision + term.matrix;
-  joint.topRightCorner(m, 1) = term.nuisance.cross;
-  joint.bottomLeftCorner(1, m) = term.nuisance.cross.transpose();
-  joint(m, m) = term.nuisance.prior_information + term.nuisance.information;
-  Eigen::VectorXd u(m + 1);
-  u.head(m) = obs.design.transpose() * innovation;
-  u[m] = obs.nuisance.dot(innovation);
-  const Eigen::LLT<Eigen::MatrixXd> llt(joint);
-  return innovation.squaredNorm() - u.dot(llt.solve(u));
+  return whitened_offset_terms(obs, term, innovation, precision).nis();
 }
 
 // The evidence a co-observation brings of a step in each of its sites' biases since the
