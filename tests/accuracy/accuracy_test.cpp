@@ -241,23 +241,16 @@ TEST(Accuracy, A3dRadarAgainstAdsbIsUnbiasedWithTheDebiasedConversion) {
 }
 
 // Four 2d Mode S radars and an ADS-B station, 40 aircraft each with its own altimeter offset
-// (deploy/scenarios/atc-2d-adsb.yaml), 500 runs. Not yet within the 1.10 everywhere: the
-// two fastest radars' range biases are 1.10-1.12 x the bound and the mean NEES 3-5 % above dim
-// (docs/measurements.md), which a 3d network of the same geometry shows too. The limits here are
-// what is measured, so that a regression fails.
-TEST(Accuracy, AirTrafficNetworkOf2dRadarsAndAdsbNearTheBound) {
+// (deploy/scenarios/atc-2d-adsb.yaml), 500 runs: every parameter on the bound half-way and at the
+// end, and consistent. Measured: worst RMSE / bound 1.052 (k = 300) and 1.077 (k = 600, R1's
+// range), NEES 8.148 / 8.219 (dim 8). Before the consistency test eliminated each aircraft's
+// altimeter offset once per window (docs/design.md §4.2.3) it excluded aircraft whose altimeter
+// was far off: R1's range was 1.118.
+TEST(Accuracy, AirTrafficNetworkOf2dRadarsAndAdsbOnTheBound) {
   const Scenario sc = load_scenario(scenario_path("atc-2d-adsb.yaml"));
   const MonteCarloResult r = run(sc, EstimatorKind::relinearized, 500);
   EXPECT_EQ(r.estimated_dimension, 8);
-  for (int k : {sc.steps / 2, sc.steps}) {
-    print_table(r, "relinearized, aligned (atc-2d-adsb)", k);
-    EXPECT_LE(worst_ratio(r, r.crlb, k), 1.18) << "k=" << k;
-    const auto [lo, hi] = nees_band(r.estimated_dimension, r.runs);
-    const double mean = r.fused().mean_nees(k);
-    fmt::print("mean NEES at k = {}: {:.3f}, band {:.3f} .. {:.3f}\n", k, mean, lo, hi);
-    EXPECT_GE(mean, lo) << "k=" << k;
-    EXPECT_LE(mean, 1.08 * hi) << "k=" << k;
-  }
+  expect_on_the_bound(r, "relinearized, aligned (atc-2d-adsb)", sc.steps, 1.10);
 }
 
 // 16 radars scanning at 4-12 s, 56 aircraft each seen by the radars it is in range and above the
