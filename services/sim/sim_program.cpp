@@ -105,6 +105,9 @@ void add_sim_options(CLI::App& cli, SimOptions& o) {
   auto* dump =
       cli.add_flag("--dump", o.dump, "also write plots.csv and estimates.csv (every run and step)");
   cli.add_flag("--no-figures", o.no_figures, "do not draw the PNG figures");
+  cli.add_flag("--fused-only", o.fused_only,
+               "report the fused estimate only, not every target's own (far faster on a network "
+               "of many targets; the fused estimate is the same)");
   auto* asterix_out =
       cli.add_option("--asterix-out", o.asterix_out,
                      "instead of the Monte Carlo: write each site's plots of run --asterix-run as "
@@ -139,6 +142,7 @@ SimProgram::SimProgram(SimOptions options, Scenario scenario)
   monte_carlo_.threads = options_.threads;
   monte_carlo_.workers = options_.workers;
   monte_carlo_.dump = options_.dump;
+  monte_carlo_.per_target = !options_.fused_only;
   monte_carlo_.cancel = &stop_flag();
 }
 

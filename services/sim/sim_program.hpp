@@ -23,6 +23,7 @@ struct SimOptions {
   std::string out_dir = "sim-out";
   bool dump = false;
   bool no_figures = false;
+  bool fused_only = false;
   // --asterix-out: instead of the Monte Carlo, one run's plots as ASTERIX recordings.
   std::string asterix_out;
   int asterix_run = 0;

@@ -31,9 +31,13 @@ std::vector<int> polar_columns(int sites) {
   return out;
 }
 
-MonteCarloResult run(const Scenario& sc, EstimatorKind estimator, int runs) {
+// The fused estimate only unless a test compares it with the targets' own (network-16 runs 3.5x
+// faster without them; the fused estimate does not depend on them).
+MonteCarloResult run(const Scenario& sc, EstimatorKind estimator, int runs,
+                     bool per_target = false) {
   MonteCarloOptions opt;
   opt.runs = runs;
+  opt.per_target = per_target;
   opt.seed = sc.seed;
   opt.estimator = estimator;
   opt.threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
@@ -116,7 +120,7 @@ TEST(Accuracy, RelinearizedSitsOnTheCramerRaoBoundWithAConsistentCovariance) {
 
 TEST(Accuracy, PaperFusionBeatsEverySingleTargetFromStepTen) {
   const Scenario sc = load_scenario(scenario_path("zhang2013.yaml"));
-  const MonteCarloResult r = run(sc, EstimatorKind::paper, 4000);
+  const MonteCarloResult r = run(sc, EstimatorKind::paper, 4000, true);
   print_table(r, "paper", 50);
   print_table(r, "paper", 100);
   int violations = 0;

@@ -100,6 +100,25 @@ TEST(MonteCarlo, StatisticsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(one.fused().count[sc.steps - 1], 24.0);
 }
 
+// Leaving out the per-target estimates (radreg-sim --fused-only) changes nothing of the fused
+// one: the same statistics, bit for bit, on aligned asynchronous scans and on the paper's.
+TEST(MonteCarlo, FusedOnlyGivesTheSameFusedStatistics) {
+  for (const char* name : {"zhang2013.yaml", "scan-rates.yaml"}) {
+    const Scenario sc = load_scenario(test::scenario_path(name));
+    MonteCarloOptions opt;
+    opt.runs = 6;
+    opt.seed = 4;
+    const MonteCarloResult all = run_monte_carlo(sc, opt);
+    opt.per_target = false;
+    const MonteCarloResult fused = run_monte_carlo(sc, opt);
+    ASSERT_GT(all.estimates.size(), 1u) << name;
+    ASSERT_EQ(fused.estimates.size(), 1u) << name;
+    EXPECT_TRUE(all.fused().squared_error == fused.fused().squared_error) << name;
+    EXPECT_TRUE(all.fused().nees_sum == fused.fused().nees_sum) << name;
+    EXPECT_TRUE(all.crlb == fused.crlb) << name;
+  }
+}
+
 TEST(MonteCarlo, CrlbShrinksWithEveryStep) {
   const Scenario sc = load_scenario(test::scenario_path("zhang2013.yaml"));
   const Eigen::MatrixXd bound = crlb_sd(sc);

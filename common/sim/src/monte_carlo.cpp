@@ -39,7 +39,7 @@ struct Block {
   std::string estimates_csv;
 };
 
-std::vector<EstimateStatistics> empty_statistics(const Scenario& sc) {
+std::vector<EstimateStatistics> empty_statistics(const Scenario& sc, bool per_target) {
   const int n = core::kBiasPerSite * static_cast<int>(sc.sites.size());
   std::vector<EstimateStatistics> stats;
   auto make = [&](std::string name, std::optional<TargetId> target) {
@@ -53,6 +53,7 @@ std::vector<EstimateStatistics> empty_statistics(const Scenario& sc) {
     stats.push_back(std::move(s));
   };
   make("fused", std::nullopt);
+  if (!per_target) return stats;
   std::vector<TargetId> ids;
   for (const auto& t : sc.targets) ids.push_back(t.id);
   std::sort(ids.begin(), ids.end());
@@ -146,7 +147,7 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
   core::RegistrarConfig cfg = registrar_config_for(sc);
   cfg.estimator = opt.estimator;
   cfg.workers = opt.workers;
-  cfg.per_target_estimates = true;
+  cfg.per_target_estimates = opt.per_target;
   std::vector<EpochEstimate> epochs;
   Registrar registrar(cfg, [&](const EpochEstimate& e) { epochs.push_back(e); });
   std::vector<PlotGenerator> generators;
@@ -249,7 +250,7 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
   result.estimated_dimension = sc.estimated_dimension();
   result.steps = sc.steps;
   result.runs = opt.runs;
-  result.estimates = empty_statistics(sc);
+  result.estimates = empty_statistics(sc, opt.per_target);
   result.steps_seen = empty_steps(sc);
   const bool aligned_bound = !sc.scans_synchronous();
   if (!aligned_bound) result.crlb = crlb_sd(sc);
@@ -268,7 +269,7 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
     try {
       for (int b = next_block++; b < blocks; b = next_block++) {
         Block block;
-        block.stats = empty_statistics(sc);
+        block.stats = empty_statistics(sc, opt.per_target);
         block.steps_seen = empty_steps(sc);
         block.bound_variance_sum =
             Eigen::MatrixXd::Zero(sc.steps, core::kBiasPerSite * static_cast<int>(sc.sites.size()));

@@ -26,6 +26,10 @@ struct MonteCarloOptions {
   int workers = 0;  // Registrar worker threads inside each run
   int threads = 1;  // runs executed in parallel
   bool dump = false;
+  // Also every target's own estimate (the paper's per-target filters, eq. 6-9): its statistics
+  // in MonteCarloResult::estimates and its rows in estimates.csv. Off, only "fused" is reported
+  // and a run of a network of many targets costs far less (network-16: 3.5x faster).
+  bool per_target = true;
   // Called in run order with the plots.csv and estimates.csv rows (no header, csv_formats.hpp)
   // of a block of runs.
   std::function<void(const std::string& plots_csv, const std::string& estimates_csv)> dump_sink;
