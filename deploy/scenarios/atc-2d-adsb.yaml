@@ -5,7 +5,8 @@
 # below. Each aircraft's altimeter is off by its own constant (sd 30 m), which the engine
 # estimates per target as a nuisance. The station receives a report of each equipped aircraft
 # (70 %) every second, NACp 8 (37.8 m per horizontal axis) and geometric height: the reference
-# that makes every bias absolute.
+# that makes every bias absolute. Each radar's clock is off too (time_s, 0.05-0.25 s): a 2d
+# radar's default bias model is [range, azimuth, time].
 #
 # The radars stand 92-148 km apart and scan at 4, 4.8, 8 and 10 s. Forty aircraft cruise at
 # FL290-410 for 10 minutes, each seen by at least two radars.
@@ -25,7 +26,7 @@ sites:
     height_m: 160
     sigma_range_m: 30
     sigma_azimuth_deg: 0.05
-    bias: {range_m: 120, azimuth_rad: 0.0020}
+    bias: {range_m: 120, azimuth_rad: 0.0020, time_s: 0.12}
     scan_period_s: 4
     time_offset_s: 0.37
     max_range_m: 250000
@@ -36,7 +37,7 @@ sites:
     height_m: 520
     sigma_range_m: 30
     sigma_azimuth_deg: 0.05
-    bias: {range_m: -80, azimuth_rad: -0.0015}
+    bias: {range_m: -80, azimuth_rad: -0.0015, time_s: -0.08}
     scan_period_s: 4.8
     time_offset_s: 1.91
     max_range_m: 250000
@@ -47,7 +48,7 @@ sites:
     height_m: 610
     sigma_range_m: 40
     sigma_azimuth_deg: 0.06
-    bias: {range_m: 200, azimuth_rad: 0.0030}
+    bias: {range_m: 200, azimuth_rad: 0.0030, time_s: 0.25}
     scan_period_s: 8
     time_offset_s: 2.6
     max_range_m: 250000
@@ -58,7 +59,7 @@ sites:
     height_m: 850
     sigma_range_m: 40
     sigma_azimuth_deg: 0.06
-    bias: {range_m: 60, azimuth_rad: -0.0025}
+    bias: {range_m: 60, azimuth_rad: -0.0025, time_s: 0.05}
     scan_period_s: 10
     time_offset_s: 5.3
     max_range_m: 250000

@@ -3,7 +3,8 @@
 # day's atmosphere below; each aircraft's altimeter off by its own constant, sd 30 m) and 40
 # aircraft at cruise for 10 minutes. Without a reference only the radars' biases relative to
 # each other are observable: adding a common rotation of every azimuth, or a common range
-# offset, changes the plots little, so those directions stay near their prior. The estimate's
+# offset, or a common clock offset, changes the plots little, so those directions stay near
+# their prior (each radar estimates range, azimuth and time, a 2d radar's default model). The estimate's
 # observability (docs/design.md §4.6) names them instead of publishing them as converged.
 #
 # The radars stand 92-148 km apart and scan at 4, 4.8, 8 and 10 s.
@@ -23,7 +24,7 @@ sites:
     height_m: 160
     sigma_range_m: 30
     sigma_azimuth_deg: 0.05
-    bias: {range_m: 120, azimuth_rad: 0.0020}
+    bias: {range_m: 120, azimuth_rad: 0.0020, time_s: 0.12}
     scan_period_s: 4
     time_offset_s: 0.37
     max_range_m: 250000
@@ -34,7 +35,7 @@ sites:
     height_m: 520
     sigma_range_m: 30
     sigma_azimuth_deg: 0.05
-    bias: {range_m: -80, azimuth_rad: -0.0015}
+    bias: {range_m: -80, azimuth_rad: -0.0015, time_s: -0.08}
     scan_period_s: 4.8
     time_offset_s: 1.91
     max_range_m: 250000
@@ -45,7 +46,7 @@ sites:
     height_m: 610
     sigma_range_m: 40
     sigma_azimuth_deg: 0.06
-    bias: {range_m: 200, azimuth_rad: 0.0030}
+    bias: {range_m: 200, azimuth_rad: 0.0030, time_s: 0.25}
     scan_period_s: 8
     time_offset_s: 2.6
     max_range_m: 250000
@@ -56,7 +57,7 @@ sites:
     height_m: 850
     sigma_range_m: 40
     sigma_azimuth_deg: 0.06
-    bias: {range_m: 60, azimuth_rad: -0.0025}
+    bias: {range_m: 60, azimuth_rad: -0.0025, time_s: 0.05}
     scan_period_s: 10
     time_offset_s: 5.3
     max_range_m: 250000

@@ -7,7 +7,8 @@
 # EPU < 0.05 NM, 37.8 m per horizontal axis, and the geometric height). Twelve aircraft at
 # FL300-380, 40-180 km out, over 10 minutes; 70 % of them carry ADS-B. The station is the knot
 # site: each radar plot is compared with the two reports around it, interpolated
-# (docs/design.md §4.3). Tracks are straight lines in the radar's ENU frame.
+# (docs/design.md §4.3). The radar's clock is 0.2 s off: a 2d radar's default bias model is
+# [range, azimuth, time]. Tracks are straight lines in the radar's ENU frame.
 #
 # Units: SI and radians except where a key says _deg.
 version: 1
@@ -22,7 +23,7 @@ sites:
     height_m: 160
     sigma_range_m: 40
     sigma_azimuth_deg: 0.04
-    bias: {range_m: 150, azimuth_rad: 0.0025}
+    bias: {range_m: 150, azimuth_rad: 0.0025, time_s: 0.2}
     scan_period_s: 4
     time_offset_s: 0.37
     max_range_m: 250000

@@ -201,7 +201,7 @@ TEST(Accuracy, DifferentScanRatesAreAlignedOnTheBound) {
 TEST(Accuracy, OneRadarAgainstAdsbAloneOnTheBound) {
   const Scenario sc = load_scenario(scenario_path("single-radar-adsb.yaml"));
   const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
-  EXPECT_EQ(r.estimated_dimension, 2);  // a 2d radar: range and azimuth
+  EXPECT_EQ(r.estimated_dimension, 3);  // a 2d radar: range, azimuth and time
   expect_on_the_bound(r, "relinearized, aligned, 2d against ADS-B (single-radar-adsb)", sc.steps,
                       1.10);
 }
@@ -253,7 +253,7 @@ TEST(Accuracy, A3dRadarAgainstAdsbIsUnbiasedWithTheDebiasedConversion) {
 TEST(Accuracy, AirTrafficNetworkOf2dRadarsAndAdsbOnTheBound) {
   const Scenario sc = load_scenario(scenario_path("atc-2d-adsb.yaml"));
   const MonteCarloResult r = run(sc, EstimatorKind::relinearized, 500);
-  EXPECT_EQ(r.estimated_dimension, 8);
+  EXPECT_EQ(r.estimated_dimension, 12);
   expect_on_the_bound(r, "relinearized, aligned (atc-2d-adsb)", sc.steps, 1.10);
 }
 

@@ -34,7 +34,7 @@ import json, sys
 b = json.load(open(sys.argv[1]))
 sites = {s["site_id"]: s for s in b["sites"]}
 assert sites["ADSB"]["estimated"] == [], sites["ADSB"]
-assert sites["R"]["estimated"] == ["range", "azimuth"], sites["R"]  # a 2d radar
+assert sites["R"]["estimated"] == ["range", "azimuth", "time"], sites["R"]  # a 2d radar
 assert sites["ADSB"]["sd_range_m"] == 0 and sites["R"]["sd_range_m"] > 0, sites
 PY
 echo "ok ($total plots: one 2d radar and one ADS-B station)"

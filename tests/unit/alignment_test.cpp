@@ -58,7 +58,7 @@ std::vector<core::Plot> noise_free(const Scenario& sc, const std::vector<core::P
 // is the bound's: the interpolation, the knot choice and the whitening of the correlated
 // co-observations are what the bound's joint Fisher information says.
 void expect_information_is_the_bound(const Scenario& sc, const std::string& scenario,
-                                     double tolerance = 1e-6) {
+                                     double tolerance = 1e-6, double error_sd = 1e-3) {
   const auto plots = test::run_plots(sc, 0);
   core::RegistrarConfig cfg = registrar_config_for(sc);
   cfg.gate.enabled = false;
@@ -93,7 +93,7 @@ void expect_information_is_the_bound(const Scenario& sc, const std::string& scen
     EXPECT_NEAR(std::sqrt(engine[i]) / std::sqrt(bound(sc.steps - 1, i)), 1.0, tolerance)
         << scenario << " column " << i;
     // Without noise the estimate stays at the truth (to the model's second-order terms).
-    EXPECT_LT(std::abs(error[i]), 1e-3 * std::sqrt(engine[i])) << scenario << " column " << i;
+    EXPECT_LT(std::abs(error[i]), error_sd * std::sqrt(engine[i])) << scenario << " column " << i;
   }
 }
 
@@ -110,9 +110,12 @@ TEST(Alignment, InformationOfDifferentScanRatesIsTheBound) {
 }
 
 // A 2d radar against ADS-B: each aircraft's altimeter offset a nuisance of its own in the
-// engine's units and in the bound's joint Fisher information alike.
+// engine's units and in the bound's joint Fisher information alike, and the radar's time bias
+// (a 2d radar's default model). Measured: the sds 0.27-0.42 % above the bound's, for the reason
+// the next test gives (to 1e-6 with the model [range, azimuth]).
 TEST(Alignment, InformationOfA2dRadarAgainstAdsbIsTheBound) {
-  expect_information_is_the_bound("single-radar-adsb.yaml");
+  expect_information_is_the_bound(load_scenario(test::scenario_path("single-radar-adsb.yaml")),
+                                  "single-radar-adsb.yaml", 6e-3);
 }
 
 // A 2d radar with range gain and time bias against ADS-B: the gain's column (rho times the
@@ -128,16 +131,19 @@ TEST(Alignment, InformationOfARadarWithRangeGainAndTimeBiasIsTheBound) {
 
 // Four 2d radars and ADS-B (their biases made equal, which the test needs): units of 2d plots
 // interpolated between 2d or ADS-B knots, conditioned on the unit before, the offset's column
-// through all of it. Measured: to 3e-5 everywhere but R2's range (1.001), not 1e-6 as the 3d
-// scenarios: the engine linearises each 2d plot at its reported height, the bound at the truth;
-// R2's 0.1 % is not explained yet (docs/design.md §4.6), and far from the Monte Carlo's 10 %.
+// through all of it, and every radar's time bias. Measured: the sds 0.27-1.3 % above the
+// bound's (the largest R1's range and azimuth), the estimate within 1.1e-3 sd of the truth. The
+// bound uses every plot; the engine forms no co-observation with a time-estimating radar until
+// the target's track has two points older than the unit (its first 5-10 s). With the model
+// [range, azimuth] it was to 3e-5 everywhere but R2's range (1.001): the engine linearises each
+// 2d plot at its reported height, the bound at the truth (docs/design.md §4.6).
 TEST(Alignment, InformationOfA2dNetworkWithAdsbIsTheBound) {
   Scenario sc = load_scenario(test::scenario_path("atc-2d-adsb.yaml"));
   sc.steps = 200;
   for (ScenarioSite& s : sc.sites) {
     if (s.descriptor.kind != core::SiteKind::adsb) s.true_bias = sc.sites[0].true_bias;
   }
-  expect_information_is_the_bound(sc, "atc-2d-adsb.yaml, equal biases", 2e-3);
+  expect_information_is_the_bound(sc, "atc-2d-adsb.yaml, equal biases", 1.5e-2, 2e-3);
 }
 
 // From the default prior (every bias 0) the first co-observations are linearised far from the

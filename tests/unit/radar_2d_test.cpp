@@ -14,10 +14,12 @@
 #include "radreg/core/information.hpp"
 #include "radreg/core/observation.hpp"
 #include "radreg/core/plot_check.hpp"
+#include "radreg/core/publication_policy.hpp"
 #include "radreg/core/registrar.hpp"
 #include "radreg/core/registrar_config.hpp"
 #include "radreg/core/site_kind.hpp"
 #include "radreg/sim/scenario_file.hpp"
+#include "test_support.hpp"
 
 namespace radreg::core {
 namespace {
@@ -225,7 +227,7 @@ TEST(Radar2d, AScenarioGivesItsSitesTheDaysAtmosphere) {
   EXPECT_EQ(b.atmosphere.qnh_hpa, 1021.0);
   EXPECT_EQ(b.atmosphere.temperature_offset_c, -5.0);
   EXPECT_EQ(b.altitude_resolution_m, 30.48);
-  EXPECT_EQ(to_string(a.bias_model), "[range, azimuth]");
+  EXPECT_EQ(to_string(a.bias_model), "[range, azimuth, time]");
 }
 
 TEST(Radar2d, AScenarioSaysWhatIsWrongWithA2dSite) {
@@ -248,6 +250,45 @@ TEST(Radar2d, AScenarioSaysWhatIsWrongWithA2dSite) {
   EXPECT_NE(error_of("kind: 2d, lat_deg: 50.8,", "lat_deg: 50.8, sigma_elevation_deg: 0.1,")
                 .find("is for a 2d site"),
             std::string::npos);
+}
+
+
+// Without ADS-B (atc-2d.yaml) a clock offset common to every radar moves every plot of a
+// target by the same v dt and leaves the co-observations unchanged: each radar's time bias is
+// reported unobservable (its information ratio below the limit, its weakest direction its time)
+// and the estimate is not converged. With the ADS-B station (atc-2d-adsb.yaml) every radar is
+// observable in every direction. One run of 10 minutes each.
+TEST(Radar2d, WithoutAdsbTheCommonClockOffsetIsNamedUnobservable) {
+  for (const char* name : {"atc-2d.yaml", "atc-2d-adsb.yaml"}) {
+    const sim::Scenario sc = sim::load_scenario(test::scenario_path(name));
+    Registrar reg(sim::registrar_config_for(sc), nullptr);
+    for (const auto& s : sc.sites) reg.register_site(s.descriptor);
+    for (const Plot& p : test::run_plots(sc, 0)) reg.submit(p);
+    reg.flush();
+    ASSERT_TRUE(reg.latest().has_value()) << name;
+    const EpochEstimate& e = *reg.latest();
+    const bool reference = std::string(name) == "atc-2d-adsb.yaml";
+    const PublicationPolicy policy{PublicationSettings{}};
+    const double limit = policy.settings().min_information_ratio;
+    for (std::size_t i = 0; i < sc.sites.size(); ++i) {
+      const SiteObservability& o = e.observability[i];
+      const std::string& id = sc.sites[i].descriptor.site_id;
+      if (sc.sites[i].descriptor.kind == SiteKind::adsb) {
+        EXPECT_EQ(o.estimated_parameters, 0) << name << " " << id;
+        continue;
+      }
+      EXPECT_EQ(o.estimated_parameters, 3) << name << " " << id;  // range, azimuth, time
+      if (reference) {
+        EXPECT_GE(o.information_ratio, limit) << name << " " << id;
+      } else {
+        EXPECT_LT(o.information_ratio, limit) << name << " " << id;
+        EXPECT_GT(std::abs(o.weakest_direction[kTimeParameter]), 0.99) << name << " " << id;
+      }
+    }
+    if (!reference) {
+      EXPECT_FALSE(policy.converged(e)) << name;
+    }
+  }
 }
 
 }  // namespace

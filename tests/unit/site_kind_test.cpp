@@ -48,7 +48,7 @@ TEST(SiteKind, NamesReadAndWrittenMatch) {
     EXPECT_EQ(parse_site_kind(to_string(k)), k);
   EXPECT_FALSE(parse_site_kind("3D").has_value());
   EXPECT_EQ(to_string(default_bias_model(SiteKind::radar_3d)), "[range, azimuth, elevation]");
-  EXPECT_EQ(to_string(default_bias_model(SiteKind::radar_2d)), "[range, azimuth]");
+  EXPECT_EQ(to_string(default_bias_model(SiteKind::radar_2d)), "[range, azimuth, time]");
   EXPECT_EQ(to_string(default_bias_model(SiteKind::adsb)), "[]");
   EXPECT_EQ(bias_model_of({"elevation", "range"}), BiasModel{0b101});
   EXPECT_THROW(bias_model_of({"range", "range"}), std::invalid_argument);

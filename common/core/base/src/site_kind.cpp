@@ -49,7 +49,10 @@ BiasModel default_bias_model(SiteKind kind) {
     case SiteKind::radar_3d:
       return BiasModel{0b111};
     case SiteKind::radar_2d:
-      return BiasModel{0b011};
+      // A Mode S radar's plots are stamped by its own clock: its time bias is as much a part of
+      // its registration as range and azimuth (FAA's PR² estimates those three).
+      return BiasModel{static_cast<std::uint8_t>(
+          (1u << kRangeParameter) | (1u << kAzimuthParameter) | (1u << kTimeParameter))};
     case SiteKind::adsb:
       return BiasModel{0};
   }
