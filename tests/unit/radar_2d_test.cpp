@@ -252,7 +252,6 @@ TEST(Radar2d, AScenarioSaysWhatIsWrongWithA2dSite) {
             std::string::npos);
 }
 
-
 // Without ADS-B (atc-2d.yaml) a clock offset common to every radar moves every plot of a
 // target by the same v dt and leaves the co-observations unchanged: each radar's time bias is
 // reported unobservable (its information ratio below the limit, its weakest direction its time)
