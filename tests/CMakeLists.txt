@@ -124,6 +124,8 @@ radreg_integration(csv_replay csv_replay.sh)
 radreg_integration(three_sites three_sites.sh)
 radreg_integration(scan_rates scan_rates.sh)
 radreg_integration(adsb adsb.sh)
+radreg_integration(adsb_gain_time adsb.sh single-radar-adsb-gain-time.yaml
+  range,azimuth,range_gain,time)
 radreg_integration(drift drift.sh)
 radreg_integration(site_restart site_restart.sh)
 radreg_integration(registrar_kill registrar_kill.sh)

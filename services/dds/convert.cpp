@@ -256,6 +256,10 @@ radreg::BiasEstimate to_wire(const core::EpochEstimate& e, const std::string& es
   b.sites(site_biases(e.fused, e.sites, e.observability, e.bias_models));
   b.covariance(row_major(polar_covariance(e.fused.covariance)));
   set_gain_and_time(e.fused, b);
+  std::vector<double> directions;
+  for (const core::SiteObservability& o : e.observability)
+    directions.insert(directions.end(), o.weakest_direction.begin(), o.weakest_direction.end());
+  b.weakest_directions(directions);
   b.targets_used(static_cast<std::uint32_t>(e.targets_used));
   b.pairs_used(e.co_observations_used);
   b.epoch_index(e.epoch_index);

@@ -24,6 +24,7 @@ nlohmann::json to_json(const radreg::BiasEstimate& b) {
           {"sd_range_gain", b.sd_range_gain()},
           {"time_s", b.time_s()},
           {"sd_time_s", b.sd_time_s()},
+          {"weakest_directions", b.weakest_directions()},
           {"targets_used", b.targets_used()},
           {"pairs_used", b.pairs_used()},
           {"converged", b.converged()},

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <thread>
@@ -52,6 +53,28 @@ std::string truth_table(const radreg::BiasEstimate& b, const sim::Scenario& trut
   return out;
 }
 
+// The component that dominates site n's weakest direction: where the data inform it least. From
+// the five components of weakest_directions, or the three of a registrar before them.
+std::string weakest_component(const radreg::BiasEstimate& b, std::size_t n) {
+  const auto& all = b.weakest_directions();
+  std::vector<double> v;
+  if (all.size() == core::kBiasPerSite * b.sites().size()) {
+    v.assign(all.begin() + static_cast<std::ptrdiff_t>(core::kBiasPerSite * n),
+             all.begin() + static_cast<std::ptrdiff_t>(core::kBiasPerSite * (n + 1)));
+  } else {
+    const auto& three = b.sites()[n].weakest_direction();
+    v.assign(three.begin(), three.end());
+  }
+  int best = -1;
+  for (int c = 0; c < static_cast<int>(v.size()); ++c) {
+    if (v[static_cast<std::size_t>(c)] != 0.0 &&
+        (best < 0 ||
+         std::abs(v[static_cast<std::size_t>(c)]) > std::abs(v[static_cast<std::size_t>(best)])))
+      best = c;
+  }
+  return best < 0 ? "-" : std::string(sim::component_name(best));
+}
+
 std::string bias_table(const radreg::BiasEstimate& b,
                        const std::optional<radreg::RegistrarStatus>& s) {
   std::string out =
@@ -59,14 +82,16 @@ std::string bias_table(const radreg::BiasEstimate& b,
                   b.registrar_id(), b.estimator(), b.epoch_index(), b.publication());
   out += fmt::format("targets used {}  co-observations used {}  converged {}\n\n", b.targets_used(),
                      b.pairs_used(), b.converged() ? "yes" : "no");
-  out += fmt::format("{:<8} {:>12} {:>10} {:>14} {:>12} {:>14} {:>12} {:>10}\n", "site", "range_m",
-                     "sd", "azimuth_rad", "sd", "elevation_rad", "sd", "info/prior");
-  for (const auto& site : b.sites()) {
-    out +=
-        fmt::format("{:<8} {:>12.2f} {:>10.2f} {:>14.6f} {:>12.6f} {:>14.6f} {:>12.6f} {:>10.3g}\n",
-                    site.site_id(), site.range_m(), site.sd_range_m(), site.azimuth_rad(),
-                    site.sd_azimuth_rad(), site.elevation_rad(), site.sd_elevation_rad(),
-                    site.information_ratio());
+  out +=
+      fmt::format("{:<8} {:>12} {:>10} {:>14} {:>12} {:>14} {:>12} {:>10} {}\n", "site", "range_m",
+                  "sd", "azimuth_rad", "sd", "elevation_rad", "sd", "info/prior", "weakest");
+  for (std::size_t n = 0; n < b.sites().size(); ++n) {
+    const auto& site = b.sites()[n];
+    out += fmt::format(
+        "{:<8} {:>12.2f} {:>10.2f} {:>14.6f} {:>12.6f} {:>14.6f} {:>12.6f} {:>10.3g} {}\n",
+        site.site_id(), site.range_m(), site.sd_range_m(), site.azimuth_rad(),
+        site.sd_azimuth_rad(), site.elevation_rad(), site.sd_elevation_rad(),
+        site.information_ratio(), weakest_component(b, n));
   }
   // Range gain and time bias, for the sites that estimate either.
   bool header = false;

@@ -157,10 +157,14 @@ if not sim or sim != at(last):
     print(f"live estimate of epoch {bias['epoch_index']}, radreg-sim's final one is later")
     sys.exit(3)
 worst = 0.0
-for s in bias["sites"]:
-    for c in ("range_m", "azimuth_rad", "elevation_rad"):
+for n, s in enumerate(bias["sites"]):
+    # Range gain and time bias from the appended per-site arrays (0 with sd 0 where fixed).
+    live = dict(s)
+    for c in ("range_gain", "time_s"):
+        live[c], live["sd_" + c] = bias[c][n], bias["sd_" + c][n]
+    for c in ("range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s"):
         v, sd = sim[(s["site_id"], c)]
-        for got, want in ((s[c], v), (s["sd_" + c], sd)):
+        for got, want in ((live[c], v), (live["sd_" + c], sd)):
             rel = abs(got - want) / max(abs(want), 1e-300)
             worst = max(worst, rel)
             assert rel <= 1e-9, (s["site_id"], c, got, want, rel)
