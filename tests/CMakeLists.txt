@@ -20,6 +20,7 @@ add_executable(radreg-unit-tests
   unit/gate_test.cpp
   unit/group_information_test.cpp
   unit/geodesy_test.cpp
+  unit/mixed_network_test.cpp
   unit/observation_test.cpp
   unit/polar_conversion_test.cpp
   unit/publication_policy_test.cpp
