@@ -14,6 +14,7 @@ add_executable(radreg-unit-tests
   unit/atmosphere_test.cpp
   unit/elevation_of_height_test.cpp
   unit/asterix_test.cpp
+  unit/cat021_test.cpp
   unit/capture_test.cpp
   unit/checkpoint_test.cpp
   unit/gain_time_test.cpp
@@ -144,13 +145,17 @@ radreg_integration(registrar_checkpoint registrar_checkpoint.sh)
 radreg_integration(failover failover.sh)
 radreg_integration(late_site late_site.sh)
 radreg_integration(asterix_replay asterix_replay.sh)
-radreg_integration(asterix_replay_2d asterix_replay.sh atc-2d.yaml 0.5 R1 R2 R3 R4)
+radreg_integration(asterix_replay_2d asterix_replay.sh atc-2d.yaml 0.25 R1 R2 R3 R4)
+radreg_integration(asterix_replay_adsb asterix_replay.sh atc-2d-adsb.yaml 0.25 R1 R2 R3 R4
+  ADSB)
 radreg_integration(asterix_tshark asterix_tshark.sh)
+radreg_integration(asterix_tshark_adsb asterix_tshark_adsb.sh)
 radreg_integration(asterix_pcap asterix_pcap.sh)
 radreg_integration(asterix_2d asterix_2d.sh)
 radreg_integration(asterix_udp asterix_udp.sh)
 set_tests_properties(integration.asterix_udp PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(integration.asterix_tshark PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(integration.asterix_tshark integration.asterix_tshark_adsb
+  PROPERTIES SKIP_RETURN_CODE 77)
 radreg_integration(netns netns.sh)
 set_tests_properties(integration.netns PROPERTIES SKIP_RETURN_CODE 77)
 # deploy/docker/host-forwarding.sh on a namespace whose FORWARD policy is DROP.

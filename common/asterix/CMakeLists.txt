@@ -1,9 +1,11 @@
-# ASTERIX: CAT048 target reports and CAT034 service messages, decoded and written, and the
+# ASTERIX: CAT048 target reports, CAT021 ADS-B reports and CAT034 service messages, decoded and
+# written, and the
 # mapping between a radar's reports and radreg plots, redundant lines' copies, and UDP
 # datagrams from packet captures (libpcap). Depends on core's types only.
 add_library(radreg_asterix STATIC
   src/data_block.cpp
   src/cat048.cpp
+  src/cat021.cpp
   src/cat034.cpp
   src/radar_plots.cpp
   src/duplicates.cpp

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "radreg/asterix/cat021.hpp"
 #include "radreg/asterix/cat034.hpp"
 #include "radreg/asterix/data_block.hpp"
 #include "radreg/sim/plot_generator.hpp"
@@ -47,6 +48,28 @@ class BlockFile {
   std::vector<std::vector<std::uint8_t>> records_;
 };
 
+// An ADS-B station's reports as CAT021 records (edition 2.x), with the scenario's NACp when it
+// gives one. A station sends no north markers.
+void export_adsb(const Scenario& sc, const AsterixExport& e, std::size_t i,
+                 const asterix::RadarSource& source, AsterixExportCounts& n) {
+  const ScenarioSite& site = sc.sites[i];
+  const std::optional<int> nacp =
+      site.nacp > 0 ? std::optional<int>(site.nacp) : std::optional<int>();
+  BlockFile file((std::filesystem::path(e.out_dir) / (site.descriptor.site_id + ".ast")).string());
+  PlotGenerator generator(sc, e.seed, e.run, static_cast<int>(i));
+  for (int k = 1; k <= sc.steps; ++k) {
+    for (const core::Plot& p : generator.step(k)) {
+      try {
+        file.add(asterix::kCat021, asterix::write_cat021(asterix::adsb_report_of(p, source, nacp)));
+        ++n.written;
+      } catch (const std::out_of_range& what) {
+        if (n.beyond_format++ == 0) n.first_beyond_format = what.what();
+      }
+    }
+  }
+  file.flush();
+}
+
 }  // namespace
 
 std::vector<AsterixExportCounts> export_asterix(const Scenario& sc, const AsterixExport& e) {
@@ -55,12 +78,12 @@ std::vector<AsterixExportCounts> export_asterix(const Scenario& sc, const Asteri
   for (std::size_t i = 0; i < sc.sites.size(); ++i) {
     const core::SiteDescriptor& d = sc.sites[i].descriptor;
     AsterixExportCounts& n = counts[i];
-    if (d.kind == core::SiteKind::adsb) {
-      n.not_written = "an ADS-B station's reports are CAT021, which radreg does not write yet";
-      continue;
-    }
     const asterix::RadarSource source{
         e.sac, static_cast<std::uint8_t>(i + 1), d.site_id, d.height_m, e.earth_model, 0, d.kind};
+    if (d.kind == core::SiteKind::adsb) {
+      export_adsb(sc, e, i, source, n);
+      continue;
+    }
     const double period_s = d.scan_period_s > 0 ? d.scan_period_s : sc.period_s;
     const auto period_ns = std::llround(period_s * 1e9);
     BlockFile file((std::filesystem::path(e.out_dir) / (d.site_id + ".ast")).string());

@@ -112,7 +112,8 @@ void add_sim_options(CLI::App& cli, SimOptions& o) {
       cli.add_option("--asterix-out", o.asterix_out,
                      "instead of the Monte Carlo: write each site's plots of run --asterix-run as "
                      "the radar would send them, DIR/<site>.ast (ASTERIX CAT034 north markers and "
-                     "CAT048 target reports), for radreg-site's source: asterix")
+                     "CAT048 target reports; an ADS-B station's CAT021 reports), for "
+                     "radreg-site's source: asterix")
           ->excludes(replay)
           ->excludes(dump);
   cli.add_option("--asterix-run", o.asterix_run, "the run --asterix-out writes")
@@ -162,10 +163,12 @@ int SimProgram::run() {
                      n.not_written);
         continue;
       }
+      const bool adsb = scenario_.sites[i].descriptor.kind == core::SiteKind::adsb;
       spdlog::info(
-          "site {} (SAC {} SIC {}): {}/{}.ast, {} CAT048 reports, {} CAT034 north markers{}",
+          "site {} (SAC {} SIC {}): {}/{}.ast, {} {} reports, {} CAT034 north markers{}",
           scenario_.sites[i].descriptor.site_id, e.sac, i + 1, e.out_dir,
-          scenario_.sites[i].descriptor.site_id, n.written, n.north_markers,
+          scenario_.sites[i].descriptor.site_id, n.written, adsb ? "CAT021" : "CAT048",
+          n.north_markers,
           n.beyond_format > 0
               ? fmt::format("; {} plots beyond what CAT048 can hold left out (the first: {})",
                             n.beyond_format, n.first_beyond_format)

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <variant>
@@ -21,6 +22,7 @@
 
 #include <fmt/format.h>
 
+#include "radreg/asterix/cat021.hpp"
 #include "radreg/asterix/cat034.hpp"
 #include "radreg/asterix/cat048.hpp"
 #include "radreg/asterix/duplicates.hpp"
@@ -38,35 +40,61 @@ class Decoder {
         reader_(
             {s.sac, s.sic, site.site_id, site.height_m, s.earth_model, first_day_ns, site.kind}),
         copies_(s.duplicate_window_s),
-        counts_(std::move(counts)) {}
+        counts_(std::move(counts)),
+        kind_(site.kind) {}
 
   void datagram(asterix::Bytes bytes, std::vector<core::Plot>& out) {
     asterix::decode_datagram(
-        bytes, {&asterix::cat048_uap(), &asterix::cat034_uap()},
+        bytes, {&asterix::cat048_uap(), &asterix::cat034_uap(), &asterix::cat021_uap()},
         [&](std::uint8_t category, const asterix::Record& record) {
           if (category == asterix::kCat034) {
             north_marker(asterix::read_cat034(record));
             return;
           }
+          if (category == asterix::kCat021) {
+            adsb_report(asterix::read_cat021(record), out);
+            return;
+          }
+          if (kind_ == core::SiteKind::adsb) {  // a radar's report: not this station's
+            ++counts_->ignored[static_cast<std::size_t>(asterix::Ignored::other_source)];
+            return;
+          }
           const asterix::Cat048Report report = asterix::read_cat048(record);
-          if (report.sac == settings_.sac && report.sic == settings_.sic &&
-              copies_.is_copy(report)) {
-            ++counts_->duplicates;
-            return;
+          if (auto plot = plot_of(report)) {
+            check_clock(*report.time_of_day_s);
+            out.push_back(std::move(*plot));
           }
-          auto plot = reader_.plot_of(report);
-          if (auto* reason = std::get_if<asterix::Ignored>(&plot)) {
-            ++counts_->ignored[static_cast<std::size_t>(*reason)];
-            return;
-          }
-          check_clock(*report.time_of_day_s);
-          ++counts_->plots;
-          out.push_back(std::get<core::Plot>(std::move(plot)));
         },
         counts_->decode);
   }
 
  private:
+  // A report of this site as a plot: nothing when it is a redundant line's copy or cannot be
+  // a plot (each counted).
+  template <class Report>
+  std::optional<core::Plot> plot_of(const Report& report) {
+    if (report.sac == settings_.sac && report.sic == settings_.sic && copies_.is_copy(report)) {
+      ++counts_->duplicates;
+      return std::nullopt;
+    }
+    auto plot = reader_.plot_of(report);
+    if (auto* reason = std::get_if<asterix::Ignored>(&plot)) {
+      ++counts_->ignored[static_cast<std::size_t>(*reason)];
+      return std::nullopt;
+    }
+    ++counts_->plots;
+    return std::get<core::Plot>(std::move(plot));
+  }
+
+  // An ADS-B station's report (a radar site takes none: other_source).
+  void adsb_report(const asterix::Cat021Report& report, std::vector<core::Plot>& out) {
+    if (kind_ != core::SiteKind::adsb) {
+      ++counts_->ignored[static_cast<std::size_t>(asterix::Ignored::other_source)];
+      return;
+    }
+    if (auto plot = plot_of(report)) out.push_back(std::move(*plot));
+  }
+
   void north_marker(const asterix::Cat034Message& m) {
     if (m.sac != settings_.sac || m.sic != settings_.sic || !m.time_of_day_s ||
         m.type != static_cast<std::uint8_t>(asterix::Cat034Message::Type::north_marker))
@@ -95,6 +123,7 @@ class Decoder {
   asterix::PlotReader reader_;
   asterix::DuplicateFilter copies_;
   std::shared_ptr<AsterixCounts> counts_;
+  core::SiteKind kind_;
   std::optional<double> last_north_s_;
 };
 
@@ -260,10 +289,6 @@ std::unique_ptr<PlotSource> open_asterix_source(const AsterixSettings& settings,
                                                 const core::SiteDescriptor& site,
                                                 const std::atomic<bool>* stop,
                                                 std::shared_ptr<AsterixCounts> counts) {
-  if (site.kind == core::SiteKind::adsb)
-    throw config::ConfigError("site " + site.site_id +
-                              ": kind adsb with source: asterix needs CAT021, which radreg-site "
-                              "does not read yet (a 3d or 2d radar's CAT048 only)");
   if (!settings.file.empty() || !settings.pcap.empty())
     return std::make_unique<RecordingSource>(settings, site, counts);
   return std::make_unique<UdpSource>(settings, site, stop, counts);

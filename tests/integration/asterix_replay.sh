@@ -6,13 +6,17 @@
 # 7.2 m, 0.0055 deg, 25 ft; sd LSB/sqrt 12 = 2.1 m, 2.8e-5 rad, 2.2 m) is 1-3 % of these radars'
 # noise (120-200 m, 0.05-0.08 deg), so it moves the estimate by a few percent of its sd.
 #   asterix_replay.sh BIN TOP WORK [SCENARIO LIMIT SITE...]: another scenario of the same engine
-#   settings, the limit in sd, and its sites. atc-2d.yaml 0.5 R1 R2 R3 R4: four 2d radars, each
+#   settings, the limit in sd, and its sites. atc-2d.yaml 0.25 R1 R2 R3 R4: four 2d radars, each
 #   report's flight level in I048/090 and no height; a parameter a site's bias model fixes is 0
-#   both ways. Its radars are precise (30-40 m, range sd 1 m after 10 min), and I048/140's 1/128
-#   s moves a plot up to 1 m along its track at 250 m/s, nearly the same for a target's
-#   successive plots (the scan periods are multiples of the LSB): measured, the time's
-#   quantisation alone moves R3's range by 0.29 sd, range and azimuth's by 0.05; both together
-#   give the ASTERIX estimate to 0.002 sd (docs/asterix.md).
+#   both ways. atc-2d-adsb.yaml 0.25 R1 R2 R3 R4 ADSB: the same radars and an ADS-B station's
+#   CAT021 reports (I021/071, I021/131, I021/140, NACp in I021/090): every bias absolute.
+#   These radars are precise (30-40 m, range sd 1 m and time sd 3-6 ms after 10 min with
+#   ADS-B), and I048/140's 1/128 s is as large as the time's sd: each radar plots a scan's
+#   targets at one instant, so all its stamps share one rounding, a clock offset of up to half
+#   an LSB that its time bias (a 2d radar's default model) takes up. The time is compared with
+#   the unquantised one plus that site's mean rounding; the rest with the unquantised estimate.
+#   Before 2d radars estimated their time, the rounding moved R3's range by 0.29 sd
+#   (docs/asterix.md).
 BIN=$1 TOP=$2 WORK=$3
 scenario=$TOP/deploy/scenarios/${4:-three-site.yaml}
 limit=${5:-0.25}
@@ -55,10 +59,22 @@ done
 ok=0
 for _ in $(seq 10); do
   "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" || fail "no BiasEstimate"
-  if python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$limit" <<'PY'
+  if python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$limit" "$WORK/sim/plots.csv" <<'PY'
 import csv, json, sys
 bias = json.load(open(sys.argv[1]))
 limit = float(sys.argv[3])
+# A radar plots every target of a scan at one instant (the simulator's radars do), so all its
+# stamps share one I048/140 rounding (1/128 s): a clock offset of up to half an LSB, which its
+# time bias takes up. The expected time bias from ASTERIX is the unquantised one plus the mean
+# rounding of that site's stamps (run 1).
+offset, count = {}, {}
+for r in csv.DictReader(open(sys.argv[4])):
+    if r["run"] != "1":
+        continue
+    t = int(r["stamp_ns"]) % 86400000000000 * 1e-9
+    offset[r["site"]] = offset.get(r["site"], 0.0) + (round(t * 128) / 128 - t)
+    count[r["site"]] = count.get(r["site"], 0) + 1
+rounding = {site: offset[site] / count[site] for site in offset}
 rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == "1" and r["estimate"] == "fused"]
 last = max(int(r["k"]) for r in rows)
 # The last epoch with co-observations (the registrar publishes those); radreg-sim's step k is
@@ -68,9 +84,14 @@ if bias["epoch_index"] < last - 4:
 k = min(last, bias["epoch_index"] + 1)
 sim = {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == k}
 worst = 0.0
-for s in bias["sites"]:
-    for c in ("range_m", "azimuth_rad", "elevation_rad"):
+for n, s in enumerate(bias["sites"]):
+    s = dict(s)  # range gain and time bias from the appended per-site arrays
+    for c in ("range_gain", "time_s"):
+        s[c], s["sd_" + c] = bias[c][n], bias["sd_" + c][n]
+    for c in ("range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s"):
         v, sd = sim[(s["site_id"], c)]
+        if c == "time_s" and sd > 0:
+            v += rounding[s["site_id"]]
         if sd == 0:  # fixed by the site's bias model: 0 both ways
             assert s[c] == 0 and v == 0, (s["site_id"], c, s[c], v)
             continue

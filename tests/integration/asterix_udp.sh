@@ -46,8 +46,8 @@ out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
 out.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_IF, socket.inet_aton("127.0.0.1"))
 out.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_LOOP, 1)
 # Bad datagrams first, to site A: a short block, a length beyond the datagram, an unknown
-# category.
-for bad in (b"\x30\x00", b"\x30\x00\x40\x80\x00", b"\x15\x00\x05\x80\x01"):
+# category (CAT062, which radreg does not decode).
+for bad in (b"\x30\x00", b"\x30\x00\x40\x80\x00", b"\x3e\x00\x05\x80\x01"):
     out.sendto(bad, (group, 8601))
 blocks = []
 for sic, site in enumerate("ABC", start=1):

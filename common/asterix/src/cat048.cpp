@@ -27,14 +27,6 @@ std::int32_t signed14(std::uint32_t v) {
   return (x & 0x2000) != 0 ? x - 0x4000 : x;
 }
 
-long long quantise(double value, double lsb, long long lo, long long hi, const char* what) {
-  const double q = std::nearbyint(value / lsb);
-  if (!std::isfinite(q) || q < static_cast<double>(lo) || q > static_cast<double>(hi))
-    throw std::out_of_range(std::string(what) + " " + std::to_string(value) +
-                            " is beyond what CAT048 can hold");
-  return static_cast<long long>(q);
-}
-
 }  // namespace
 
 const Uap& cat048_uap() {
@@ -123,18 +115,23 @@ std::vector<std::uint8_t> write_cat048(const Cat048Report& r) {
   if (r.range_m || r.azimuth_rad) {
     if (!r.range_m || !r.azimuth_rad)
       throw std::invalid_argument("I048/040 needs both range and azimuth");
-    put(item, static_cast<std::uint32_t>(quantise(*r.range_m, kRangeLsbM, 0, 65535, "range (m)")),
+    put(item,
+        static_cast<std::uint32_t>(
+            item::quantise(*r.range_m, kRangeLsbM, 0, 65535, "range (m)", "CAT048")),
         2);
     // Azimuth wraps by nature (a full turn is 2^16 LSB); a range beyond the format does not.
     const double turn = 2.0 * 3.141592653589793;
     const double az = std::fmod(std::fmod(*r.azimuth_rad, turn) + turn, turn);
     put(item,
-        static_cast<std::uint32_t>(quantise(az, kAzimuthLsbRad, 0, 65536, "azimuth")) & 0xffff, 2);
+        static_cast<std::uint32_t>(
+            item::quantise(az, kAzimuthLsbRad, 0, 65536, "azimuth", "CAT048")) &
+            0xffff,
+        2);
     add(kI048_040);
   }
   if (r.pressure_altitude_m) {
-    const long long fl =
-        quantise(*r.pressure_altitude_m, kFlightLevelLsbM, -8192, 8191, "flight level (m)");
+    const long long fl = item::quantise(*r.pressure_altitude_m, kFlightLevelLsbM, -8192, 8191,
+                                        "flight level (m)", "CAT048");
     put(item,
         (static_cast<std::uint32_t>(fl) & 0x3fff) | (r.altitude_not_validated ? 0x8000u : 0u) |
             (r.altitude_garbled ? 0x4000u : 0u),
@@ -149,7 +146,8 @@ std::vector<std::uint8_t> write_cat048(const Cat048Report& r) {
     add(kI048_220);
   }
   if (r.height_m) {
-    const long long h = quantise(*r.height_m, kHeightLsbM, -8192, 8191, "height (m)");
+    const long long h =
+        item::quantise(*r.height_m, kHeightLsbM, -8192, 8191, "height (m)", "CAT048");
     put(item, static_cast<std::uint32_t>(h) & 0x3fff, 2);
     add(kI048_110);
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 
 namespace radreg::asterix {
 
@@ -27,6 +28,29 @@ bool DuplicateFilter::is_copy(const Cat048Report& r) {
                 r.height_m.has_value(),
                 r.aircraft_address.has_value(),
                 r.aircraft_address.value_or(0)};
+  return seen(key);
+}
+
+bool DuplicateFilter::is_copy(const Cat021Report& r) {
+  const std::optional<double> tod =
+      r.time_of_applicability_s ? r.time_of_applicability_s : r.time_of_reception_s;
+  if (window_s_ <= 0.0 || !tod) return false;
+  // Latitude and longitude in the range and azimuth fields: a key is only ever compared with
+  // keys of the same source, which is of one category.
+  const Key key{r.sac,
+                r.sic,
+                *tod,
+                r.lat_deg.value_or(0.0),
+                r.lon_deg.value_or(0.0),
+                r.geometric_height_m.value_or(0.0),
+                r.lat_deg.has_value(),
+                r.geometric_height_m.has_value(),
+                r.aircraft_address.has_value(),
+                r.aircraft_address.value_or(0)};
+  return seen(key);
+}
+
+bool DuplicateFilter::seen(const Key& key) {
   // Forget what is older than the window (a time of day wraps at midnight: ages within half a
   // day either way).
   while (!recent_.empty()) {

@@ -41,6 +41,17 @@ inline std::uint32_t time_of_day_counts(double time_of_day_s, const char* catego
   return static_cast<std::uint32_t>(std::llround(time_of_day_s * 128.0) % kCountsPerDay);
 }
 
+// value / lsb rounded, refused (std::out_of_range, naming what and the category) outside
+// [lo, hi] rather than wrapped.
+inline long long quantise(double value, double lsb, long long lo, long long hi, const char* what,
+                          const char* category) {
+  const double q = std::nearbyint(value / lsb);
+  if (!std::isfinite(q) || q < static_cast<double>(lo) || q > static_cast<double>(hi))
+    throw std::out_of_range(std::string(what) + " " + std::to_string(value) + " is beyond what " +
+                            category + " can hold");
+  return static_cast<long long>(q);
+}
+
 inline std::vector<std::uint8_t> bytes_of(std::uint32_t v, std::size_t n) {
   std::vector<std::uint8_t> out;
   put(out, v, n);

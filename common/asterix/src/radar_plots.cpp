@@ -4,14 +4,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "radreg/core/adsb_accuracy.hpp"
+
 namespace radreg::asterix {
 namespace {
 
 constexpr std::int64_t kDayNs = 86'400'000'000'000;
 constexpr std::array<std::string_view, kIgnoredCount> kIgnoredNames = {
-    "other_source", "no_detection", "test_or_simulated", "no_address",
-    "no_time",      "no_position",  "no_height",         "height_unreachable",
-    "psr_only",     "no_altitude",  "altitude_not_valid"};
+    "other_source",       "no_detection",        "test_or_simulated",  "no_address", "no_time",
+    "no_position",        "no_height",           "height_unreachable", "psr_only",   "no_altitude",
+    "altitude_not_valid", "no_geometric_height", "accuracy_unknown"};
 
 }  // namespace
 
@@ -80,16 +82,10 @@ std::variant<core::Plot, Ignored> PlotReader::plot_of(const Cat048Report& r) {
         elevation_from_height(*r.range_m, *r.height_m, source_.site_height_m, source_.earth_model);
     if (!elevation) return Ignored::height_unreachable;
   }
-  const double tod = *r.time_of_day_s;
-  if (last_time_of_day_s_) {
-    if (tod < *last_time_of_day_s_ - 43'200.0) day_ns_ += kDayNs;
-    if (tod > *last_time_of_day_s_ + 43'200.0) day_ns_ -= kDayNs;
-  }
-  last_time_of_day_s_ = tod;
   core::Plot p;
   p.site_id = source_.site_id;
   p.target_id = *r.aircraft_address;
-  p.stamp_ns = day_ns_ + std::llround(tod * 1e9);
+  p.stamp_ns = stamp_of(*r.time_of_day_s);
   p.range_m = *r.range_m;
   // CAT048 counts azimuth in [0, 2 pi); radreg's plots are in (-pi, pi] as the simulator's.
   p.azimuth_rad =
@@ -99,14 +95,77 @@ std::variant<core::Plot, Ignored> PlotReader::plot_of(const Cat048Report& r) {
   return p;
 }
 
-Cat048Report report_of(const core::Plot& plot, const RadarSource& source) {
+std::int64_t PlotReader::stamp_of(double tod) {
+  if (last_time_of_day_s_) {
+    if (tod < *last_time_of_day_s_ - 43'200.0) day_ns_ += kDayNs;
+    if (tod > *last_time_of_day_s_ + 43'200.0) day_ns_ -= kDayNs;
+  }
+  last_time_of_day_s_ = tod;
+  return day_ns_ + std::llround(tod * 1e9);
+}
+
+std::variant<core::Plot, Ignored> PlotReader::plot_of(const Cat021Report& r) {
+  if (r.sac != source_.sac || r.sic != source_.sic) return Ignored::other_source;
+  if (r.test || r.simulated) return Ignored::test_or_simulated;
+  if (!r.aircraft_address) return Ignored::no_address;
+  const std::optional<double> tod =
+      r.time_of_applicability_s ? r.time_of_applicability_s : r.time_of_reception_s;
+  if (!tod) return Ignored::no_time;
+  if (!r.lat_deg || !r.lon_deg) return Ignored::no_position;
+  if (!r.geometric_height_m) return Ignored::no_geometric_height;
+  std::optional<double> sd;
+  if (r.nacp) {
+    sd = core::nacp_horizontal_sd_m(*r.nacp);
+    if (!sd) return Ignored::accuracy_unknown;
+  }
+  core::Plot p;
+  p.site_id = source_.site_id;
+  p.target_id = *r.aircraft_address;
+  p.stamp_ns = stamp_of(*tod);
+  p.lat_deg = *r.lat_deg;
+  p.lon_deg = *r.lon_deg;
+  p.height_m = *r.geometric_height_m;
+  p.horizontal_sd_m = sd.value_or(0.0);  // 0: the station's configured sd
+  return p;
+}
+
+namespace {
+
+// A plot's target id as a 24-bit aircraft address; refused beyond it.
+std::uint32_t address_of(const core::Plot& plot) {
   if (plot.target_id > 0xffffff)
     throw std::out_of_range("target " + std::to_string(plot.target_id) +
-                            " has no 24-bit Mode S address");
-  Cat048Report r;
+                            " has no 24-bit aircraft address");
+  return static_cast<std::uint32_t>(plot.target_id);
+}
+
+double time_of_day_s(const core::Plot& plot) {
+  return static_cast<double>(plot.stamp_ns - utc_day_ns(plot.stamp_ns)) * 1e-9;
+}
+
+}  // namespace
+
+Cat021Report adsb_report_of(const core::Plot& plot, const RadarSource& source,
+                            std::optional<int> nacp) {
+  Cat021Report r;
+  r.aircraft_address = address_of(plot);
   r.sac = source.sac;
   r.sic = source.sic;
-  r.time_of_day_s = static_cast<double>(plot.stamp_ns - utc_day_ns(plot.stamp_ns)) * 1e-9;
+  r.time_of_applicability_s = time_of_day_s(plot);
+  r.time_of_reception_s = r.time_of_applicability_s;
+  r.lat_deg = plot.lat_deg;
+  r.lon_deg = plot.lon_deg;
+  r.geometric_height_m = plot.height_m;
+  r.nacp = nacp;
+  return r;
+}
+
+Cat048Report report_of(const core::Plot& plot, const RadarSource& source) {
+  Cat048Report r;
+  r.aircraft_address = address_of(plot);
+  r.sac = source.sac;
+  r.sic = source.sic;
+  r.time_of_day_s = time_of_day_s(plot);
   // A plot of an aircraft by its Mode S address is a Mode S detection (TYP 4-7), not TYP 2's
   // single SSR (Mode A/C); an interrogated, addressed reply is a Roll-Call.
   r.detection_type = kTypeModeSRollCall;
@@ -118,7 +177,6 @@ Cat048Report report_of(const core::Plot& plot, const RadarSource& source) {
     r.height_m = height_from_elevation(plot.range_m, plot.elevation_rad, source.site_height_m,
                                        source.earth_model);
   }
-  r.aircraft_address = static_cast<std::uint32_t>(plot.target_id);
   return r;
 }
 

@@ -8,6 +8,7 @@
 #include <deque>
 #include <unordered_set>
 
+#include "radreg/asterix/cat021.hpp"
 #include "radreg/asterix/cat048.hpp"
 
 namespace radreg::asterix {
@@ -20,6 +21,9 @@ class DuplicateFilter {
   // True when `r` is a copy of a report seen within the window (not to be used again); the
   // first of a kind is remembered. A report without a time of day is never a copy.
   bool is_copy(const Cat048Report& r);
+  // The same for an ADS-B report: source, time of applicability (else of reception), position,
+  // geometric height, address.
+  bool is_copy(const Cat021Report& r);
 
  private:
   struct Key {
@@ -32,6 +36,7 @@ class DuplicateFilter {
   struct KeyHash {
     std::size_t operator()(const Key& k) const;
   };
+  bool seen(const Key& key);
   double window_s_;
   std::deque<Key> recent_;  // arrival order
   std::unordered_set<Key, KeyHash> keys_;

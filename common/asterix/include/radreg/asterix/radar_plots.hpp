@@ -10,6 +10,7 @@
 #include <string_view>
 #include <variant>
 
+#include "radreg/asterix/cat021.hpp"
 #include "radreg/asterix/cat048.hpp"
 #include "radreg/core/types.hpp"
 
@@ -46,6 +47,9 @@ enum class Ignored : std::size_t {
   psr_only,            // I048/020 TYP 1, a primary radar's detection: no altitude
   no_altitude,         // no I048/090
   altitude_not_valid,  // I048/090 V (not validated) or G (garbled) set
+  // An ADS-B station's (CAT021):
+  no_geometric_height,  // no I021/140: the reference needs the aircraft's GNSS height
+  accuracy_unknown,     // I021/090 NACp 0: the position's error is unknown or beyond 10 NM
   count_
 };
 inline constexpr std::size_t kIgnoredCount = static_cast<std::size_t>(Ignored::count_);
@@ -60,7 +64,8 @@ struct RadarSource {
   // UTC midnight (ns since the epoch) of the day the first report belongs to.
   std::int64_t first_day_ns = 0;
   // 3d: the height (I048/110) gives the elevation. 2d: the plot carries the flight level
-  // (I048/090) as its pressure altitude, and the report no I048/110.
+  // (I048/090) as its pressure altitude, and the report no I048/110. adsb: an ADS-B ground
+  // station's CAT021 reports (site_height_m and earth_model unused).
   core::SiteKind kind = core::SiteKind::radar_3d;
 };
 
@@ -71,8 +76,13 @@ class PlotReader {
  public:
   explicit PlotReader(const RadarSource& source) : source_(source), day_ns_(source.first_day_ns) {}
   std::variant<core::Plot, Ignored> plot_of(const Cat048Report& report);
+  // An ADS-B station's report: the position at its time of applicability (I021/071; else the
+  // time of reception, I021/073 and /074), WGS-84 latitude, longitude and geometric height, the
+  // horizontal sd from NACp (docs/design.md §4.6; none given: the station's configured sd).
+  std::variant<core::Plot, Ignored> plot_of(const Cat021Report& report);
 
  private:
+  std::int64_t stamp_of(double time_of_day_s);  // rolling the day over at midnight
   RadarSource source_;
   std::int64_t day_ns_;
   std::optional<double> last_time_of_day_s_;
@@ -83,6 +93,13 @@ class PlotReader {
 // its height (I048/110), a 2d site's with its flight level (I048/090). Throws
 // std::out_of_range for a plot the format cannot hold.
 Cat048Report report_of(const core::Plot& plot, const RadarSource& source);
+
+// The report an ADS-B station at `source` would send for an ADS-B plot: its position in
+// I021/131, geometric height, the target id as the address, the time of applicability and of
+// reception both the plot's stamp, and `nacp` (nothing: no I021/090). Throws
+// std::out_of_range for a plot the format cannot hold.
+Cat021Report adsb_report_of(const core::Plot& plot, const RadarSource& source,
+                            std::optional<int> nacp);
 
 // UTC midnight of the day holding stamp_ns, and the seconds since it.
 std::int64_t utc_day_ns(std::int64_t stamp_ns);
