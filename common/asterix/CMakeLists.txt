@@ -9,6 +9,7 @@ add_library(radreg_asterix STATIC
   src/cat034.cpp
   src/radar_plots.cpp
   src/duplicates.cpp
+  src/site_feed.cpp
   src/capture.cpp
 )
 

@@ -31,100 +31,14 @@
 namespace radreg::site {
 namespace {
 
-// Decodes datagrams into plots, keeping the counts and the north-marker clock check.
-class Decoder {
+// The site's feed (site_feed.hpp) for its settings.
+class Decoder : public asterix::SiteFeed {
  public:
   Decoder(const AsterixSettings& s, const core::SiteDescriptor& site,
           std::shared_ptr<AsterixCounts> counts, std::int64_t first_day_ns)
-      : settings_(s),
-        reader_(
-            {s.sac, s.sic, site.site_id, site.height_m, s.earth_model, first_day_ns, site.kind}),
-        copies_(s.duplicate_window_s),
-        counts_(std::move(counts)),
-        kind_(site.kind) {}
-
-  void datagram(asterix::Bytes bytes, std::vector<core::Plot>& out) {
-    asterix::decode_datagram(
-        bytes, {&asterix::cat048_uap(), &asterix::cat034_uap(), &asterix::cat021_uap()},
-        [&](std::uint8_t category, const asterix::Record& record) {
-          if (category == asterix::kCat034) {
-            north_marker(asterix::read_cat034(record));
-            return;
-          }
-          if (category == asterix::kCat021) {
-            adsb_report(asterix::read_cat021(record), out);
-            return;
-          }
-          if (kind_ == core::SiteKind::adsb) {  // a radar's report: not this station's
-            ++counts_->ignored[static_cast<std::size_t>(asterix::Ignored::other_source)];
-            return;
-          }
-          const asterix::Cat048Report report = asterix::read_cat048(record);
-          if (auto plot = plot_of(report)) {
-            check_clock(*report.time_of_day_s);
-            out.push_back(std::move(*plot));
-          }
-        },
-        counts_->decode);
-  }
-
- private:
-  // A report of this site as a plot: nothing when it is a redundant line's copy or cannot be
-  // a plot (each counted).
-  template <class Report>
-  std::optional<core::Plot> plot_of(const Report& report) {
-    if (report.sac == settings_.sac && report.sic == settings_.sic && copies_.is_copy(report)) {
-      ++counts_->duplicates;
-      return std::nullopt;
-    }
-    auto plot = reader_.plot_of(report);
-    if (auto* reason = std::get_if<asterix::Ignored>(&plot)) {
-      ++counts_->ignored[static_cast<std::size_t>(*reason)];
-      return std::nullopt;
-    }
-    ++counts_->plots;
-    return std::get<core::Plot>(std::move(plot));
-  }
-
-  // An ADS-B station's report (a radar site takes none: other_source).
-  void adsb_report(const asterix::Cat021Report& report, std::vector<core::Plot>& out) {
-    if (kind_ != core::SiteKind::adsb) {
-      ++counts_->ignored[static_cast<std::size_t>(asterix::Ignored::other_source)];
-      return;
-    }
-    if (auto plot = plot_of(report)) out.push_back(std::move(*plot));
-  }
-
-  void north_marker(const asterix::Cat034Message& m) {
-    if (m.sac != settings_.sac || m.sic != settings_.sic || !m.time_of_day_s ||
-        m.type != static_cast<std::uint8_t>(asterix::Cat034Message::Type::north_marker))
-      return;
-    ++counts_->north_markers;
-    if (m.rotation_period_s && *m.rotation_period_s > 0) {
-      counts_->scan_period_s = *m.rotation_period_s;
-    } else if (last_north_s_) {
-      double d = *m.time_of_day_s - *last_north_s_;
-      if (d < 0) d += 86'400.0;
-      if (d > 0) counts_->scan_period_s = d;
-    }
-    last_north_s_ = *m.time_of_day_s;
-  }
-  // A plot belongs to the turn its north marker started: within one scan period after it
-  // (a quarter of a period of slack for the marker's and plot's own timing).
-  void check_clock(double time_of_day_s) {
-    if (!last_north_s_ || !counts_->scan_period_s) return;
-    double d = time_of_day_s - *last_north_s_;
-    if (d < -43'200.0) d += 86'400.0;
-    const double p = *counts_->scan_period_s;
-    if (d < -0.25 * p || d > 1.25 * p) ++counts_->clock_disagreements;
-  }
-
-  AsterixSettings settings_;
-  asterix::PlotReader reader_;
-  asterix::DuplicateFilter copies_;
-  std::shared_ptr<AsterixCounts> counts_;
-  core::SiteKind kind_;
-  std::optional<double> last_north_s_;
+      : asterix::SiteFeed(
+            {s.sac, s.sic, site.site_id, site.height_m, s.earth_model, first_day_ns, site.kind},
+            s.duplicate_window_s, std::move(counts)) {}
 };
 
 std::int64_t today_ns() { return asterix::utc_day_ns(app::wall_clock_ns()); }

@@ -17,20 +17,12 @@
 #include "radreg/asterix/capture.hpp"
 #include "radreg/asterix/data_block.hpp"
 #include "radreg/asterix/radar_plots.hpp"
+#include "radreg/asterix/site_feed.hpp"
 
 namespace radreg::site {
 
 // What the input saw, for the site's log.
-struct AsterixCounts {
-  asterix::DecodeCounts decode;
-  std::array<std::uint64_t, asterix::kIgnoredCount> ignored{};
-  std::uint64_t plots = 0;
-  std::uint64_t duplicates = 0;  // a redundant line's copies of records already used
-  std::optional<asterix::CaptureCounts> capture;  // pcap: the capture's frames
-  std::uint64_t north_markers = 0;
-  std::optional<double> scan_period_s;    // from I034/041 or the north markers' spacing
-  std::uint64_t clock_disagreements = 0;  // plots not within the scan after their north marker
-};
+using AsterixCounts = asterix::FeedCounts;
 
 // Throws config::ConfigError (a recording that cannot be read) or std::runtime_error (a
 // socket that cannot be opened), naming the file or address.

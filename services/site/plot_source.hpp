@@ -32,7 +32,12 @@ class PlotSource {
   virtual bool live() const { return false; }
 };
 
-struct AsterixCounts;
+}  // namespace radreg::site
+namespace radreg::asterix {
+struct FeedCounts;
+}  // namespace radreg::asterix
+namespace radreg::site {
+using AsterixCounts = asterix::FeedCounts;
 
 // The site's descriptor (from the config, else from the scenario) and its plot source.
 // Throws config::ConfigError for a bad scenario or CSV file (file, line, column, value).

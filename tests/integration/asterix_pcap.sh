@@ -3,7 +3,8 @@
 # scenario's run 1, written by radreg-sim as blocks, sent as UDP datagrams to 239.1.1.1:8600
 # (line A) and, 3 ms later, to 239.2.2.2:8600 (line B), in one Ethernet capture with ARP and
 # TCP between them (python below writes the pcap file). radreg-site reads it with asterix.pcap:
-# every plot once, equal to those of the block recording, each copy counted as duplicate;
+# every plot once, equal to those of the block recording, each copy counted as duplicate (the
+# reports' and the CAT034 north markers': the scan's markers counted once);
 # with duplicate_window_s: 0 every plot twice (what using both lines did); with destination
 # set to one line, no copies at all; the same capture as pcapng alike. A capture that is none
 # is refused by name.
@@ -63,9 +64,13 @@ site_config line_b "pcap: $WORK/lines.pcap, destination: \"239.2.2.2:8600\""
 for c in blocks both unfiltered line_b; do print_plots $c; done
 n=$(rows blocks)
 [ "$n" -gt 100 ] || fail "the block recording gave $n plots"
+markers() { grep -o '[0-9]* north markers' "$WORK/$1.log" | tail -1 | awk '{print $1}'; }
+m=$(markers blocks)
+[ "${m:-0}" -gt 10 ] || fail "the block recording gave ${m:-0} north markers"
+[ "$(markers both)" = "$m" ] || fail "both lines: $(markers both) north markers, $m expected (each once)"
 cmp -s "$WORK/blocks.csv" "$WORK/both.csv" ||
   fail "the two lines' plots differ from the recording's: $(diff "$WORK/blocks.csv" "$WORK/both.csv" | head -3)"
-[ "$(duplicates both)" = "$n" ] || fail "both lines: $(duplicates both) duplicates counted, $n expected: $(grep ASTERIX "$WORK/both.log" | tail -1)"
+[ "$(duplicates both)" = "$((n + m))" ] || fail "both lines: $(duplicates both) duplicates counted, $((n + m)) expected: $(grep ASTERIX "$WORK/both.log" | tail -1)"
 grep -q "frames not IPv4 UDP" "$WORK/both.log" || fail "the ARP and TCP frames were not counted"
 [ "$(rows unfiltered)" = "$((2 * n))" ] || fail "duplicate_window_s 0: $(rows unfiltered) plots, $((2 * n)) expected"
 cmp -s "$WORK/blocks.csv" "$WORK/line_b.csv" || fail "line B alone differs from the recording"
@@ -78,7 +83,7 @@ if command -v editcap >/dev/null; then
   site_config pcapng "pcap: $WORK/lines.pcapng"
   print_plots pcapng
   cmp -s "$WORK/blocks.csv" "$WORK/pcapng.csv" || fail "the pcapng capture's plots differ"
-  [ "$(duplicates pcapng)" = "$n" ] || fail "pcapng: $(duplicates pcapng) duplicates, $n expected"
+  [ "$(duplicates pcapng)" = "$((n + m))" ] || fail "pcapng: $(duplicates pcapng) duplicates, $((n + m)) expected"
 else
   echo "editcap not installed: the pcapng case not run"
 fi
@@ -107,4 +112,4 @@ if "$BIN/radreg-site" --config "$WORK/bad_destination.yaml" --print-plots >/dev/
   fail "a destination that is none was accepted"
 fi
 grep -q "destination" "$WORK/bad_destination.log" || fail "the refusal does not name the key: $(cat "$WORK/bad_destination.log")"
-echo "PASS: $n plots from two redundant lines in a capture, each used once ($n duplicates counted)"
+echo "PASS: $n plots and $m north markers from two redundant lines in a capture, each used once ($((n + m)) duplicates counted)"
