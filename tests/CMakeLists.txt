@@ -72,6 +72,10 @@ add_test(NAME sim.replay
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/check_replay.sh $<TARGET_FILE:radreg-sim>
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sim-replay)
 set_tests_properties(sim.replay PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME sim.replay_asterix
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/check_replay_asterix.sh $<TARGET_FILE:radreg-sim>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sim-replay-asterix)
+set_tests_properties(sim.replay_asterix PROPERTIES LABELS integration TIMEOUT 300)
 
 if(RADREG_FUZZ)
   add_subdirectory(fuzz)

@@ -10,6 +10,7 @@ add_library(radreg_asterix STATIC
   src/radar_plots.cpp
   src/duplicates.cpp
   src/site_feed.cpp
+  src/network_feed.cpp
   src/capture.cpp
 )
 

@@ -14,19 +14,27 @@ int main(int argc, char** argv) {
   CLI::App cli{
       "radreg-sim: Monte Carlo of a radar-network bias registration scenario, run through "
       "the radreg engine. Writes summary.json, rmse.csv and PNG figures to --out. With --replay, "
-      "re-processes recorded plots instead."};
+      "re-processes recorded plots instead; with --replay-asterix, a network's ASTERIX "
+      "recording."};
   sim::SimOptions options;
   sim::add_sim_options(cli, options);
   radreg::app::CommonOptions common;
   radreg::app::add_common_options(cli, common);
   return radreg::app::run_main(
       cli, argc, argv, common, [&]() -> std::unique_ptr<radreg::app::Program> {
-        if (!options.replay_plots.empty()) {
-          if (options.replay_sites.empty()) throw radreg::app::UsageError("--replay needs --sites");
-          return std::make_unique<sim::ReplayProgram>(
-              sim::ReplayFiles{options.replay_plots, options.replay_sites, options.registrar_config,
-                               options.out_dir, options.threads});
+        const bool replay = !options.replay_plots.empty() || !options.replay_asterix.empty();
+        if (replay) {
+          if (options.replay_sites.empty())
+            throw radreg::app::UsageError(options.replay_plots.empty()
+                                              ? "--replay-asterix needs --sites"
+                                              : "--replay needs --sites");
+          return std::make_unique<sim::ReplayProgram>(sim::ReplayFiles{
+              options.replay_plots, options.replay_asterix, options.run_per_file,
+              options.replay_sites, options.registrar_config, options.out_dir, options.threads});
         }
+        if (!options.replay_sites.empty() || !options.registrar_config.empty())
+          throw radreg::app::UsageError(
+              "--sites and --registrar-config belong to --replay or --replay-asterix");
         if (options.scenario_file.empty())
           throw radreg::app::UsageError("--scenario (a Monte Carlo) or --replay is required");
         sim::Scenario scenario = sim::load_scenario(options.scenario_file);

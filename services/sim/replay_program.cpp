@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 #include <fmt/os.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
+#include "radreg/asterix/network_feed.hpp"
 #include "radreg/config/engine_reader.hpp"
 #include "radreg/core/estimator.hpp"
 #include "radreg/sim/csv_formats.hpp"
@@ -34,18 +37,133 @@ nlohmann::json bias_json(const std::vector<core::SiteId>& sites, const core::Est
   return j;
 }
 
+// A feed's counts by reason, only those that occurred.
+nlohmann::json feed_json(const asterix::FeedCounts& c) {
+  nlohmann::json j;
+  j["records"] = c.decode.records;
+  j["plots"] = c.plots;
+  j["duplicates"] = c.duplicates;
+  j["north_markers"] = c.north_markers;
+  j["scan_period_s"] = c.scan_period_s ? nlohmann::json(*c.scan_period_s) : nlohmann::json();
+  j["clock_disagreements"] = c.clock_disagreements;
+  nlohmann::json ignored = nlohmann::json::object();
+  for (std::size_t i = 0; i < c.ignored.size(); ++i) {
+    if (c.ignored[i] > 0)
+      ignored[std::string(asterix::to_string(static_cast<asterix::Ignored>(i)))] = c.ignored[i];
+  }
+  j["not_used"] = ignored;
+  return j;
+}
+
+// One run's plots from the files of one recording: every site's plots numbered in stamp order,
+// all sites' merged in stamp order (as they would reach a registrar). `summary` gets what the
+// recording held.
+std::vector<core::Plot> recording_plots(const ReplaySites& sites,
+                                        const std::vector<std::string>& files,
+                                        nlohmann::json& summary) {
+  std::vector<asterix::RadarSource> sources;
+  for (std::size_t i = 0; i < sites.sites.size(); ++i) {
+    const core::SiteDescriptor& d = sites.sites[i];
+    if (!sites.asterix[i])
+      throw config::ConfigError("site " + d.site_id +
+                                " has no sac and sic in --sites: --replay-asterix needs them");
+    sources.push_back({sites.asterix[i]->sac, sites.asterix[i]->sic, d.site_id, d.height_m,
+                       asterix::EarthModel::four_thirds, sites.date_ns, d.kind});
+  }
+  std::optional<asterix::NetworkFeed> feed;
+  try {
+    feed.emplace(sources, 2.0);
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(std::string("--sites: ") + e.what());
+  }
+  for (const std::string& file : files) {
+    try {
+      feed->read_recording(file);
+    } catch (const std::runtime_error& e) {  // CaptureError too
+      throw config::ConfigError(e.what());
+    }
+    spdlog::info("{}: {} blocks, {} records so far", file, feed->decode().blocks,
+                 feed->decode().records);
+  }
+  std::vector<core::Plot> all;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    std::vector<core::Plot> plots = feed->plots(i);
+    std::stable_sort(plots.begin(), plots.end(), [](const core::Plot& a, const core::Plot& b) {
+      return a.stamp_ns < b.stamp_ns;
+    });
+    std::uint64_t sequence = 0;
+    for (core::Plot& p : plots) p.sequence = ++sequence;
+    all.insert(all.end(), plots.begin(), plots.end());
+    summary["sites"][sources[i].site_id] = feed_json(feed->counts(i));
+  }
+  std::stable_sort(all.begin(), all.end(), [](const core::Plot& a, const core::Plot& b) {
+    return a.stamp_ns < b.stamp_ns;
+  });
+  summary["files"] = files;
+  summary["blocks"] = feed->decode().blocks;
+  summary["records"] = feed->decode().records;
+  nlohmann::json errors = nlohmann::json::object();
+  for (std::size_t i = 0; i < feed->decode().errors.size(); ++i) {
+    if (feed->decode().errors[i] > 0)
+      errors[std::string(asterix::to_string(static_cast<asterix::DecodeError>(i)))] =
+          feed->decode().errors[i];
+  }
+  summary["not_readable"] = errors;
+  nlohmann::json unknown = nlohmann::json::array();
+  for (const auto& [key, n] : feed->unknown_sources()) {
+    const auto& [category, id] = key;
+    unknown.push_back({{"category", category},
+                       {"sac", id < 0 ? nlohmann::json() : nlohmann::json(id >> 8)},
+                       {"sic", id < 0 ? nlohmann::json() : nlohmann::json(id & 0xff)},
+                       {"records", n}});
+    spdlog::warn("{} records of CAT{:03} from SAC/SIC {} belong to no site of --sites", n, category,
+                 id < 0 ? std::string("-") : fmt::format("{}/{}", id >> 8, id & 0xff));
+  }
+  summary["other_sources"] = unknown;
+  if (const auto& c = feed->capture()) {
+    summary["capture"] = {{"frames", c->frames},
+                          {"datagrams", c->datagrams},
+                          {"other_traffic", c->other_traffic},
+                          {"fragments", c->fragments},
+                          {"truncated", c->truncated},
+                          {"malformed", c->malformed}};
+  }
+  return all;
+}
+
 }  // namespace
 
 ReplayProgram::ReplayProgram(ReplayFiles files) : files_(std::move(files)) {
   sites_ = load_replay_sites(files_.sites);
   if (!files_.registrar_config.empty())
     engine_ = config::load_engine_config(files_.registrar_config);
-  runs_ = read_all_plots_csv(files_.plots);
-  if (runs_.empty()) throw config::ConfigError(files_.plots + ": no plots");
+  if (files_.asterix.empty()) {
+    runs_ = read_all_plots_csv(files_.plots);
+    if (runs_.empty()) throw config::ConfigError(files_.plots + ": no plots");
+    return;
+  }
+  // As a site reading the same feed announces itself: the format's quantisation is noise too.
+  for (core::SiteDescriptor& d : sites_.sites) d = asterix::with_quantisation(d);
+  asterix_ = nlohmann::json::array();
+  const auto add_run = [&](int run, const std::vector<std::string>& recording) {
+    nlohmann::json summary;
+    summary["run"] = run;
+    runs_[run] = recording_plots(sites_, recording, summary);
+    spdlog::info("run {}: {} plots from {} file(s)", run, runs_[run].size(), recording.size());
+    asterix_.push_back(std::move(summary));
+  };
+  if (files_.run_per_file) {
+    for (std::size_t i = 0; i < files_.asterix.size(); ++i)
+      add_run(static_cast<int>(i), {files_.asterix[i]});
+  } else {
+    add_run(0, files_.asterix);
+  }
 }
 
 int ReplayProgram::run() {
-  spdlog::info("replay {}: {} runs, {} sites, estimator {}, epoch {} s", files_.plots, runs_.size(),
+  const std::string input =
+      files_.asterix.empty() ? files_.plots : fmt::format("{}", fmt::join(files_.asterix, " "));
+  spdlog::info("replay {}: {} runs, {} sites, estimator {}, epoch {} s", input, runs_.size(),
                sites_.sites.size(), core::to_string(engine_.estimator),
                static_cast<double>(engine_.epoch_ns) * 1e-9);
   ReplayOptions options;
@@ -78,7 +196,11 @@ int ReplayProgram::run() {
     }
   }
   nlohmann::json j;
-  j["plots"] = files_.plots;
+  if (files_.asterix.empty()) {
+    j["plots"] = files_.plots;
+  } else {
+    j["asterix"] = asterix_;  // per run: its files, and what they held per site
+  }
   j["sites"] = ids;
   j["estimator"] = std::string(core::to_string(engine_.estimator));
   j["epoch_s"] = static_cast<double>(engine_.epoch_ns) * 1e-9;

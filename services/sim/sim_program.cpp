@@ -75,16 +75,26 @@ void add_sim_options(CLI::App& cli, SimOptions& o) {
                                 "--dump writes them; rows in any order)")
                      ->check(CLI::ExistingFile)
                      ->excludes(scenario);
+  auto* replay_asterix =
+      cli.add_option("--replay-asterix", o.replay_asterix,
+                     "instead: replay a whole network's ASTERIX recording (pcap, pcapng or data "
+                     "blocks; several files of one recording together): CAT048, CAT034 and "
+                     "CAT021 of every site of --sites by its sac and sic")
+          ->check(CLI::ExistingFile)
+          ->excludes(scenario)
+          ->excludes(replay);
+  cli.add_flag("--run-per-file", o.run_per_file,
+               "with --replay-asterix: each file its own run (run = its position, from 0)")
+      ->needs(replay_asterix);
   cli.add_option("--sites", o.replay_sites,
-                 "with --replay: YAML of the sites (version: 1, sites: as in a scenario; bias "
-                 "optional, and with it RMSE and NEES in summary.json)")
-      ->check(CLI::ExistingFile)
-      ->needs(replay);
+                 "with --replay or --replay-asterix: YAML of the sites (version: 1, sites: as in "
+                 "a scenario, with sac and sic for --replay-asterix; bias optional, and with it "
+                 "RMSE and NEES in summary.json; date: the recording's UTC date)")
+      ->check(CLI::ExistingFile);
   cli.add_option("--registrar-config", o.registrar_config,
-                 "with --replay: a radreg-registrar config whose engine: section to use "
-                 "(default: the engine's defaults)")
-      ->check(CLI::ExistingFile)
-      ->needs(replay);
+                 "with --replay or --replay-asterix: a radreg-registrar config whose engine: "
+                 "section to use (default: the engine's defaults)")
+      ->check(CLI::ExistingFile);
   cli.add_option("--runs", o.runs, "Monte Carlo runs (default: the scenario's runs)")
       ->check(CLI::Range(1, 10000000));
   cli.add_option("--seed", o.seed, "random seed (default: the scenario's seed)");
@@ -115,6 +125,7 @@ void add_sim_options(CLI::App& cli, SimOptions& o) {
                      "CAT048 target reports; an ADS-B station's CAT021 reports), for "
                      "radreg-site's source: asterix")
           ->excludes(replay)
+          ->excludes(replay_asterix)
           ->excludes(dump);
   cli.add_option("--asterix-run", o.asterix_run, "the run --asterix-out writes")
       ->check(CLI::Range(0, 10000000))

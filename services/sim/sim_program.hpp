@@ -31,6 +31,8 @@ struct SimOptions {
   std::string asterix_earth_model = "four_thirds";
   // Replay instead of a Monte Carlo (replay_program.hpp).
   std::string replay_plots;
+  std::vector<std::string> replay_asterix;  // --replay-asterix: recordings
+  bool run_per_file = false;
   std::string replay_sites;
   std::string registrar_config;
 };

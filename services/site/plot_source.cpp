@@ -76,13 +76,8 @@ SiteInput open_site_input(const SiteConfig& c, const std::atomic<bool>* stop) {
   }
   if (c.descriptor) input.descriptor = *c.descriptor;
   if (c.source == SiteConfig::Source::asterix) {
-    // The format's resolution is noise the radar's own does not include (elevation's at
-    // 100 km: it shrinks with range, and is far below any radar's elevation noise there).
-    const core::SiteBias q = asterix::quantisation_sd(100'000.0);
-    auto& d = input.descriptor;
-    d.sigma_range_m = std::hypot(d.sigma_range_m, q.range_m);
-    d.sigma_azimuth_rad = std::hypot(d.sigma_azimuth_rad, q.azimuth_rad);
-    d.sigma_elevation_rad = std::hypot(d.sigma_elevation_rad, q.elevation_rad);
+    // The format's resolution is noise the radar's own does not include.
+    input.descriptor = asterix::with_quantisation(input.descriptor);
     input.asterix = std::make_shared<AsterixCounts>();
     input.source = open_asterix_source(c.asterix, input.descriptor, stop, input.asterix);
     return input;

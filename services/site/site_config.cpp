@@ -1,8 +1,6 @@
 #include "site_config.hpp"
 
-#include <chrono>
 #include <cstdlib>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -28,23 +26,6 @@ double parse_speed(const std::string& text) {
 
 namespace {
 
-// "YYYY-MM-DD" as the UTC midnight of that day, in ns since the epoch.
-std::int64_t read_date(const config::YamlField& f) {
-  const std::string text = f.text();
-  int y = 0;
-  unsigned m = 0, d = 0;
-  char dash1 = 0, dash2 = 0;
-  std::istringstream in(text);
-  in >> y >> dash1 >> m >> dash2 >> d;
-  const std::chrono::year_month_day day{std::chrono::year{y}, std::chrono::month{m},
-                                        std::chrono::day{d}};
-  if (!in || !in.eof() || dash1 != '-' || dash2 != '-' || !day.ok() || y < 1970 || y > 2200)
-    f.fail_value("must be a date YYYY-MM-DD (UTC, 1970 to 2200)");
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::sys_days(day).time_since_epoch())
-      .count();
-}
-
 AsterixSettings read_asterix_settings(const config::YamlField& a) {
   a.only_keys({"file", "pcap", "destination", "udp", "interface", "sac", "sic", "date",
                "earth_model", "duplicate_window_s"});
@@ -67,7 +48,7 @@ AsterixSettings read_asterix_settings(const config::YamlField& a) {
   if (auto f = a.optional("interface")) s.interface_address = f->text();
   s.sac = static_cast<std::uint8_t>(a["sac"].integer_in(0, 255));
   s.sic = static_cast<std::uint8_t>(a["sic"].integer_in(0, 255));
-  if (auto f = a.optional("date")) s.date_ns = read_date(*f);
+  if (auto f = a.optional("date")) s.date_ns = f->utc_date_ns();
   if (auto f = a.optional("earth_model"))
     s.earth_model = *asterix::parse_earth_model(f->one_of({"four_thirds", "spherical"}));
   return s;

@@ -267,29 +267,13 @@ class PlotPrinter : public app::Program {
   SiteInput input_;
 };
 
-// A capture begins with the pcap magic (either byte order, micro- or nanoseconds) or a pcapng
-// section header block; anything else is taken for data blocks.
-bool is_capture(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::array<unsigned char, 4> m{};
-  if (!in.read(reinterpret_cast<char*>(m.data()), 4)) return false;
-  const std::uint32_t be =
-      (std::uint32_t{m[0]} << 24) | (std::uint32_t{m[1]} << 16) | (std::uint32_t{m[2]} << 8) | m[3];
-  for (const std::uint32_t magic : {0xa1b2c3d4u, 0xa1b23c4du, 0x0a0d0d0au}) {
-    const std::uint32_t swapped =
-        ((magic & 0xff) << 24) | ((magic & 0xff00) << 8) | ((magic >> 8) & 0xff00) | (magic >> 24);
-    if (be == magic || be == swapped) return true;
-  }
-  return false;
-}
-
 class SourcePrinter : public app::Program {
  public:
   explicit SourcePrinter(std::string recording) : recording_(std::move(recording)) {}
   int run() override {
     SourceSurvey survey;
     std::string kind;
-    if (is_capture(recording_)) {
+    if (asterix::is_capture_file(recording_)) {
       asterix::CaptureCounts counts;
       try {
         asterix::read_udp_capture(

@@ -30,3 +30,25 @@ with open(sys.argv[2], "w") as out:
 PY
   text2pcap -q -4 127.0.0.1,127.0.0.1 -u 8600,8600 "$2.txt" "$2"
 }
+
+# asterix_sites_yaml SCENARIO OUT: a --replay-asterix SITES.yaml from a scenario: its atmosphere
+# and sites as they stand in the file, each site with SAC 0 and its SIC (its position, from 1,
+# as radreg-sim --asterix-out numbers them), date 1970-01-01.
+asterix_sites_yaml() {
+  python3 - "$1" "$2" <<'PY'
+import sys
+text = open(sys.argv[1]).read()
+head = ""
+if "\natmosphere:" in text:
+    head = text[text.index("\natmosphere:") + 1:]
+    head = head[:head.index("\n") + 1]
+sites = text[text.index("\nsites:") + 1:text.index("\ntargets:") + 1]
+lines, sic = [], 0
+for line in sites.splitlines():
+    lines.append(line)
+    if line.startswith("  - id: "):
+        sic += 1
+        lines += ["    sac: 0", f"    sic: {sic}"]
+open(sys.argv[2], "w").write("version: 1\ndate: 1970-01-01\n" + head + "\n".join(lines) + "\n")
+PY
+}

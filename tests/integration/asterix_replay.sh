@@ -105,4 +105,14 @@ PY
   sleep 1
 done
 [ "$ok" -eq 1 ] || fail "the estimate from ASTERIX input is not radreg-sim's within the quantisation"
+# The same recording offline, the sites' files together (radreg-sim --replay-asterix, the
+# registrar's engine settings): the live estimate, bit for bit.
+asterix_sites_yaml "$scenario" "$WORK/sites.yaml"
+"$BIN/radreg-sim" --replay-asterix "$WORK"/ast/*.ast --sites "$WORK/sites.yaml" \
+  --registrar-config "$WORK/registrar.yaml" --out "$WORK/offline" >"$WORK/offline.log" 2>&1 ||
+  fail "radreg-sim --replay-asterix: $(tail -3 "$WORK/offline.log")"
+k=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["epoch_index"])' "$WORK/bias.json")
+python3 "$(dirname "$0")/same_estimate.py" "$WORK/bias.json" "$WORK/offline/estimates.csv" 0 "$k" \
+  "radreg-sim --replay-asterix" ||
+  fail "the offline replay of the recording differs from the live estimate"
 echo "ok"

@@ -141,35 +141,25 @@ compare_with_sim() {  # compare_with_sim SCENARIO RUN ESTIMATOR
 }
 
 check_final_estimate() {  # check_final_estimate RUN: 0 equal, 3 not the final epoch yet, else fail
-  python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$1" <<'PY'
+  # The live service's latest estimate is that of its last epoch with co-observations; from that
+  # epoch to the scenario's last step radreg-sim holds the same estimate (with asynchronous scans
+  # the last steps may bring none).
+  python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$1" <<'PY' || return $?
 import csv, json, sys
 bias = json.load(open(sys.argv[1]))
-run = sys.argv[3]
-rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == run and r["estimate"] == "fused"]
+rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == sys.argv[3] and r["estimate"] == "fused"]
 last = max(int(r["k"]) for r in rows)
 def at(k):
-    return {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == k}
-# The live service's latest estimate is that of its last epoch with co-observations; from that
-# epoch to the scenario's last step radreg-sim holds the same estimate (with asynchronous scans
-# the last steps may bring none).
-sim = at(bias["epoch_index"])
-if not sim or sim != at(last):
+    return {(r["site"], r["component"]): (r["value"], r["sd"]) for r in rows if int(r["k"]) == k}
+if not at(bias["epoch_index"]) or at(bias["epoch_index"]) != at(last):
     print(f"live estimate of epoch {bias['epoch_index']}, radreg-sim's final one is later")
     sys.exit(3)
-worst = 0.0
-for n, s in enumerate(bias["sites"]):
-    # Range gain and time bias from the appended per-site arrays (0 with sd 0 where fixed).
-    live = dict(s)
-    for c in ("range_gain", "time_s"):
-        live[c], live["sd_" + c] = bias[c][n], bias["sd_" + c][n]
-    for c in ("range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s"):
-        v, sd = sim[(s["site_id"], c)]
-        for got, want in ((live[c], v), (live["sd_" + c], sd)):
-            rel = abs(got - want) / max(abs(want), 1e-300)
-            worst = max(worst, rel)
-            assert rel <= 1e-9, (s["site_id"], c, got, want, rel)
-print(f"estimate equals radreg-sim: worst relative difference {worst:.3g}")
 PY
+  local k rc=0
+  k=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["epoch_index"])' "$WORK/bias.json")
+  python3 "$(dirname "${BASH_SOURCE[0]}")/same_estimate.py" "$WORK/bias.json" "$WORK/sim/estimates.csv" "$1" "$k" || rc=$?
+  [ "$rc" -eq 3 ] && return 1  # checked above: cannot be missing
+  return "$rc"
 }
 
 # export_asterix SCENARIO: its run 1 as its radars would send it (radreg-sim --asterix-out),

@@ -4,6 +4,7 @@
 #include <pcap/pcap.h>
 
 #include <array>
+#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -237,6 +238,20 @@ void read_udp_capture(std::FILE* stream, const std::string& name, const UdpDesti
       pcap_fopen_offline_with_tstamp_precision(stream, PCAP_TSTAMP_PRECISION_NANO, error.data());
   if (pcap == nullptr) std::fclose(stream);  // libpcap owns it only once it is open
   read_opened(pcap, error.data(), name, destination, on_datagram, counts);
+}
+
+bool is_capture_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::array<unsigned char, 4> m{};
+  if (!in.read(reinterpret_cast<char*>(m.data()), 4)) return false;
+  const std::uint32_t be =
+      (std::uint32_t{m[0]} << 24) | (std::uint32_t{m[1]} << 16) | (std::uint32_t{m[2]} << 8) | m[3];
+  for (const std::uint32_t magic : {0xa1b2c3d4u, 0xa1b23c4du, 0x0a0d0d0au}) {
+    const std::uint32_t swapped =
+        ((magic & 0xff) << 24) | ((magic & 0xff00) << 8) | ((magic >> 8) & 0xff00) | (magic >> 24);
+    if (be == magic || be == swapped) return true;
+  }
+  return false;
 }
 
 }  // namespace radreg::asterix

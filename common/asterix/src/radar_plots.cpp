@@ -145,6 +145,14 @@ double time_of_day_s(const core::Plot& plot) {
 
 }  // namespace
 
+core::SiteDescriptor with_quantisation(core::SiteDescriptor d) {
+  const core::SiteBias q = quantisation_sd(100'000.0);
+  d.sigma_range_m = std::hypot(d.sigma_range_m, q.range_m);
+  d.sigma_azimuth_rad = std::hypot(d.sigma_azimuth_rad, q.azimuth_rad);
+  d.sigma_elevation_rad = std::hypot(d.sigma_elevation_rad, q.elevation_rad);
+  return d;
+}
+
 Cat021Report adsb_report_of(const core::Plot& plot, const RadarSource& source,
                             std::optional<int> nacp) {
   Cat021Report r;

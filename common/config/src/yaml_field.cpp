@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -175,6 +176,22 @@ bool YamlField::boolean() const {
   if (s == "true") return true;
   if (s == "false") return false;
   fail("value " + raw() + " is not a boolean; allowed: true, false");
+}
+
+std::int64_t YamlField::utc_date_ns() const {
+  const std::string t = text();
+  int y = 0;
+  unsigned m = 0, d = 0;
+  char dash1 = 0, dash2 = 0;
+  std::istringstream in(t);
+  in >> y >> dash1 >> m >> dash2 >> d;
+  const std::chrono::year_month_day day{std::chrono::year{y}, std::chrono::month{m},
+                                        std::chrono::day{d}};
+  if (!in || !in.eof() || dash1 != '-' || dash2 != '-' || !day.ok() || y < 1970 || y > 2200)
+    fail_value("must be a date YYYY-MM-DD (UTC, 1970 to 2200)");
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::sys_days(day).time_since_epoch())
+      .count();
 }
 
 }  // namespace radreg::config

@@ -15,7 +15,7 @@ namespace radreg::sim {
 
 ReplaySites load_replay_sites(const std::string& path) {
   const config::YamlField root = config::YamlField::load_file(path);
-  root.only_keys({"version", "name", "description", "atmosphere", "sites"});
+  root.only_keys({"version", "name", "description", "atmosphere", "date", "sites"});
   root["version"].integer_in(1, 1);
   ReplaySites out;
   Eigen::VectorXd truth;
@@ -23,8 +23,17 @@ ReplaySites load_replay_sites(const std::string& path) {
   std::set<core::SiteId> ids;
   config::SiteWeather weather;
   if (auto a = root.optional("atmosphere")) weather = config::read_atmosphere(*a);
+  if (auto d = root.optional("date")) out.date_ns = d->utc_date_ns();
   for (const config::YamlField& f : root["sites"].sequence()) {
-    const ScenarioSite s = parse_scenario_site(f, false, weather);
+    const ScenarioSite s = parse_scenario_site(f, false, weather, {"sac", "sic"});
+    if (f.has("sac") != f.has("sic")) f.fail("a site's sac and sic come together");
+    if (f.has("sac")) {
+      out.asterix.push_back(
+          ReplaySites::AsterixId{static_cast<std::uint8_t>(f["sac"].integer_in(0, 255)),
+                                 static_cast<std::uint8_t>(f["sic"].integer_in(0, 255))});
+    } else {
+      out.asterix.emplace_back();
+    }
     if (!ids.insert(s.descriptor.site_id).second)
       f["id"].fail("duplicate site id \"" + s.descriptor.site_id + "\"");
     out.sites.push_back(s.descriptor);

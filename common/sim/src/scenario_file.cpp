@@ -23,9 +23,10 @@ Eigen::Vector3d vector3(const YamlField& f) {
   return {items[0].number(), items[1].number(), items[2].number()};
 }
 
-ScenarioSite parse_site(const YamlField& f, bool bias_required,
-                        const config::SiteWeather& weather) {
+ScenarioSite parse_site(const YamlField& f, bool bias_required, const config::SiteWeather& weather,
+                        const std::vector<std::string>& extra_keys = {}) {
   std::vector<std::string> keys = config::site_descriptor_keys();
+  keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
   keys.insert(keys.end(),
               {"id", "bias", "max_range_m", "min_elevation_deg", "time_offset_s", "time_jitter_s",
                "detection_probability", "bias_drift", "bias_steps", "equipped_fraction", "nacp"});
@@ -125,8 +126,9 @@ Trajectory parse_trajectory(const YamlField& f, const Scenario& sc) {
 }  // namespace
 
 ScenarioSite parse_scenario_site(const YamlField& f, bool bias_required,
-                                 const config::SiteWeather& weather) {
-  return parse_site(f, bias_required, weather);
+                                 const config::SiteWeather& weather,
+                                 const std::vector<std::string>& extra_keys) {
+  return parse_site(f, bias_required, weather, extra_keys);
 }
 
 Scenario load_scenario(const std::string& path) {

@@ -46,6 +46,10 @@ struct CaptureCounts {
   std::uint64_t malformed = 0;  // headers that contradict themselves
 };
 
+// A capture begins with the pcap magic (either byte order, micro- or nanoseconds) or a pcapng
+// section header block; anything else (or a file that cannot be read) is not one.
+bool is_capture_file(const std::string& path);
+
 // Calls on_datagram for every UDP datagram of the capture to `destination`, in capture order.
 // Throws CaptureError naming the file: it cannot be opened or is no capture libpcap reads, its
 // link type is none of the above, or it ends in the middle of a frame.

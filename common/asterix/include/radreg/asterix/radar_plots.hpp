@@ -33,6 +33,10 @@ std::optional<double> elevation_from_height(double range_m, double height_m, dou
 // The quantisation of CAT048 as noise (a uniform error over one LSB has variance LSB^2 / 12):
 // added to a site's sds, the elevation's at the given range (it shrinks with range).
 core::SiteBias quantisation_sd(double reference_range_m);
+// A site's descriptor as a site reading ASTERIX announces it: its sds with the format's
+// quantisation added (the elevation's at 100 km: it shrinks with range, and is far below any
+// radar's elevation noise there).
+core::SiteDescriptor with_quantisation(core::SiteDescriptor d);
 
 enum class Ignored : std::size_t {
   other_source,        // SAC/SIC not this site's

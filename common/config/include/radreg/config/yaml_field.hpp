@@ -44,6 +44,8 @@ class YamlField {
   std::string path_relative_to_file() const;
   std::string one_of(const std::vector<std::string>& allowed) const;
   bool boolean() const;
+  // "YYYY-MM-DD" as the UTC midnight of that day, ns since the epoch (1970 to 2200).
+  std::int64_t utc_date_ns() const;
 
   // Rejects keys other than the allowed ones (a typo must not be ignored silently).
   void only_keys(const std::vector<std::string>& allowed) const;

@@ -20,6 +20,15 @@ namespace radreg::sim {
 struct ReplaySites {
   std::vector<core::SiteDescriptor> sites;
   std::optional<Eigen::VectorXd> truth;  // kBiasPerSite per site, when every site has a bias
+  // For an ASTERIX recording (radreg-sim --replay-asterix): each site's SAC and SIC (the keys
+  // `sac`, `sic` of its entry; nothing where not given), and the UTC date of the recording's
+  // first report (top-level `date: YYYY-MM-DD`; default 1970-01-01).
+  struct AsterixId {
+    std::uint8_t sac = 0;
+    std::uint8_t sic = 0;
+  };
+  std::vector<std::optional<AsterixId>> asterix;
+  std::int64_t date_ns = 0;
 };
 // Throws config::ConfigError (file, line, key path, value).
 ReplaySites load_replay_sites(const std::string& path);

@@ -16,7 +16,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name);
 Scenario parse_scenario_field(const config::YamlField& root);
 // One entry of a scenario's sites: (the key `bias` may be left out when !bias_required; the
 // site's true_bias is then zero). A 2d site without its own `atmosphere` has `weather`.
+// `extra_keys` are allowed beside the schema's (the caller reads them).
 ScenarioSite parse_scenario_site(const config::YamlField& f, bool bias_required,
-                                 const config::SiteWeather& weather = {});
+                                 const config::SiteWeather& weather = {},
+                                 const std::vector<std::string>& extra_keys = {});
 
 }  // namespace radreg::sim
