@@ -157,7 +157,9 @@ radreg_integration(asterix_tshark_adsb asterix_tshark_adsb.sh)
 radreg_integration(asterix_pcap asterix_pcap.sh)
 radreg_integration(asterix_2d asterix_2d.sh)
 radreg_integration(asterix_udp asterix_udp.sh)
-set_tests_properties(integration.asterix_udp PROPERTIES SKIP_RETURN_CODE 77)
+radreg_integration(asterix_udp_adsb asterix_udp.sh atc-2d-adsb.yaml R1 R2 R3 R4 ADSB)
+set_tests_properties(integration.asterix_udp integration.asterix_udp_adsb
+  PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(integration.asterix_tshark integration.asterix_tshark_adsb
   PROPERTIES SKIP_RETURN_CODE 77)
 radreg_integration(netns netns.sh)

@@ -77,12 +77,13 @@ for r in csv.DictReader(open(sys.argv[4])):
 rounding = {site: offset[site] / count[site] for site in offset}
 rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == "1" and r["estimate"] == "fused"]
 last = max(int(r["k"]) for r in rows)
-# The last epoch with co-observations (the registrar publishes those); radreg-sim's step k is
-# epoch k - 1.
-if bias["epoch_index"] < last - 4:
+def at(k):
+    return {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == k}
+# radreg-sim's estimate at step k is that of epoch k (the last closed at or before it); the
+# live one must be the final one: the registrar publishes its last epoch with co-observations.
+sim = at(bias["epoch_index"])
+if not sim or sim != at(last):
     sys.exit(3)  # not the final epoch yet
-k = min(last, bias["epoch_index"] + 1)
-sim = {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == k}
 worst = 0.0
 for n, s in enumerate(bias["sites"]):
     s = dict(s)  # range gain and time bias from the appended per-site arrays

@@ -5,8 +5,16 @@
 # asterix, udp, the group joined on 127.0.0.1) publish them as they come. Malformed datagrams
 # sent to site A first (a short block, a length beyond the datagram, an unknown category) are
 # counted by reason and change nothing. Every plot reaches the registrar and the estimate is
-# the unquantised one within 0.25 sd, as for a recording (integration.asterix_replay).
+# the unquantised one within 0.25 sd, as for a recording (integration.asterix_replay), and
+# radreg-sim --replay-asterix's of the same recording bit for bit.
+#   asterix_udp.sh BIN TOP WORK [SCENARIO SITE...]: another scenario and its sites, the
+#   datagrams paced by their records' time of day. atc-2d-adsb.yaml R1 R2 R3 R4 ADSB: four 2d
+#   radars' CAT034/CAT048 and an ADS-B station's CAT021 (each radar's time against the
+#   unquantised one plus its stamps' mean I048/140 rounding, as in asterix_replay.sh).
 BIN=$1 TOP=$2 WORK=$3
+scenario=$TOP/deploy/scenarios/${4:-three-site.yaml}
+sites=("${@:5}")
+[ ${#sites[@]} -gt 0 ] || sites=(A B C)
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/asterix_lib.sh"
@@ -26,64 +34,95 @@ ip -n "$ns" link set lo up
 ip -n "$ns" route add 224.0.0.0/4 dev lo
 in_ns() { ip netns exec "$ns" "$@"; }
 export RUN_MONITOR="ip netns exec $ns"
-scenario=$TOP/deploy/scenarios/three-site.yaml
 export_asterix "$scenario"
+sent=$(grep -Eo '[0-9]+ CAT0(21|48) reports' "$WORK/export.log" | awk '{s += $1} END {print s}')
 sic=0
-for s in A B C; do
+for s in "${sites[@]}"; do
   sic=$((sic + 1))
   asterix_site_yaml "$WORK/site-$s.yaml" "$s" "$scenario" \
     "udp: \"239.255.48.1:$((8600 + sic))\", interface: 127.0.0.1, sac: 0, sic: $sic"
 done
-start registrar ip netns exec "$ns" "$BIN/radreg-registrar" --config "$TOP/deploy/config/three-site-registrar.yaml" --domain "$DOMAIN"
-for s in A B C; do
+expected=$(IFS=,; echo "${sites[*]}")
+sed "s|^  expected_sites: .*|  expected_sites: [${expected//,/, }]|" \
+  "$TOP/deploy/config/three-site-registrar.yaml" >"$WORK/registrar.yaml"
+start registrar ip netns exec "$ns" "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN"
+for s in "${sites[@]}"; do
   start "site$s" ip netns exec "$ns" "$BIN/radreg-site" --config "$WORK/site-$s.yaml" --domain "$DOMAIN"
 done
-wait_status 20 "s['sites'] == 3" || fail "the sites did not announce themselves"
-in_ns python3 - "$WORK/ast" <<'PY' || fail "the ASTERIX sender failed"
+wait_status 20 "s['sites'] == ${#sites[@]}" || fail "the sites did not announce themselves"
+in_ns python3 - "$WORK/ast" "${sites[@]}" <<'PY' || fail "the ASTERIX sender failed"
 import socket, sys, time
 group, speed = "239.255.48.1", 20.0
 out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
 out.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_IF, socket.inet_aton("127.0.0.1"))
 out.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_LOOP, 1)
-# Bad datagrams first, to site A: a short block, a length beyond the datagram, an unknown
-# category (CAT062, which radreg does not decode).
+# Bad datagrams first, to the first site: a short block, a length beyond the datagram, an
+# unknown category (CAT062, which radreg does not decode).
 for bad in (b"\x30\x00", b"\x30\x00\x40\x80\x00", b"\x3e\x00\x05\x80\x01"):
     out.sendto(bad, (group, 8601))
+def first_time(b):
+    # The block's first record's time of day: after its FSPEC, I048/010 then I048/140, I034/010
+    # and I034/000 then I034/030, I021/010 and I021/040 (2 octets) then I021/071.
+    end = 3
+    while b[end] & 1:
+        end += 1
+    at = end + 1 + {48: 2, 34: 3, 21: 4}[b[0]]
+    return int.from_bytes(b[at:at + 3], "big") / 128
 blocks = []
-for sic, site in enumerate("ABC", start=1):
+for sic, site in enumerate(sys.argv[2:], start=1):
     data = open(f"{sys.argv[1]}/{site}.ast", "rb").read()
-    at, scan = 0, 0
+    at = 0
     while at < len(data):
         n = (data[at + 1] << 8) | data[at + 2]
-        if data[at] == 34:
-            scan += 1  # a north marker block starts the scan
-        blocks.append((scan, sic, data[at:at + n]))
+        blocks.append((first_time(data[at:at + n]), sic, data[at:at + n]))
         at += n
-blocks.sort(key=lambda b: b[0])  # every radar's scan k, then k + 1, ...
-last = 0
-for scan, sic, block in blocks:
-    if scan != last:
-        time.sleep(1.0 / speed)  # the scenario's scans are 1 s apart
-        last = scan
+blocks.sort(key=lambda b: (b[0], b[1]))  # in time; a site's blocks in their file order
+start = time.monotonic()
+for t, sic, block in blocks:
+    delay = start + (t - blocks[0][0]) / speed - time.monotonic()
+    if delay > 0:
+        time.sleep(delay)
     out.sendto(block, (group, 8600 + sic))
 print(f"sent {len(blocks)} datagrams")
 PY
-wait_status 30 "s['accepted'] == 2020" || fail "not every plot of the UDP feeds was accepted"
+# Every plot reaches the registrar (a 2d plot in the cone of silence is then refused there,
+# as from any source: altitude_out_of_range).
+wait_status 30 "s['received'] == $sent" || fail "not every plot of the UDP feeds was received ($sent sent)"
 "$BIN/radreg-sim" --scenario "$scenario" --runs 2 --dump --no-figures --threads 1 \
   --out "$WORK/sim" >/dev/null 2>&1 || fail "radreg-sim failed"
 ok=0
 for _ in $(seq 10); do
   in_ns "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" || fail "no BiasEstimate"
-  if python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" <<'PY'
+  if python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$WORK/sim/plots.csv" <<'PY'
 import csv, json, sys
 bias = json.load(open(sys.argv[1]))
 rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == "1" and r["estimate"] == "fused"]
 last = max(int(r["k"]) for r in rows)
-if bias["epoch_index"] < last - 1:
+def at(k):
+    return {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == k}
+# radreg-sim's estimate at step k is that of epoch k; the live one must be the final one.
+sim = at(bias["epoch_index"])
+if not sim or sim != at(last):
     sys.exit(3)
-sim = {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == last}
-worst = max(abs(s[c] - sim[(s["site_id"], c)][0]) / sim[(s["site_id"], c)][1]
-            for s in bias["sites"] for c in ("range_m", "azimuth_rad", "elevation_rad"))
+# A radar's stamps share one I048/140 rounding (asterix_replay.sh): its time bias takes it up.
+offset, count = {}, {}
+for r in csv.DictReader(open(sys.argv[3])):
+    if r["run"] == "1":
+        t = int(r["stamp_ns"]) % 86400000000000 * 1e-9
+        offset[r["site"]] = offset.get(r["site"], 0.0) + (round(t * 128) / 128 - t)
+        count[r["site"]] = count.get(r["site"], 0) + 1
+worst = 0.0
+for n, s in enumerate(bias["sites"]):
+    s = dict(s)
+    for c in ("range_gain", "time_s"):
+        s[c], s["sd_" + c] = bias[c][n], bias["sd_" + c][n]
+    for c in ("range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s"):
+        v, sd = sim[(s["site_id"], c)]
+        if sd == 0:
+            continue
+        if c == "time_s":
+            v += offset[s["site_id"]] / count[s["site_id"]]
+        worst = max(worst, abs(s[c] - v) / sd)
 assert worst <= 0.25, worst
 print(f"estimate from the UDP feeds equals the unquantised one within {worst:.3f} sd (limit 0.25)")
 PY
@@ -91,13 +130,21 @@ PY
   sleep 1
 done
 [ "$ok" -eq 1 ] || fail "the estimate from the UDP feeds is not radreg-sim's within the quantisation"
-for s in A B C; do
+# The same recording offline: the live estimate, bit for bit.
+asterix_sites_yaml "$scenario" "$WORK/sites.yaml"
+"$BIN/radreg-sim" --replay-asterix "$WORK"/ast/*.ast --sites "$WORK/sites.yaml" \
+  --registrar-config "$WORK/registrar.yaml" --out "$WORK/offline" >"$WORK/offline.log" 2>&1 ||
+  fail "radreg-sim --replay-asterix: $(tail -3 "$WORK/offline.log")"
+k=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["epoch_index"])' "$WORK/bias.json")
+python3 "$(dirname "$0")/same_estimate.py" "$WORK/bias.json" "$WORK/offline/estimates.csv" 0 "$k" \
+  "radreg-sim --replay-asterix" || fail "the offline replay of the recording differs from the live estimate"
+for s in "${sites[@]}"; do
   pid=pid_site$s
   kill -TERM "${!pid}"
   wait "${!pid}" || fail "site $s did not stop cleanly: $(tail -3 "$WORK/site$s.log")"
   grep -o "ASTERIX .*" "$WORK/site$s.log" | tail -1
 done
-grep "ASTERIX" "$WORK/siteA.log" | tail -1 |
+grep "ASTERIX" "$WORK/site${sites[0]}.log" | tail -1 |
   grep -q "1 short_block, 1 block_length_beyond_datagram, 1 unknown_category" ||
-  fail "site A did not count the malformed datagrams by reason"
+  fail "site ${sites[0]} did not count the malformed datagrams by reason"
 echo "ok"
