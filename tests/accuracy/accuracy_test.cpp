@@ -257,6 +257,34 @@ TEST(Accuracy, AirTrafficNetworkOf2dRadarsAndAdsbOnTheBound) {
   expect_on_the_bound(r, "relinearized, aligned (atc-2d-adsb)", sc.steps, 1.10);
 }
 
+// The same four radars without ADS-B (deploy/scenarios/atc-2d.yaml), 500 runs: their range and
+// azimuth on the bound half-way and at the end; their common clock offset is not observable
+// (a unit test says the engine names it): the estimate stays at the prior's mean there, so that
+// direction adds about nothing to the NEES, and the mean NEES lies in the band of the 11
+// observable directions. Measured: range and azimuth 0.957-1.042 at k = 600, NEES 10.745.
+TEST(Accuracy, AirTrafficNetworkWithoutAdsbOnTheBoundWhereObservable) {
+  const Scenario sc = load_scenario(scenario_path("atc-2d.yaml"));
+  const MonteCarloResult r = run(sc, EstimatorKind::relinearized, 500);
+  ASSERT_EQ(r.estimated_dimension, 12);
+  for (int k : {sc.steps / 2, sc.steps}) {
+    print_table(r, "relinearized, aligned, no ADS-B (atc-2d)", k);
+    for (std::size_t i = 0; i < r.sites.size(); ++i) {
+      for (int c : {kRangeParameter, kAzimuthParameter}) {
+        const int col = kBiasPerSite * static_cast<int>(i) + c;
+        EXPECT_LE(r.fused().rmse(k, col) / r.crlb(k - 1, col), 1.10)
+            << r.sites[i] << " " << component_name(c) << " k=" << k;
+      }
+    }
+    const auto [lo, hi] = nees_band(r.estimated_dimension - 1, r.runs);
+    const double mean = r.fused().mean_nees(k);
+    fmt::print(
+        "mean NEES at k = {}: {:.3f}, band of the 11 observable directions {:.3f} .. {:.3f}\n", k,
+        mean, lo, hi);
+    EXPECT_GE(mean, lo) << "k=" << k;
+    EXPECT_LE(mean, hi) << "k=" << k;
+  }
+}
+
 // 16 radars scanning at 4-12 s, 56 aircraft each seen by the radars it is in range and above the
 // horizon of (deploy/scenarios/network-16.yaml): on the bound of asynchronous plots, 500 runs.
 TEST(Accuracy, SixteenSiteNetworkOnTheBound) {

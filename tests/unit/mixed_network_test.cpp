@@ -24,19 +24,19 @@
 namespace radreg::core {
 namespace {
 
-constexpr int kGrid = 8;
-constexpr int kSites = kGrid * kGrid;
-constexpr int kAircraft = 49;
-constexpr int kScans = 40;
-constexpr double kScanS = 4.0;
+constexpr int kMixedGrid = 8;
+constexpr int kMixedSites = kMixedGrid * kMixedGrid;
+constexpr int kMixedAircraft = 49;
+constexpr int kMixedScans = 40;
+constexpr double kMixedScanS = 4.0;
 
-SiteKind kind_of(int i) {
+SiteKind mixed_kind_of(int i) {
   if (i == 9 || i == 14 || i == 49 || i == 54) return SiteKind::adsb;
   return i % 4 == 1 ? SiteKind::radar_2d : SiteKind::radar_3d;
 }
 
-BiasModel model_of(int i) {
-  const SiteKind kind = kind_of(i);
+BiasModel mixed_model_of(int i) {
+  const SiteKind kind = mixed_kind_of(i);
   BiasModel m = default_bias_model(kind);
   if (kind == SiteKind::radar_3d && i % 8 == 3)
     m.estimated = static_cast<std::uint8_t>(m.estimated | (1u << kRangeGainParameter));
@@ -44,8 +44,8 @@ BiasModel model_of(int i) {
 }
 
 // Every site's true bias, 0 where its model fixes it.
-BiasVector truth_of(int i) {
-  const BiasModel m = model_of(i);
+BiasVector mixed_truth_of(int i) {
+  const BiasModel m = mixed_model_of(i);
   const BiasVector all{200.0 * std::sin(i), 0.004 * std::cos(3.0 * i), 0.003 * std::sin(5.0 * i),
                        2e-4 * std::cos(7.0 * i), 0.3 * std::sin(11.0 * i)};
   BiasVector b = BiasVector::Zero();
@@ -56,7 +56,7 @@ BiasVector truth_of(int i) {
 }
 
 // Aircraft t at time t_s: flying east at 250 m/s from a point of a 7 x 7 grid inside the sites'.
-Eigen::Vector3d aircraft_at(int t, double t_s) {
+Eigen::Vector3d mixed_aircraft_at(int t, double t_s) {
   const double lat = 45.5 + (t / 7);
   const double lon = 5.7 + 1.4 * (t % 7);
   const Eigen::Vector3d start = geodetic_to_ecef({lat * kDegToRad, lon * kDegToRad, 10000});
@@ -67,33 +67,33 @@ Eigen::Vector3d aircraft_at(int t, double t_s) {
 TEST(MixedNetwork, SixtyFourSitesOfEveryKindAreRegisteredAndEstimated) {
   std::vector<SiteDescriptor> sites;
   std::vector<std::unique_ptr<SiteModel>> models;
-  for (int i = 0; i < kSites; ++i) {
+  for (int i = 0; i < kMixedSites; ++i) {
     SiteDescriptor d;
     d.site_id = fmt::format("S{:02d}", i);
-    d.kind = kind_of(i);
-    d.bias_model = model_of(i);
-    d.lat_deg = 45.0 + (i / kGrid);
-    d.lon_deg = 5.0 + 1.4 * (i % kGrid);
+    d.kind = mixed_kind_of(i);
+    d.bias_model = mixed_model_of(i);
+    d.lat_deg = 45.0 + (i / kMixedGrid);
+    d.lon_deg = 5.0 + 1.4 * (i % kMixedGrid);
     d.height_m = 100.0 + 10 * (i % 5);
     d.sigma_range_m = 100;
     d.sigma_azimuth_rad = 0.002;
     d.sigma_elevation_rad = 0.002;
     d.sigma_horizontal_m = 40;
     d.sigma_vertical_m = 20;
-    d.scan_period_s = kScanS;
+    d.scan_period_s = kMixedScanS;
     sites.push_back(d);
     models.push_back(std::make_unique<SiteModel>(d, i));
   }
   std::vector<Plot> plots;
-  std::array<std::uint64_t, kSites> seq{};
+  std::array<std::uint64_t, kMixedSites> seq{};
   std::array<int, 3> of_kind{};
-  for (int k = 1; k <= kScans; ++k) {
-    for (int t = 0; t < kAircraft; ++t) {
-      for (int s = 0; s < kSites; ++s) {
+  for (int k = 1; k <= kMixedScans; ++k) {
+    for (int t = 0; t < kMixedAircraft; ++t) {
+      for (int s = 0; s < kMixedSites; ++s) {
         const SiteDescriptor& d = sites[static_cast<std::size_t>(s)];
-        const BiasVector b = truth_of(s);
-        const double t_s = kScanS * k;  // every site looks at scan k at this instant...
-        const Eigen::Vector3d where = aircraft_at(t, t_s);
+        const BiasVector b = mixed_truth_of(s);
+        const double t_s = kMixedScanS * k;  // every site looks at scan k at this instant...
+        const Eigen::Vector3d where = mixed_aircraft_at(t, t_s);
         const Eigen::Vector3d polar =
             enu_to_polar(models[static_cast<std::size_t>(s)]->frame.ecef_to_enu(where));
         Plot p;
@@ -140,11 +140,11 @@ TEST(MixedNetwork, SixtyFourSitesOfEveryKindAreRegisteredAndEstimated) {
   reg.flush();
   ASSERT_TRUE(reg.latest().has_value());
   const Estimate& fused = reg.latest()->fused;
-  ASSERT_EQ(fused.bias.size(), kBiasPerSite * kSites);
+  ASSERT_EQ(fused.bias.size(), kBiasPerSite * kMixedSites);
   const std::array<double, kBiasPerSite> prior{500.0, 0.01, 0.01, 0.01, 10.0};
-  for (int i = 0; i < kSites; ++i) {
-    const BiasVector b = truth_of(i);
-    const BiasModel m = model_of(i);
+  for (int i = 0; i < kMixedSites; ++i) {
+    const BiasVector b = mixed_truth_of(i);
+    const BiasModel m = mixed_model_of(i);
     for (int c = 0; c < kBiasPerSite; ++c) {
       const int col = kBiasPerSite * i + c;
       const double sd = std::sqrt(fused.covariance(col, col));
