@@ -38,6 +38,8 @@ site:
     duplicate_window_s: 2    # a report equal to one this long before (source, time of day,
                              # position, height, address) is a redundant line's copy:
                              # counted as duplicate, used once. 0: every report used
+    # cat021_edition: "2"    # an ADS-B station (descriptor kind: adsb) reads CAT021: "2"
+                             # (2.1-2.7, the default), "0.23" or "0.26" (0.24-0.26)
   descriptor:                # (example) where the radar stands and how noisy it is (or
     lat_deg: 68.92           # `scenario:` naming a scenario with a site of this id); the
     lon_deg: -137.25         # sds published add CAT048's quantisation (docs/asterix.md)

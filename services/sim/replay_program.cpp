@@ -68,7 +68,8 @@ std::vector<core::Plot> recording_plots(const ReplaySites& sites,
       throw config::ConfigError("site " + d.site_id +
                                 " has no sac and sic in --sites: --replay-asterix needs them");
     sources.push_back({sites.asterix[i]->sac, sites.asterix[i]->sic, d.site_id, d.height_m,
-                       asterix::EarthModel::four_thirds, sites.date_ns, d.kind});
+                       asterix::EarthModel::four_thirds, sites.date_ns, d.kind,
+                       *asterix::parse_cat021_edition(sites.asterix[i]->cat021_edition)});
   }
   std::optional<asterix::NetworkFeed> feed;
   try {

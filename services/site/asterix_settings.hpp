@@ -22,6 +22,8 @@ struct AsterixSettings {
   asterix::EarthModel earth_model = asterix::EarthModel::four_thirds;
   // A report equal to one this much earlier (time of day) is a redundant line's copy; 0: off.
   double duplicate_window_s = 2.0;
+  // An ADS-B station's CAT021 edition: 2.x (the default), 0.23, or 0.24-0.26 ("0.26").
+  asterix::Cat021Edition cat021_edition = asterix::Cat021Edition::v2;
 };
 
 }  // namespace radreg::site

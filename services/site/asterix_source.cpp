@@ -36,9 +36,9 @@ class Decoder : public asterix::SiteFeed {
  public:
   Decoder(const AsterixSettings& s, const core::SiteDescriptor& site,
           std::shared_ptr<AsterixCounts> counts, std::int64_t first_day_ns)
-      : asterix::SiteFeed(
-            {s.sac, s.sic, site.site_id, site.height_m, s.earth_model, first_day_ns, site.kind},
-            s.duplicate_window_s, std::move(counts)) {}
+      : asterix::SiteFeed({s.sac, s.sic, site.site_id, site.height_m, s.earth_model, first_day_ns,
+                           site.kind, s.cat021_edition},
+                          s.duplicate_window_s, std::move(counts)) {}
 };
 
 std::int64_t today_ns() { return asterix::utc_day_ns(app::wall_clock_ns()); }

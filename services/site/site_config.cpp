@@ -28,7 +28,7 @@ namespace {
 
 AsterixSettings read_asterix_settings(const config::YamlField& a) {
   a.only_keys({"file", "pcap", "destination", "udp", "interface", "sac", "sic", "date",
-               "earth_model", "duplicate_window_s"});
+               "earth_model", "duplicate_window_s", "cat021_edition"});
   AsterixSettings s;
   if (auto f = a.optional("file")) s.file = f->path_relative_to_file();
   if (auto f = a.optional("pcap")) s.pcap = f->path_relative_to_file();
@@ -51,6 +51,8 @@ AsterixSettings read_asterix_settings(const config::YamlField& a) {
   if (auto f = a.optional("date")) s.date_ns = f->utc_date_ns();
   if (auto f = a.optional("earth_model"))
     s.earth_model = *asterix::parse_earth_model(f->one_of({"four_thirds", "spherical"}));
+  if (auto f = a.optional("cat021_edition"))
+    s.cat021_edition = *asterix::parse_cat021_edition(f->one_of({"2", "0.23", "0.26"}));
   return s;
 }
 
@@ -92,7 +94,7 @@ const std::vector<config::SectionKey<SiteConfig>>& site_section_keys() {
                                    &SiteConfig::csv),
       {"asterix", "",
        "source: asterix: {file, pcap (+ destination) or udp (+ interface), sac, sic, date, "
-       "earth_model, duplicate_window_s} (docs/asterix.md)",
+       "earth_model, duplicate_window_s, cat021_edition} (docs/asterix.md)",
        [](const config::YamlField& f, SiteConfig& c) { c.asterix = read_asterix_settings(f); },
        [](const SiteConfig&) { return std::string(); }},
       {"descriptor", "",

@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <variant>
 #include <vector>
 
@@ -16,6 +18,7 @@
 #include "radreg/asterix/data_block.hpp"
 #include "radreg/asterix/duplicates.hpp"
 #include "radreg/asterix/radar_plots.hpp"
+#include "radreg/asterix/site_feed.hpp"
 
 namespace radreg::asterix {
 namespace {
@@ -252,6 +255,74 @@ TEST(Cat021, AStationsReportIsAPlotOrAReason) {
   r = good;
   r.lat_deg = *r.lat_deg + 1e-6;
   EXPECT_FALSE(copies.is_copy(r));  // another position: another report
+}
+
+// Editions 0.23 and 0.24-0.26, written by hand from their specifications: FRN 1 (I021/010),
+// 2 (I021/040, SIM set), 3 (I021/030), 4 (I021/130), 5 (I021/080), 6 (I021/140), 7 (I021/090, PA
+// = NUCp 7), 10 (I021/145). Wireshark's dissector (Version 0.23) reads the 0.23 record alike.
+// Read as edition 2.x the same octets are other items: the edition must be configured.
+TEST(Cat021, OlderEditionsAreReadWhereTheyDiffer) {
+  const std::vector<std::uint8_t> head{0xff, 0x20, 0x19, 0x2a, 0x20, 0x00, 0x58, 0x78, 0x40};
+  const std::vector<std::uint8_t> tail{0x4c, 0xa1, 0xf3, 0x16, 0x8e, 0x00, 0x07, 0x05, 0x78};
+  // I021/130: 0.23 3 + 3 octets at 2^-23 x 180 deg; 0.24-0.26 4 + 4 at 2^-25 x 180 deg.
+  const std::vector<std::uint8_t> position_23{0x23, 0x8e, 0x39, 0xf9, 0xf4, 0x9f};
+  const std::vector<std::uint8_t> position_26{0x00, 0x8e, 0x38, 0xe4, 0xff, 0xe7, 0xd2, 0x7d};
+  for (const auto& [edition, position, lsb] :
+       {std::tuple{Cat021Edition::v0_23, position_23, 180.0 / 8388608.0},
+        std::tuple{Cat021Edition::v0_26, position_26, 180.0 / 33554432.0}}) {
+    std::vector<std::uint8_t> record = head;
+    record.insert(record.end(), position.begin(), position.end());
+    record.insert(record.end(), tail.begin(), tail.end());
+    std::vector<Cat021Report> reports;
+    DecodeCounts counts;
+    decode_datagram(
+        block_of(record), {&cat021_uap(edition)},
+        [&](std::uint8_t, const Record& r) { reports.push_back(read_cat021(r, edition)); }, counts);
+    ASSERT_EQ(reports.size(), 1u);
+    EXPECT_EQ(counts.errors_total(), 0u);
+    const Cat021Report& r = reports[0];
+    EXPECT_EQ(r.sac, 25);
+    EXPECT_EQ(r.sic, 42);
+    EXPECT_TRUE(r.simulated);
+    EXPECT_FALSE(r.test);
+    EXPECT_DOUBLE_EQ(*r.time_of_applicability_s, 45296.5);
+    EXPECT_NEAR(*r.lat_deg, 50.0, lsb / 2);
+    EXPECT_NEAR(*r.lon_deg, -8.5, lsb / 2);
+    EXPECT_EQ(*r.aircraft_address, 0x4ca1f3u);
+    EXPECT_NEAR(*r.geometric_height_m, 5774 * 6.25 * 0.3048, 1e-9);
+    EXPECT_EQ(*r.nucp, 7);
+    EXPECT_FALSE(r.nacp.has_value());
+    EXPECT_NEAR(*r.pressure_altitude_m, 35000 * 0.3048, 1e-9);
+    // As a station's report: its configured sd (NUCp bounds no sd radreg uses); NUCp 0 unknown.
+    const RadarSource station{
+        25, 42, "ADSB", 0.0, EarthModel::four_thirds, 0, core::SiteKind::adsb, edition};
+    Cat021Report good = r;
+    good.simulated = false;
+    PlotReader reader(station);
+    const auto plot = reader.plot_of(good);
+    ASSERT_TRUE(std::holds_alternative<core::Plot>(plot));
+    EXPECT_EQ(std::get<core::Plot>(plot).horizontal_sd_m, 0.0);  // 0: the station's own
+    good.nucp = 0;
+    PlotReader again(station);
+    EXPECT_EQ(std::get<Ignored>(again.plot_of(good)), Ignored::accuracy_unknown);
+    // A site feed of that edition reads the block; one of edition 2.x reads other items.
+    auto feed_counts = std::make_shared<FeedCounts>();
+    std::vector<core::Plot> out;
+    std::vector<std::uint8_t> unsimulated = record;
+    unsimulated[4] = 0x00;  // SIM clear
+    SiteFeed(station, 2.0, feed_counts).datagram(block_of(unsimulated), out);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_NEAR(out[0].lat_deg, 50.0, lsb / 2);
+    RadarSource v2 = station;
+    v2.cat021_edition = Cat021Edition::v2;
+    out.clear();
+    SiteFeed(v2, 2.0, std::make_shared<FeedCounts>()).datagram(block_of(unsimulated), out);
+    EXPECT_TRUE(out.empty() || std::abs(out[0].lat_deg - 50.0) > 1.0);
+  }
+  EXPECT_EQ(parse_cat021_edition("0.23"), Cat021Edition::v0_23);
+  EXPECT_EQ(parse_cat021_edition("0.26"), Cat021Edition::v0_26);
+  EXPECT_EQ(parse_cat021_edition("2"), Cat021Edition::v2);
+  EXPECT_FALSE(parse_cat021_edition("1.0").has_value());
 }
 
 }  // namespace

@@ -52,7 +52,9 @@ std::optional<double> reception_time(Bytes coarse, Bytes fine) {
 
 }  // namespace
 
-const Uap& cat021_uap() {
+namespace {
+
+const Uap& cat021_uap_2x() {
   static const Uap uap{
       kCat021,
       {
@@ -109,7 +111,104 @@ const Uap& cat021_uap() {
   return uap;
 }
 
-Cat021Report read_cat021(const Record& record) {
+}  // namespace
+
+std::optional<Cat021Edition> parse_cat021_edition(const std::string& text) {
+  if (text == "2") return Cat021Edition::v2;
+  if (text == "0.23") return Cat021Edition::v0_23;
+  if (text == "0.26") return Cat021Edition::v0_26;
+  return std::nullopt;
+}
+
+namespace {
+
+// Editions 0.23-0.26 (0.23-0.25 leave FRN 27 and 28 spare); I021/130 of 0.23 has 6 octets.
+Uap cat021_uap_0_2x(std::size_t position_octets) {
+  return Uap{kCat021,
+             {
+                 fixed(2),                                                       // 1  I021/010
+                 fixed(2),                                                       // 2  I021/040
+                 fixed(3),                                                       // 3  I021/030
+                 fixed(position_octets),                                         // 4  I021/130
+                 fixed(3),                                                       // 5  I021/080
+                 fixed(2),                                                       // 6  I021/140
+                 fixed(2),                                                       // 7  I021/090
+                 fixed(1),                                                       // 8  I021/210
+                 fixed(2),                                                       // 9  I021/230
+                 fixed(2),                                                       // 10 I021/145
+                 fixed(2),                                                       // 11 I021/150
+                 fixed(2),                                                       // 12 I021/151
+                 fixed(2),                                                       // 13 I021/152
+                 fixed(2),                                                       // 14 I021/155
+                 fixed(2),                                                       // 15 I021/157
+                 fixed(4),                                                       // 16 I021/160
+                 extended(1),                                                    // 17 I021/165
+                 fixed(6),                                                       // 18 I021/170
+                 fixed(1),                                                       // 19 I021/095
+                 fixed(1),                                                       // 20 I021/032
+                 fixed(1),                                                       // 21 I021/200
+                 fixed(1),                                                       // 22 I021/020
+                 {Kind::compound, 0, {fixed(2), fixed(2), fixed(2), fixed(1)}},  // 23 I021/220
+                 fixed(2),                                                       // 24 I021/146
+                 fixed(2),                                                       // 25 I021/148
+                 {Kind::compound, 0, {extended(1), repetitive(15)}},             // 26 I021/110
+                 fixed(2),           // 27 I021/070 (0.26)
+                 fixed(1),           // 28 I021/131 (0.26)
+                 {},                 // 29 spare
+                 {},                 // 30 spare
+                 {},                 // 31 spare
+                 {},                 // 32 spare
+                 {},                 // 33 spare
+                 explicit_length(),  // 34 RE
+                 explicit_length(),  // 35 SP
+             }};
+}
+
+// FRNs of edition 0.2x's items radreg reads.
+constexpr std::size_t k02_I021_010 = 1, k02_I021_040 = 2, k02_I021_030 = 3, k02_I021_130 = 4,
+                      k02_I021_080 = 5, k02_I021_140 = 6, k02_I021_090 = 7, k02_I021_145 = 10;
+Cat021Report read_cat021_0_2x(const Record& record, Cat021Edition edition) {
+  Cat021Report r;
+  if (Bytes b = record.item(k02_I021_010); !b.empty()) {
+    r.sac = b[0];
+    r.sic = b[1];
+  }
+  if (Bytes b = record.item(k02_I021_040); !b.empty()) {
+    r.simulated = (b[0] & 0x20) != 0;
+    r.test = (b[0] & 0x10) != 0;
+  }
+  if (Bytes b = record.item(k02_I021_030); !b.empty())
+    r.time_of_applicability_s = static_cast<double>(be(b, 0, 3)) * kCat021TimeLsbS;
+  if (Bytes b = record.item(k02_I021_130); !b.empty()) {
+    r.high_resolution_position = false;
+    // 0.23: 24 bits at 2^-23 x 180 deg; 0.24-0.26: 32 bits at 2^-25 x 180 deg.
+    const std::size_t n = edition == Cat021Edition::v0_23 ? 3 : 4;
+    const double lsb = n == 3 ? kCat021PositionLsbDeg : 180.0 / 33554432.0;
+    r.lat_deg = static_cast<double>(signed_bits(be(b, 0, n), static_cast<int>(8 * n))) * lsb;
+    r.lon_deg = static_cast<double>(signed_bits(be(b, n, n), static_cast<int>(8 * n))) * lsb;
+  }
+  if (Bytes b = record.item(k02_I021_080); !b.empty()) r.aircraft_address = be(b, 0, 3);
+  if (Bytes b = record.item(k02_I021_140); !b.empty())
+    r.geometric_height_m = static_cast<double>(signed_bits(be(b, 0, 2), 16)) * kGeometricHeightLsbM;
+  if (Bytes b = record.item(k02_I021_090); !b.empty()) r.nucp = b[1] & 0x0f;
+  if (Bytes b = record.item(k02_I021_145); !b.empty())
+    r.pressure_altitude_m =
+        static_cast<double>(signed_bits(be(b, 0, 2), 16)) * kCat021FlightLevelLsbM;
+  return r;
+}
+
+}  // namespace
+
+const Uap& cat021_uap(Cat021Edition edition) {
+  static const Uap v0_23 = cat021_uap_0_2x(6);
+  static const Uap v0_26 = cat021_uap_0_2x(8);
+  if (edition == Cat021Edition::v0_23) return v0_23;
+  if (edition == Cat021Edition::v0_26) return v0_26;
+  return cat021_uap_2x();
+}
+
+Cat021Report read_cat021(const Record& record, Cat021Edition edition) {
+  if (edition != Cat021Edition::v2) return read_cat021_0_2x(record, edition);
   Cat021Report r;
   if (Bytes b = record.item(kI021_010); !b.empty()) {
     r.sac = b[0];

@@ -2,11 +2,21 @@
 
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 
 namespace radreg::asterix {
 
 NetworkFeed::NetworkFeed(const std::vector<RadarSource>& sites, double duplicate_window_s) {
+  std::optional<Cat021Edition> edition;
+  for (const RadarSource& s : sites) {
+    if (s.kind != core::SiteKind::adsb) continue;
+    if (edition && *edition != s.cat021_edition)
+      throw std::invalid_argument("ADS-B stations of two CAT021 editions (" + s.site_id +
+                                  "'s differs): replay each edition's recording apart");
+    edition = s.cat021_edition;
+  }
+  uaps_ = &feed_uaps(edition.value_or(Cat021Edition::v2));
   for (std::size_t i = 0; i < sites.size(); ++i) {
     const int key = (sites[i].sac << 8) | sites[i].sic;
     if (!site_of_.emplace(key, i).second)
@@ -22,7 +32,7 @@ NetworkFeed::NetworkFeed(const std::vector<RadarSource>& sites, double duplicate
 
 void NetworkFeed::datagram(Bytes bytes) {
   decode_datagram(
-      bytes, feed_uaps(),
+      bytes, *uaps_,
       [&](std::uint8_t category, const Record& r) {
         // I048/010, I034/010 and I021/010 are each category's first item.
         const Bytes id = r.item(1);

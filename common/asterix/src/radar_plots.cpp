@@ -118,6 +118,8 @@ std::variant<core::Plot, Ignored> PlotReader::plot_of(const Cat021Report& r) {
     sd = core::nacp_horizontal_sd_m(*r.nacp);
     if (!sd) return Ignored::accuracy_unknown;
   }
+  // An edition 0.2x report's NUCp: 0 is unknown; otherwise the station's configured sd.
+  if (r.nucp && *r.nucp == 0) return Ignored::accuracy_unknown;
   core::Plot p;
   p.site_id = source_.site_id;
   p.target_id = *r.aircraft_address;

@@ -9,9 +9,16 @@
 
 namespace radreg::asterix {
 
-const std::vector<const Uap*>& feed_uaps() {
-  static const std::vector<const Uap*> uaps{&cat048_uap(), &cat034_uap(), &cat021_uap()};
-  return uaps;
+const std::vector<const Uap*>& feed_uaps(Cat021Edition edition) {
+  static const std::vector<const Uap*> v2{&cat048_uap(), &cat034_uap(),
+                                          &cat021_uap(Cat021Edition::v2)};
+  static const std::vector<const Uap*> v0_23{&cat048_uap(), &cat034_uap(),
+                                             &cat021_uap(Cat021Edition::v0_23)};
+  static const std::vector<const Uap*> v0_26{&cat048_uap(), &cat034_uap(),
+                                             &cat021_uap(Cat021Edition::v0_26)};
+  if (edition == Cat021Edition::v0_23) return v0_23;
+  if (edition == Cat021Edition::v0_26) return v0_26;
+  return v2;
 }
 
 SiteFeed::SiteFeed(const RadarSource& source, double duplicate_window_s,
@@ -20,8 +27,8 @@ SiteFeed::SiteFeed(const RadarSource& source, double duplicate_window_s,
 
 void SiteFeed::datagram(Bytes bytes, std::vector<core::Plot>& out) {
   decode_datagram(
-      bytes, feed_uaps(), [&](std::uint8_t category, const Record& r) { record(category, r, out); },
-      counts_->decode);
+      bytes, feed_uaps(source_.cat021_edition),
+      [&](std::uint8_t category, const Record& r) { record(category, r, out); }, counts_->decode);
 }
 
 void SiteFeed::record(std::uint8_t category, const Record& record, std::vector<core::Plot>& out) {
@@ -36,7 +43,8 @@ void SiteFeed::record(std::uint8_t category, const Record& record, std::vector<c
     return;
   }
   if (station) {
-    if (auto plot = plot_of(read_cat021(record))) out.push_back(std::move(*plot));
+    if (auto plot = plot_of(read_cat021(record, source_.cat021_edition)))
+      out.push_back(std::move(*plot));
     return;
   }
   const Cat048Report report = read_cat048(record);

@@ -25,12 +25,13 @@ ReplaySites load_replay_sites(const std::string& path) {
   if (auto a = root.optional("atmosphere")) weather = config::read_atmosphere(*a);
   if (auto d = root.optional("date")) out.date_ns = d->utc_date_ns();
   for (const config::YamlField& f : root["sites"].sequence()) {
-    const ScenarioSite s = parse_scenario_site(f, false, weather, {"sac", "sic"});
+    const ScenarioSite s = parse_scenario_site(f, false, weather, {"sac", "sic", "cat021_edition"});
     if (f.has("sac") != f.has("sic")) f.fail("a site's sac and sic come together");
     if (f.has("sac")) {
-      out.asterix.push_back(
-          ReplaySites::AsterixId{static_cast<std::uint8_t>(f["sac"].integer_in(0, 255)),
-                                 static_cast<std::uint8_t>(f["sic"].integer_in(0, 255))});
+      out.asterix.push_back(ReplaySites::AsterixId{
+          static_cast<std::uint8_t>(f["sac"].integer_in(0, 255)),
+          static_cast<std::uint8_t>(f["sic"].integer_in(0, 255)),
+          f.has("cat021_edition") ? f["cat021_edition"].one_of({"2", "0.23", "0.26"}) : "2"});
     } else {
       out.asterix.emplace_back();
     }

@@ -7,11 +7,14 @@
 // quality indicators (NIC, NACp), I021/130 position (or I021/131 at high resolution), I021/140
 // geometric height, I021/145 flight level.
 //
-// Editions 0.2x (I021/030 time of day, NUCp in I021/090) have a different UAP and nothing in a
-// record says which edition it follows: radreg reads edition 2.x only (docs/asterix.md).
+// Editions 0.23-0.26 have another UAP: I021/030 time of day, I021/130 position (0.23: 3 + 3
+// octets, 2^-23 x 180 deg; 0.24-0.26: 4 + 4 octets, 2^-25 x 180 deg), I021/090 figure of merit
+// with NUCp (PA). Nothing in a record says which edition it follows: a station's edition is
+// configured (docs/asterix.md).
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "radreg/asterix/data_block.hpp"
@@ -27,7 +30,12 @@ inline constexpr double kCat021HighPositionLsbDeg = 180.0 / 1073741824.0;  // I0
 inline constexpr double kGeometricHeightLsbM = 6.25 * 0.3048;              // I021/140
 inline constexpr double kCat021FlightLevelLsbM = 25.0 * 0.3048;            // I021/145, 1/4 FL
 
-const Uap& cat021_uap();
+// 2.x; 0.23; 0.24-0.26.
+enum class Cat021Edition { v2, v0_23, v0_26 };
+// "2", "0.23" or "0.26" (the site config's and SITES.yaml's cat021_edition).
+std::optional<Cat021Edition> parse_cat021_edition(const std::string& text);
+
+const Uap& cat021_uap(Cat021Edition edition = Cat021Edition::v2);
 
 struct Cat021Report {
   std::uint8_t sac = 0;
@@ -43,6 +51,8 @@ struct Cat021Report {
   // I021/090: NUCp or NIC (first octet) and NACp (first extension); nothing when absent.
   std::optional<int> nic;
   std::optional<int> nacp;
+  // Editions 0.23-0.26: I021/090's PA, the NUCp (0: unknown); edition 2.x has NACp instead.
+  std::optional<int> nucp;
   // I021/131 when present (2^-30 deg), else I021/130 (2^-23 deg): WGS-84 latitude, longitude.
   std::optional<double> lat_deg;
   std::optional<double> lon_deg;
@@ -51,8 +61,8 @@ struct Cat021Report {
   std::optional<double> pressure_altitude_m;  // I021/145, the flight level in metres
 };
 
-// The items of a record decoded with cat021_uap().
-Cat021Report read_cat021(const Record& record);
+// The items of a record decoded with cat021_uap(edition).
+Cat021Report read_cat021(const Record& record, Cat021Edition edition = Cat021Edition::v2);
 
 // One record. Values are rounded to the nearest LSB; throws std::out_of_range for a value the
 // format cannot hold (a time outside a day, a latitude beyond +-90 deg, a height beyond

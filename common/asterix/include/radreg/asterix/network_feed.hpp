@@ -18,7 +18,8 @@ namespace radreg::asterix {
 
 class NetworkFeed {
  public:
-  // sites[i]'s SAC/SIC must differ from every other's.
+  // sites[i]'s SAC/SIC must differ from every other's, and its ADS-B stations' CAT021 be of
+  // one edition (a record's items are walked before its source is known).
   NetworkFeed(const std::vector<RadarSource>& sites, double duplicate_window_s);
   void datagram(Bytes bytes);
   // Every datagram of a recording, pcap/pcapng (only those to `destination`) or data blocks.
@@ -39,6 +40,7 @@ class NetworkFeed {
   std::vector<std::shared_ptr<FeedCounts>> counts_;
   std::vector<std::vector<core::Plot>> plots_;
   std::map<int, std::size_t> site_of_;  // SAC << 8 | SIC -> site
+  const std::vector<const Uap*>* uaps_ = nullptr;
   DecodeCounts decode_;
   std::optional<CaptureCounts> capture_;
   std::map<std::pair<int, int>, std::uint64_t> unknown_;

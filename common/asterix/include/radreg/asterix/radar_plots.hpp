@@ -71,6 +71,8 @@ struct RadarSource {
   // (I048/090) as its pressure altitude, and the report no I048/110. adsb: an ADS-B ground
   // station's CAT021 reports (site_height_m and earth_model unused).
   core::SiteKind kind = core::SiteKind::radar_3d;
+  // adsb: the edition of its CAT021 (nothing in a record says which).
+  Cat021Edition cat021_edition = Cat021Edition::v2;
 };
 
 // Turns the reports of one radar, in arrival order, into plots (without sequence numbers,

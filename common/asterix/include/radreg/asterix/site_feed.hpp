@@ -31,8 +31,8 @@ struct FeedCounts {
   std::uint64_t clock_disagreements = 0;  // plots not within the scan after their north marker
 };
 
-// The UAPs of the categories a feed reads.
-const std::vector<const Uap*>& feed_uaps();
+// The UAPs of the categories a feed reads, CAT021's of that edition.
+const std::vector<const Uap*>& feed_uaps(Cat021Edition edition = Cat021Edition::v2);
 
 class SiteFeed {
  public:

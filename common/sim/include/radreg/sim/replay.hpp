@@ -26,6 +26,7 @@ struct ReplaySites {
   struct AsterixId {
     std::uint8_t sac = 0;
     std::uint8_t sic = 0;
+    std::string cat021_edition = "2";  // an ADS-B station's: "2", "0.23" or "0.26"
   };
   std::vector<std::optional<AsterixId>> asterix;
   std::int64_t date_ns = 0;
