@@ -167,6 +167,7 @@ Uap cat021_uap_0_2x(std::size_t position_octets) {
 // FRNs of edition 0.2x's items radreg reads.
 constexpr std::size_t k02_I021_010 = 1, k02_I021_040 = 2, k02_I021_030 = 3, k02_I021_130 = 4,
                       k02_I021_080 = 5, k02_I021_140 = 6, k02_I021_090 = 7, k02_I021_145 = 10;
+
 Cat021Report read_cat021_0_2x(const Record& record, Cat021Edition edition) {
   Cat021Report r;
   if (Bytes b = record.item(k02_I021_010); !b.empty()) {
