@@ -275,9 +275,10 @@ TEST(Cat021, OlderEditionsAreReadWhereTheyDiffer) {
     record.insert(record.end(), tail.begin(), tail.end());
     std::vector<Cat021Report> reports;
     DecodeCounts counts;
+    const Cat021Edition e = edition;  // a structured binding cannot be captured (clang 14)
     decode_datagram(
-        block_of(record), {&cat021_uap(edition)},
-        [&](std::uint8_t, const Record& r) { reports.push_back(read_cat021(r, edition)); }, counts);
+        block_of(record), {&cat021_uap(e)},
+        [&](std::uint8_t, const Record& r) { reports.push_back(read_cat021(r, e)); }, counts);
     ASSERT_EQ(reports.size(), 1u);
     EXPECT_EQ(counts.errors_total(), 0u);
     const Cat021Report& r = reports[0];
