@@ -9,8 +9,8 @@ namespace radreg::asterix {
 std::size_t DuplicateFilter::KeyHash::operator()(const Key& k) const {
   std::size_t h = std::hash<double>{}(k.time_of_day_s);
   const auto mix = [&h](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2); };
-  mix(std::hash<double>{}(k.range_m));
-  mix(std::hash<double>{}(k.azimuth_rad));
+  mix(std::hash<double>{}(k.position_1));
+  mix(std::hash<double>{}(k.position_2));
   mix(k.address);
   mix((static_cast<std::size_t>(k.sac) << 8) | k.sic);
   return h;
@@ -32,11 +32,9 @@ bool DuplicateFilter::is_copy(const Cat048Report& r) {
 }
 
 bool DuplicateFilter::is_copy(const Cat021Report& r) {
-  const std::optional<double> tod =
-      r.time_of_applicability_s ? r.time_of_applicability_s : r.time_of_reception_s;
+  const std::optional<double> tod = r.position_time_s();
   if (window_s_ <= 0.0 || !tod) return false;
-  // Latitude and longitude in the range and azimuth fields: a key is only ever compared with
-  // keys of the same source, which is of one category.
+  // A key is only ever compared with keys of the same source, which is of one category.
   const Key key{r.sac,
                 r.sic,
                 *tod,

@@ -108,8 +108,7 @@ std::variant<core::Plot, Ignored> PlotReader::plot_of(const Cat021Report& r) {
   if (r.sac != source_.sac || r.sic != source_.sic) return Ignored::other_source;
   if (r.test || r.simulated) return Ignored::test_or_simulated;
   if (!r.aircraft_address) return Ignored::no_address;
-  const std::optional<double> tod =
-      r.time_of_applicability_s ? r.time_of_applicability_s : r.time_of_reception_s;
+  const std::optional<double> tod = r.position_time_s();
   if (!tod) return Ignored::no_time;
   if (!r.lat_deg || !r.lon_deg) return Ignored::no_position;
   if (!r.geometric_height_m) return Ignored::no_geometric_height;

@@ -1,5 +1,6 @@
 #include "radreg/asterix/site_feed.hpp"
 
+#include <array>
 #include <utility>
 #include <variant>
 
@@ -10,15 +11,14 @@
 namespace radreg::asterix {
 
 const std::vector<const Uap*>& feed_uaps(Cat021Edition edition) {
-  static const std::vector<const Uap*> v2{&cat048_uap(), &cat034_uap(),
-                                          &cat021_uap(Cat021Edition::v2)};
-  static const std::vector<const Uap*> v0_23{&cat048_uap(), &cat034_uap(),
-                                             &cat021_uap(Cat021Edition::v0_23)};
-  static const std::vector<const Uap*> v0_26{&cat048_uap(), &cat034_uap(),
-                                             &cat021_uap(Cat021Edition::v0_26)};
-  if (edition == Cat021Edition::v0_23) return v0_23;
-  if (edition == Cat021Edition::v0_26) return v0_26;
-  return v2;
+  // One list per edition, in the enum's order.
+  static const std::array<std::vector<const Uap*>, 3> uaps = [] {
+    std::array<std::vector<const Uap*>, 3> out;
+    for (Cat021Edition e : {Cat021Edition::v2, Cat021Edition::v0_23, Cat021Edition::v0_26})
+      out[static_cast<std::size_t>(e)] = {&cat048_uap(), &cat034_uap(), &cat021_uap(e)};
+    return out;
+  }();
+  return uaps[static_cast<std::size_t>(edition)];
 }
 
 SiteFeed::SiteFeed(const RadarSource& source, double duplicate_window_s,

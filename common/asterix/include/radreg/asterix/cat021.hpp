@@ -47,6 +47,10 @@ struct Cat021Report {
   // I021/073: the time the position's message was received; with I021/074 its fraction of a
   // second to 2^-30 s (the whole seconds from I021/073, FSI adjusting them by one).
   std::optional<double> time_of_reception_s;
+  // The time the position is of: of applicability when given, else of reception.
+  std::optional<double> position_time_s() const {
+    return time_of_applicability_s ? time_of_applicability_s : time_of_reception_s;
+  }
   std::optional<std::uint32_t> aircraft_address;  // I021/080, 24 bits
   // I021/090: NUCp or NIC (first octet) and NACp (first extension); nothing when absent.
   std::optional<int> nic;

@@ -28,7 +28,8 @@ class DuplicateFilter {
  private:
   struct Key {
     std::uint8_t sac, sic;
-    double time_of_day_s, range_m, azimuth_rad, height_m;
+    // CAT048: slant range, azimuth, height; CAT021: latitude, longitude, geometric height.
+    double time_of_day_s, position_1, position_2, height;
     bool has_position, has_height, has_address;
     std::uint32_t address;
     bool operator==(const Key&) const = default;
