@@ -52,3 +52,18 @@ for line in sites.splitlines():
 open(sys.argv[2], "w").write("version: 1\ndate: 1970-01-01\n" + head + "\n".join(lines) + "\n")
 PY
 }
+
+# same_as_offline SCENARIO: the live estimate ($WORK/bias.json) against radreg-sim
+# --replay-asterix of the recording in $WORK/ast with the registrar's engine settings
+# ($WORK/registrar.yaml), bit for bit; $BIN, $WORK and fail from the caller.
+same_as_offline() {
+  asterix_sites_yaml "$1" "$WORK/sites.yaml"
+  "$BIN/radreg-sim" --replay-asterix "$WORK"/ast/*.ast --sites "$WORK/sites.yaml" \
+    --registrar-config "$WORK/registrar.yaml" --out "$WORK/offline" >"$WORK/offline.log" 2>&1 ||
+    fail "radreg-sim --replay-asterix: $(tail -3 "$WORK/offline.log")"
+  local k
+  k=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["epoch_index"])' "$WORK/bias.json")
+  python3 "$(dirname "${BASH_SOURCE[0]}")/same_estimate.py" "$WORK/bias.json" \
+    "$WORK/offline/estimates.csv" 0 "$k" "radreg-sim --replay-asterix" ||
+    fail "the offline replay of the recording differs from the live estimate"
+}

@@ -59,61 +59,14 @@ done
 ok=0
 for _ in $(seq 10); do
   "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" || fail "no BiasEstimate"
-  if python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$limit" "$WORK/sim/plots.csv" <<'PY'
-import csv, json, sys
-bias = json.load(open(sys.argv[1]))
-limit = float(sys.argv[3])
-# A radar plots every target of a scan at one instant (the simulator's radars do), so all its
-# stamps share one I048/140 rounding (1/128 s): a clock offset of up to half an LSB, which its
-# time bias takes up. The expected time bias from ASTERIX is the unquantised one plus the mean
-# rounding of that site's stamps (run 1).
-offset, count = {}, {}
-for r in csv.DictReader(open(sys.argv[4])):
-    if r["run"] != "1":
-        continue
-    t = int(r["stamp_ns"]) % 86400000000000 * 1e-9
-    offset[r["site"]] = offset.get(r["site"], 0.0) + (round(t * 128) / 128 - t)
-    count[r["site"]] = count.get(r["site"], 0) + 1
-rounding = {site: offset[site] / count[site] for site in offset}
-rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == "1" and r["estimate"] == "fused"]
-last = max(int(r["k"]) for r in rows)
-def at(k):
-    return {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == k}
-# radreg-sim's estimate at step k is that of epoch k (the last closed at or before it); the
-# live one must be the final one: the registrar publishes its last epoch with co-observations.
-sim = at(bias["epoch_index"])
-if not sim or sim != at(last):
-    sys.exit(3)  # not the final epoch yet
-worst = 0.0
-for n, s in enumerate(bias["sites"]):
-    s = dict(s)  # range gain and time bias from the appended per-site arrays
-    for c in ("range_gain", "time_s"):
-        s[c], s["sd_" + c] = bias[c][n], bias["sd_" + c][n]
-    for c in ("range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s"):
-        v, sd = sim[(s["site_id"], c)]
-        if c == "time_s" and sd > 0:
-            v += rounding[s["site_id"]]
-        if sd == 0:  # fixed by the site's bias model: 0 both ways
-            assert s[c] == 0 and v == 0, (s["site_id"], c, s[c], v)
-            continue
-        off = abs(s[c] - v) / sd
-        worst = max(worst, off)
-        assert off <= limit, (s["site_id"], c, s[c], v, sd, off)
-        assert abs(s["sd_" + c] / sd - 1) < 0.05, (s["site_id"], c, s["sd_" + c], sd)
-print(f"estimate from ASTERIX equals the unquantised one within {worst:.3f} sd (limit {limit})")
-PY
-  then ok=1; break; fi
+  if python3 "$(dirname "$0")/near_unquantised.py" "$WORK/bias.json" "$WORK/sim" "$limit"; then
+    ok=1
+    break
+  fi
   sleep 1
 done
 [ "$ok" -eq 1 ] || fail "the estimate from ASTERIX input is not radreg-sim's within the quantisation"
 # The same recording offline, the sites' files together (radreg-sim --replay-asterix, the
 # registrar's engine settings): the live estimate, bit for bit.
-asterix_sites_yaml "$scenario" "$WORK/sites.yaml"
-"$BIN/radreg-sim" --replay-asterix "$WORK"/ast/*.ast --sites "$WORK/sites.yaml" \
-  --registrar-config "$WORK/registrar.yaml" --out "$WORK/offline" >"$WORK/offline.log" 2>&1 ||
-  fail "radreg-sim --replay-asterix: $(tail -3 "$WORK/offline.log")"
-k=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["epoch_index"])' "$WORK/bias.json")
-python3 "$(dirname "$0")/same_estimate.py" "$WORK/bias.json" "$WORK/offline/estimates.csv" 0 "$k" \
-  "radreg-sim --replay-asterix" ||
-  fail "the offline replay of the recording differs from the live estimate"
+same_as_offline "$scenario"
 echo "ok"

@@ -93,51 +93,15 @@ wait_status 30 "s['received'] == $sent" || fail "not every plot of the UDP feeds
 ok=0
 for _ in $(seq 10); do
   in_ns "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/bias.json" || fail "no BiasEstimate"
-  if python3 - "$WORK/bias.json" "$WORK/sim/estimates.csv" "$WORK/sim/plots.csv" <<'PY'
-import csv, json, sys
-bias = json.load(open(sys.argv[1]))
-rows = [r for r in csv.DictReader(open(sys.argv[2])) if r["run"] == "1" and r["estimate"] == "fused"]
-last = max(int(r["k"]) for r in rows)
-def at(k):
-    return {(r["site"], r["component"]): (float(r["value"]), float(r["sd"])) for r in rows if int(r["k"]) == k}
-# radreg-sim's estimate at step k is that of epoch k; the live one must be the final one.
-sim = at(bias["epoch_index"])
-if not sim or sim != at(last):
-    sys.exit(3)
-# A radar's stamps share one I048/140 rounding (asterix_replay.sh): its time bias takes it up.
-offset, count = {}, {}
-for r in csv.DictReader(open(sys.argv[3])):
-    if r["run"] == "1":
-        t = int(r["stamp_ns"]) % 86400000000000 * 1e-9
-        offset[r["site"]] = offset.get(r["site"], 0.0) + (round(t * 128) / 128 - t)
-        count[r["site"]] = count.get(r["site"], 0) + 1
-worst = 0.0
-for n, s in enumerate(bias["sites"]):
-    s = dict(s)
-    for c in ("range_gain", "time_s"):
-        s[c], s["sd_" + c] = bias[c][n], bias["sd_" + c][n]
-    for c in ("range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s"):
-        v, sd = sim[(s["site_id"], c)]
-        if sd == 0:
-            continue
-        if c == "time_s":
-            v += offset[s["site_id"]] / count[s["site_id"]]
-        worst = max(worst, abs(s[c] - v) / sd)
-assert worst <= 0.25, worst
-print(f"estimate from the UDP feeds equals the unquantised one within {worst:.3f} sd (limit 0.25)")
-PY
-  then ok=1; break; fi
+  if python3 "$(dirname "$0")/near_unquantised.py" "$WORK/bias.json" "$WORK/sim" 0.25 "the UDP feeds"; then
+    ok=1
+    break
+  fi
   sleep 1
 done
 [ "$ok" -eq 1 ] || fail "the estimate from the UDP feeds is not radreg-sim's within the quantisation"
 # The same recording offline: the live estimate, bit for bit.
-asterix_sites_yaml "$scenario" "$WORK/sites.yaml"
-"$BIN/radreg-sim" --replay-asterix "$WORK"/ast/*.ast --sites "$WORK/sites.yaml" \
-  --registrar-config "$WORK/registrar.yaml" --out "$WORK/offline" >"$WORK/offline.log" 2>&1 ||
-  fail "radreg-sim --replay-asterix: $(tail -3 "$WORK/offline.log")"
-k=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["epoch_index"])' "$WORK/bias.json")
-python3 "$(dirname "$0")/same_estimate.py" "$WORK/bias.json" "$WORK/offline/estimates.csv" 0 "$k" \
-  "radreg-sim --replay-asterix" || fail "the offline replay of the recording differs from the live estimate"
+same_as_offline "$scenario"
 for s in "${sites[@]}"; do
   pid=pid_site$s
   kill -TERM "${!pid}"
