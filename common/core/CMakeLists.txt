@@ -23,6 +23,7 @@ add_library(radreg_core STATIC
   geometry/src/geodesy.cpp
   geometry/src/observation.cpp
   geometry/src/site_model.cpp
+  estimation/src/change_locator.cpp
   estimation/src/chi_square.cpp
   estimation/src/fused_filter.cpp
   estimation/src/group_information.cpp

@@ -75,8 +75,8 @@ filter:
   process_noise: {range_m: 0.5, azimuth_rad: 5.0e-6, elevation_rad: 5.0e-6}   # the sites' drift
   change_detection:
     enabled: true
-    window_epochs: 15        # the innovations of the last 15 s
-    probability: 0.9999
+    window_epochs: 60        # onsets sought over the last 60 epochs
+    probability: 0.999999    # docs/changes.md: about 0.2 false alarms per site per day
     reinflate_sd: {range_m: 500, azimuth_rad: 0.005, elevation_rad: 0.005}
 
 runs: 1000

@@ -55,17 +55,12 @@ radreg::EpochInformation to_wire(const core::EpochInformation& p, const std::str
   w.changed(p.changed);
   w.excluded_in_epoch(
       std::vector<std::uint64_t>(p.excluded_in_epoch.begin(), p.excluded_in_epoch.end()));
-  std::vector<double> fisher;
-  std::vector<double> score;
-  constexpr int kB = core::kBiasPerSite;
-  for (const core::SiteFisher& f : p.change_fisher) {
-    for (int r = 0; r < kB; ++r)
-      for (int c = 0; c < kB; ++c) fisher.push_back(f(r, c));
+  if (!p.change_evidence.empty()) {
+    w.change_fisher(row_major(p.change_evidence.fisher));
+    w.change_vector(
+        std::vector<double>(p.change_evidence.vector.data(),
+                            p.change_evidence.vector.data() + p.change_evidence.vector.size()));
   }
-  for (const core::BiasVector& s : p.change_score)
-    score.insert(score.end(), s.data(), s.data() + kB);
-  w.change_fisher(fisher);
-  w.change_score(score);
   w.registrar_id(registrar);
   std::vector<std::uint8_t> models;
   for (core::BiasModel m : p.bias_models) models.push_back(m.estimated);
@@ -92,22 +87,9 @@ core::EpochInformation to_core(const radreg::EpochInformation& w) {
   p.targets_used = w.targets_used();
   p.changed = w.changed();
   p.excluded_in_epoch.assign(w.excluded_in_epoch().begin(), w.excluded_in_epoch().end());
-  if (!w.change_fisher().empty() || !w.change_score().empty()) {
-    constexpr std::size_t kB = core::kBiasPerSite;
-    expect_size("change_fisher", w.change_fisher().size(), kB * kB * n, n);
-    expect_size("change_score", w.change_score().size(), kB * n, n);
-    for (std::size_t s = 0; s < n; ++s) {
-      core::SiteFisher f;
-      core::BiasVector score;
-      for (std::size_t r = 0; r < kB; ++r) {
-        for (std::size_t c = 0; c < kB; ++c)
-          f(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
-              w.change_fisher()[kB * kB * s + kB * r + c];
-        score[static_cast<Eigen::Index>(r)] = w.change_score()[kB * s + r];
-      }
-      p.change_fisher.push_back(f);
-      p.change_score.push_back(score);
-    }
+  if (!w.change_fisher().empty() || !w.change_vector().empty()) {
+    p.change_evidence.fisher = square("change_fisher", w.change_fisher(), n);
+    p.change_evidence.vector = column("change_vector", w.change_vector(), n);
   }
   if (!w.bias_models().empty()) {
     expect_size("bias_models", w.bias_models().size(), n, n);

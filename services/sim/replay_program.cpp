@@ -196,6 +196,15 @@ int ReplayProgram::run() {
       csv.print("{}", rows);
     }
   }
+  if (engine_.change_detection.enabled) {
+    auto csv = fmt::output_file((out / "changes.csv").string());
+    csv.print("{}\n", kChangesCsvHeader);
+    std::string rows;
+    for (const RunReplay& r : results) {
+      for (const auto& e : r.epochs) append_change_rows(rows, r.run, e);
+    }
+    csv.print("{}", rows);
+  }
   nlohmann::json j;
   if (files_.asterix.empty()) {
     j["plots"] = files_.plots;

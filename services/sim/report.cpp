@@ -88,6 +88,9 @@ void write_summary_json(const std::filesystem::path& file, const RunInfo& info,
   }
   j["bias_steps"] = steps;
   j["false_alarms"] = r.false_alarms;
+  j["runs_with_false_alarm"] = r.runs_with_false_alarm;
+  j["event_hours"] = r.event_hours;
+  j["false_alarms_per_site_day"] = r.false_alarms_per_site_day();
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write " + file.string());
   out << j.dump(1) << '\n';

@@ -241,6 +241,10 @@ int SimProgram::run() {
   spdlog::info("{} runs in {:.2f} s", opt.runs,
                std::chrono::duration<double>(Clock::now() - start).count());
   write_summary_json(out / "summary.json", info, result);
+  if (registrar_config_for(scenario_).change_detection.enabled) {
+    auto changes = fmt::output_file((out / "changes.csv").string());
+    changes.print("{}\n{}", kChangesCsvHeader, result.changes_csv);
+  }
   write_rmse_csv(out / "rmse.csv", info, result);
   if (!options_.no_figures) {
     for (const auto& png : draw_figures(out, info, result)) spdlog::info("figure {}", png.string());
@@ -279,8 +283,13 @@ void SimProgram::print_summary(const MonteCarloResult& result) const {
   fmt::print("mean NEES at k = {}: {:.3f} (dim {}, 95 % band of the mean {:.3f} .. {:.3f})\n", k,
              result.fused().mean_nees(k), dim, band.first, band.second);
   for (const StepReport& step : result.steps_seen) fmt::print("{}\n", describe(step));
-  if (!result.steps_seen.empty() || result.false_alarms > 0)
-    fmt::print("changes detected where no step was: {}\n", result.false_alarms);
+  if (!result.steps_seen.empty() || result.false_alarms > 0) {
+    fmt::print(
+        "changes detected where no step was: {} in {} runs ({:.1f} h of events: {:.3f} per site "
+        "per 24 h)\n",
+        result.false_alarms, result.runs_with_false_alarm, result.event_hours,
+        result.false_alarms_per_site_day());
+  }
 }
 
 }  // namespace radreg::sim

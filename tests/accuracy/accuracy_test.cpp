@@ -315,5 +315,64 @@ TEST(Accuracy, DriftingBiasesOnThePosteriorBoundAndTheStepDetected) {
   EXPECT_LE(r.false_alarms, 0.05 * sc.runs);
 }
 
+// A bias step located (docs/changes.md): the stepped sites blamed, no other site re-inflated,
+// and at the end an estimate whose sd is honest and whose error is the bound's of an estimator
+// that knows the onset (the aligned bound with the re-inflation at the step, aligned_bound.hpp).
+struct LocatedLimits {
+  double blamed = 0.99;      // runs in which each stepped site was blamed after its step
+  double only_them = 0.97;   // runs in which no other site was
+  double within_2sd = 0.93;  // runs with each estimated component within 2 sd at the end
+  double bound_ratio = 1.15;
+};
+
+void expect_change_located(const char* file, const LocatedLimits& limits = {}) {
+  const Scenario sc = load_scenario(scenario_path(file));
+  const MonteCarloResult r = run(sc, EstimatorKind::relinearized, sc.runs);
+  const int k = sc.steps;
+  for (const StepReport& step : r.steps_seen) {
+    fmt::print("{}: {}\n", file, describe(step));
+    EXPECT_GE(summarize(step).detected, limits.blamed * r.runs) << file << " site " << step.site;
+  }
+  fmt::print("{}: another site blamed in {} of {} runs ({} changes)\n", file,
+             r.runs_with_false_alarm, r.runs, r.false_alarms);
+  EXPECT_LE(r.runs_with_false_alarm, (1.0 - limits.only_them) * r.runs) << file;
+  // (error / sd)^2 is chi-square(1) for an honest sd: its mean over R runs has sd sqrt(2 / R).
+  const double half_band = 1.96 * std::sqrt(2.0 / r.runs);
+  fmt::print("{} at k = {}: {:<4} {:<14} {:>8} {:>8} {:>8}\n", file, k, "site", "component",
+             "RMSE/bd", "z^2", "in 2 sd");
+  for (std::size_t i = 0; i < r.sites.size(); ++i) {
+    for (int c = 0; c < kBiasPerSite; ++c) {
+      const int col = kBiasPerSite * static_cast<int>(i) + c;
+      if (r.crlb(k - 1, col) == 0.0) continue;  // fixed by the model
+      const double ratio = r.fused().rmse(k, col) / r.crlb(k - 1, col);
+      const double z2 = r.fused().mean_squared_normalized_error(k, col);
+      const double within = r.fused().fraction_within_two_sd(k, col);
+      fmt::print("{:>{}} {:<4} {:<14} {:>8.3f} {:>8.3f} {:>8.3f}\n", "", std::string(file).size(),
+                 r.sites[i], component_name(c), ratio, z2, within);
+      EXPECT_LE(ratio, limits.bound_ratio) << file << " " << r.sites[i] << " " << component_name(c);
+      EXPECT_NEAR(z2, 1.0, half_band) << file << " " << r.sites[i] << " " << component_name(c);
+      EXPECT_GE(within, limits.within_2sd) << file << " " << r.sites[i] << " " << component_name(c);
+    }
+  }
+}
+
+TEST(Accuracy, AStepOfTheAnchorSiteIsBlamedOnItAndForgotten) {
+  expect_change_located("steps-anchor.yaml");
+}
+
+TEST(Accuracy, AStepOfAnotherSiteIsBlamedOnItAndForgotten) {
+  expect_change_located("steps-other.yaml");
+}
+
+TEST(Accuracy, StepsOfTwoSitesAtOnceAreBlamedOnBoth) {
+  expect_change_located("steps-two-sites.yaml");
+}
+
+TEST(Accuracy, AStepInAzimuthAloneIsLocated) { expect_change_located("steps-azimuth-only.yaml"); }
+
+TEST(Accuracy, AStepInRangeAloneOfTheAnchorIsLocated) {
+  expect_change_located("steps-range-only.yaml");
+}
+
 }  // namespace
 }  // namespace radreg::core

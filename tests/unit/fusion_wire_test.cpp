@@ -28,8 +28,8 @@ core::EpochInformation part() {
   p.targets_used = 5;
   p.changed = true;
   p.excluded_in_epoch = {1234567890123ULL};
-  p.change_fisher = {core::SiteFisher::Random(), core::SiteFisher::Random()};
-  p.change_score = {core::BiasVector::Random(), core::BiasVector::Random()};
+  p.change_evidence.fisher = Eigen::MatrixXd::Random(10, 10);
+  p.change_evidence.vector = Eigen::VectorXd::Random(10);
   p.bias_models = {core::BiasModel{}, core::BiasModel{0}};
   return p;
 }
@@ -46,9 +46,8 @@ TEST(FusionWire, APartRoundTripsBitForBit) {
   EXPECT_TRUE(q.information.vector == p.information.vector);
   EXPECT_EQ(q.site_co_observations, p.site_co_observations);
   EXPECT_EQ(q.excluded_in_epoch, p.excluded_in_epoch);
-  ASSERT_EQ(q.change_fisher.size(), 2u);
-  EXPECT_TRUE(q.change_fisher[1] == p.change_fisher[1]);
-  EXPECT_TRUE(q.change_score[0] == p.change_score[0]);
+  EXPECT_TRUE(q.change_evidence.fisher == p.change_evidence.fisher);
+  EXPECT_TRUE(q.change_evidence.vector == p.change_evidence.vector);
   EXPECT_TRUE(q.changed);
   EXPECT_EQ(q.bias_models, p.bias_models);
   radreg::EpochInformation bad = to_wire(p, "r");

@@ -280,7 +280,27 @@ Eigen::MatrixXd aligned_bound_variance(const Scenario& sc, const std::vector<cor
   const core::Prior prior = sc.prior();
   core::Information information = prior.information();
   Eigen::MatrixXd out(sc.steps, n);
+  // A bias step (maintenance) as crlb_sd has it: the bound knows when it happens but not by how
+  // much, the site's covariance growing there by the change detector's re-inflation (the
+  // estimator that knows the onset).
+  const core::BiasVector change = core::bias_vector_of(cfg.change_detection.reinflate_sd);
   for (int k = 1; k <= sc.steps; ++k) {
+    Eigen::VectorXd grow = Eigen::VectorXd::Zero(n);
+    for (std::size_t i = 0; i < sc.sites.size(); ++i) {
+      for (const BiasStep& step : sc.sites[i].bias_steps) {
+        if (step.t_s > (k - 1) * sc.period_s && step.t_s <= k * sc.period_s)
+          grow.segment<core::kBiasPerSite>(core::kBiasPerSite * static_cast<int>(i)) +=
+              change.cwiseAbs2();
+      }
+    }
+    for (int r : prior.fixed) grow[r] = 0.0;
+    if (grow.any()) {
+      Eigen::MatrixXd p = core::solve_information(information, prior.fixed).covariance;
+      p.diagonal() += grow;
+      core::isolate_fixed(p, prior.fixed, 1.0);
+      information.matrix = p.llt().solve(Eigen::MatrixXd::Identity(n, n));
+      core::isolate_fixed(information.matrix, prior.fixed, 0.0);
+    }
     information.matrix += delta[static_cast<std::size_t>(k)];
     // Conditioned on the parameters the bias models fix (no information, no variance).
     const Eigen::MatrixXd bound = core::solve_information(information, prior.fixed).covariance;

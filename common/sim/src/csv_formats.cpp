@@ -103,6 +103,29 @@ void append_estimate_rows(std::string& out, int run, int k, std::string_view est
   }
 }
 
+std::string components_text(std::uint8_t components) {
+  std::string out;
+  for (int c = 0; c < core::kBiasPerSite; ++c) {
+    if ((components & (1u << c)) == 0) continue;
+    if (!out.empty()) out += '+';
+    out += component_name(c);
+  }
+  return out.empty() ? "none" : out;
+}
+
+void append_change_rows(std::string& out, int run, const core::EpochEstimate& e) {
+  for (const auto& c : e.bias_changes) {
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{:.17g}", run, e.epoch_index,
+                   e.stamp_ns, c.onset_epoch, c.onset_stamp_ns, c.site,
+                   components_text(c.components), c.statistic);
+    for (int k = 0; k < core::kBiasPerSite; ++k)
+      fmt::format_to(std::back_inserter(out), ",{:.17g}", c.step[k]);
+    for (int k = 0; k < core::kBiasPerSite; ++k)
+      fmt::format_to(std::back_inserter(out), ",{:.17g}", c.step_sd[k]);
+    out += '\n';
+  }
+}
+
 namespace {
 
 // A plots.csv, row by row: calls row(run, plot) with the plot's sequence left 0.

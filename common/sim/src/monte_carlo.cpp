@@ -34,6 +34,8 @@ struct Block {
   std::vector<EstimateStatistics> stats;
   std::vector<StepReport> steps_seen;
   int false_alarms = 0;
+  int runs_with_false_alarm = 0;
+  std::string changes_csv;
   Eigen::MatrixXd bound_variance_sum;  // asynchronous scans: the sum of every run's bound
   std::string plots_csv;
   std::string estimates_csv;
@@ -48,6 +50,8 @@ std::vector<EstimateStatistics> empty_statistics(const Scenario& sc, bool per_ta
     s.target = target;
     s.squared_error = Eigen::MatrixXd::Zero(sc.steps, n);
     s.normalized_error = Eigen::MatrixXd::Zero(sc.steps, n);
+    s.squared_normalized_error = Eigen::MatrixXd::Zero(sc.steps, n);
+    s.within_two_sd = Eigen::MatrixXd::Zero(sc.steps, n);
     s.nees_sum = Eigen::VectorXd::Zero(sc.steps);
     s.count = Eigen::VectorXd::Zero(sc.steps);
     stats.push_back(std::move(s));
@@ -75,7 +79,11 @@ void record(EstimateStatistics& s, int k, const Estimate& e, const Eigen::Vector
   s.squared_error.row(k - 1) += error.cwiseAbs2().transpose();
   for (Eigen::Index c = 0; c < error.size(); ++c) {
     const double variance = e.covariance(c, c);
-    if (variance > 0.0) s.normalized_error(k - 1, c) += error[c] / std::sqrt(variance);
+    if (variance <= 0.0) continue;
+    const double z = error[c] / std::sqrt(variance);
+    s.normalized_error(k - 1, c) += z;
+    s.squared_normalized_error(k - 1, c) += z * z;
+    if (std::abs(z) <= 2.0) s.within_two_sd(k - 1, c) += 1.0;
   }
   s.nees_sum[k - 1] += nees(error, e.covariance);
   s.count[k - 1] += 1.0;
@@ -87,8 +95,9 @@ void record_steps(const Scenario& sc, const std::vector<EpochEstimate>& epochs,
                   const std::vector<PlotGenerator>& generators, Block& block) {
   const double half_epoch_s = 0.5 * sc.period_s;
   std::size_t index = 0;
-  std::vector<bool> explained;
-  for (const EpochEstimate& e : epochs) explained.push_back(e.bias_changes.empty());
+  // Per epoch and change: whether it is the first detection of its site after a step.
+  std::vector<std::vector<bool>> explained;
+  for (const EpochEstimate& e : epochs) explained.emplace_back(e.bias_changes.size(), false);
   for (std::size_t i = 0; i < sc.sites.size(); ++i) {
     const ScenarioSite& site = sc.sites[i];
     for (std::size_t n = 0; n < site.bias_steps.size(); ++n, ++index) {
@@ -99,10 +108,10 @@ void record_steps(const Scenario& sc, const std::vector<EpochEstimate>& epochs,
       for (std::size_t j = 0; j < epochs.size() && !detected; ++j) {
         const double t = static_cast<double>(epochs[j].epoch_index) * sc.period_s;
         if (t < step.t_s - half_epoch_s || t >= next_t) continue;
-        for (const auto& c : epochs[j].bias_changes) {
-          if (c.site == site.descriptor.site_id) {
+        for (std::size_t c = 0; c < epochs[j].bias_changes.size(); ++c) {
+          if (epochs[j].bias_changes[c].site == site.descriptor.site_id) {
             detected = t - step.t_s;
-            explained[j] = true;
+            explained[j][c] = true;
           }
         }
       }
@@ -138,9 +147,12 @@ void record_steps(const Scenario& sc, const std::vector<EpochEstimate>& epochs,
       if (back) report.reconverged_after_s.push_back(*back);
     }
   }
-  for (bool ok : explained) {
-    if (!ok) ++block.false_alarms;
+  int false_alarms = 0;
+  for (const auto& epoch : explained) {
+    for (bool ok : epoch) false_alarms += ok ? 0 : 1;
   }
+  block.false_alarms += false_alarms;
+  if (false_alarms > 0) ++block.runs_with_false_alarm;
 }
 
 void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& block) {
@@ -179,6 +191,7 @@ void run_one(const Scenario& sc, const MonteCarloOptions& opt, int run, Block& b
   };
   const std::vector<SiteId> sites = registrar.site_ids();
   record_steps(sc, epochs, generators, block);
+  for (const EpochEstimate& e : epochs) append_change_rows(block.changes_csv, run, e);
   std::map<TargetId, std::size_t> index;  // target -> position in block.stats
   for (std::size_t i = 1; i < block.stats.size(); ++i) index[*block.stats[i].target] = i;
   std::vector<std::optional<Estimate>> current(block.stats.size());
@@ -239,6 +252,16 @@ double EstimateStatistics::mean_normalized_error(int k, int column) const {
   return n > 0 ? normalized_error(k - 1, column) / n : std::nan("");
 }
 
+double EstimateStatistics::mean_squared_normalized_error(int k, int column) const {
+  const double n = count[k - 1];
+  return n > 0 ? squared_normalized_error(k - 1, column) / n : std::nan("");
+}
+
+double EstimateStatistics::fraction_within_two_sd(int k, int column) const {
+  const double n = count[k - 1];
+  return n > 0 ? within_two_sd(k - 1, column) / n : std::nan("");
+}
+
 double EstimateStatistics::mean_nees(int k) const {
   const double n = count[k - 1];
   return n > 0 ? nees_sum[k - 1] / n : std::nan("");
@@ -250,6 +273,7 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
   result.estimated_dimension = sc.estimated_dimension();
   result.steps = sc.steps;
   result.runs = opt.runs;
+  result.event_hours = static_cast<double>(opt.runs) * sc.steps * sc.period_s / 3600.0;
   result.estimates = empty_statistics(sc, opt.per_target);
   result.steps_seen = empty_steps(sc);
   const bool aligned_bound = !sc.scans_synchronous();
@@ -289,6 +313,8 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
           for (std::size_t i = 0; i < result.estimates.size(); ++i) {
             result.estimates[i].squared_error += ready.stats[i].squared_error;
             result.estimates[i].normalized_error += ready.stats[i].normalized_error;
+            result.estimates[i].squared_normalized_error += ready.stats[i].squared_normalized_error;
+            result.estimates[i].within_two_sd += ready.stats[i].within_two_sd;
             result.estimates[i].nees_sum += ready.stats[i].nees_sum;
             result.estimates[i].count += ready.stats[i].count;
           }
@@ -304,6 +330,8 @@ MonteCarloResult run_monte_carlo(const Scenario& sc, const MonteCarloOptions& op
             to.missed += from.missed;
           }
           result.false_alarms += ready.false_alarms;
+          result.runs_with_false_alarm += ready.runs_with_false_alarm;
+          result.changes_csv += ready.changes_csv;
           if (opt.dump && opt.dump_sink) opt.dump_sink(ready.plots_csv, ready.estimates_csv);
           done[static_cast<std::size_t>(next_merge)].reset();
           ++next_merge;

@@ -14,6 +14,11 @@ FusedFilter::FusedFilter(const DriftSettings& drift, const ChangeDetectionSettin
   for (int dof = 1; dof <= kBiasPerSite; ++dof)
     threshold_by_dof_[static_cast<std::size_t>(dof)] =
         chi_square_quantile(dof, detection.probability);
+  threshold_by_dof_[0] = threshold_by_dof_[1];
+  add_threshold_by_dof_.assign(kBiasPerSite + 1, 0.0);
+  for (int dof = 0; dof <= kBiasPerSite; ++dof)
+    add_threshold_by_dof_[static_cast<std::size_t>(dof)] =
+        chi_square_quantile(std::max(dof, 1), 0.999);
 }
 
 void FusedFilter::resize(const Prior& prior) {
@@ -33,16 +38,26 @@ void FusedFilter::resize(const Prior& prior) {
   window_.clear();
 }
 
-std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, double dt_s,
-                                                const std::vector<SiteFisher>& change_fisher,
-                                                const std::vector<BiasVector>& change_score,
-                                                const std::vector<bool>& testable) {
-  const int n = target_sum.dim();
-  const int sites = n / kBiasPerSite;
+// Predict over dt_s (P += Q dt, the random walk of every site's bias), then add the epoch's
+// information: Y = P^-1 + dY, y = P^-1 b + dy.
+Eigen::MatrixXd FusedFilter::reinflation(const std::vector<int>& slots) const {
+  const int n = static_cast<int>(estimate_.bias.size());
+  Eigen::MatrixXd grow = Eigen::MatrixXd::Zero(n, n);
+  const BiasVector v = bias_vector_of(detection_.reinflate_sd).cwiseAbs2();
+  for (int s : slots) {
+    for (int k = 0; k < kBiasPerSite; ++k) {
+      const int r = kBiasPerSite * s + k;
+      if (!std::binary_search(fixed_.begin(), fixed_.end(), r)) grow(r, r) = v[k];
+    }
+  }
+  return grow;
+}
+
+Estimate FusedFilter::step(const Estimate& from, double dt_s, const Information& gained) const {
+  const int n = static_cast<int>(from.bias.size());
   const auto is_fixed = [this](int row) {
     return std::binary_search(fixed_.begin(), fixed_.end(), row);
   };
-  // Adds per-parameter variances to each estimated parameter of a site.
   const auto inflate = [&](Eigen::MatrixXd& p, int s, const SiteBias& sd, double scale) {
     const BiasVector v = bias_vector_of(sd).cwiseAbs2();
     for (int k = 0; k < kBiasPerSite; ++k) {
@@ -50,82 +65,91 @@ std::vector<DetectedChange> FusedFilter::update(const Information& target_sum, d
       if (!is_fixed(r)) p(r, r) += v[k] * scale;
     }
   };
-  // Predict: P += Q dt (the random walk of every site's bias).
-  Eigen::MatrixXd p = estimate_.covariance;
+  Eigen::MatrixXd p = from.covariance;
   if (drift_.drifts() && dt_s > 0.0) {
-    for (int s = 0; s < sites; ++s) inflate(p, s, drift_.process_noise, dt_s);
+    for (int s = 0; s < n / kBiasPerSite; ++s) inflate(p, s, drift_.process_noise, dt_s);
   }
-  // The epoch's information: what the targets' sums gained (a co-observation formed again or
-  // a target excluded makes part of it negative).
-  const Eigen::MatrixXd dy = target_sum.matrix - last_sum_.matrix;
-  const Eigen::VectorXd dv = target_sum.vector - last_sum_.vector;
-  last_sum_ = target_sum;
-
-  std::vector<DetectedChange> changes;
-  if (detection_.enabled && static_cast<int>(change_fisher.size()) == sites) {
-    window_.push_back({change_fisher, change_score});
-    if (static_cast<int>(window_.size()) > detection_.window_epochs) window_.pop_front();
-    if (static_cast<int>(window_.size()) == detection_.window_epochs) {
-      for (int s = 0; s < sites; ++s) {
-        if (!testable[static_cast<std::size_t>(s)]) continue;
-        SiteFisher fisher = SiteFisher::Zero();
-        BiasVector score = BiasVector::Zero();
-        for (const WindowEntry& w : window_) {
-          fisher += w.fisher[static_cast<std::size_t>(s)];
-          score += w.score[static_cast<std::size_t>(s)];
-        }
-        // The test is on the parameters the site's model estimates.
-        int dof = 0;
-        for (int k = 0; k < kBiasPerSite; ++k) {
-          if (!is_fixed(kBiasPerSite * s + k)) {
-            ++dof;
-            continue;
-          }
-          fisher.row(k).setZero();
-          fisher.col(k).setZero();
-          fisher(k, k) = 1.0;
-          score[k] = 0.0;
-        }
-        if (dof == 0) continue;
-        const Eigen::LLT<SiteFisher> f(fisher);
-        if (f.info() != Eigen::Success) continue;
-        const double glr = score.dot(f.solve(score));
-        if (glr > threshold_by_dof_[static_cast<std::size_t>(dof)]) changes.push_back({s, glr});
-      }
-    }
-    if (!changes.empty()) {
-      // The site's covariance grows by the re-inflation: its estimate then follows the new
-      // bias at the rate of the data. (Moving the estimate by the window's own estimate of the
-      // step, F^-1 score, was tried: the window's innovations were taken against estimates
-      // already pulled part way, and the estimate was worse.)
-      for (const DetectedChange& c : changes) inflate(p, c.slot, detection_.reinflate_sd, 1.0);
-      window_.clear();
-    }
-  }
-
-  // Update in information form: Y = P^-1 + dY, y = P^-1 b + dv.
   isolate_fixed(p, fixed_, 1.0);
   const Eigen::LLT<Eigen::MatrixXd> predicted(p);
   if (predicted.info() != Eigen::Success)
     throw std::runtime_error("fused covariance lost definiteness");
   Information total(n);
   total.matrix = predicted.solve(Eigen::MatrixXd::Identity(n, n));
-  total.vector = total.matrix * estimate_.bias;
-  total.matrix += dy;
-  total.vector += dv;
+  total.vector = total.matrix * from.bias;
+  total.matrix += gained.matrix;
+  total.vector += gained.vector;
   total.matrix = 0.5 * (total.matrix + total.matrix.transpose()).eval();
-  estimate_ = solve_information(total, fixed_);
-  return changes;
+  return solve_information(total, fixed_);
+}
+
+std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Information& target_sum,
+                                                  double dt_s, const ChangeEvidence& evidence,
+                                                  const std::vector<bool>& testable) {
+  // The epoch's information: what the targets' sums gained (a co-observation formed again or
+  // a target excluded makes part of it negative).
+  Information gained(target_sum.dim());
+  gained.matrix = target_sum.matrix - last_sum_.matrix;
+  gained.vector = target_sum.vector - last_sum_.vector;
+  last_sum_ = target_sum;
+
+  if (!detection_.enabled || evidence.empty()) {
+    estimate_ = step(estimate_, dt_s, gained);
+    return std::nullopt;
+  }
+  window_.push_back({epoch, dt_s, estimate_, gained, evidence});
+  if (static_cast<int>(window_.size()) > detection_.window_epochs) window_.pop_front();
+  std::vector<ChangeWindowEpoch> epochs;
+  for (const WindowEpoch& w : window_) epochs.push_back({&w.evidence, &w.before, w.dt_s});
+  ChangeTest test;
+  test.threshold = threshold_by_dof_;
+  test.add_threshold = add_threshold_by_dof_;
+  test.fixed = fixed_;
+  test.testable = testable;
+  test.window_epochs = static_cast<std::size_t>(detection_.window_epochs);
+  if (drift_.drifts()) {
+    test.walk_variance_per_s.resize(target_sum.dim());
+    for (int s = 0; s < target_sum.dim() / kBiasPerSite; ++s)
+      test.walk_variance_per_s.segment<kBiasPerSite>(kBiasPerSite * s) =
+          bias_vector_of(drift_.process_noise).cwiseAbs2();
+  }
+  const std::optional<LocatedChange> located = locate_change(epochs, test);
+  if (!located) {
+    estimate_ = step(estimate_, dt_s, gained);
+    return std::nullopt;
+  }
+  // Run again from the onset with the stepped sites' covariance grown there: the plots since
+  // then inform the new bias only. (Moving the estimate by the window's own estimate of the
+  // step was tried: the window's innovations were taken against estimates already pulled part
+  // way, and the estimate was worse.)
+  DetectedChange change{window_[located->onset].epoch, *located};
+  // The window keeps its epochs from there on, run again: a later change (of another site) may
+  // have begun as early as this one. Their start is the estimate with the re-inflation, so that
+  // the sites blamed here are not tested again from before it.
+  const std::size_t from = located->rerun_from;
+  window_[from].before.covariance += reinflation(located->slots);
+  Estimate e = window_[from].before;
+  for (std::size_t j = from; j < window_.size(); ++j) {
+    if (j > from) window_[j].before = e;
+    e = step(e, window_[j].dt_s, window_[j].gained);
+  }
+  estimate_ = std::move(e);
+  // Kept from the most likely onset: tested from before it, the sites blamed would hold one
+  // value over plots at both biases, which another site's test would take for its own step.
+  window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(located->onset));
+  return change;
 }
 
 void FusedFilter::save(CheckpointWriter& w) const {
   save_information(last_sum_, w);
   save_estimate(estimate_, w);
   w.u64(window_.size());
-  for (const WindowEntry& e : window_) {
-    w.u64(e.fisher.size());
-    for (const auto& f : e.fisher) w.matrix(f);
-    for (const auto& s : e.score) w.matrix(s);
+  for (const WindowEpoch& e : window_) {
+    w.i64(e.epoch);
+    w.f64(e.dt_s);
+    save_estimate(e.before, w);
+    save_information(e.gained, w);
+    w.matrix(e.evidence.fisher);
+    w.matrix(e.evidence.vector);
   }
 }
 
@@ -135,14 +159,13 @@ void FusedFilter::load(CheckpointReader& r, int dim) {
   window_.clear();
   const std::size_t entries = r.count("the change detection window");
   for (std::size_t i = 0; i < entries; ++i) {
-    WindowEntry e;
-    const std::size_t sites = r.count("a window entry's sites");
-    if (sites != static_cast<std::size_t>(dim / kBiasPerSite))
-      r.fail("a window entry of another site count");
-    e.fisher.resize(sites);
-    e.score.resize(sites);
-    for (auto& f : e.fisher) r.matrix("a window entry's Fisher information", f);
-    for (auto& s : e.score) r.matrix("a window entry's score", s);
+    WindowEpoch e;
+    e.epoch = r.i64("a window epoch's index");
+    e.dt_s = r.f64("a window epoch's length");
+    load_estimate(r, "a window epoch's estimate", e.before, dim);
+    load_information(r, "a window epoch's information", e.gained, dim);
+    read_matrix_of(r, "a window epoch's Fisher information", e.evidence.fisher, dim, dim);
+    read_matrix_of(r, "a window epoch's evidence vector", e.evidence.vector, dim, 1);
     window_.push_back(std::move(e));
   }
 }

@@ -1,16 +1,20 @@
 #pragma once
 // The fused estimate as a Kalman filter in information form (docs/design.md §4.4), used when
 // the biases may move: between epochs the covariance grows by the random walk's Q dt; each
-// epoch adds the information its co-observations brought (the change of the sum over targets);
-// a windowed generalised likelihood ratio per site on the innovations of every co-observation
-// formed (those the gate refused too: after a step the gate refuses the very co-observations
-// that show it) detects a step, and the site's covariance is re-inflated.
+// epoch adds the information its co-observations brought (the change of the sum over targets).
+// With change detection, the last epochs are kept: their evidence of a step (every co-observation
+// formed, those the gate refused too: after a step the gate refuses the very co-observations
+// that show it) locates a change (change_locator.hpp), and the filter is run again from its
+// onset with the stepped sites' covariance re-inflated there, so that what was learnt from
+// plots at the new bias is not taken for the old one.
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <deque>
 #include <vector>
 
+#include "radreg/core/change_evidence.hpp"
+#include "radreg/core/change_locator.hpp"
 #include "radreg/core/checkpoint.hpp"
 #include "radreg/core/drift.hpp"
 #include "radreg/core/information.hpp"
@@ -18,8 +22,8 @@
 namespace radreg::core {
 
 struct DetectedChange {
-  int slot = 0;
-  double statistic = 0.0;  // the GLR, chi-square(the site's estimated parameters) if no change
+  std::int64_t onset_epoch = 0;  // the first epoch at the new bias
+  LocatedChange located;
 };
 
 class FusedFilter {
@@ -29,13 +33,11 @@ class FusedFilter {
   // Starts from the prior (and again after a site registration, keeping what it has).
   void resize(const Prior& prior);
   // One epoch: `target_sum` is every target's information so far (without the prior), the
-  // epoch ends `dt_s` after the previous one; per site, the epoch's evidence of a step in its
-  // bias (gate.hpp: add_change_evidence) and whether the site is informed enough to test.
-  // Returns the changes detected in it.
-  std::vector<DetectedChange> update(const Information& target_sum, double dt_s,
-                                     const std::vector<SiteFisher>& change_fisher,
-                                     const std::vector<BiasVector>& change_score,
-                                     const std::vector<bool>& testable);
+  // epoch ends `dt_s` after the previous one; the epoch's evidence of a step (empty: none) and
+  // per site whether it is informed enough to test. Returns the change located in it, if any.
+  std::optional<DetectedChange> update(std::int64_t epoch, const Information& target_sum,
+                                       double dt_s, const ChangeEvidence& evidence,
+                                       const std::vector<bool>& testable);
   const Estimate& estimate() const { return estimate_; }
 
   // Checkpoint: what it learnt (the settings come from the config); load throws
@@ -44,18 +46,27 @@ class FusedFilter {
   void load(CheckpointReader& r, int dim);
 
  private:
-  struct WindowEntry {
-    std::vector<SiteFisher> fisher;
-    std::vector<BiasVector> score;
+  // One epoch of the window: enough to run it again (memory: 3 (5N)^2 doubles per epoch).
+  struct WindowEpoch {
+    std::int64_t epoch = 0;
+    double dt_s = 0.0;
+    Estimate before;  // the estimate it started from, with the re-inflation of a change there
+    Information gained;
+    ChangeEvidence evidence;
   };
+
+  Estimate step(const Estimate& from, double dt_s, const Information& gained) const;
+  // The re-inflation of the sites that stepped, as a covariance to add.
+  Eigen::MatrixXd reinflation(const std::vector<int>& slots) const;
 
   DriftSettings drift_;
   ChangeDetectionSettings detection_;
   Information last_sum_;
   Estimate estimate_;
-  std::deque<WindowEntry> window_;
+  std::deque<WindowEpoch> window_;
   std::vector<int> fixed_;  // the prior's fixed rows
   std::vector<double> threshold_by_dof_;
+  std::vector<double> add_threshold_by_dof_;
 };
 
 }  // namespace radreg::core

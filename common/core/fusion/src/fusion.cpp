@@ -1,6 +1,7 @@
 #include "radreg/core/fusion.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "checkpoint_fields.hpp"
@@ -19,6 +20,28 @@ std::string listed(const std::vector<SiteId>& sites) {
 }
 
 }  // namespace
+
+std::vector<EpochEstimate::BiasChange> Fusion::bias_changes_of(const DetectedChange& change,
+                                                               std::int64_t epoch,
+                                                               std::int64_t stamp_ns) const {
+  std::vector<EpochEstimate::BiasChange> out;
+  const LocatedChange& l = change.located;
+  for (int slot : l.slots) {
+    EpochEstimate::BiasChange c;
+    c.site = sites_[static_cast<std::size_t>(slot)];
+    c.statistic = l.statistic;
+    c.onset_epoch = change.onset_epoch;
+    c.onset_stamp_ns = stamp_ns - (epoch - change.onset_epoch + 1) * config_.epoch_ns;
+    c.step = l.step.segment<kBiasPerSite>(kBiasPerSite * slot);
+    c.step_sd = l.step_sd.segment<kBiasPerSite>(kBiasPerSite * slot);
+    for (int k = 0; k < kBiasPerSite; ++k) {
+      if (c.step_sd[k] > 0.0 && std::abs(c.step[k]) > 3.0 * c.step_sd[k])
+        c.components = static_cast<std::uint8_t>(c.components | (1u << k));
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
 
 int registrar_shard_of(TargetId target, int count) {
   return static_cast<int>(splitmix64(splitmix64(target) ^ 0x5bd1e995u) %
@@ -106,18 +129,11 @@ std::optional<EpochEstimate> Fusion::fuse(std::int64_t epoch, std::int64_t stamp
     // Moving biases: the targets' information since the last epoch updates the filter, after
     // the prediction over the time since then.
     Information sum(n);
-    std::vector<SiteFisher> change_fisher;
-    std::vector<BiasVector> change_score;
-    if (config_.change_detection.enabled) {
-      change_fisher.assign(sites_.size(), SiteFisher::Zero());
-      change_score.assign(sites_.size(), BiasVector::Zero());
-    }
+    ChangeEvidence evidence;
+    if (config_.change_detection.enabled) evidence.reset(n);
     for (const EpochInformation* p : parts) {
       sum += p->information.dim() == n ? p->information : grown(p->information);
-      for (std::size_t s = 0; s < p->change_fisher.size() && s < change_fisher.size(); ++s) {
-        change_fisher[s] += p->change_fisher[s];
-        change_score[s] += p->change_score[s];
-      }
+      if (!evidence.empty()) evidence += p->change_evidence;
     }
     const double dt_s =
         static_cast<double>((filtered_epoch_ ? epoch - *filtered_epoch_ : 1) * config_.epoch_ns) *
@@ -130,10 +146,8 @@ std::optional<EpochEstimate> Fusion::fuse(std::int64_t epoch, std::int64_t stamp
       testable[slot] = site_co_observations_[slot] >=
                        static_cast<std::uint64_t>(config_.gate.after_co_observations);
     }
-    for (const DetectedChange& c :
-         fused_filter_->update(sum, dt_s, change_fisher, change_score, testable)) {
-      out.bias_changes.push_back({sites_[static_cast<std::size_t>(c.slot)], c.statistic});
-    }
+    if (const auto change = fused_filter_->update(epoch, sum, dt_s, evidence, testable))
+      out.bias_changes = bias_changes_of(*change, epoch, stamp_ns);
     bias_changes_ += out.bias_changes.size();
     consistency_generation_ = excluded_total + bias_changes_;
     out.fused = fused_filter_->estimate();

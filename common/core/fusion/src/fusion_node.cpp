@@ -85,8 +85,7 @@ void FusionNode::fuse_ready() {
       stand_in.changed = false;
       stand_in.co_observations_in_epoch = 0;
       stand_in.excluded_in_epoch.clear();
-      stand_in.change_fisher.clear();
-      stand_in.change_score.clear();
+      stand_in.change_evidence = {};
       stand_ins.push_back(std::move(stand_in));
       parts[static_cast<std::size_t>(i)] = &stand_ins.back();
       ++counters_.skipped;

@@ -356,8 +356,7 @@ EpochInformation Registrar::Impl::start_part(std::int64_t epoch,
   part.sites = site_ids();
   part.bias_models = bias_models();
   if (command.change_evidence) {
-    part.change_fisher.assign(sites_.size(), SiteFisher::Zero());
-    part.change_score.assign(sites_.size(), BiasVector::Zero());
+    part.change_evidence.reset(kBiasPerSite * static_cast<int>(sites_.size()));
   }
   return part;
 }
@@ -416,10 +415,7 @@ Registrar::Impl::EpochTotals Registrar::Impl::merge_partition_results(EpochInfor
                                      r.site_co_observations[slot]);
     }
     counters_.unpaired_plots += r.unpaired_plots;
-    for (std::size_t slot = 0; slot < r.change_fisher.size(); ++slot) {
-      part.change_fisher[slot] += r.change_fisher[slot];
-      part.change_score[slot] += r.change_score[slot];
-    }
+    part.change_evidence += r.change_evidence;
     for (const auto& entry : r.new_targets) {
       if (!was_evicted(entry.first)) fusion_order_.push_back(entry);
     }

@@ -18,8 +18,9 @@ namespace {
 // 3: sites' kind and bias model, ADS-B plots' sd, position_out_of_range, observability's count,
 // ADS-B disagreements. 4: 2d sites (atmosphere, sigma_baro, altitude resolution), targets'
 // altimeter offsets, altitude_out_of_range. 5: debias_conversion. 6: five bias parameters per
-// site (range gain and time), plots' velocity in aligned chains.
-constexpr std::uint64_t kEngineFormat = 6;
+// site (range gain and time), plots' velocity in aligned chains. 7: change evidence over all
+// sites, the change detector's window of epochs, a bias change's onset and step.
+constexpr std::uint64_t kEngineFormat = 7;
 
 std::string shown(double v) {
   std::ostringstream s;
@@ -104,6 +105,11 @@ void save_epoch(const EpochEstimate& e, CheckpointWriter& w) {
   for (const auto& c : e.bias_changes) {
     w.text(c.site);
     w.f64(c.statistic);
+    w.i64(c.onset_epoch);
+    w.i64(c.onset_stamp_ns);
+    w.matrix(c.step);
+    w.matrix(c.step_sd);
+    w.u64(c.components);
   }
 }
 
@@ -136,6 +142,11 @@ EpochEstimate load_epoch(CheckpointReader& r) {
   for (auto& c : e.bias_changes) {
     c.site = r.text("a bias change's site");
     c.statistic = r.f64("a bias change's statistic");
+    c.onset_epoch = r.i64("a bias change's onset");
+    c.onset_stamp_ns = r.i64("a bias change's onset stamp");
+    r.matrix("a bias change's step", c.step);
+    r.matrix("a bias change's step sd", c.step_sd);
+    c.components = static_cast<std::uint8_t>(r.u64("a bias change's components") & 0x1f);
   }
   return e;
 }
@@ -183,10 +194,10 @@ void save_part(const EpochInformation& p, CheckpointWriter& w) {
   w.boolean(p.changed);
   w.u64(p.excluded_in_epoch.size());
   for (TargetId t : p.excluded_in_epoch) w.u64(t);
-  w.u64(p.change_fisher.size());
-  for (std::size_t s = 0; s < p.change_fisher.size(); ++s) {
-    w.matrix(p.change_fisher[s]);
-    w.matrix(p.change_score[s]);
+  w.boolean(!p.change_evidence.empty());
+  if (!p.change_evidence.empty()) {
+    w.matrix(p.change_evidence.fisher);
+    w.matrix(p.change_evidence.vector);
   }
 }
 
@@ -213,13 +224,10 @@ EpochInformation load_part(CheckpointReader& r, int dim) {
   p.changed = r.boolean("the awaited part's change");
   p.excluded_in_epoch.resize(r.count("the awaited part's exclusions"));
   for (TargetId& t : p.excluded_in_epoch) t = r.u64("an excluded target");
-  const std::size_t evidence = r.count("the awaited part's change evidence");
-  if (evidence != 0 && evidence != p.sites.size()) r.fail("change evidence of other sites");
-  p.change_fisher.resize(evidence);
-  p.change_score.resize(evidence);
-  for (std::size_t s = 0; s < evidence; ++s) {
-    read_matrix_of(r, "a site's change evidence", p.change_fisher[s], kBiasPerSite, kBiasPerSite);
-    read_matrix_of(r, "a site's change score", p.change_score[s], kBiasPerSite, 1);
+  if (r.boolean("the awaited part's change evidence")) {
+    read_matrix_of(r, "the change evidence's Fisher information", p.change_evidence.fisher, dim,
+                   dim);
+    read_matrix_of(r, "the change evidence's vector", p.change_evidence.vector, dim, 1);
   }
   return p;
 }

@@ -165,8 +165,7 @@ void TargetPartition::close_epoch(const EpochCommand& command, PartitionEpochRes
   result = PartitionEpochResult{};
   result.site_co_observations.assign(sites_->size(), 0);
   if (command.change_evidence) {
-    result.change_fisher.assign(sites_->size(), SiteFisher::Zero());
-    result.change_score.assign(sites_->size(), BiasVector::Zero());
+    result.change_evidence.reset(kBiasPerSite * static_cast<int>(sites_->size()));
   }
   gains_.clear();  // the fused covariance changed since the last epoch
   precisions_.clear();
@@ -228,8 +227,8 @@ template <int K>
 void TargetPartition::gather_evidence(const CoObservation<K>& obs, const EpochCommand& command,
                                       PartitionEpochResult& result) const {
   if (!command.change_evidence) return;
-  add_change_evidence(obs, *command.linearization, *command.linearization_covariance,
-                      result.change_fisher, result.change_score);
+  add_change_evidence(obs,
+                      result.change_evidence);
 }
 
 template <int K>

@@ -119,10 +119,9 @@ struct PartitionEpochResult {
   // filters are gone.
   std::vector<std::pair<TargetId, Information>> evicted;
   std::vector<std::int64_t> site_co_observations;  // per slot: applied minus taken back
-  // Change detection on: per slot, the evidence of a step in its bias (gate.hpp), from every
-  // co-observation formed, refused ones included.
-  std::vector<SiteFisher> change_fisher;
-  std::vector<BiasVector> change_score;
+  // Change detection on: the evidence of a step in the sites' biases (change_evidence.hpp),
+  // from every co-observation formed, refused ones included.
+  ChangeEvidence change_evidence;
 };
 
 struct EpochCommand {

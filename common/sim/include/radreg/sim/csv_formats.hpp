@@ -2,14 +2,17 @@
 // The CSV files radreg writes and reads, each defined once here:
 //  - plots.csv: run, site, target, k, stamp_ns, range_m, azimuth_rad, elevation_rad (the noisy
 //    measurements of a Monte Carlo; radreg-site replays them);
-//  - estimates.csv: run, k, estimate, site, component, value, sd.
+//  - estimates.csv: run, k, estimate, site, component, value, sd;
+//  - changes.csv: the bias changes detected (kChangesCsvHeader).
 // Numbers are written with 17 significant digits, so a replay reads back the same doubles.
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "radreg/core/epoch_estimate.hpp"
 #include "radreg/core/information.hpp"
 #include "radreg/core/types.hpp"
 
@@ -30,6 +33,14 @@ inline constexpr std::string_view kPlotsCsvAdsbHeader =
 inline constexpr std::string_view kPlotsCsvRadarHeader =
     "run,site,target,k,stamp_ns,range_m,azimuth_rad,elevation_rad";
 inline constexpr std::string_view kEstimatesCsvHeader = "run,k,estimate,site,component,value,sd";
+// One row per site of each change detected: the epoch it was detected in (and its end), the
+// first epoch at the new bias (and its start), the parameters that moved ("range_m+azimuth_rad",
+// "none" when no single one is beyond 3 sd), the GLR, and the step's estimate and sd per
+// parameter (0 for what the site's model fixes).
+inline constexpr std::string_view kChangesCsvHeader =
+    "run,detected_epoch,detected_stamp_ns,onset_epoch,onset_stamp_ns,site,components,statistic,"
+    "step_range_m,step_azimuth_rad,step_elevation_rad,step_range_gain,step_time_s,sd_range_m,"
+    "sd_azimuth_rad,sd_elevation_rad,sd_range_gain,sd_time_s";
 
 // "range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s" for c = 0 ... 4 (beta's
 // order within a site).
@@ -40,6 +51,11 @@ void append_plot_row(std::string& out, int run, int k, const core::Plot& plot);
 // Appends the estimates.csv rows of one estimate: 3 per site.
 void append_estimate_rows(std::string& out, int run, int k, std::string_view estimate,
                           const std::vector<core::SiteId>& sites, const core::Estimate& e);
+
+// Appends the changes.csv rows of an epoch's detected bias changes (none: nothing).
+void append_change_rows(std::string& out, int run, const core::EpochEstimate& epoch);
+// "range_m+azimuth_rad" for a change's components; "none" for 0.
+std::string components_text(std::uint8_t components);
 
 // The rows of one site and run of a plots.csv, in file order, with sequence numbers 1, 2, ...
 // LF and CRLF line endings are accepted, and a UTF-8 byte order mark. Throws

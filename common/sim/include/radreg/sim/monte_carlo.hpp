@@ -45,6 +45,9 @@ struct EstimateStatistics {
   Eigen::MatrixXd squared_error;   // steps x 3N: sum over runs of (estimate - truth)^2
   // steps x 3N: sum over runs of (estimate - truth) / sd, 0 for a component fixed at 0
   Eigen::MatrixXd normalized_error;
+  // steps x 5N: sum over runs of ((estimate - truth) / sd)^2, and the runs within 2 sd
+  Eigen::MatrixXd squared_normalized_error;
+  Eigen::MatrixXd within_two_sd;
   Eigen::VectorXd nees_sum;  // steps
   Eigen::VectorXd count;     // steps: runs that had this estimate at that step
 
@@ -53,6 +56,10 @@ struct EstimateStatistics {
   // The mean of (estimate - truth) / sd over the runs: 0 for an unbiased estimator, whose
   // standard error is 1 / sqrt(runs).
   double mean_normalized_error(int k, int column) const;
+  // The mean of ((estimate - truth) / sd)^2 (1 for an honest sd), and the fraction of runs
+  // within 2 sd (0.954 for an honest Gaussian estimate).
+  double mean_squared_normalized_error(int k, int column) const;
+  double fraction_within_two_sd(int k, int column) const;
 };
 
 // A bias step of the scenario as the runs saw it (change detection on).
@@ -85,7 +92,17 @@ struct MonteCarloResult {
   std::vector<EstimateStatistics> estimates;  // fused first, then targets by id
   Eigen::MatrixXd crlb;                       // steps x 3N, sqrt(diag(J^-1))
   std::vector<StepReport> steps_seen;         // one per bias step of the scenario
-  int false_alarms = 0;                       // detected changes not following a step of their site
+  // Detected changes not following a step of their site, and the runs with one.
+  int false_alarms = 0;
+  int runs_with_false_alarm = 0;
+  double event_hours = 0.0;  // runs x steps x period
+  // False alarms per site per 24 h of event time.
+  double false_alarms_per_site_day() const {
+    return event_hours > 0.0
+               ? false_alarms / (event_hours / 24.0 * static_cast<double>(sites.size()))
+               : 0.0;
+  }
+  std::string changes_csv;  // every change detected (csv_formats.hpp), in run order
   const EstimateStatistics& fused() const { return estimates.front(); }
 };
 

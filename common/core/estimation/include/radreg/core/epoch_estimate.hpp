@@ -33,11 +33,18 @@ struct EpochEstimate {
   std::vector<TargetEstimate> targets;  // targets with new co-observations in this epoch, by id
   std::vector<SiteObservability> observability;  // per site, in slot order
   std::vector<TargetId> excluded_targets;        // failed their consistency test in this epoch
-  // Sites whose bias changed, detected in this epoch (change detection on); their covariance
-  // was re-inflated.
+  // Sites whose bias changed, detected in this epoch (change detection on, change_locator.hpp):
+  // one per site that stepped, all of one change sharing its onset and statistic. The estimate
+  // was run again from the onset with their covariance re-inflated there.
   struct BiasChange {
     SiteId site;
-    double statistic = 0.0;  // the windowed GLR, chi-square(3) without a change
+    double statistic = 0.0;                   // the GLR of the located step (all its sites)
+    std::int64_t onset_epoch = 0;             // the first epoch at the new bias
+    std::int64_t onset_stamp_ns = 0;          // that epoch's start
+    BiasVector step = BiasVector::Zero();     // the step's estimate from the onset
+    BiasVector step_sd = BiasVector::Zero();  // its sd; 0 for a parameter the model fixes
+    // The parameters that moved: bit k (BiasVector order) where |step| > 3 sd.
+    std::uint8_t components = 0;
   };
   std::vector<BiasChange> bias_changes;
 };

@@ -11,6 +11,7 @@
 #include <Eigen/LU>
 #include <vector>
 
+#include "radreg/core/change_evidence.hpp"
 #include "radreg/core/information.hpp"
 #include "radreg/core/observation.hpp"
 
@@ -180,24 +181,35 @@ inline double whitened_normalized_innovation(const GroupObservation& obs,
   return whitened_offset_terms(obs, term, innovation, precision).nis();
 }
 
-// The evidence a co-observation brings of a step in each of its sites' biases since the
-// estimate (b, P): a step delta in site a moves nu's mean by G_a delta, so it adds
-// G_a^T S^-1 G_a to that site's Fisher information and G_a^T S^-1 nu to its score.
+// A co-observation formed, refused or not, as evidence of a step in its sites' biases
+// (change_evidence.hpp): G^T S^-1 G into every pair of its sites' blocks, G^T S^-1 d into
+// theirs, with S its noise (and its target's altimeter offset, which the evidence does not
+// eliminate across the target's co-observations).
 template <int K>
-void add_change_evidence(const CoObservation<K>& obs, const Eigen::VectorXd& b,
-                         const Eigen::MatrixXd& p, std::vector<SiteFisher>& fisher,
-                         std::vector<BiasVector>& score) {
-  constexpr int kRows = CoObservation<K>::kRows;
-  Eigen::Matrix<double, kRows, 1> innovation;
-  Eigen::Matrix<double, kRows, kRows> s;
-  innovation_of(obs, b, p, innovation, s);
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(s);
-  const Eigen::VectorXd s_nu = ldlt.solve(Eigen::VectorXd(innovation));
+void add_change_evidence(const CoObservation<K>& obs, ChangeEvidence& evidence) {
+  Eigen::MatrixXd s_g;
+  Eigen::VectorXd s_d;
+  if (obs.noise_is_identity && obs.nuisance_prior_information <= 0.0) {
+    s_g = obs.design;
+    s_d = obs.pseudo_measurement;
+  } else {
+    Eigen::MatrixXd s = obs.noise_is_identity
+                            ? Eigen::MatrixXd::Identity(obs.design.rows(), obs.design.rows())
+                            : Eigen::MatrixXd(obs.noise_cov);
+    if (obs.nuisance_prior_information > 0.0)
+      s.noalias() += obs.nuisance * obs.nuisance.transpose() / obs.nuisance_prior_information;
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(s);
+    s_g = ldlt.solve(Eigen::MatrixXd(obs.design));
+    s_d = ldlt.solve(Eigen::VectorXd(obs.pseudo_measurement));
+  }
   for (int a = 0; a < obs.site_count(); ++a) {
-    const Eigen::MatrixXd ga = obs.design.middleCols(kBiasPerSite * a, kBiasPerSite);
-    const auto slot = static_cast<std::size_t>(obs.slots[a]);
-    fisher[slot] += ga.transpose() * ldlt.solve(ga);
-    score[slot] += ga.transpose() * s_nu;
+    const auto ga = obs.design.middleCols(kBiasPerSite * a, kBiasPerSite);
+    const int row = kBiasPerSite * obs.slots[a];
+    evidence.vector.segment<kBiasPerSite>(row).noalias() += ga.transpose() * s_d;
+    for (int c = 0; c < obs.site_count(); ++c) {
+      evidence.fisher.block<kBiasPerSite, kBiasPerSite>(row, kBiasPerSite * obs.slots[c])
+          .noalias() += ga.transpose() * s_g.middleCols(kBiasPerSite * c, kBiasPerSite);
+    }
   }
 }
 

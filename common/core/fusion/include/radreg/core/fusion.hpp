@@ -14,6 +14,7 @@
 
 #include <stdexcept>
 
+#include "radreg/core/change_evidence.hpp"
 #include "radreg/core/checkpoint.hpp"
 #include "radreg/core/epoch_estimate.hpp"
 #include "radreg/core/information.hpp"
@@ -23,6 +24,7 @@
 namespace radreg::core {
 
 class FusedFilter;
+struct DetectedChange;
 
 // One shard's part of one closed epoch. The sums and counts are cumulative (since start), so
 // the latest part of a shard stands for everything it holds.
@@ -47,9 +49,8 @@ struct EpochInformation {
   // Anything applied, taken back, excluded or evicted in this epoch: else the estimate stays.
   bool changed = false;
   std::vector<TargetId> excluded_in_epoch;  // by id
-  // Change detection on: per site, this epoch's evidence of a step (gate.hpp).
-  std::vector<SiteFisher> change_fisher;
-  std::vector<BiasVector> change_score;
+  // Change detection on: this epoch's evidence of a step (change_evidence.hpp); empty if off.
+  ChangeEvidence change_evidence;
   // Targets with new co-observations in this epoch, by id: published by the shard itself (a
   // target's estimate is its own), not sent to the fusion.
   std::vector<TargetEstimate> targets;
@@ -96,6 +97,10 @@ class Fusion {
   void load(CheckpointReader& r, int sites);
 
  private:
+  // One entry per site that stepped.
+  std::vector<EpochEstimate::BiasChange> bias_changes_of(const DetectedChange& change,
+                                                         std::int64_t epoch,
+                                                         std::int64_t stamp_ns) const;
   RegistrarConfig config_;
   std::vector<SiteId> sites_;
   std::vector<BiasModel> bias_models_;
