@@ -18,6 +18,7 @@ add_executable(radreg-unit-tests
   unit/capture_test.cpp
   unit/checkpoint_test.cpp
   unit/gain_time_test.cpp
+  unit/change_locator_test.cpp
   unit/gate_test.cpp
   unit/group_information_test.cpp
   unit/geodesy_test.cpp

@@ -90,12 +90,13 @@ engine:
     range_m: 0               # above 0: the fused estimate is a Kalman filter with prediction
     azimuth_rad: 0           # (docs/design.md §4.4); all 0: a constant bias
     elevation_rad: 0
-  change_detection:          # a sudden change of a site's bias (maintenance; relinearized)
-    enabled: false           # on: a windowed likelihood-ratio test per site on the innovations
-    window_epochs: 20        # of the last 20 epochs' co-observations (refused ones too); beyond
-    probability: 0.999999    # this chi-square(3) quantile the change is logged, counted on
-    reinflate_sd:            # radreg/status (bias_changes, last_bias_change), and the site's
-      range_m: 500           # covariance grows by these sds
+  change_detection:          # a sudden change of a site's bias (maintenance; docs/changes.md)
+    enabled: false           # on: a likelihood-ratio test of a step of each site from any onset
+    window_epochs: 60        # among the last 60 fused epochs (co-observations refused too);
+    probability: 0.999999    # twice this chi-square quantile: about 0.2 false alarms per site
+    reinflate_sd:            # per day. A change is located (site, onset), the estimate run again
+      range_m: 500           # from its onset with the site's covariance grown by these sds, and
+                             # it is published on radreg/status (recent_bias_changes)
       azimuth_rad: 0.005
       elevation_rad: 0.005
   prior:                     # beta ~ N(beta0, diag(sd^2)) for every site

@@ -1,5 +1,5 @@
 # steps-clean.yaml's network (A every 5 s, B every 10 s, C every 4 s: C anchors the alignment)
-# with a step in the range and azimuth of C, the anchor site, half-way through the run, about 10 sd of the estimate then (sd at 150 s: A 18 m,
+# with a step in the range and azimuth of C, the anchor site, at 150 s, about 10 sd of the estimate then (sd at 150 s: A 18 m,
 # 0.16 mrad; B 27 m, 0.22 mrad; C 18 m, 0.18 mrad). The change detector must blame that site and
 # no other, and the estimate must forget what it learnt at the old bias (docs/changes.md).
 version: 1
@@ -89,7 +89,7 @@ targets:
 
 sampling:
   period_s: 1
-  steps: 300
+  steps: 450
 
 filter:
   estimator: relinearized

@@ -34,9 +34,24 @@ nlohmann::json to_json(const radreg::BiasEstimate& b) {
           {"registrar_id", b.registrar_id()}};
 }
 
+nlohmann::json to_json(const radreg::BiasChangeReport& c) {
+  return {{"site_id", c.site_id()},
+          {"detected_epoch", c.detected_epoch()},
+          {"detected_stamp_ns", c.detected_stamp_ns()},
+          {"onset_epoch", c.onset_epoch()},
+          {"onset_stamp_ns", c.onset_stamp_ns()},
+          {"components", c.components()},
+          {"statistic", c.statistic()},
+          {"step", c.step()},
+          {"step_sd", c.step_sd()},
+          {"site_changes", c.site_changes()}};
+}
+
 nlohmann::json to_json(const radreg::RegistrarStatus& s) {
   nlohmann::json rejected = nlohmann::json::object();
   for (const auto& r : s.rejected()) rejected[r.reason()] = r.count();
+  nlohmann::json changes = nlohmann::json::array();
+  for (const auto& c : s.recent_bias_changes()) changes.push_back(to_json(c));
   return {{"registrar_id", s.registrar_id()},
           {"version", s.version()},
           {"estimator", s.estimator()},
@@ -52,6 +67,7 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"last_adsb_disagreement", s.last_adsb_disagreement()},
           {"bias_changes", s.bias_changes()},
           {"last_bias_change", s.last_bias_change()},
+          {"recent_bias_changes", changes},
           {"site_restarts", s.site_restarts()},
           {"last_site_restart", s.last_site_restart()},
           {"evicted_targets", s.evicted_targets()},

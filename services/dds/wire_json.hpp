@@ -9,6 +9,7 @@
 namespace radreg::dds {
 
 nlohmann::json to_json(const radreg::BiasEstimate& b);
+nlohmann::json to_json(const radreg::BiasChangeReport& c);
 nlohmann::json to_json(const radreg::RegistrarStatus& s);
 nlohmann::json to_json(const radreg::SiteDescriptor& d);
 

@@ -1,9 +1,11 @@
 #include "monitor_program.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -106,6 +108,27 @@ std::string bias_table(const radreg::BiasEstimate& b,
     out +=
         fmt::format("{:<8} {:>14.3e} {:>12.3e} {:>12.5f} {:>10.5f}\n", b.sites()[n].site_id(),
                     at(b.range_gain()), at(b.sd_range_gain()), at(b.time_s()), at(b.sd_time_s()));
+  }
+  // The bias changes the registrar located, newest last (radreg/status keeps the latest 32).
+  if (s && !s->recent_bias_changes().empty()) {
+    out += fmt::format("\nbias changes located: {} (the latest {})\n", s->bias_changes(),
+                       std::min<std::size_t>(s->recent_bias_changes().size(), 8));
+    const auto& changes = s->recent_bias_changes();
+    for (std::size_t i = changes.size() > 8 ? changes.size() - 8 : 0; i < changes.size(); ++i) {
+      const auto& c = changes[i];
+      std::string moved;
+      for (std::size_t k = 0; k < c.step().size() && k < c.step_sd().size(); ++k) {
+        if (c.step_sd()[k] <= 0.0) continue;
+        moved += fmt::format("  {} {:+.4g} (sd {:.2g})", core::bias_field_name(static_cast<int>(k)),
+                             c.step()[k], c.step_sd()[k]);
+      }
+      out +=
+          fmt::format("  {:<8} detected epoch {}  onset epoch {}  GLR {:.1f}  moved: {}\n",
+                      c.site_id(), c.detected_epoch(), c.onset_epoch(), c.statistic(),
+                      c.components().empty() ? std::string("none")
+                                             : fmt::format("{}", fmt::join(c.components(), "+")));
+      out += "          step" + moved + "\n";
+    }
   }
   if (s) {
     std::uint64_t rejected = 0;

@@ -146,11 +146,9 @@ void FusionService::on_state(const core::FusedState& s) {
 }
 
 void FusionService::on_estimate(const core::EpochEstimate& e) {
-  for (const auto& change : e.bias_changes) {
-    spdlog::warn("bias of site {} at epoch {}: a change was detected, GLR {:.1f}", change.site,
-                 e.epoch_index, change.statistic);
-  }
+  const bool changed = changes_.add(e);
   bias_.offer(e, pass_ns_);
+  if (changed) publish_status();
 }
 
 std::string FusionService::health() const {
@@ -186,6 +184,7 @@ void FusionService::publish_status() {
   }
   s.epochs_closed(c.epochs_fused);
   s.bias_changes(node_.bias_changes());
+  changes_.fill(s);
   s.queue_depth(information_reader_.unread());
   s.bias_publications(bias_.publications());
   s.health(health());

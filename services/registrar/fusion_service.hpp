@@ -13,6 +13,7 @@
 #include <string>
 
 #include "bias_publisher.hpp"
+#include "change_log.hpp"
 #include "dds/participant.hpp"
 #include "dds/wake_listener.hpp"
 #include "radreg.h"
@@ -47,6 +48,7 @@ class FusionService : public app::Program {
   dds::Writer<radreg::RegistrarStatus> status_writer_;
   core::FusionNode node_;
   BiasPublisher bias_;
+  ChangeLog changes_;  // not checkpointed: a fusion node keeps no state (docs/changes.md)
   std::uint64_t invalid_parts_ = 0;
   std::string problem_;  // the last part refused, for health
   // The oldest epoch held for a missing shard: since when (wall clock), and whether reported.

@@ -104,10 +104,10 @@ void RegistrarService::restore_checkpoint() {
       return;
     }
     core::CheckpointReader r(*payload);
-    r.tag("radreg registrar service");
+    r.tag("radreg registrar service 2");
     const std::string id = r.text("the registrar id");
     bias_.set_publications(r.u64("the bias publications"));
-    last_bias_change_ = r.text("the last bias change");
+    changes_.load(r);
     last_site_restart_ = r.text("the last site restart");
     invalid_sites_ = r.u64("the invalid site descriptors");
     registrar_->restore(r);
@@ -135,7 +135,7 @@ void RegistrarService::restore_checkpoint() {
   // Nothing of it is kept: a fresh engine and fresh counters, never a mix of two states.
   registrar_ = make_registrar();
   bias_.set_publications(0);
-  last_bias_change_.clear();
+  changes_.clear();
   last_site_restart_.clear();
   invalid_sites_ = 0;
   try {
@@ -150,10 +150,10 @@ void RegistrarService::restore_checkpoint() {
 void RegistrarService::write_checkpoint() {
   const auto started = std::chrono::steady_clock::now();
   core::CheckpointWriter w;
-  w.tag("radreg registrar service");
+  w.tag("radreg registrar service 2");
   w.text(config_.id);
   w.u64(bias_.publications());
-  w.text(last_bias_change_);
+  changes_.save(w);
   w.text(last_site_restart_);
   w.u64(invalid_sites_);
   registrar_->save(w);
@@ -407,15 +407,7 @@ void RegistrarService::on_estimate(const core::EpochEstimate& e) {
         t, e.epoch_index);
   }
   log_adsb_disagreements();
-  for (const auto& change : e.bias_changes) {
-    last_bias_change_ = fmt::format("site {} at epoch {} (stamp_ns {}), GLR {:.1f}", change.site,
-                                    e.epoch_index, e.stamp_ns, change.statistic);
-    spdlog::warn(
-        "bias of {}: a change was detected (its covariance is re-inflated; the estimate follows "
-        "the new bias)",
-        last_bias_change_);
-  }
-  if (!e.bias_changes.empty()) publish_status();
+  if (changes_.add(e)) publish_status();
   if (!publishing()) return;  // a standby computes everything and publishes nothing
   bias_.offer(e, engine_call_ns_);
   if (config_.publish_target_bias) {
@@ -512,7 +504,7 @@ void RegistrarService::publish_status() {
     s.last_adsb_disagreement(fmt::format("target {} against station {} at epoch {}", d->target,
                                          d->station, d->epoch_index));
   s.bias_changes(c.bias_changes);
-  s.last_bias_change(last_bias_change_);
+  changes_.fill(s);
   s.site_restarts(c.site_restarts);
   s.evicted_targets(c.evicted_targets);
   s.rank(static_cast<std::uint32_t>(config_.rank));

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "bias_publisher.hpp"
+#include "change_log.hpp"
 #include "dds/participant.hpp"
 #include "dds/wake_listener.hpp"
 #include "engine_schedule.hpp"
@@ -96,8 +97,8 @@ class RegistrarService : public app::Program {
   std::uint64_t invalid_sites_ = 0;
   std::int64_t site_timeout_ns_ = 0;                    // wall clock
   std::map<core::SiteId, std::int64_t> last_heard_ns_;  // wall clock, per registered site
-  std::string last_bias_change_;                        // RegistrarStatus.last_bias_change
-  std::string last_site_restart_;                       // RegistrarStatus.last_site_restart
+  ChangeLog changes_;              // RegistrarStatus.recent_bias_changes and last_bias_change
+  std::string last_site_restart_;  // RegistrarStatus.last_site_restart
   std::uint64_t adsb_disagreements_logged_ = 0;
   std::set<core::SiteId> silent_;
   void check_silence(std::int64_t now);

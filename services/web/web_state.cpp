@@ -1,6 +1,7 @@
 #include "web_state.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -94,17 +95,39 @@ void WebState::put_status(const nlohmann::json& status, std::int64_t now_ns) {
   std::lock_guard lock(mutex_);
   const std::string id = status.value("registrar_id", "");
   auto& kept = statuses_[id];
+  const auto add = [&](nlohmann::json change) {
+    change["registrar_id"] = id;
+    change["received_ns"] = now_ns;
+    changes_.push_back(std::move(change));
+    while (changes_.size() > kChangesKept) changes_.pop_front();
+  };
+  // Bias changes from the status's recent list (each once, by site and epoch: a late page sees
+  // those before it came), with their event times for the charts; a registrar that sends no
+  // list, by its text.
+  const auto& recent = status.contains("recent_bias_changes") ? status["recent_bias_changes"]
+                                                              : nlohmann::json::array();
+  for (const auto& c : recent) {
+    const std::string key = fmt::format("{}/{}/{}", id, c.value("site_id", ""),
+                                        c.value("detected_epoch", std::int64_t{0}));
+    if (!seen_changes_.insert(key).second) continue;
+    nlohmann::json change = c;
+    change["kind"] = "bias change";
+    change["text"] = fmt::format(
+        "site {} at {} (onset {}), {}, GLR {:.1f}", c.value("site_id", ""),
+        c.value("detected_stamp_ns", std::int64_t{0}), c.value("onset_stamp_ns", std::int64_t{0}),
+        c.contains("components") && !c["components"].empty()
+            ? fmt::format("{}", fmt::join(c["components"].get<std::vector<std::string>>(), "+"))
+            : std::string("none"),
+        c.value("statistic", 0.0));
+    add(std::move(change));
+  }
   for (const char* key : {"last_bias_change", "last_site_restart"}) {
+    const bool bias_change = std::string(key) == "last_bias_change";
+    if (bias_change && !recent.empty()) continue;
     const std::string now_text = status.value(key, "");
     const std::string before = kept.is_null() ? "" : kept.value(key, "");
-    if (!now_text.empty() && now_text != before) {
-      changes_.push_back(
-          {{"registrar_id", id},
-           {"kind", std::string(key) == "last_bias_change" ? "bias change" : "site restart"},
-           {"text", now_text},
-           {"received_ns", now_ns}});
-      while (changes_.size() > kChangesKept) changes_.pop_front();
-    }
+    if (!now_text.empty() && now_text != before)
+      add({{"kind", bias_change ? "bias change" : "site restart"}, {"text", now_text}});
   }
   kept = status;
   kept["received_ns"] = now_ns;
@@ -305,6 +328,16 @@ std::string WebState::metrics(int streams, const std::string& version) const {
                 "BiasEstimate publications (a shard: parts).", "bias_publications");
   per_registrar("radreg_bias_changes_total", "counter", "Site bias changes detected.",
                 "bias_changes");
+  // Per site: the count the newest change of that site in the status's recent list carries.
+  x.family("radreg_site_bias_changes_total", "counter",
+           "Bias changes located per site (of those radreg/status still lists).");
+  for (const auto& [id, s] : statuses_) {
+    if (!s.contains("recent_bias_changes") || !s["recent_bias_changes"].is_array()) continue;
+    std::map<std::string, double> per_site;
+    for (const auto& c : s["recent_bias_changes"])
+      per_site[c.value("site_id", "")] = c.value("site_changes", 0.0);
+    for (const auto& [site, n] : per_site) x.sample({{"registrar", id}, {"site", site}}, n);
+  }
   per_registrar("radreg_site_restarts_total", "counter",
                 "New incarnations of sites already heard from.", "site_restarts");
   per_registrar("radreg_queue_depth", "gauge", "Plots received and not yet taken by the engine.",

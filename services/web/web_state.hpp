@@ -11,6 +11,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,7 @@ class WebState {
   std::int64_t bias_received_ns_ = 0;
   std::deque<nlohmann::json> history_;
   std::deque<nlohmann::json> changes_;  // bias changes and site restarts the statuses reported
+  std::set<std::string> seen_changes_;  // registrar/site/epoch of the bias changes in changes_
   std::map<std::string, nlohmann::json> statuses_;
   std::map<std::string, nlohmann::json> sites_;
   std::uint64_t target_updates_ = 0;

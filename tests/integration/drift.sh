@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Moving biases live: the three sites of deploy/scenarios/drift.yaml (random walk, and site B's
 # range 200 m up at 30 s), a registrar with the scenario's process noise and change detection.
-# The change is an event on radreg/status and in the log, and the live estimate equals
-# radreg-sim's.
+# The change is located live as offline: on radreg/status (recent_bias_changes: site, epoch,
+# onset), in the log and in radreg-monitor's table, the same as radreg-sim's changes.csv for the
+# same plots (the Monte Carlo's run and radreg-sim --replay of its plots.csv); and the live
+# estimate equals radreg-sim's.
 BIN=$1 TOP=$2 WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
@@ -15,8 +17,8 @@ engine = """engine:
   process_noise: {range_m: 0.5, azimuth_rad: 5.0e-6, elevation_rad: 5.0e-6}
   change_detection:
     enabled: true
-    window_epochs: 15
-    probability: 0.9999
+    window_epochs: 60
+    probability: 0.999999
     reinflate_sd: {range_m: 500, azimuth_rad: 0.005, elevation_rad: 0.005}
 """
 assert "\nengine:\n" in text
@@ -25,9 +27,28 @@ PY
 start registrar "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN"
 total=$(run_three_sites max "$scenario")
 [ "$total" -gt 0 ] || fail "no plots published"
-wait_status 30 "s['accepted'] == $total and s['bias_changes'] >= 1 and s['last_bias_change'].startswith('site B ')" ||
+wait_status 30 "s['accepted'] == $total and s['bias_changes'] >= 1 and s['last_bias_change'].startswith('site B ') and len(s['recent_bias_changes']) == s['bias_changes']" ||
   fail "no change of site B on radreg/status"
-grep -q "bias of site B at epoch .*: a change was detected" "$WORK/registrar.log" ||
+grep -q "bias of site B at epoch .*onset epoch .*: a change was located" "$WORK/registrar.log" ||
   fail "the change is not in the registrar's log"
+"$BIN/radreg-monitor" --domain "$DOMAIN" --once --status --timeout 10 >"$WORK/monitor.txt" 2>&1 ||
+  fail "radreg-monitor failed"
+grep -q "^bias changes located: " "$WORK/monitor.txt" && grep -q "^  B  *detected epoch" "$WORK/monitor.txt" ||
+  fail "radreg-monitor does not show the change: $(cat "$WORK/monitor.txt")"
 compare_with_sim "$scenario" 1 relinearized
+# The same plots offline: the Monte Carlo's run 1, and radreg-sim --replay of its plots.csv.
+"$BIN/radreg-sim" --replay "$WORK/sim/plots.csv" --sites "$scenario" \
+  --registrar-config "$WORK/registrar.yaml" --out "$WORK/replay" >"$WORK/replay.log" 2>&1 ||
+  fail "radreg-sim --replay failed: $(tail -3 "$WORK/replay.log")"
+python3 - "$WORK/status.json" "$WORK/sim/changes.csv" "$WORK/replay/changes.csv" <<'PY' || fail "the live changes differ from radreg-sim's"
+import csv, json, sys
+live = [(c["site_id"], c["detected_epoch"], c["onset_epoch"], round(c["statistic"], 6))
+        for c in json.load(open(sys.argv[1]))["recent_bias_changes"]]
+for path in sys.argv[2:]:
+    offline = [(r["site"], int(r["detected_epoch"]), int(r["onset_epoch"]), round(float(r["statistic"]), 6))
+               for r in csv.DictReader(open(path)) if r["run"] == "1"]
+    if offline != live:
+        sys.exit(f"live {live}, {path} {offline}")
+print("changes (site, detected epoch, onset epoch, GLR):", live)
+PY
 echo "ok (change: $(python3 -c "import json; print(json.load(open('$WORK/status.json'))['last_bias_change'])"))"

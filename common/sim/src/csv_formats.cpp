@@ -59,11 +59,7 @@ std::vector<std::string> split(const std::string& line) {
 
 }  // namespace
 
-std::string_view component_name(int c) {
-  static constexpr std::string_view names[core::kBiasPerSite] = {
-      "range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s"};
-  return names[c];
-}
+std::string_view component_name(int c) { return core::bias_field_name(c); }
 
 std::string visible(std::string_view text) {
   std::string out;

@@ -120,6 +120,12 @@ function makeChart(c) {
       { label: "+2 sd", data: [], borderWidth: 0, pointRadius: 0, fill: "+2", backgroundColor: "#2563eb22" },
       { label: `${c.key} (${c.unit})`, data: [], borderColor: "#2563eb", borderWidth: 1.5, pointRadius: 0, fill: false },
       { label: "-2 sd", data: [], borderWidth: 0, pointRadius: 0, fill: false },
+      // The bias changes of the site: a triangle at the epoch that detected each, a circle at
+      // its onset (radreg/status's recent_bias_changes).
+      { label: "bias change", data: [], showLine: false, borderColor: "#b42318", backgroundColor: "#b42318",
+        pointStyle: "triangle", pointRadius: 8 },
+      { label: "onset", data: [], showLine: false, borderColor: "#b42318", backgroundColor: "#ffffff",
+        pointStyle: "circle", pointRadius: 5 },
     ] },
     options: { animation: false, responsive: true, maintainAspectRatio: false,
                plugins: { legend: { display: false }, title: { display: true, text: `${c.key} bias (${c.unit}), ± 2 sd` } },
@@ -134,15 +140,31 @@ function renderCharts() {
   for (const c of components) {
     if (!state.charts[c.key]) state.charts[c.key] = makeChart(c);
     const chart = state.charts[c.key];
-    const labels = [], hi = [], mid = [], lo = [];
+    const labels = [], hi = [], mid = [], lo = [], stamps = [];
     for (const e of state.history) {
       const s = e.sites.find((x) => x.site_id === state.selected);
       if (!s) continue;
       labels.push(eventTick(e.stamp_ns));
+      stamps.push(e.stamp_ns);
       state.eventIsDate = isDate(e.stamp_ns);
       const v = s[c.field] * c.scale, sd = s[c.sd] * c.scale;
       hi.push(v + 2 * sd); mid.push(v); lo.push(v - 2 * sd);
     }
+    // Each change of the selected site at the first estimate at or after its time.
+    const detected = stamps.map(() => null), onsets = stamps.map(() => null);
+    const mark = (series, ns) => {
+      const i = stamps.findIndex((t) => t >= ns);
+      if (i >= 0) series[i] = mid[i];
+    };
+    window.radreg.changesShown = 0;
+    for (const ch of state.changes || []) {
+      if (ch.kind !== "bias change" || ch.site_id !== state.selected) continue;
+      mark(detected, ch.detected_stamp_ns);
+      mark(onsets, ch.onset_stamp_ns);
+      window.radreg.changesShown++;
+    }
+    chart.data.datasets[3].data = detected;
+    chart.data.datasets[4].data = onsets;
     chart.options.scales.x.title.text = state.eventIsDate ? "event time (UTC)" : "event time (s from the start)";
     chart.data.labels = labels;
     chart.data.datasets[0].data = hi;

@@ -118,9 +118,8 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
       tests[j] = onset_test(fisher, vector, *e.before, since_onset_s, test);
     }
   }
-  // A set of sites' GLR at its most likely onset.
-  const auto best_onset = [&](const std::vector<int>& slots) {
-    const std::vector<int> rows = rows_of(slots, test.fixed);
+  // A step's GLR in these rows (of these sites) at its most likely onset.
+  const auto best_onset_of_rows = [&](const std::vector<int>& rows) {
     std::pair<double, std::size_t> best{0.0, 0};
     for (std::size_t j = 0; j < tests.size(); ++j) {
       if (!tests[j]) continue;
@@ -129,14 +128,23 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
     }
     return best;
   };
+  const auto best_onset = [&](const std::vector<int>& slots) {
+    return best_onset_of_rows(rows_of(slots, test.fixed));
+  };
 
   // Detected: some site's step from some onset beyond its threshold. The site of largest GLR
   // relative to its threshold is blamed first.
   int first = -1;
   double best_margin = 1.0;
   for (int s : candidates) {
-    const double margin =
-        best_onset({s}).first / threshold_of(test, site_rows[static_cast<std::size_t>(s)].size());
+    // A step in all its parameters, or in one alone (a range step after maintenance, a clock
+    // reset), which the threshold of one degree of freedom finds sooner.
+    const auto& rows = site_rows[static_cast<std::size_t>(s)];
+    double margin = best_onset({s}).first / threshold_of(test, rows.size());
+    if (rows.size() > 1) {
+      for (int r : rows)
+        margin = std::max(margin, best_onset_of_rows({r}).first / threshold_of(test, 1));
+    }
     if (margin > best_margin) {
       best_margin = margin;
       first = s;
@@ -184,25 +192,17 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
         rivals.push_back(s);
     }
   }
-  // The earliest onset the data do not exclude: a step re-estimated from too late an onset keeps
-  // plots at the new bias in the old, one from too early loses a few plots at the old.
-  const std::vector<int> blamed_rows = rows_of(blamed, test.fixed);
-  std::size_t earliest = onset;
-  for (std::size_t j = 0; j < onset; ++j) {
-    if (tests[j] && fit(*tests[j], blamed_rows, false).glr >= glr - test.onset_margin) {
-      earliest = j;
-      break;
-    }
-  }
+  // Declared once the evidence is clear beyond the threshold: the onset is then better known
+  // (a step re-estimated from a wrong onset holds plots at the other bias), and the sites too.
+  const bool leaving = onset == 0 && window.size() >= test.window_epochs;
+  if (best_margin < test.confirm && !leaving) return std::nullopt;
   if (!rivals.empty()) {
-    const bool leaving = earliest == 0 && window.size() >= test.window_epochs;
     if (!leaving) return std::nullopt;
     blamed.insert(blamed.end(), rivals.begin(), rivals.end());
   }
 
   LocatedChange out;
   out.onset = onset;
-  out.rerun_from = earliest;
   std::sort(blamed.begin(), blamed.end());
   out.slots = blamed;
   const std::vector<int> rows = rows_of(out.slots, test.fixed);

@@ -1,6 +1,7 @@
 #include "fused_filter.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <stdexcept>
 
@@ -76,9 +77,25 @@ Estimate FusedFilter::step(const Estimate& from, double dt_s, const Information&
   Information total(n);
   total.matrix = predicted.solve(Eigen::MatrixXd::Identity(n, n));
   total.vector = total.matrix * from.bias;
+  const Eigen::MatrixXd prior_matrix = total.matrix;
   total.matrix += gained.matrix;
   total.vector += gained.vector;
   total.matrix = 0.5 * (total.matrix + total.matrix.transpose()).eval();
+  Eigen::MatrixXd check = total.matrix;
+  isolate_fixed(check, fixed_, 1.0);
+  if (Eigen::LLT<Eigen::MatrixXd>(check).info() == Eigen::Success)
+    return solve_information(total, fixed_);
+  // Information taken back (a co-observation formed again, a target excluded) that a
+  // re-inflation since had already forgotten: only what the estimate still holds of it can be
+  // removed, so the epoch's information is kept to its positive part.
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(
+      0.5 * (gained.matrix + gained.matrix.transpose()));
+  const Eigen::MatrixXd positive = eig.eigenvectors() *
+                                   eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
+                                   eig.eigenvectors().transpose();
+  total.matrix = prior_matrix + positive;
+  total.matrix = 0.5 * (total.matrix + total.matrix.transpose()).eval();
+  total.vector = prior_matrix * from.bias + gained.vector;
   return solve_information(total, fixed_);
 }
 
@@ -125,7 +142,7 @@ std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Info
   // The window keeps its epochs from there on, run again: a later change (of another site) may
   // have begun as early as this one. Their start is the estimate with the re-inflation, so that
   // the sites blamed here are not tested again from before it.
-  const std::size_t from = located->rerun_from;
+  const std::size_t from = located->onset;
   window_[from].before.covariance += reinflation(located->slots);
   Estimate e = window_[from].before;
   for (std::size_t j = from; j < window_.size(); ++j) {
@@ -133,9 +150,7 @@ std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Info
     e = step(e, window_[j].dt_s, window_[j].gained);
   }
   estimate_ = std::move(e);
-  // Kept from the most likely onset: tested from before it, the sites blamed would hold one
-  // value over plots at both biases, which another site's test would take for its own step.
-  window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(located->onset));
+  window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(from));
   return change;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace radreg::core {
 
@@ -52,6 +53,13 @@ inline constexpr int kElevationParameter = 2;
 inline constexpr int kRangeGainParameter = 3;
 inline constexpr int kTimeParameter = 4;
 inline constexpr int kBiasPerSite = 5;
+// The field name of beta's parameter c within a site (0 ... 4), as the outputs and the wire
+// name it: "range_m", "azimuth_rad", "elevation_rad", "range_gain", "time_s".
+inline std::string_view bias_field_name(int c) {
+  static constexpr std::string_view names[kBiasPerSite] = {"range_m", "azimuth_rad",
+                                                           "elevation_rad", "range_gain", "time_s"};
+  return names[c];
+}
 // The parameters that are polar coordinates' offsets, first in beta's order.
 inline constexpr int kPolarParameters = 3;
 

@@ -27,12 +27,11 @@
 namespace radreg::core {
 
 struct LocatedChange {
-  std::size_t onset = 0;       // index in the window of the first epoch at the new bias
-  std::size_t rerun_from = 0;  // the earliest onset the data do not exclude (<= onset)
-  std::vector<int> slots;      // the sites that stepped, ascending
-  double statistic = 0.0;      // the GLR of that step from that onset
-  Eigen::VectorXd step;        // 5N: the step's estimate from the onset (0 elsewhere)
-  Eigen::VectorXd step_sd;     // 5N: its sd (0 elsewhere)
+  std::size_t onset = 0;    // index in the window of the first epoch at the new bias
+  std::vector<int> slots;   // the sites that stepped, ascending
+  double statistic = 0.0;   // the GLR of that step from that onset
+  Eigen::VectorXd step;     // 5N: the step's estimate from the onset (0 elsewhere)
+  Eigen::VectorXd step_sd;  // 5N: its sd (0 elsewhere)
 };
 
 // One epoch of the window: its evidence, the estimate it started from, its length.
@@ -55,9 +54,11 @@ struct ChangeTest {
   Eigen::VectorXd walk_variance_per_s;
   std::size_t window_epochs = 1;  // the window's length when full
   // A change is isolated when every set of as many sites with one swapped has a GLR smaller by
-  // this; the earliest onset kept is within this of the best's GLR.
+  // this.
   double isolation_margin = 10.0;
-  double onset_margin = 6.63;  // chi-square(1) 99 %
+  // A change is declared when its GLR is this many times its threshold (or its onset would
+  // leave the window).
+  double confirm = 2.0;
 };
 
 // The window's evidence, oldest first. Nothing if no site's step from any onset passes.

@@ -24,13 +24,15 @@ struct ChangeDetectionSettings {
   // Off by default: it needs the fused estimate as a filter (as process noise does), which is
   // the sum of information only up to rounding.
   bool enabled = false;
-  // A site's bias changed when the generalised likelihood ratio of a step in its estimated
-  // components, over the innovations of the last `window_epochs` epochs, exceeds the
-  // chi-square quantile of `probability` for that many degrees of freedom.
-  int window_epochs = 20;
+  // A site's bias changed when the generalised likelihood ratio of a step in its parameters
+  // (all of them, or one alone) from some onset among the last `window_epochs` fused epochs,
+  // judged against the estimate at that onset, exceeds the chi-square quantile of `probability`
+  // for that many degrees of freedom twice over (change_locator.hpp; docs/changes.md, where
+  // 1 - 1e-6 gives about 0.2 false alarms per site per 24 h).
+  int window_epochs = 60;
   double probability = 1.0 - 1e-6;
-  // Then the site's covariance grows by these variances (sd^2), so that the estimate follows
-  // the new bias, and the window restarts.
+  // Then the estimate is run again from the onset with the site's covariance grown there by
+  // these variances (sd^2): the plots since the onset inform the new bias only.
   SiteBias reinflate_sd{500.0, 0.005, 0.005, 1e-3, 1.0};
 };
 
