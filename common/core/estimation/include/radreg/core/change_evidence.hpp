@@ -1,6 +1,6 @@
 #pragma once
 // What an epoch's co-observations say of the sites' biases, kept to test for a step in them
-// (docs/design.md §4.4.2): the information of every co-observation formed, those the gate
+// (docs/changes.md): the information of every co-observation formed, those the gate
 // refused included (after a step the gate refuses the very co-observations that show it),
 //   fisher = sum G^T R^-1 G,   vector = sum G^T R^-1 d,
 // over all sites at once: a step of one site and a step of the site it is compared with are

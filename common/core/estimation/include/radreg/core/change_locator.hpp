@@ -1,5 +1,5 @@
 #pragma once
-// Where and when a bias changed (docs/design.md §4.4.2): a generalised likelihood ratio over the
+// Where and when a bias changed (docs/changes.md): a generalised likelihood ratio over the
 // epochs of a window of change evidence (change_evidence.hpp), maximised over the onset (the
 // first epoch at the new bias) and over the sites that stepped. The evidence since an onset is
 // judged against the estimate the filter had then (b, P): it is of a step delta in rows E when
