@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
+#include <optional>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -209,6 +210,7 @@ int MonitorProgram::run() {
   const bool tty = isatty(1) != 0;
   std::uint64_t shown = 0;
   auto last_draw = Clock::now() - std::chrono::hours(1);
+  std::optional<Clock::time_point> first_estimate_at;
   while (!stop_requested()) {
     take_samples();
     const std::uint64_t count = bias_count_;
@@ -224,7 +226,11 @@ int MonitorProgram::run() {
         return app::kTimeout;
       }
     } else if (options_.once) {
-      if (latest) {
+      // The table shows the registrar's status too (health, bias changes): it comes on its own
+      // topic, so give it a moment after the estimate.
+      if (latest && !first_estimate_at) first_estimate_at = Clock::now();
+      if (latest && (status_ || options_.json ||
+                     Clock::now() - *first_estimate_at >= std::chrono::seconds(2))) {
         if (options_.json) {
           print(to_json(*latest).dump() + "\n");
         } else {

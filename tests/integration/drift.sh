@@ -24,6 +24,9 @@ engine = """engine:
 assert "\nengine:\n" in text
 open(sys.argv[2], "w").write(text.replace("\nengine:\n", "\n" + engine, 1))
 PY
+port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+printf 'version: 1\nweb: {listen: "127.0.0.1:%s"}\n' "$port" >"$WORK/web.yaml"
+start web "$BIN/radreg-web" --config "$WORK/web.yaml" --domain "$DOMAIN"
 start registrar "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN"
 total=$(run_three_sites max "$scenario")
 [ "$total" -gt 0 ] || fail "no plots published"
@@ -31,13 +34,24 @@ wait_status 30 "s['accepted'] == $total and s['bias_changes'] >= 1 and s['last_b
   fail "no change of site B on radreg/status"
 grep -q "bias of site B at epoch .*onset epoch .*: a change was located" "$WORK/registrar.log" ||
   fail "the change is not in the registrar's log"
-"$BIN/radreg-monitor" --domain "$DOMAIN" --once --status --timeout 10 >"$WORK/monitor.txt" 2>&1 ||
+"$BIN/radreg-monitor" --domain "$DOMAIN" --once --timeout 10 >"$WORK/monitor.txt" 2>&1 ||
   fail "radreg-monitor failed"
 grep -q "^bias changes located: " "$WORK/monitor.txt" && grep -q "^  B  *detected epoch" "$WORK/monitor.txt" ||
   fail "radreg-monitor does not show the change: $(cat "$WORK/monitor.txt")"
+# radreg-web: the change in the page's history (what its charts mark) and counted in /metrics.
+curl -sf "http://127.0.0.1:$port/api/history" >"$WORK/history.json" || fail "radreg-web does not answer"
+python3 - "$WORK/history.json" <<'PY' || fail "radreg-web's history has no change of site B"
+import json, sys
+changes = [c for c in json.load(open(sys.argv[1]))["changes"] if c["kind"] == "bias change"]
+assert any(c["site_id"] == "B" and c["onset_stamp_ns"] < c["detected_stamp_ns"] for c in changes), changes
+PY
+curl -sf "http://127.0.0.1:$port/metrics" | grep -q '^radreg_site_bias_changes_total{registrar="[^"]*",site="B"} 1$' ||
+  fail "/metrics does not count site B's change"
 compare_with_sim "$scenario" 1 relinearized
-# The same plots offline: the Monte Carlo's run 1, and radreg-sim --replay of its plots.csv.
-"$BIN/radreg-sim" --replay "$WORK/sim/plots.csv" --sites "$scenario" \
+# The same plots offline: the Monte Carlo's run 1, and radreg-sim --replay of its plots.csv (the
+# scenario's sites alone as SITES.yaml).
+sed '/^targets:/,$d' "$scenario" >"$WORK/sites.yaml"
+"$BIN/radreg-sim" --replay "$WORK/sim/plots.csv" --sites "$WORK/sites.yaml" \
   --registrar-config "$WORK/registrar.yaml" --out "$WORK/replay" >"$WORK/replay.log" 2>&1 ||
   fail "radreg-sim --replay failed: $(tail -3 "$WORK/replay.log")"
 python3 - "$WORK/status.json" "$WORK/sim/changes.csv" "$WORK/replay/changes.csv" <<'PY' || fail "the live changes differ from radreg-sim's"
