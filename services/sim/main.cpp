@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   namespace sim = radreg::sim;
   CLI::App cli{
       "radreg-sim: Monte Carlo of a radar-network bias registration scenario, run through "
-      "the radreg engine. Writes summary.json, rmse.csv and PNG figures to --out. With --replay, "
+      "the radreg engine. Writes summary.json, rmse.csv and PNG figures to --out (and "
+      "changes.csv, the bias changes located, with change detection on). With --replay, "
       "re-processes recorded plots instead; with --replay-asterix, a network's ASTERIX "
       "recording."};
   sim::SimOptions options;
