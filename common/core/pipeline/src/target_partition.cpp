@@ -227,8 +227,7 @@ template <int K>
 void TargetPartition::gather_evidence(const CoObservation<K>& obs, const EpochCommand& command,
                                       PartitionEpochResult& result) const {
   if (!command.change_evidence) return;
-  add_change_evidence(obs,
-                      result.change_evidence);
+  add_change_evidence(obs, result.change_evidence);
 }
 
 template <int K>
