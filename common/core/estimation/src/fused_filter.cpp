@@ -11,21 +11,25 @@
 namespace radreg::core {
 
 FusedFilter::FusedFilter(const DriftSettings& drift, const ChangeDetectionSettings& detection)
-    : drift_(drift), detection_(detection), threshold_by_dof_(kBiasPerSite + 1, 0.0) {
-  for (int dof = 1; dof <= kBiasPerSite; ++dof)
-    threshold_by_dof_[static_cast<std::size_t>(dof)] =
-        chi_square_quantile(dof, detection.probability);
-  threshold_by_dof_[0] = threshold_by_dof_[1];
-  add_threshold_by_dof_.assign(kBiasPerSite + 1, 0.0);
-  for (int dof = 0; dof <= kBiasPerSite; ++dof)
-    add_threshold_by_dof_[static_cast<std::size_t>(dof)] =
-        chi_square_quantile(std::max(dof, 1), 0.999);
+    : drift_(drift), detection_(detection) {
+  for (int dof = 0; dof <= kBiasPerSite; ++dof) {
+    test_.threshold.push_back(chi_square_quantile(std::max(dof, 1), detection.probability));
+    test_.add_threshold.push_back(chi_square_quantile(std::max(dof, 1), 0.999));
+  }
+  test_.window_epochs = static_cast<std::size_t>(detection.window_epochs);
 }
 
 void FusedFilter::resize(const Prior& prior) {
   const int n = static_cast<int>(prior.mean.size());
   const int old = static_cast<int>(estimate_.bias.size());
   fixed_ = prior.fixed;
+  test_.fixed = fixed_;
+  if (drift_.drifts()) {
+    test_.walk_variance_per_s.resize(n);
+    for (int s = 0; s < n / kBiasPerSite; ++s)
+      test_.walk_variance_per_s.segment<kBiasPerSite>(kBiasPerSite * s) =
+          bias_vector_of(drift_.process_noise).cwiseAbs2();
+  }
   last_sum_.resize(n);
   estimate_.bias.conservativeResize(n);
   estimate_.covariance.conservativeResize(n, n);
@@ -117,19 +121,8 @@ std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Info
   if (static_cast<int>(window_.size()) > detection_.window_epochs) window_.pop_front();
   std::vector<ChangeWindowEpoch> epochs;
   for (const WindowEpoch& w : window_) epochs.push_back({&w.evidence, &w.before, w.dt_s});
-  ChangeTest test;
-  test.threshold = threshold_by_dof_;
-  test.add_threshold = add_threshold_by_dof_;
-  test.fixed = fixed_;
-  test.testable = testable;
-  test.window_epochs = static_cast<std::size_t>(detection_.window_epochs);
-  if (drift_.drifts()) {
-    test.walk_variance_per_s.resize(target_sum.dim());
-    for (int s = 0; s < target_sum.dim() / kBiasPerSite; ++s)
-      test.walk_variance_per_s.segment<kBiasPerSite>(kBiasPerSite * s) =
-          bias_vector_of(drift_.process_noise).cwiseAbs2();
-  }
-  const std::optional<LocatedChange> located = locate_change(epochs, test);
+  test_.testable = testable;
+  const std::optional<LocatedChange> located = locate_change(epochs, test_);
   if (!located) {
     estimate_ = step(estimate_, dt_s, gained);
     return std::nullopt;

@@ -65,8 +65,7 @@ class FusedFilter {
   Estimate estimate_;
   std::deque<WindowEpoch> window_;
   std::vector<int> fixed_;  // the prior's fixed rows
-  std::vector<double> threshold_by_dof_;
-  std::vector<double> add_threshold_by_dof_;
+  ChangeTest test_;         // thresholds from the settings, rows and walk from the prior
 };
 
 }  // namespace radreg::core
