@@ -52,6 +52,7 @@ add_library(radreg_dds STATIC
   participant.cpp
   participant_id.cpp
   qos.cpp
+  reader_directory.cpp
 )
 target_include_directories(radreg_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(radreg_dds PUBLIC radreg_core radreg_config radreg_types

@@ -63,6 +63,7 @@ class Writer {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
   explicit operator bool() const { return writer_ != nullptr; }
+  eprosima::fastdds::dds::DataWriter* get() const { return writer_; }
 
   // False when there is no writer or Fast DDS refused the sample (its history full past the
   // reliability's max_blocking_time).

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "dds/participant_id.hpp"
+#include "dds/reader_directory.hpp"
 #include "radregPubSubTypes.h"
 
 namespace radreg::dds {
@@ -96,9 +97,10 @@ void take_participant_id(fdds::DomainParticipantQos& pqos, int domain) {
 
 }  // namespace
 
-// Which peers authenticated and which were refused: the one trace of a stranger on a secure
-// domain (its discovery data is encrypted, so only its GUID is known).
-class Participant::AuthenticationLog : public fdds::DomainParticipantListener {
+// The participant's listener: which peers authenticated and which were refused (the one trace
+// of a stranger on a secure domain: its discovery data is encrypted, so only its GUID is known),
+// and which remote readers are reliable and which our writers matched (reader_directory.hpp).
+class Participant::Listener : public fdds::DomainParticipantListener {
  public:
   void onParticipantAuthentication(
       fdds::DomainParticipant* /*participant*/,
@@ -116,6 +118,29 @@ class Participant::AuthenticationLog : public fdds::DomainParticipantListener {
           guid.str());
     }
   }
+
+  void on_subscriber_discovery(fdds::DomainParticipant* /*participant*/,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    switch (info.status) {
+      case Status::DISCOVERED_READER:
+      case Status::CHANGED_QOS_READER:
+        readers.discovered(info.info.guid(),
+                           info.info.m_qos.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS);
+        break;
+      case Status::REMOVED_READER:
+        readers.removed(info.info.guid());
+        break;
+    }
+  }
+
+  // Only for writers made without a listener of their own (Participant::writer's argument).
+  void on_publication_matched(fdds::DataWriter* writer,
+                              const fdds::PublicationMatchedStatus& status) override {
+    readers.matched(writer, status.last_subscription_handle, status.current_count_change);
+  }
+
+  ReaderDirectory readers;
 };
 
 Participant::Participant(const DdsSettings& settings, const std::string& name) {
@@ -159,10 +184,12 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
     for (auto& [property, value] : security_properties(*settings.security)) {
       pqos.properties().properties().emplace_back(property, value);
     }
-    authentication_log_ = std::make_unique<AuthenticationLog>();
+    secure_ = true;
   }
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(settings.domain), pqos,
-                                             authentication_log_.get(), fdds::StatusMask::none());
+  listener_ = std::make_unique<Listener>();
+  participant_ =
+      factory->create_participant(static_cast<fdds::DomainId_t>(settings.domain), pqos,
+                                  listener_.get(), fdds::StatusMask::publication_matched());
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DomainParticipant on domain " +
                    std::to_string(settings.domain) +
@@ -252,6 +279,18 @@ fdds::Topic* Participant::target_bias_topic() const { return topic_of<radreg::Ta
 fdds::Topic* Participant::status_topic() const { return topic_of<radreg::RegistrarStatus>(); }
 fdds::Topic* Participant::information_topic() const { return topic_of<radreg::EpochInformation>(); }
 fdds::Topic* Participant::fused_state_topic() const { return topic_of<radreg::FusedState>(); }
+
+bool Participant::wait_for_reliable_subscriber(std::span<const fdds::DataWriter* const> writers,
+                                               double timeout_s,
+                                               const std::atomic<bool>* stop) const {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    if (listener_->readers.one_participant_reliably_matched(writers)) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    if (stop != nullptr && stop->load()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
 
 bool wait_for_reader(fdds::DataWriter* writer, double timeout_s, const std::atomic<bool>* stop) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);

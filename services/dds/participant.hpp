@@ -16,6 +16,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -75,12 +76,26 @@ class Participant {
   // The topic of IDL type T (idl/topics.txt: one topic per type).
   template <class T>
   fdds::Topic* topic_of() const;
-  // With DDS-Security: only then is there an authentication log.
-  bool secure() const { return authentication_log_ != nullptr; }
+  bool secure() const { return secure_; }
+  // Until one remote participant has a reliable reader matched by every writer of `writers`
+  // (made by this participant without a listener of their own), `timeout_s` passed or `stop`
+  // was set. A site waits so for a registrar: its plots reader and its sites reader. A
+  // best-effort reader (radreg-web's map) acknowledges nothing, so a writer whose only match is
+  // one would see every sample "acknowledged" and its process could end before a registrar
+  // ever got them.
+  bool wait_for_reliable_subscriber(std::span<const fdds::DataWriter* const> writers,
+                                    double timeout_s, const std::atomic<bool>* stop) const;
+  template <class... T>
+  bool wait_for_reliable_subscriber(double timeout_s, const std::atomic<bool>* stop,
+                                    const Writer<T>&... writers) const {
+    const std::array<const fdds::DataWriter*, sizeof...(T)> raw{writers.get()...};
+    return wait_for_reliable_subscriber(raw, timeout_s, stop);
+  }
 
  private:
-  class AuthenticationLog;
-  std::unique_ptr<AuthenticationLog> authentication_log_;
+  class Listener;
+  std::unique_ptr<Listener> listener_;
+  bool secure_ = false;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
@@ -89,7 +104,8 @@ class Participant {
   bool profiles_ = false;
 };
 
-// Waits until the writer has at least one matched reader, or the timeout passes.
+// Waits until the writer has at least one matched reader (of any reliability), or the timeout
+// passes.
 bool wait_for_reader(fdds::DataWriter* writer, double timeout_s, const std::atomic<bool>* stop);
 
 }  // namespace radreg::dds

@@ -200,9 +200,12 @@ void SiteProgram::log_asterix() const {
 // Deliver what was written: wait for a registrar, then for its acknowledgements.
 int SiteProgram::deliver(std::uint64_t written, std::uint64_t failed) {
   const bool batched = static_cast<bool>(batches_);
-  const bool matched = (batched ? batches_.wait_for_reader(config_.linger_s, &stop_flag())
-                                : plots_.wait_for_reader(config_.linger_s, &stop_flag())) &&
-                       sites_.wait_for_reader(config_.linger_s, &stop_flag());
+  // A registrar, not any reader: radreg-web's map reads the plots best-effort, acknowledges
+  // nothing, and would let this process end before a registrar had them.
+  const bool matched = batched ? participant_->wait_for_reliable_subscriber(
+                                     config_.linger_s, &stop_flag(), batches_, sites_)
+                               : participant_->wait_for_reliable_subscriber(
+                                     config_.linger_s, &stop_flag(), plots_, sites_);
   if (!matched) {
     if (stop_requested()) return app::kOk;
     spdlog::error("site {}: no registrar subscribed within {} s; {} plots undelivered", config_.id,

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -84,6 +86,43 @@ TEST(Endpoints, SamplesInOrderBoundedTakesAndAWriterThatLeft) {
   take_until<radreg::RegistrarStatus>(reader, keep, lost, [&] { return gone.size() == 3; });
   std::sort(gone.begin(), gone.end());
   EXPECT_EQ(gone, (std::vector<std::string>{ours + "-1", ours + "-2", ours + "-3"}));
+}
+
+// A site waits for a registrar, not for any reader: a best-effort display matches at once and
+// acknowledges nothing; a participant that reliably reads only one of the two topics is not a
+// registrar either; one that reliably reads both is.
+TEST(Endpoints, AReliableSubscriberOfEveryTopicIsWaitedFor) {
+  Participant site(settings(), "endpoints-test site");
+  Writer<radreg::Plot> plots = site.open_writer<radreg::Plot>(plots_writer_qos(100));
+  Writer<radreg::SiteDescriptor> sites =
+      site.open_writer<radreg::SiteDescriptor>(sites_writer_qos());
+  const std::array<const eprosima::fastdds::dds::DataWriter*, 2> writers{plots.get(), sites.get()};
+
+  Participant display(settings(), "endpoints-test display");
+  Reader<radreg::Plot> map = display.open_reader<radreg::Plot>(plots_display_reader_qos(16));
+  ASSERT_TRUE(plots.wait_for_reader(10.0)) << "the display matched";
+  EXPECT_FALSE(site.wait_for_reliable_subscriber(writers, 1.0, nullptr));
+
+  Participant half(settings(), "endpoints-test sites only");
+  Reader<radreg::SiteDescriptor> descriptors =
+      half.open_reader<radreg::SiteDescriptor>(sites_reader_qos());
+  ASSERT_TRUE(sites.wait_for_reader(10.0));
+  EXPECT_FALSE(site.wait_for_reliable_subscriber(writers, 1.0, nullptr));
+
+  {
+    Participant registrar(settings(), "endpoints-test registrar");
+    Reader<radreg::Plot> plot_reader = registrar.open_reader<radreg::Plot>(plots_reader_qos(100));
+    Reader<radreg::SiteDescriptor> site_reader =
+        registrar.open_reader<radreg::SiteDescriptor>(sites_reader_qos());
+    EXPECT_TRUE(site.wait_for_reliable_subscriber(writers, 10.0, nullptr));
+  }
+  // The registrar left: waiting again waits (a stop flag ends it at once).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (plots.matched_readers() > 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_FALSE(site.wait_for_reliable_subscriber(writers, 0.5, nullptr));
+  const std::atomic<bool> stop{true};
+  EXPECT_FALSE(site.wait_for_reliable_subscriber(writers, 10.0, &stop));
 }
 
 TEST(Endpoints, NoEntityWritesNothingAndTakesNothing) {
