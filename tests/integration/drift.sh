@@ -45,7 +45,10 @@ import json, sys
 changes = [c for c in json.load(open(sys.argv[1]))["changes"] if c["kind"] == "bias change"]
 assert any(c["site_id"] == "B" and c["onset_stamp_ns"] < c["detected_stamp_ns"] for c in changes), changes
 PY
-curl -sf "http://127.0.0.1:$port/metrics" | grep -q '^radreg_site_bias_changes_total{registrar="[^"]*",site="B"} 1$' ||
+# Into a file first: grep -q stops reading at its match, and under pipefail curl's broken pipe
+# would fail the check.
+curl -sf "http://127.0.0.1:$port/metrics" >"$WORK/metrics.txt" || fail "radreg-web's /metrics does not answer"
+grep -q '^radreg_site_bias_changes_total{registrar="[^"]*",site="B"} 1$' "$WORK/metrics.txt" ||
   fail "/metrics does not count site B's change"
 compare_with_sim "$scenario" 1 relinearized
 # The same plots offline: the Monte Carlo's run 1, and radreg-sim --replay of its plots.csv (the

@@ -5,8 +5,8 @@ sim=$1 scenario=$2 out=$3
 rm -rf "$out" && mkdir -p "$out"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-"$sim" --help | grep -q -- '--estimator' || fail "--help does not list --estimator"
-"$sim" --version | grep -q '^radreg ' || fail "--version"
+grep -q -- '--estimator' <<<"$("$sim" --help)" || fail "--help does not list --estimator"
+grep -q '^radreg ' <<<"$("$sim" --version)" || fail "--version"
 set +e
 "$sim" --scenario "$scenario" --estimator ekf >/dev/null 2>&1; [ $? -eq 2 ] || fail "bad estimator: want exit 2"
 printf 'version: 1\nsites: []\n' > "$out/bad.yaml"
