@@ -63,29 +63,6 @@ targets:
   - id: 106
     trajectory: {type: linear, frame: A, p0_m: [90000, 5000, 12000], velocity_mps: [-240, 10, 0]}
 
-targets:
-  - id: 101
-    trajectory: {type: linear, frame: A, p0_m: [20000, 30000, 10500], velocity_mps: [180, 120, 0]}
-  - id: 102
-    trajectory: {type: linear, frame: B, p0_m: [-10000, -40000, 9000], velocity_mps: [60, -210, 5]}
-  - id: 103
-    trajectory: {type: linear, frame: C, p0_m: [-60000, 10000, 4000], velocity_mps: [-150, 40, 25]}
-  - id: 104
-    trajectory:
-      type: waypoints
-      points:
-        - {t_s: 0, lat_deg: 57.40, lon_deg: 10.30, height_m: 11000}
-        - {t_s: 60, lat_deg: 57.80, lon_deg: 11.20, height_m: 11000}
-        - {t_s: 130, lat_deg: 58.10, lon_deg: 12.30, height_m: 9500}
-  - id: 105
-    trajectory:
-      type: waypoints
-      points:
-        - {t_s: 0, lat_deg: 58.30, lon_deg: 12.40, height_m: 7000}
-        - {t_s: 130, lat_deg: 57.30, lon_deg: 11.00, height_m: 8000}
-  - id: 106
-    trajectory: {type: linear, frame: A, p0_m: [90000, 5000, 12000], velocity_mps: [-240, 10, 0]}
-
 sampling:
   period_s: 1
   steps: 300

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <fstream>
 #include <regex>
 
@@ -73,6 +75,20 @@ TEST(ScenarioConfig, ProjectScenariosLoad) {
   EXPECT_EQ(three.sites.size(), 3u);
 }
 
+// Every scenario the project ships loads: a key given twice or one unknown there fails here
+// first, not in a user's hands.
+TEST(ScenarioConfig, EveryShippedScenarioLoads) {
+  int loaded = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(test::source_path("deploy/scenarios"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    EXPECT_NO_THROW(load_scenario(entry.path().string()));
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 10);
+}
+
 TEST(ScenarioConfig, GoodTextParses) {
   const Scenario s = parse_scenario(kGood, "good.yaml");
   EXPECT_EQ(s.name, "tiny");
@@ -93,6 +109,8 @@ TEST(ScenarioConfig, ErrorsNameFileKeyLineValueAndWhatIsAllowed) {
                {"targets[0].trajectory.frame", "\"Q\"", "names no site"});
   expect_error(replace(kGood, "steps: 10", "stepz: 10"),
                {"sampling.stepz", "unknown key", "allowed here"});
+  expect_error(replace(kGood, "steps: 10", "steps: 10\n  steps: 20"),
+               {"bad.yaml:", "sampling.steps", "given twice", "first at line"});
   expect_error(replace(kGood, "version: 1", "version: 2"),
                {"bad.yaml:1:", "version", "\"2\"", "1 to 1"});
   expect_error(replace(kGood, "type: linear", "type: spiral"),

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <utility>
 
@@ -83,6 +84,9 @@ std::vector<YamlField> YamlField::list() const {
 
 void YamlField::only_keys(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) fail("expected a mapping, got " + raw());
+  // yaml-cpp keeps both entries of a key written twice and reads the first: the second (a
+  // section pasted twice, a setting changed below its first spelling) would be ignored silently.
+  std::map<std::string, int> seen;  // key -> its line
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar()) {
       // A mapping or sequence where a key belongs: yaml-cpp's own conversion would throw an
@@ -92,6 +96,12 @@ void YamlField::only_keys(const std::vector<std::string>& allowed) const {
                 YamlField(kv.first, file_, path_, line_).raw());
     }
     const std::string key = kv.first.Scalar();
+    const int line = kv.first.Mark().line + 1;
+    if (const auto [first, fresh] = seen.emplace(key, line); !fresh) {
+      YamlField(kv.second, file_, path_.empty() ? key : path_ + "." + key, line)
+          .fail("key '" + key + "' is given twice (first at line " + std::to_string(first->second) +
+                "): only one may be");
+    }
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
