@@ -1,10 +1,13 @@
 # steps-clean.yaml's network (A every 5 s, B every 10 s, C every 4 s: C anchors the alignment)
-# with steps of two sites at once (A's range, B's azimuth) at 150 s, about 10 sd of the estimate then (sd at 150 s: A 18 m,
-# 0.16 mrad; B 27 m, 0.22 mrad; C 18 m, 0.18 mrad). The change detector must blame that site and
-# no other, and the estimate must forget what it learnt at the old bias (docs/changes.md).
+# and a fourth radar D (every 6 s), with steps of two sites at once (A's range, B's azimuth) at
+# 150 s, about 10 sd of the estimate then (sd at 150 s: A 16 m, 0.15 mrad; B 26 m, 0.21 mrad;
+# C 16 m, 0.17 mrad; D 19 m, 0.18 mrad). The change detector must blame both sites and no
+# other, and the estimate must forget what they learnt at the old bias (docs/changes.md). With
+# three radars two stepping at once is nearly confounded with the other pairs
+# (steps-two-of-three.yaml).
 version: 1
 name: steps-two-sites
-description: steps of sites A (range) and B (azimuth) at 150 s
+description: steps of sites A (range) and B (azimuth) at 150 s, of four radars
 
 sites:
   - id: A
@@ -42,6 +45,17 @@ sites:
     scan_period_s: 4
     time_offset_s: 1.1
     max_range_m: 120000
+
+  - id: D
+    lat_deg: 56.85
+    lon_deg: 11.40
+    height_m: 60
+    sigma_range_m: 160
+    sigma_azimuth_deg: 0.07
+    sigma_elevation_deg: 0.09
+    bias: {range_m: -500, azimuth_rad: -0.003, elevation_rad: 0.004}
+    scan_period_s: 6
+    time_offset_s: 0.4
 
 targets:
   - id: 101

@@ -381,9 +381,9 @@ TEST(Accuracy, AStepOfAnotherSiteIsBlamedOnItAndForgotten) {
   expect_change_located("steps-other.yaml", limits);
 }
 
-// Not yet: two sites that step at once are told from the anchor site C too slowly (the
-// hypotheses {A, B}, {A, C} and {C, B} part only after the window; docs/changes.md, open).
-TEST(Accuracy, DISABLED_StepsOfTwoSitesAtOnceAreBlamedOnBoth) {
+// Two of four radars step at once (A's range, B's azimuth). With three radars two stepping is
+// nearly confounded with the other pairs (steps-two-of-three.yaml, docs/changes.md: a limit).
+TEST(Accuracy, StepsOfTwoSitesAtOnceAreBlamedOnBoth) {
   expect_change_located("steps-two-sites.yaml");
 }
 

@@ -153,6 +153,29 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
   if (first < 0) return std::nullopt;
   std::vector<int> blamed{first};
   auto [glr, onset] = best_onset(blamed);
+  // A site blamed is swapped for another while that explains the window better: the greedy
+  // order alone can take, for two sites that stepped, one of them with the site both are
+  // compared with (which explains part of either).
+  const auto improve_by_swaps = [&] {
+    for (std::size_t round = 0; round < candidates.size(); ++round) {
+      bool swapped_any = false;
+      for (std::size_t i = 0; i < blamed.size(); ++i) {
+        for (int s : candidates) {
+          if (std::find(blamed.begin(), blamed.end(), s) != blamed.end()) continue;
+          std::vector<int> swapped = blamed;
+          swapped[i] = s;
+          const auto [g, j] = best_onset(swapped);
+          if (g > glr) {
+            blamed = std::move(swapped);
+            glr = g;
+            onset = j;
+            swapped_any = true;
+          }
+        }
+      }
+      if (!swapped_any) return;
+    }
+  };
   // More sites while one explains significantly more than those already blamed (at the onset
   // of the sites blamed so far).
   for (;;) {
@@ -176,6 +199,7 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
     if (next < 0) break;
     blamed.push_back(next);
     std::tie(glr, onset) = best_onset(blamed);
+    improve_by_swaps();
   }
 
   // Isolated only if no other set of as many sites, one swapped, explains the window nearly as
