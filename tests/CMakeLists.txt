@@ -87,12 +87,13 @@ if(NOT RADREG_WITH_DDS)
 endif()
 
 # The services' config readers (they link the DDS adapter for its dds: section).
+find_package(OpenSSL 3 REQUIRED)  # web_auth_test encodes HTTP Basic credentials with it
 add_executable(radreg-service-unit-tests unit/service_config_test.cpp
   unit/checkpoint_file_test.cpp unit/security_settings_test.cpp unit/plot_batcher_test.cpp
   unit/web_test.cpp unit/fusion_wire_test.cpp unit/participant_id_test.cpp
-  unit/registrar_parts_test.cpp unit/service_sections_test.cpp)
+  unit/registrar_parts_test.cpp unit/service_sections_test.cpp unit/web_auth_test.cpp)
 target_link_libraries(radreg-service-unit-tests PRIVATE radreg_registrar_program
-  radreg_site_program radreg_web_program GTest::gtest_main)
+  radreg_site_program radreg_web_program OpenSSL::Crypto GTest::gtest_main)
 target_compile_definitions(radreg-service-unit-tests PRIVATE
   RADREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(radreg-service-unit-tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "dds/dds_config.hpp"
@@ -24,6 +26,23 @@ std::pair<std::string, int> split_listen(const std::string& listen) {
   return {address, port};
 }
 
+namespace {
+
+// A path relative to the config file that must name a readable file now: a missing certificate
+// or tokens file is the config's error, named with its key and line.
+std::string existing_file(const config::YamlField& f) {
+  const std::string path = f.path_relative_to_file();
+  if (!std::filesystem::is_regular_file(path)) f.fail_value("is not a file (" + path + ")");
+  if (!std::ifstream(path)) f.fail_value("cannot be read (" + path + ")");
+  return path;
+}
+
+}  // namespace
+
+bool is_loopback(const std::string& address) {
+  return address == "localhost" || address == "::1" || address.rfind("127.", 0) == 0;
+}
+
 WebConfig load_web_config(const std::string& path) {
   return parse_web_config(config::YamlField::load_file(path));
 }
@@ -36,7 +55,7 @@ WebConfig parse_web_config(const config::YamlField& root) {
   c.dds = dds::parse_dds_settings(root);
   if (auto w = root.optional("web")) {
     w->only_keys({"listen", "history_epochs", "no_data_after_s", "coverage_radius_km",
-                  "max_streams", "javascript_dir"});
+                  "max_streams", "javascript_dir", "tls", "auth"});
     if (auto f = w->optional("listen")) {
       c.listen = f->text();
       try {
@@ -54,6 +73,17 @@ WebConfig parse_web_config(const config::YamlField& root) {
     if (auto f = w->optional("max_streams"))
       c.max_streams = static_cast<int>(f->integer_in(1, 1000));
     if (auto f = w->optional("javascript_dir")) c.javascript_dir = f->path_relative_to_file();
+    if (auto t = w->optional("tls")) {
+      t->only_keys({"certificate", "key"});
+      WebConfig::Tls tls;
+      tls.certificate = existing_file((*t)["certificate"]);
+      tls.key = existing_file((*t)["key"]);
+      c.tls = tls;
+    }
+    if (auto a = w->optional("auth")) {
+      a->only_keys({"tokens_file"});
+      c.tokens_file = existing_file((*a)["tokens_file"]);
+    }
   }
   return c;
 }

@@ -45,7 +45,23 @@ WebService::WebService(const WebConfig& config)
         "radreg/plots)",
         e.what());
   }
-  server_ = std::make_unique<httplib::Server>();
+  if (config_.tls) {
+    auto tls = std::make_unique<httplib::SSLServer>(config_.tls->certificate.c_str(),
+                                                    config_.tls->key.c_str());
+    if (!tls->is_valid()) {
+      throw std::runtime_error("web.tls: cannot use certificate " + config_.tls->certificate +
+                               " with key " + config_.tls->key +
+                               " (not PEM, or the key is not the certificate's)");
+    }
+    server_ = std::move(tls);
+  } else {
+    server_ = std::make_unique<httplib::Server>();
+  }
+  if (!config_.tokens_file.empty()) {
+    tokens_ = std::make_unique<TokenList>(TokenList::load(config_.tokens_file));
+    spdlog::info("web.auth: {} token(s) from {}; every path but /healthz wants one",
+                 tokens_->size(), config_.tokens_file);
+  }
   // Each live page holds a thread while it is open: the pool has room for every stream
   // allowed and for the ordinary requests beside them.
   const int threads = config_.max_streams + 8;
@@ -56,6 +72,15 @@ WebService::WebService(const WebConfig& config)
   server_->set_payload_max_length(64 * 1024);
   routes();
   const auto [address, port] = split_listen(config_.listen);
+  if (!is_loopback(address) && (!config_.tls || !tokens_)) {
+    spdlog::warn(
+        "radreg-web listens on {} without {}: anyone who reaches the port reads every radar's "
+        "bias and the targets (web.tls, web.auth in docs/operations.md)",
+        config_.listen,
+        !config_.tls && !tokens_ ? "TLS and authentication"
+        : !config_.tls           ? "TLS (tokens travel in clear)"
+                                 : "authentication");
+  }
   if (!server_->bind_to_port(address, port)) {
     throw std::runtime_error("cannot listen on " + config_.listen +
                              " (in use, or not an address of this host)");
@@ -93,7 +118,8 @@ constexpr const char* kPaths[] = {"/",
                                   "/api/overview",
                                   "/api/targets",
                                   "/api/events",
-                                  "/metrics"};
+                                  "/metrics",
+                                  "/healthz"};
 
 bool served(const std::string& path) {
   if (path.rfind("/js/", 0) == 0) return true;
@@ -118,7 +144,24 @@ void WebService::routes() {
   };
   // Every GET (and HEAD, which cpp-httplib routes to the GET handlers) is checked for
   // parameters its path does not take before it is served.
-  s.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+  s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    // Credentials first, for every path but /healthz: a stranger learns nothing of what is
+    // served, not even which paths exist.
+    if (tokens_ && req.path != "/healthz") {
+      switch (tokens_->check(req.get_header_value("Authorization"))) {
+        case AccessVerdict::allowed:
+          break;
+        case AccessVerdict::no_credentials:
+          refused_no_credentials_.fetch_add(1);
+          res.set_header("WWW-Authenticate", "Basic realm=\"radreg\", charset=\"UTF-8\"");
+          refuse(res, 401, "unauthorized");
+          return httplib::Server::HandlerResponse::Handled;
+        case AccessVerdict::bad_credentials:
+          refused_bad_credentials_.fetch_add(1);
+          refuse(res, 403, "forbidden");
+          return httplib::Server::HandlerResponse::Handled;
+      }
+    }
     if (req.method != "GET" && req.method != "HEAD") {
       // Answered here, before any body is read: the same answer whatever the body.
       if (!served(req.path)) {
@@ -189,8 +232,21 @@ void WebService::routes() {
     json(res, state_.targets(app::wall_clock_ns()));
   });
   s.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(state_.metrics(streams_.load(), radreg::kVersion),
-                    "text/plain; version=0.0.4; charset=utf-8");
+    std::string text = state_.metrics(streams_.load(), radreg::kVersion);
+    text +=
+        "# HELP radreg_web_requests_refused_total Requests refused for their credentials "
+        "(web.auth).\n"
+        "# TYPE radreg_web_requests_refused_total counter\n";
+    text += "radreg_web_requests_refused_total{reason=\"no_credentials\"} " +
+            std::to_string(refused_no_credentials_.load()) + "\n";
+    text += "radreg_web_requests_refused_total{reason=\"bad_credentials\"} " +
+            std::to_string(refused_bad_credentials_.load()) + "\n";
+    res.set_content(text, "text/plain; version=0.0.4; charset=utf-8");
+  });
+  // For a load balancer or an orchestrator's probe: public, says only that the process serves.
+  s.Get("/healthz", [](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Cache-Control", "no-store");
+    res.set_content("ok\n", "text/plain");
   });
   // Server-Sent Events: an "update" event whenever something came (at most every 100 ms),
   // and a comment every 2 s so that a dead connection is noticed.
@@ -283,8 +339,9 @@ void WebService::place(const std::string& site, std::uint64_t target, double ran
 }
 
 int WebService::run() {
-  spdlog::info("radreg-web on domain {}: http://{}/ (API /api/bias, /api/history, /metrics)",
-               config_.dds.domain, config_.listen);
+  spdlog::info("radreg-web on domain {}: {}://{}/ (API /api/bias, /api/history, /metrics){}",
+               config_.dds.domain, config_.tls ? "https" : "http", config_.listen,
+               tokens_ ? ", a token wanted" : "");
   http_thread_ = std::thread([this] {
     if (!server_->listen_after_bind()) {
       if (!stopping_) spdlog::error("the HTTP server on {} stopped", config_.listen);

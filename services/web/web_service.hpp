@@ -6,6 +6,7 @@
 #include <concurrentqueue/blockingconcurrentqueue.h>
 
 #include <atomic>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -16,6 +17,7 @@
 #include "radreg.h"
 #include "radreg/app/program.hpp"
 #include "radreg/core/geodesy.hpp"
+#include "web_auth.hpp"
 #include "web_config.hpp"
 #include "web_state.hpp"
 
@@ -54,6 +56,9 @@ class WebService : public app::Program {
   void place(const std::string& site, std::uint64_t target, double range_m, double azimuth_rad,
              double elevation_rad, std::int64_t now);
   std::unique_ptr<httplib::Server> server_;
+  std::unique_ptr<TokenList> tokens_;  // web.auth; none: every request served
+  std::atomic<std::uint64_t> refused_no_credentials_{0};
+  std::atomic<std::uint64_t> refused_bad_credentials_{0};
   std::thread http_thread_;
   std::atomic<int> streams_{0};
   std::atomic<bool> stopping_{false};

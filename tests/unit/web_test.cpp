@@ -53,6 +53,31 @@ TEST(WebConfig, MistakesAreNamedAtTheirKey) {
       "version: 1\nweb: {listen: \"0.0.0.0:9090\", max_streams: 4}\n", "web.yaml"));
   EXPECT_EQ(c.listen, "0.0.0.0:9090");
   EXPECT_EQ(c.max_streams, 4);
+  EXPECT_FALSE(c.tls);
+  EXPECT_TRUE(c.tokens_file.empty());
+  // TLS and auth name files that must exist, relative to the config's directory.
+  EXPECT_NE(error("version: 1\nweb:\n  tls: {certificate: no-such.pem, key: no-such.key}\n")
+                .find("web.yaml:3: web.tls.certificate: value \"no-such.pem\" is not a file"),
+            std::string::npos);
+  const std::string a_file = std::string(RADREG_SOURCE_DIR) + "/deploy/config/web.yaml";
+  EXPECT_NE(error("version: 1\nweb:\n  tls: {certificate: " + a_file + "}\n")
+                .find("web.tls: missing required key 'key'"),
+            std::string::npos);
+  EXPECT_NE(error("version: 1\nweb:\n  auth: {tokens_file: nope.txt}\n")
+                .find("web.auth.tokens_file: value \"nope.txt\" is not a file"),
+            std::string::npos);
+  EXPECT_NE(error("version: 1\nweb:\n  auth: {users: x}\n").find("unknown key 'users'"),
+            std::string::npos);
+}
+
+TEST(WebConfig, LoopbackAddresses) {
+  EXPECT_TRUE(is_loopback("127.0.0.1"));
+  EXPECT_TRUE(is_loopback("127.3.2.1"));
+  EXPECT_TRUE(is_loopback("::1"));
+  EXPECT_TRUE(is_loopback("localhost"));
+  EXPECT_FALSE(is_loopback("0.0.0.0"));
+  EXPECT_FALSE(is_loopback("198.51.100.7"));
+  EXPECT_FALSE(is_loopback("::"));
 }
 
 TEST(WebState, HistoryIsBoundedAndARepublishedEpochReplacesItsEntry) {
