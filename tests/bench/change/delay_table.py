@@ -3,11 +3,14 @@
 (docs/changes.md): on steps-clean.yaml, for each change_detection.probability, the false alarms
 per site per 24 h over HOURS of event time, and for steps of A's range and azimuth of 3, 5 and 10
 sd (the bound's sd at the step, 150 s) the runs that located it, its median and 95 % delay.
+Writes OUT_DIR/table.md, table.csv and, with gnuplot, delay.png (the figure of docs/changes.md:
+delay and runs located against the false-alarm rate, one line per step size).
 
 usage: delay_table.py BIN_DIR SOURCE_DIR OUT_DIR [HOURS] [STEP_RUNS]
 """
 import csv
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -73,3 +76,54 @@ with open(OUT / "table.md", "w") as f:
             cells.append(f"{d}/{n}, {med:.0f} / {p95:.0f} s")
         f.write(f"| 1 − {1 - float(r['probability']):.0e} | " + " | ".join(cells) + " |\n")
 print((OUT / "table.md").read_text())
+
+with open(OUT / "table.csv", "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(["probability", "false_alarms_per_site_day", "event_hours", "false_alarms"]
+               + [f"{k}sd_{c}" for k in SIGMAS for c in ("located", "runs", "median_s", "p95_s")])
+    for r in rows:
+        w.writerow([r["probability"], r["per_site_day"], r["hours"], r["false_alarms"]]
+                   + [v for k in SIGMAS for v in r[f"{k}sd"]])
+
+# The figure: per step size, the median delay (bars to the 95 % delay) and the share of runs
+# located, against each threshold's 1 - probability; each tic names the false-alarm rate that
+# threshold gave.
+if shutil.which("gnuplot") is None:
+    sys.exit("gnuplot is missing: table.md and table.csv written, no figure")
+data = OUT / "delay.dat"
+with open(data, "w") as f:
+    for k in SIGMAS:
+        f.write(f"# {k} sd\n")
+        for r in rows:
+            d, n, med, p95 = r[f"{k}sd"]
+            f.write(f"{1 - float(r['probability']):.3e} {med} {p95} {100.0 * d / n:.2f}\n")
+        f.write("\n\n")
+tics = ", ".join(f"\"1 - {1 - float(r['probability']):.0e}\\n{r['per_site_day']:.2f} / site / day\" "
+                 f"{1 - float(r['probability']):.3e}" for r in rows)
+plots = ", ".join(
+    f"'{data}' index {i} using 1:2:2:3 with yerrorlines lw 2 title '{k} sd step'"
+    for i, k in enumerate(SIGMAS))
+located = ", ".join(
+    f"'{data}' index {i} using 1:4 with linespoints lw 2 title '{k} sd step'"
+    for i, k in enumerate(SIGMAS))
+script = f"""set terminal pngcairo size 1100,460 noenhanced
+set output '{OUT / "delay.png"}'
+set multiplot layout 1,2 title 'radreg change detection: steps of site A on steps-clean.yaml ({STEP_RUNS} runs per point; false alarms over {HOURS:.0f} h of clean data)'
+set logscale x
+set xrange [5e-7:2e-4]
+set xtics ({tics})
+set bmargin 5
+set xlabel 'threshold (1 - probability) and the false alarms it gave' offset 0,-1
+set grid
+set key top right
+set ylabel 'delay after the step, s (median; bar to 95 %)'
+set yrange [0:320]
+plot {plots}
+set ylabel 'runs in which the step was located, %'
+set yrange [0:105]
+set key bottom right
+plot {located}
+unset multiplot
+"""
+subprocess.run(["gnuplot"], input=script, text=True, check=True)
+print(f"figure {OUT / 'delay.png'}")
