@@ -142,7 +142,12 @@ radreg_integration(batches batches.sh)
 add_test(NAME web.page
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/web.sh ${RADREG_BIN} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/it-web ${CMAKE_BINARY_DIR}/web-node)
-set_tests_properties(web.page PROPERTIES LABELS web TIMEOUT 300)
+set_tests_properties(web.page PROPERTIES LABELS web TIMEOUT 300 RESOURCE_LOCK web-node)
+# The same over HTTPS with tokens (web.tls, web.auth); after web.page, which installs puppeteer.
+add_test(NAME web.secure
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/web_secure.sh ${RADREG_BIN} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/it-web-secure ${CMAKE_BINARY_DIR}/web-node)
+set_tests_properties(web.secure PROPERTIES LABELS web TIMEOUT 300 RESOURCE_LOCK web-node)
 radreg_integration(shards.2 shards.sh 2 plain)
 radreg_integration(shards.4 shards.sh 4 plain)
 radreg_integration(shards.kill shards.sh 2 kill)

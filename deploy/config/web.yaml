@@ -17,3 +17,8 @@ web:
   max_streams: 32            # live pages served at once; one more gets 503 (each holds a thread)
   javascript_dir: /usr/share/javascript   # Debian's libjs-chart.js and libjs-leaflet, served
                              # under /js/ (no CDN: operational networks have no internet)
+  # HTTPS and tokens (docs/service.md); both off by default. Listening beyond loopback without
+  # both logs a warning.
+  # tls: {certificate: web.pem, key: web.key}   # PEM, relative to this file
+  # auth: {tokens_file: tokens.txt}             # one token per line; every path but /healthz
+  #                                             # wants one (Bearer, or Basic's password)

@@ -5,22 +5,31 @@
 //   node page_test.mjs final  URL OUT_DIR   the values shown are /api/bias's, to the bit
 //   node page_test.mjs nodata URL OUT_DIR   with the registrar stopped, "no data for N s"
 // Prints one JSON line of what it measured; exits 1 with the reason on a failure.
+// With RADREG_TOKEN the page and the API are asked with that token (HTTP Basic for the browser,
+// which its login prompt would send; Bearer for the API); with RADREG_CERT_SPKI (base64 of the
+// SHA-256 of the server's public key) the browser trusts that one self-signed certificate and
+// no other (NODE_EXTRA_CA_CERTS makes node trust it for the API calls).
 import fs from "node:fs";
 import path from "node:path";
 import puppeteer from "puppeteer-core";
 
 const [mode, url, out] = process.argv.slice(2);
 const fail = (why) => { console.error(`FAIL: ${why}`); process.exit(1); };
-const api = async (p) => (await fetch(url + p, { cache: "no-store" })).json();
+const token = process.env.RADREG_TOKEN || "";
+const headers = token ? { Authorization: `Bearer ${token}` } : {};
+const api = async (p) => (await fetch(url + p, { cache: "no-store", headers })).json();
+const spki = process.env.RADREG_CERT_SPKI || "";
 
 const browser = await puppeteer.launch({
   executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
   headless: true,
-  args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--no-first-run"],
+  args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--no-first-run",
+         ...(spki ? [`--ignore-certificate-errors-spki-list=${spki}`] : [])],
 });
 const errors = [];
 try {
   const page = await browser.newPage();
+  if (token) await page.authenticate({ username: "radreg", password: token });
   await page.setViewport({ width: 1400, height: 1000 });
   page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
   page.on("pageerror", (e) => errors.push(String(e)));
