@@ -33,15 +33,16 @@ options:
   --organisation TEXT      O= of every subject (default "radreg demo")
   --revoke NAME            revoke NAME's identity certificate and reissue identity_crl.pem
   --crl                    reissue identity_crl.pem (it is valid for a year)
-  --rtps-protection KIND   NONE (default), SIGN or ENCRYPT: protection of whole RTPS messages
-                           on top of the submessages'. Fast DDS 2.9.1 (Debian 12) aborts on an
-                           assertion when a protected message fills up (add_statistics_submessage):
-                           SIGN and ENCRYPT crashed a site in 4 of 6 runs here, NONE in 0 of 6
+  --rtps-protection KIND   ENCRYPT (default), SIGN or NONE: protection of whole RTPS messages
+                           (their headers and GUIDs too) on top of the submessages'. Fast DDS
+                           2.9.1 aborts when a protected message fills up; radreg's participants
+                           pace their writers under such a governance so that none does
+                           (docs/security.md)
   -h, --help               this text
 EOF
 }
 
-domains=0-232 days=365 not_before= not_after= org="radreg demo" out= rtps_protection=NONE
+domains=0-232 days=365 not_before= not_after= org="radreg demo" out= rtps_protection=ENCRYPT
 ids=() revoke=() crl=0
 while [ $# -gt 0 ]; do
   case $1 in
@@ -138,8 +139,8 @@ if [ ! -f "$out/governance.p7s" ]; then
   cat >"$out/governance.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- radreg's domain rules: strangers do not join; everything on radreg/* is encrypted. -->
-<!-- rtps_protection_kind $rtps_protection: see make-pki.sh (Fast DDS 2.9.1 and whole-message
-     protection). Submessages and payloads are encrypted either way. -->
+<!-- rtps_protection_kind $rtps_protection: whole RTPS messages (make-pki.sh --rtps-protection).
+     Submessages and payloads are encrypted either way. -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
   <domain_access_rules>

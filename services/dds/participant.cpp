@@ -8,6 +8,7 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/flowcontrol/FlowControllerDescriptor.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -94,6 +95,11 @@ void take_participant_id(fdds::DomainParticipantQos& pqos, int domain) {
   spdlog::info("DDS participant id {} on domain {} (unicast ports {} and {}, or the next free)", id,
                domain, metatraffic_unicast_port(domain, id), user_unicast_port(domain, id));
 }
+
+// With whole-message protection (Participant::Participant): at most this much in one RTPS
+// message group, 48 MB/s per participant; the transports' messages are 65 500 bytes.
+constexpr const char* kProtectedMessagesFlow = "radreg.protected_messages";
+constexpr std::int32_t kProtectedMessageBytes = 48'000;
 
 }  // namespace
 
@@ -185,6 +191,22 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
       pqos.properties().properties().emplace_back(property, value);
     }
     secure_ = true;
+    if (settings.security->rtps_protected) {
+      // Fast DDS 2.9.1 fills an RTPS message up to the transport's size, then encrypts it into a
+      // buffer of the same size: the encryption's overhead (about 270 bytes, 20 more per remote
+      // participant beyond 10) leaves no room for the statistics submessage, and
+      // add_statistics_submessage's assertion aborts the process (RTPSMessageGroup::send, "TODO
+      // Control message size if it will be encrypted"). A flow controller caps what one message
+      // group may hold, so a message never comes near the size: every writer of this
+      // participant publishes through it (asynchronously).
+      auto pacing = std::make_shared<eprosima::fastdds::rtps::FlowControllerDescriptor>();
+      pacing->name = kProtectedMessagesFlow;
+      pacing->scheduler = eprosima::fastdds::rtps::FlowControllerSchedulerPolicy::FIFO;
+      pacing->max_bytes_per_period = kProtectedMessageBytes;
+      pacing->period_ms = 1;
+      pqos.flow_controllers().push_back(pacing);
+      paced_ = true;
+    }
   }
   listener_ = std::make_unique<Listener>();
   participant_ =
@@ -222,6 +244,10 @@ fdds::DataWriter* Participant::writer(fdds::Topic* topic, fdds::DataWriterQos qo
                                                                qos) == ReturnCode_t::RETCODE_OK) {
     spdlog::info("QoS of the {} writer from XML profile {}.writer", topic->get_name(),
                  topic->get_name());
+  }
+  if (paced_) {
+    qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+    qos.publish_mode().flow_controller_name = kProtectedMessagesFlow;
   }
   fdds::DataWriter* w = publisher_->create_datawriter(topic, qos, listener);
   if (w == nullptr) {

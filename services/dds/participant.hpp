@@ -96,6 +96,7 @@ class Participant {
   class Listener;
   std::unique_ptr<Listener> listener_;
   bool secure_ = false;
+  bool paced_ = false;  // whole-message protection: writers through a flow controller
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

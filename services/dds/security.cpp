@@ -15,6 +15,8 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
+#include <string_view>
 
 namespace radreg::dds {
 namespace {
@@ -269,6 +271,10 @@ void check_governance(const YamlField& field, const std::string& xml, SecuritySe
   for (auto* r = child(rules, "domain_rule"); r != nullptr;
        r = r->NextSiblingElement("domain_rule")) {
     for (const DomainRange& d : domains_of(child(r, "domains"))) s.governance_domains.push_back(d);
+    const tinyxml2::XMLElement* rtps = r->FirstChildElement("rtps_protection_kind");
+    if (rtps != nullptr && rtps->GetText() != nullptr &&
+        std::string_view(rtps->GetText()) != "NONE")
+      s.rtps_protected = true;
   }
   if (s.governance_domains.empty()) {
     field.fail(fmt::format("governance \"{}\" has no <domain_rule> with <domains>", s.governance));

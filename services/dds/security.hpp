@@ -36,6 +36,9 @@ struct SecuritySettings {
   std::string grant;    // the name of the permissions' grant for it
   std::vector<DomainRange> governance_domains;
   std::vector<DomainRange> permission_domains;
+  // A domain rule of the governance protects whole RTPS messages (rtps_protection_kind SIGN or
+  // ENCRYPT): the participant then paces its writers (participant.cpp says why).
+  bool rtps_protected = false;
 };
 
 // dds.security: {identity_ca, certificate, private_key, permissions_ca, governance,

@@ -100,6 +100,26 @@ TEST_F(SecuritySettingsTest, AGoodIdentityGivesItsSubjectGrantAndDomains) {
   EXPECT_EQ(properties.back().second, "file://" + f.identity_crl);
 }
 
+// Whole-message protection in the governance paces the participant's writers
+// (participant.cpp): it is read from every domain rule.
+TEST_F(SecuritySettingsTest, WholeMessageProtectionIsReadFromTheGovernance) {
+  const std::string xml = read(file("governance.xml"));
+  const auto with = [&](const std::string& kind) {
+    std::string text = xml;
+    const std::string open = "<rtps_protection_kind>";
+    const auto a = text.find(open);
+    const auto b = text.find("</rtps_protection_kind>", a);
+    EXPECT_NE(a, std::string::npos);
+    text.replace(a + open.size(), b - a - open.size(), kind);
+    Files f;
+    f.governance = sign(text, "governance-" + kind);
+    return parse(f).rtps_protected;
+  };
+  EXPECT_FALSE(with("NONE"));
+  EXPECT_TRUE(with("SIGN"));
+  EXPECT_TRUE(with("ENCRYPT"));
+}
+
 TEST_F(SecuritySettingsTest, AnExpiredCertificateIsNamedWithItsDate) {
   Files f;
   f.certificate = file("old/cert.pem");

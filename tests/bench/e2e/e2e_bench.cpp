@@ -524,7 +524,8 @@ nlohmann::json measure_batch(const Options& o, int batch, const RawReader& plain
             {"latency_p99_us", ratio("latency_p99_us")}}},
           {"security",
            "PKI-DH, Access-Permissions, AES-GCM-GMAC; governance of make-pki.sh (submessages "
-           "and payloads encrypted, RTPS protection NONE)"}};
+           "and payloads encrypted, and whole RTPS messages: rtps_protection_kind ENCRYPT, the "
+           "writers paced by a flow controller)"}};
 }
 
 int run_e2e(const Options& o) {
