@@ -148,6 +148,11 @@ add_test(NAME web.secure
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web/web_secure.sh ${RADREG_BIN} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/it-web-secure ${CMAKE_BINARY_DIR}/web-node)
 set_tests_properties(web.secure PROPERTIES LABELS web TIMEOUT 300 RESOURCE_LOCK web-node)
+# integration.drift's change, marked on the page's charts in headless Chromium.
+add_test(NAME web.changes
+  COMMAND ${RADREG_IT}/drift.sh ${RADREG_BIN} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/it-web-changes ${CMAKE_BINARY_DIR}/web-node)
+set_tests_properties(web.changes PROPERTIES LABELS web TIMEOUT 300 RESOURCE_LOCK web-node)
 radreg_integration(shards.2 shards.sh 2 plain)
 radreg_integration(shards.4 shards.sh 4 plain)
 radreg_integration(shards.kill shards.sh 2 kill)

@@ -4,25 +4,34 @@
 # The change is located live as offline: on radreg/status (recent_bias_changes: site, epoch,
 # onset), in the log and in radreg-monitor's table, the same as radreg-sim's changes.csv for the
 # same plots (the Monte Carlo's run and radreg-sim --replay of its plots.csv); and the live
-# estimate equals radreg-sim's.
-BIN=$1 TOP=$2 WORK=$3
+# estimate equals radreg-sim's. With NODE_DIR (test web.changes), the page in headless Chromium
+# marks the change on site B's charts too (tests/web/page_test.mjs changes).
+#   drift.sh BIN TOP WORK [NODE_DIR]
+BIN=$1 TOP=$2 WORK=$3 NODE_DIR=${4:-}
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$(dirname "$0")/lib.sh"
 cfg=$TOP/deploy/config
 scenario=$TOP/deploy/scenarios/drift.yaml
+# three-site-registrar.yaml with drift.yaml's engine: its process noise, change detection on.
 python3 - "$cfg/three-site-registrar.yaml" "$WORK/registrar.yaml" <<'PY'
-import sys
-text = open(sys.argv[1]).read()
-engine = """engine:
-  process_noise: {range_m: 0.5, azimuth_rad: 5.0e-6, elevation_rad: 5.0e-6}
-  change_detection:
-    enabled: true
-    window_epochs: 60
-    probability: 0.999999
-    reinflate_sd: {range_m: 500, azimuth_rad: 0.005, elevation_rad: 0.005}
-"""
-assert "\nengine:\n" in text
-open(sys.argv[2], "w").write(text.replace("\nengine:\n", "\n" + engine, 1))
+import re, sys
+lines = open(sys.argv[1]).read().split("\n")
+def set_value(block, key, value):
+    i = lines.index(next(l for l in lines if l.startswith(f"  {block}:")))
+    for j in range(i + 1, len(lines)):
+        m = re.match(rf"^(    {key}: )(\S+)(.*)$", lines[j])
+        if m:
+            lines[j] = m.group(1) + value + m.group(3)
+            return
+        assert lines[j].startswith("    ") or not lines[j].strip(), f"{block}.{key} not found"
+    raise SystemExit(f"{block}.{key} not found")
+set_value("process_noise", "range_m", "0.5")
+set_value("process_noise", "azimuth_rad", "5.0e-6")
+set_value("process_noise", "elevation_rad", "5.0e-6")
+set_value("change_detection", "enabled", "true")
+set_value("change_detection", "window_epochs", "60")
+set_value("change_detection", "probability", "0.999999")
+open(sys.argv[2], "w").write("\n".join(lines))
 PY
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 printf 'version: 1\nweb: {listen: "127.0.0.1:%s"}\n' "$port" >"$WORK/web.yaml"
@@ -50,6 +59,13 @@ PY
 curl -sf "http://127.0.0.1:$port/metrics" >"$WORK/metrics.txt" || fail "radreg-web's /metrics does not answer"
 grep -q '^radreg_site_bias_changes_total{registrar="[^"]*",site="B"} 1$' "$WORK/metrics.txt" ||
   fail "/metrics does not count site B's change"
+if [ -n "$NODE_DIR" ]; then
+  source "$TOP/tests/web/lib.sh"
+  use_puppeteer "$NODE_DIR"
+  node "$NODE_DIR/page_test.mjs" changes "http://127.0.0.1:$port" "$WORK" B >"$WORK/page.json" ||
+    fail "the page does not mark site B's change: $(cat "$WORK/page.json")"
+  echo "page: $(cat "$WORK/page.json")"
+fi
 compare_with_sim "$scenario" 1 relinearized
 # The same plots offline: the Monte Carlo's run 1, and radreg-sim --replay of its plots.csv (the
 # scenario's sites alone as SITES.yaml).

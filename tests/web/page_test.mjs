@@ -4,6 +4,9 @@
 //                                           within 2 s, and a screenshot is written
 //   node page_test.mjs final  URL OUT_DIR   the values shown are /api/bias's, to the bit
 //   node page_test.mjs nodata URL OUT_DIR   with the registrar stopped, "no data for N s"
+//   node page_test.mjs changes URL OUT_DIR SITE  SITE's row clicked: its charts mark each bias
+//                                           change /api/history lists for it, a triangle at
+//                                           the detection and a circle at the onset
 // Prints one JSON line of what it measured; exits 1 with the reason on a failure.
 // With RADREG_TOKEN the page and the API are asked with that token (HTTP Basic for the browser,
 // which its login prompt would send; Bearer for the API); with RADREG_CERT_SPKI (base64 of the
@@ -13,7 +16,7 @@ import fs from "node:fs";
 import path from "node:path";
 import puppeteer from "puppeteer-core";
 
-const [mode, url, out] = process.argv.slice(2);
+const [mode, url, out, site] = process.argv.slice(2);
 const fail = (why) => { console.error(`FAIL: ${why}`); process.exit(1); };
 const token = process.env.RADREG_TOKEN || "";
 const headers = token ? { Authorization: `Bearer ${token}` } : {};
@@ -101,6 +104,24 @@ try {
       .catch(() => fail("the page never said \"no data for N s\""));
     result.state = await page.$eval("#state", (el) => el.textContent);
     await page.screenshot({ path: path.join(out, "radreg-web-nodata.png") });
+  } else if (mode === "changes") {
+    const history = await api(`/api/history?site=${site}`);
+    const changes = history.changes.filter((c) => c.kind === "bias change" && c.site_id === site);
+    if (changes.length === 0) fail(`/api/history lists no bias change of site ${site}`);
+    await page.waitForSelector(`#site-${site}`, { timeout: 10000 });
+    await page.click(`#site-${site}`);
+    await page.waitForFunction((n) => window.radreg.changesShown === n && window.radreg.changeMarks &&
+                                      window.radreg.changeMarks[0] === n && window.radreg.changeMarks[1] === n,
+                               { timeout: 10000 }, changes.length)
+      .catch(async () => fail(`site ${site}: ${changes.length} changes listed, the charts show ` +
+                              JSON.stringify(await page.evaluate(() => [window.radreg.changesShown,
+                                                                         window.radreg.changeMarks]))));
+    result.site = site;
+    result.changes = changes.length;
+    result.marks = await page.evaluate(() => window.radreg.changeMarks);
+    await new Promise((r) => setTimeout(r, 500));  // the charts drawn
+    await page.screenshot({ path: path.join(out, "radreg-web-changes.png") });
+    result.screenshot = path.join(out, "radreg-web-changes.png");
   } else {
     fail(`unknown mode ${mode}`);
   }

@@ -9,15 +9,8 @@
 BIN=$1 TOP=$2 WORK=$3 NODE_DIR=$4
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$TOP/tests/integration/lib.sh"
-command -v chromium >/dev/null || fail "chromium is not installed (deploy/install-deps.sh)"
-if [ ! -d "$NODE_DIR/node_modules/puppeteer-core" ]; then
-  mkdir -p "$NODE_DIR"
-  npm install --prefix "$NODE_DIR" --no-audit --no-fund --loglevel=error puppeteer-core@24.43.1 >&2 ||
-    fail "npm could not install puppeteer-core"
-fi
-export NODE_PATH=$NODE_DIR/node_modules
-# The test's module is run from NODE_DIR so that its import finds puppeteer-core there.
-cp "$TOP/tests/web/page_test.mjs" "$NODE_DIR/page_test.mjs"
+source "$TOP/tests/web/lib.sh"
+use_puppeteer "$NODE_DIR"
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 url=http://127.0.0.1:$port
 cat >"$WORK/web.yaml" <<YAML

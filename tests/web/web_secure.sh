@@ -10,14 +10,8 @@
 BIN=$1 TOP=$2 WORK=$3 NODE_DIR=$4
 rm -rf "$WORK" && mkdir -p "$WORK"
 source "$TOP/tests/integration/lib.sh"
-command -v chromium >/dev/null || fail "chromium is not installed (deploy/install-deps.sh)"
-if [ ! -d "$NODE_DIR/node_modules/puppeteer-core" ]; then
-  mkdir -p "$NODE_DIR"
-  npm install --prefix "$NODE_DIR" --no-audit --no-fund --loglevel=error puppeteer-core@24.43.1 >&2 ||
-    fail "npm could not install puppeteer-core"
-fi
-export NODE_PATH=$NODE_DIR/node_modules
-cp "$TOP/tests/web/page_test.mjs" "$NODE_DIR/page_test.mjs"
+source "$TOP/tests/web/lib.sh"
+use_puppeteer "$NODE_DIR"
 
 openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 2 \
   -subj "/CN=radreg-web test" -addext "subjectAltName=IP:127.0.0.1" \

@@ -165,6 +165,9 @@ function renderCharts() {
     }
     chart.data.datasets[3].data = detected;
     chart.data.datasets[4].data = onsets;
+    // For the browser test: the marks drawn on this chart (detections, onsets).
+    window.radreg.changeMarks = [detected.filter((v) => v !== null).length,
+                                 onsets.filter((v) => v !== null).length];
     chart.options.scales.x.title.text = state.eventIsDate ? "event time (UTC)" : "event time (s from the start)";
     chart.data.labels = labels;
     chart.data.datasets[0].data = hi;
