@@ -113,8 +113,8 @@ void WebState::put_status(const nlohmann::json& status, std::int64_t now_ns) {
     nlohmann::json change = c;
     change["kind"] = "bias change";
     change["text"] = fmt::format(
-        "site {} at {} (onset {}), {}, GLR {:.1f}", c.value("site_id", ""),
-        c.value("detected_stamp_ns", std::int64_t{0}), c.value("onset_stamp_ns", std::int64_t{0}),
+        "site {} at epoch {} (onset epoch {}), {}, GLR {:.1f}", c.value("site_id", ""),
+        c.value("detected_epoch", std::int64_t{0}), c.value("onset_epoch", std::int64_t{0}),
         c.contains("components") && !c["components"].empty()
             ? fmt::format("{}", fmt::join(c["components"].get<std::vector<std::string>>(), "+"))
             : std::string("none"),

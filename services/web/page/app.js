@@ -238,8 +238,14 @@ function renderRegistrars() {
   tbody.innerHTML = rows.join("");
   document.getElementById("publisher").textContent =
     o.publishing ? `(radreg/bias from ${o.publishing})` : "(nobody publishes radreg/bias)";
+  // A located change at its event times, as the charts' axis gives them.
+  const eventText = (ns) => isDate(ns) ? utc(ns) : `t = ${(ns / 1e9).toFixed(1)} s`;
+  const describe = (c) => c.detected_stamp_ns === undefined ? c.text
+    : `site ${c.site_id} at ${eventText(c.detected_stamp_ns)} (epoch ${c.detected_epoch}), onset ` +
+      `${eventText(c.onset_stamp_ns)} (epoch ${c.onset_epoch}), ` +
+      `${(c.components || []).join("+") || "no component beyond 3 sd"}, GLR ${fmt(c.statistic, 1)}`;
   const changes = (state.changes || []).slice(-50).reverse()
-    .map((c) => `<li>${utc(c.received_ns)} · ${c.registrar_id}: ${c.kind}: ${c.text}</li>`);
+    .map((c) => `<li>${utc(c.received_ns)} · ${c.registrar_id}: ${c.kind}: ${describe(c)}</li>`);
   document.getElementById("changes").innerHTML = changes.join("") || "<li>none</li>";
 }
 
