@@ -44,10 +44,10 @@ nlohmann::json measure(const CapacityOptions& o, int sites, int targets, int sha
 dds: {{domain: {}, shm_segment_mb: 16, shm_port_queue: 8192}}
 registrar: {{id: capacity, expected_sites: [{}], idle_flush_s: 0}}
 engine: {{estimator: relinearized, workers: {}, epoch_s: 1, target_timeout_s: 300,
-  alignment: {{enabled: true}}}}
+  alignment: {{enabled: true}}, change_detection: {{enabled: {}}}}}
 publish: {{bias_period_s: 1, change_fraction: 0, target_bias: false, status_period_s: 0.5}}
 )",
-      o.domain, fmt::join(ids, ", "), o.workers);
+      o.domain, fmt::join(ids, ", "), o.workers, o.change_detection);
   // One whole registrar, or the fusion node first and then its shards; their CPU is read
   // per process.
   std::vector<pid_t> processes;
@@ -277,6 +277,7 @@ int run_capacity(const CapacityOptions& o) {
       {"seconds", o.seconds},
       {"warmup_s", o.warmup_s},
       {"workers", o.workers},
+      {"change_detection", o.change_detection},
       {"note",
        "one machine: the registrar and this process (every site, plots in batches) share its "
        "cores; keeps_up = every plot accepted within 5 s of the last one sent, "

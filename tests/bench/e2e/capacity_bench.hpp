@@ -17,6 +17,7 @@ struct CapacityOptions {
   // 0: one whole registrar; N: N shard registrars and their fusion node (docs/design.md §1,
   // registrars in shards).
   std::vector<int> shards{0};
+  bool change_detection = false;  // engine.change_detection on (its shipped window and threshold)
   int domain = 94;
   std::string registrar;
   bool json = false;

@@ -789,6 +789,9 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::Range(0, 16))
       ->capture_default_str();
+  capacity->add_flag("--change-detection", cap.change_detection,
+                     "the registrar's engine.change_detection on (window and threshold as "
+                     "shipped): its cost per epoch");
   capacity->add_option("--domain", cap.domain, "DDS domain")->capture_default_str();
   capacity->add_option("--registrar", cap.registrar,
                        "radreg-registrar binary (default: next to this one)");
