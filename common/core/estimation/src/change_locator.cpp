@@ -152,7 +152,10 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
   }
   if (first < 0) return std::nullopt;
   std::vector<int> blamed{first};
-  auto [glr, onset] = best_onset(blamed);
+  // Not a structured binding: the lambda below captures them (clang 14 cannot capture one).
+  double glr = 0.0;
+  std::size_t onset = 0;
+  std::tie(glr, onset) = best_onset(blamed);
   // A site blamed is swapped for another while that explains the window better: the greedy
   // order alone can take, for two sites that stepped, one of them with the site both are
   // compared with (which explains part of either).
