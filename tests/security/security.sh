@@ -44,27 +44,17 @@ pki=$WORK/pki
 "$TOP/deploy/security/make-pki.sh" --revoke revoked "$pki" >/dev/null
 "$TOP/deploy/security/make-pki.sh" "$WORK/rogue" site:A >/dev/null  # a stranger's own PKI
 
-# with_security IN OUT IDENTITY [PKI]: the config IN with a dds.security section for IDENTITY.
-with_security() {
-  local p=${4:-$pki}
-  sed "/^dds:/a\\  security: {identity_ca: $p/identity_ca.pem, certificate: $p/$3/cert.pem, private_key: $p/$3/key.pem, permissions_ca: $p/permissions_ca.pem, governance: $p/governance.p7s, permissions: $p/$3/permissions.p7s, identity_crl: $p/identity_crl.pem}" \
-    "$1" >"$2"
-  grep -q "^  security: {identity_ca: $p/" "$2" || fail "could not derive $2"
-}
-for s in a b; do
-  sed "s|^  scenario: \.\./|  scenario: $TOP/deploy/|; s|^  linger_s: .*|  linger_s: 5|" \
-    "$TOP/deploy/config/site-$s.yaml" >"$WORK/plain-$s.yaml"
-done
-{ echo "dds:"; cat "$TOP/tests/fixtures/registrar-relinearized.yaml"; } >"$WORK/plain-registrar.yaml"
-with_security "$WORK/plain-registrar.yaml" "$WORK/registrar.yaml" registrar
-with_security "$WORK/plain-a.yaml" "$WORK/site-a.yaml" A
-with_security "$WORK/plain-b.yaml" "$WORK/site-b.yaml" B
+source "$TOP/tests/security/lib.sh"
+plain_topology_configs "$WORK" 5
+with_security "$WORK/plain-registrar.yaml" "$WORK/registrar.yaml" registrar "$pki"
+with_security "$WORK/plain-a.yaml" "$WORK/site-a.yaml" A "$pki"
+with_security "$WORK/plain-b.yaml" "$WORK/site-b.yaml" B "$pki"
 printf 'dds:\n  domain: 0\n' >"$WORK/plain-display.yaml"
-with_security "$WORK/plain-display.yaml" "$WORK/display.yaml" display
+with_security "$WORK/plain-display.yaml" "$WORK/display.yaml" display "$pki"
 with_security "$WORK/plain-a.yaml" "$WORK/rogue-a.yaml" A "$WORK/rogue"
-with_security "$WORK/plain-a.yaml" "$WORK/display-as-site.yaml" display
-with_security "$WORK/plain-a.yaml" "$WORK/expired-a.yaml" expired
-with_security "$WORK/plain-a.yaml" "$WORK/revoked-a.yaml" revoked
+with_security "$WORK/plain-a.yaml" "$WORK/display-as-site.yaml" display "$pki"
+with_security "$WORK/plain-a.yaml" "$WORK/expired-a.yaml" expired "$pki"
+with_security "$WORK/plain-a.yaml" "$WORK/revoked-a.yaml" revoked "$pki"
 # The revoked identity where nobody gave it the revocation list.
 sed 's|, identity_crl: [^}]*}|}|' "$WORK/revoked-a.yaml" >"$WORK/revoked-no-crl-a.yaml"
 grep -q "^  security: .*identity_crl" "$WORK/revoked-no-crl-a.yaml" && fail "could not derive revoked-no-crl-a.yaml"

@@ -10,18 +10,12 @@ rm -rf "$WORK" && mkdir -p "$WORK"
 pki=$WORK/pki
 "$TOP/deploy/security/make-pki.sh" --rtps-protection "$KIND" --domains "$DOMAIN-$DOMAIN" "$pki" \
   registrar:registrar site:A site:B >/dev/null || exit 2
-with_security() {  # with_security IN OUT IDENTITY
-  sed "/^dds:/a\\  security: {identity_ca: $pki/identity_ca.pem, certificate: $pki/$3/cert.pem, private_key: $pki/$3/key.pem, permissions_ca: $pki/permissions_ca.pem, governance: $pki/governance.p7s, permissions: $pki/$3/permissions.p7s}" \
-    "$1" >"$2"
-}
-for s in a b; do
-  sed "s|^  scenario: \.\./|  scenario: $TOP/deploy/|; s|^  linger_s: .*|  linger_s: 20|" \
-    "$TOP/deploy/config/site-$s.yaml" >"$WORK/plain-$s.yaml"
-done
-{ echo "dds:"; cat "$TOP/tests/fixtures/registrar-relinearized.yaml"; } >"$WORK/plain-registrar.yaml"
-with_security "$WORK/plain-registrar.yaml" "$WORK/registrar.yaml" registrar
-with_security "$WORK/plain-a.yaml" "$WORK/a.yaml" A
-with_security "$WORK/plain-b.yaml" "$WORK/b.yaml" B
+fail() { echo "FAIL: $*" >&2; exit 2; }
+source "$TOP/tests/security/lib.sh"
+plain_topology_configs "$WORK" 20
+with_security "$WORK/plain-registrar.yaml" "$WORK/registrar.yaml" registrar "$pki"
+with_security "$WORK/plain-a.yaml" "$WORK/a.yaml" A "$pki"
+with_security "$WORK/plain-b.yaml" "$WORK/b.yaml" B "$pki"
 failed=0
 for r in $(seq 1 "$RUNS"); do
   "$BIN/radreg-registrar" --config "$WORK/registrar.yaml" --domain "$DOMAIN" >"$WORK/registrar-$r.log" 2>&1 &
