@@ -18,9 +18,7 @@ version: 1
 web: {listen: "127.0.0.1:$port", no_data_after_s: 3, max_streams: 8}
 YAML
 start web "$BIN/radreg-web" --config "$WORK/web.yaml" --domain "$DOMAIN"
-start registrar "$BIN/radreg-registrar" --config "$TOP/tests/fixtures/registrar-relinearized.yaml" --domain "$DOMAIN"
-start a "$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed 2 --run 1
-start b "$BIN/radreg-site" --config "$TOP/deploy/config/site-b.yaml" --domain "$DOMAIN" --speed 2 --run 1
+start_demo_topology
 for _ in $(seq 1 50); do curl -sf "$url/api/overview" >/dev/null && break; sleep 0.2; done
 curl -sf "$url/api/overview" >/dev/null || fail "radreg-web does not answer: $(tail -3 "$WORK/web.log")"
 
@@ -78,13 +76,7 @@ python3 "$TOP/tests/web/flood.py" 127.0.0.1 "$port" 200 12 >"$WORK/flood.json" |
   fail "flood: $(cat "$WORK/flood.json")"
 echo "flood: $(cat "$WORK/flood.json")"
 
-for s in a b; do
-  pid=pid_$s
-  wait "${!pid}" || fail "site $s: $(tail -5 "$WORK/$s.log")"
-done
-# The final estimate: the registrar's idle flush closes the last epochs; then nothing changes.
-wait_status 30 "s['accepted'] == 800 and s['epochs_closed'] >= 100" || fail "the registrar did not take every plot"
-sleep 4
+wait_demo_topology
 node "$NODE_DIR/page_test.mjs" final "$url" "$WORK" >"$WORK/final.json" || fail "final page: $(cat "$WORK/final.json")"
 curl -sf "$url/api/bias" >"$WORK/api-bias.json" || fail "no /api/bias"
 "$BIN/radreg-monitor" --domain "$DOMAIN" --once --json --timeout 10 >"$WORK/monitor.json" || fail "no BiasEstimate from the monitor"

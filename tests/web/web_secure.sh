@@ -32,9 +32,7 @@ web:
   auth: {tokens_file: tokens.txt}
 YAML
 start web "$BIN/radreg-web" --config "$WORK/web.yaml" --domain "$DOMAIN"
-start registrar "$BIN/radreg-registrar" --config "$TOP/tests/fixtures/registrar-relinearized.yaml" --domain "$DOMAIN"
-start a "$BIN/radreg-site" --config "$TOP/deploy/config/site-a.yaml" --domain "$DOMAIN" --speed 2 --run 1
-start b "$BIN/radreg-site" --config "$TOP/deploy/config/site-b.yaml" --domain "$DOMAIN" --speed 2 --run 1
+start_demo_topology
 get() {  # get PATH [CURL ARGS...]: prints the HTTP status
   local path=$1; shift
   curl -s --cacert "$WORK/web.pem" -o "$WORK/body" -D "$WORK/headers" -w '%{http_code}' "$@" "$url$path"
@@ -72,12 +70,7 @@ RADREG_TOKEN=$token RADREG_CERT_SPKI=$spki NODE_EXTRA_CA_CERTS=$WORK/web.pem \
 python3 -c "import json; j = json.load(open('$WORK/live.json')); assert j['sites'] == ['A', 'B'], j" ||
   fail "the page over https does not show sites A and B"
 echo "live over https: $(cat "$WORK/live.json")"
-for s in a b; do
-  pid=pid_$s
-  wait "${!pid}" || fail "site $s: $(tail -5 "$WORK/$s.log")"
-done
-wait_status 30 "s['accepted'] == 800 and s['epochs_closed'] >= 100" || fail "the registrar did not take every plot"
-sleep 4
+wait_demo_topology
 RADREG_TOKEN=$token RADREG_CERT_SPKI=$spki NODE_EXTRA_CA_CERTS=$WORK/web.pem \
   node "$NODE_DIR/page_test.mjs" final "$url" "$WORK" >"$WORK/final.json" || fail "final page over https: $(cat "$WORK/final.json")"
 echo "final over https: $(cat "$WORK/final.json")"
