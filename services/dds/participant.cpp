@@ -195,10 +195,10 @@ Participant::Participant(const DdsSettings& settings, const std::string& name) {
       // Fast DDS 2.9.1 fills an RTPS message up to the transport's size, then encrypts it into a
       // buffer of the same size: the encryption's overhead (about 270 bytes, 20 more per remote
       // participant beyond 10) leaves no room for the statistics submessage, and
-      // add_statistics_submessage's assertion aborts the process (RTPSMessageGroup::send, "TODO
-      // Control message size if it will be encrypted"). A flow controller caps what one message
-      // group may hold, so a message never comes near the size: every writer of this
-      // participant publishes through it (asynchronously).
+      // add_statistics_submessage's assertion aborts the process (RTPSMessageGroup::send, whose
+      // own comment leaves the size of an encrypted message uncontrolled). A flow controller caps
+      // what one message group may hold, so a message never comes near the size: every writer of
+      // this participant publishes through it (asynchronously).
       auto pacing = std::make_shared<eprosima::fastdds::rtps::FlowControllerDescriptor>();
       pacing->name = kProtectedMessagesFlow;
       pacing->scheduler = eprosima::fastdds::rtps::FlowControllerSchedulerPolicy::FIFO;
