@@ -1,7 +1,5 @@
 #include "dds/reader_directory.hpp"
 
-#include <optional>
-
 namespace radreg::dds {
 
 using eprosima::fastrtps::rtps::GUID_t;

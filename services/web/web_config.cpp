@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include "dds/dds_config.hpp"
@@ -25,19 +23,6 @@ std::pair<std::string, int> split_listen(const std::string& listen) {
     address = address.substr(1, address.size() - 2);
   return {address, port};
 }
-
-namespace {
-
-// A path relative to the config file that must name a readable file now: a missing certificate
-// or tokens file is the config's error, named with its key and line.
-std::string existing_file(const config::YamlField& f) {
-  const std::string path = f.path_relative_to_file();
-  if (!std::filesystem::is_regular_file(path)) f.fail_value("is not a file (" + path + ")");
-  if (!std::ifstream(path)) f.fail_value("cannot be read (" + path + ")");
-  return path;
-}
-
-}  // namespace
 
 bool is_loopback(const std::string& address) {
   return address == "localhost" || address == "::1" || address.rfind("127.", 0) == 0;
@@ -76,13 +61,13 @@ WebConfig parse_web_config(const config::YamlField& root) {
     if (auto t = w->optional("tls")) {
       t->only_keys({"certificate", "key"});
       WebConfig::Tls tls;
-      tls.certificate = existing_file((*t)["certificate"]);
-      tls.key = existing_file((*t)["key"]);
+      tls.certificate = (*t)["certificate"].existing_file_relative_to_file();
+      tls.key = (*t)["key"].existing_file_relative_to_file();
       c.tls = tls;
     }
     if (auto a = w->optional("auth")) {
       a->only_keys({"tokens_file"});
-      c.tokens_file = existing_file((*a)["tokens_file"]);
+      c.tokens_file = (*a)["tokens_file"].existing_file_relative_to_file();
     }
   }
   return c;

@@ -232,16 +232,10 @@ void WebService::routes() {
     json(res, state_.targets(app::wall_clock_ns()));
   });
   s.Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
-    std::string text = state_.metrics(streams_.load(), radreg::kVersion);
-    text +=
-        "# HELP radreg_web_requests_refused_total Requests refused for their credentials "
-        "(web.auth).\n"
-        "# TYPE radreg_web_requests_refused_total counter\n";
-    text += "radreg_web_requests_refused_total{reason=\"no_credentials\"} " +
-            std::to_string(refused_no_credentials_.load()) + "\n";
-    text += "radreg_web_requests_refused_total{reason=\"bad_credentials\"} " +
-            std::to_string(refused_bad_credentials_.load()) + "\n";
-    res.set_content(text, "text/plain; version=0.0.4; charset=utf-8");
+    const WebState::ServerCounts counts{streams_.load(), refused_no_credentials_.load(),
+                                        refused_bad_credentials_.load()};
+    res.set_content(state_.metrics(counts, radreg::kVersion),
+                    "text/plain; version=0.0.4; charset=utf-8");
   });
   // For a load balancer or an orchestrator's probe: public, says only that the process serves.
   s.Get("/healthz", [](const httplib::Request&, httplib::Response& res) {

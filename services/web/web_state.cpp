@@ -293,7 +293,7 @@ void WebState::close() {
   cv_.notify_all();
 }
 
-std::string WebState::metrics(int streams, const std::string& version) const {
+std::string WebState::metrics(const ServerCounts& server, const std::string& version) const {
   std::lock_guard lock(mutex_);
   Exposition x;
   using Labels = std::vector<std::pair<std::string, std::string>>;
@@ -410,7 +410,13 @@ std::string WebState::metrics(int streams, const std::string& version) const {
   x.family("radreg_bias_converged", "gauge", "1 when the registrar says the estimate converged.");
   if (have) x.sample(Labels{}, bias_.value("converged", false) ? 1 : 0);
   x.family("radreg_web_streams", "gauge", "Live pages (Server-Sent Events) served now.");
-  x.sample(Labels{}, streams);
+  x.sample(Labels{}, server.streams);
+  x.family("radreg_web_requests_refused_total", "counter",
+           "Requests refused for their credentials (web.auth).");
+  x.sample(Labels{{"reason", "no_credentials"}},
+           static_cast<double>(server.refused_no_credentials));
+  x.sample(Labels{{"reason", "bad_credentials"}},
+           static_cast<double>(server.refused_bad_credentials));
   return std::move(x).text();
 }
 

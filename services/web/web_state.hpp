@@ -57,7 +57,13 @@ class WebState {
   // Prometheus text exposition format 0.0.4, by its naming conventions: base units (seconds,
   // metres, radians) named in the family, one unit per family, event times as
   // `…_timestamp_seconds` (Unix time), `radreg_build_info`. `version`: this build's.
-  std::string metrics(int streams, const std::string& version) const;
+  // The HTTP side's own counts, for /metrics beside the state's.
+  struct ServerCounts {
+    int streams = 0;                            // live pages served now
+    std::uint64_t refused_no_credentials = 0;   // web.auth: 401
+    std::uint64_t refused_bad_credentials = 0;  // web.auth: 403
+  };
+  std::string metrics(const ServerCounts& server, const std::string& version) const;
 
   // Counts every put; wait_change returns once it differs from `seen` or after `timeout_ms`.
   std::uint64_t version() const;

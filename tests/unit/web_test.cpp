@@ -106,7 +106,7 @@ TEST(WebState, MetricsAreTypedAndTheirLabelsEscaped) {
                 {"close_to_publication_histogram",
                  {{"le_s", {0.001, 0.01}}, {"cumulative", {2, 5}}, {"sum_s", 0.25}, {"count", 6}}}},
                1'500'000'000);
-  const std::string m = s.metrics(2, "9.9.9");
+  const std::string m = s.metrics({.streams = 2}, "9.9.9");
   EXPECT_NE(m.find("# TYPE radreg_plots_accepted_total counter\n"
                    "radreg_plots_accepted_total{registrar=\"r\"} 9\n"),
             std::string::npos)

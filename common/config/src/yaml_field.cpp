@@ -170,6 +170,13 @@ std::string YamlField::path_relative_to_file() const {
   return (std::filesystem::path(file_).parent_path() / p).lexically_normal().string();
 }
 
+std::string YamlField::existing_file_relative_to_file() const {
+  const std::string path = path_relative_to_file();
+  if (!std::filesystem::is_regular_file(path)) fail_value("is not a file (" + path + ")");
+  if (!std::ifstream(path)) fail_value("cannot be read (" + path + ")");
+  return path;
+}
+
 std::string YamlField::one_of(const std::vector<std::string>& allowed) const {
   const std::string v = text();
   if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {

@@ -42,6 +42,9 @@ class YamlField {
   std::string text() const;
   // text() as a path: relative to the directory of the file it was read from, unless absolute.
   std::string path_relative_to_file() const;
+  // path_relative_to_file() that must name a readable file now: fails with the value and the
+  // resolved path when it is missing or cannot be read.
+  std::string existing_file_relative_to_file() const;
   std::string one_of(const std::vector<std::string>& allowed) const;
   bool boolean() const;
   // "YYYY-MM-DD" as the UTC midnight of that day, ns since the epoch (1970 to 2200).
