@@ -410,5 +410,11 @@ TEST(Accuracy, AStepInRangeAloneOfTheAnchorIsLocated) {
   expect_change_located("steps-range-only.yaml");
 }
 
+// A clock reset: A's time offset alone steps by 0.45 s (about 10 sd), twelve aircraft on
+// straight lines of every heading (steps-time-only.yaml). Before the track's points were placed
+// with their site's bias (track_history.hpp) A's time ended at (error/sd)^2 1.16 and C's range
+// at 1.13, out of the band.
+TEST(Accuracy, AStepInTimeAloneIsLocated) { expect_change_located("steps-time-only.yaml"); }
+
 }  // namespace
 }  // namespace radreg::core

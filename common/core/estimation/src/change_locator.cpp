@@ -242,6 +242,25 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
     out.step[rows[i]] = f.step[k];
     out.step_sd[rows[i]] = std::sqrt(std::max(0.0, f.covariance(k, k)));
   }
+  // The onset is itself uncertain: a step of a few sd found over many epochs has a likelihood
+  // flat over several onsets, and re-estimating from one of them alone leaves plots at the
+  // wrong bias in the estimate with an sd that does not say so.
+  std::vector<double> glr_at(tests.size(), -1.0);
+  double most = f.glr;
+  for (std::size_t j = 0; j < tests.size(); ++j) {
+    if (!tests[j]) continue;
+    glr_at[j] = j == onset ? f.glr : fit(*tests[j], rows, false).glr;
+    most = std::max(most, glr_at[j]);
+  }
+  const double cutoff = 2.0 * std::log(1000.0);
+  double total = 0.0;
+  for (std::size_t j = 0; j < tests.size(); ++j) {
+    if (glr_at[j] < 0.0 || glr_at[j] < most - cutoff) continue;
+    const double w = std::exp(0.5 * (glr_at[j] - most));
+    out.plausible_onsets.push_back({j, w});
+    total += w;
+  }
+  for (LocatedChange::Onset& o : out.plausible_onsets) o.weight /= total;
   return out;
 }
 

@@ -136,13 +136,38 @@ std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Info
   // have begun as early as this one. Their start is the estimate with the re-inflation, so that
   // the sites blamed here are not tested again from before it.
   const std::size_t from = located->onset;
-  window_[from].before.covariance += reinflation(located->slots);
+  const Eigen::MatrixXd grow = reinflation(located->slots);
+  const auto run_from = [&](std::size_t onset) {
+    Estimate e = window_[onset].before;
+    e.covariance += grow;
+    for (std::size_t j = onset; j < window_.size(); ++j)
+      e = step(e, window_[j].dt_s, window_[j].gained);
+    return e;
+  };
+  // The estimate is the mixture of the runs from every onset the window cannot tell apart,
+  // weighted by its likelihood: its covariance holds the spread between them (the onset's
+  // uncertainty), which a run from the located onset alone would leave out.
+  Estimate mixture;
+  if (located->plausible_onsets.size() > 1) {
+    std::vector<std::pair<double, Estimate>> runs;
+    for (const LocatedChange::Onset& o : located->plausible_onsets)
+      runs.emplace_back(o.weight, run_from(o.index));
+    mixture.bias = Eigen::VectorXd::Zero(estimate_.bias.size());
+    for (const auto& [w, e] : runs) mixture.bias += w * e.bias;
+    mixture.covariance =
+        Eigen::MatrixXd::Zero(estimate_.covariance.rows(), estimate_.covariance.cols());
+    for (const auto& [w, e] : runs) {
+      const Eigen::VectorXd d = e.bias - mixture.bias;
+      mixture.covariance += w * (e.covariance + d * d.transpose());
+    }
+  }
+  window_[from].before.covariance += grow;
   Estimate e = window_[from].before;
   for (std::size_t j = from; j < window_.size(); ++j) {
     if (j > from) window_[j].before = e;
     e = step(e, window_[j].dt_s, window_[j].gained);
   }
-  estimate_ = std::move(e);
+  estimate_ = mixture.bias.size() > 0 ? std::move(mixture) : std::move(e);
   window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(from));
   return change;
 }

@@ -19,8 +19,9 @@ namespace {
 // ADS-B disagreements. 4: 2d sites (atmosphere, sigma_baro, altitude resolution), targets'
 // altimeter offsets, altitude_out_of_range. 5: debias_conversion. 6: five bias parameters per
 // site (range gain and time), plots' velocity in aligned chains. 7: change evidence over all
-// sites, the change detector's window of epochs, a bias change's onset and step.
-constexpr std::uint64_t kEngineFormat = 7;
+// sites, the change detector's window of epochs, a bias change's onset and step. 8: a track's
+// points as their plots' readings, not positions.
+constexpr std::uint64_t kEngineFormat = 8;
 
 std::string shown(double v) {
   std::ostringstream s;

@@ -15,20 +15,20 @@ TargetPartition::TargetPartition(EstimatorKind kind,
 }
 
 bool TargetPartition::track_velocity(TargetState& state, const PendingPlot* plot,
-                                     std::int64_t before_ns,
-                                     std::span<SiteMeasurement> plots) const {
+                                     std::int64_t before_ns, std::span<SiteMeasurement> plots,
+                                     const EpochCommand& command) const {
   if (!tracks_velocity_) return true;
-  if (plot != nullptr) {
-    // Where the plot puts the target, uncorrected: a site's constant bias cancels in the track.
-    const SiteMeasurement m{(*sites_)[static_cast<std::size_t>(plot->slot)].get(),
-                            plot->polar,
-                            BiasVector::Zero(),
-                            plot->horizontal_sd_m,
-                            Eigen::Vector3d::Zero(),
-                            0.0};
-    state.track.add(plot->slot, plot->stamp_ns, detail::site_terms(m).position_ecef);
+  if (plot != nullptr) state.track.add(plot->slot, plot->stamp_ns, plot->polar);
+  std::optional<Eigen::Vector3d> v;
+  if (state.track.slot >= 0) {
+    // Every point where the track's site's newest linearisation bias puts it (track_history.hpp).
+    const SiteModel* site = (*sites_)[static_cast<std::size_t>(state.track.slot)].get();
+    const BiasVector bias = lin_bias(state.track.slot, command);
+    v = state.track.velocity(before_ns, [&](const Eigen::Vector3d& reading) {
+      const SiteMeasurement m{site, reading, bias, 0.0, Eigen::Vector3d::Zero(), 0.0};
+      return detail::site_terms(m).position_ecef;
+    });
   }
-  const std::optional<Eigen::Vector3d> v = state.track.velocity(before_ns);
   for (SiteMeasurement& m : plots) m.velocity_ecef = v.value_or(Eigen::Vector3d::Zero());
   // Without a velocity, a plot of a site that estimates its time bias cannot be moved by it.
   return v.has_value() || std::none_of(plots.begin(), plots.end(), [](const SiteMeasurement& m) {
@@ -528,7 +528,7 @@ void TargetPartition::apply_co_observations(TargetState& state, const EpochComma
     }
     group_plots(pending, command);
     // The velocity of the track before the group's earliest plot.
-    if (!track_velocity(state, track_plot(state), pending[anchor].stamp_ns, group_)) {
+    if (!track_velocity(state, track_plot(state), pending[anchor].stamp_ns, group_, command)) {
       result.unpaired_plots += group_.size();
       continue;
     }
@@ -621,7 +621,7 @@ void TargetPartition::apply_aligned(TargetState& state, const EpochCommand& comm
       if (group_index_.size() >= 2) {
         for (std::size_t g : group_index_) used_[g] = true;
         group_plots(pending, command);
-        if (track_velocity(state, nullptr, pending[a].stamp_ns, group_)) {
+        if (track_velocity(state, nullptr, pending[a].stamp_ns, group_, command)) {
           offer_group(state, command, result);
         } else {
           result.unpaired_plots += group_.size();
@@ -648,7 +648,7 @@ void TargetPartition::close_unit(TargetState& state, std::size_t run_begin, std:
                                  PartitionEpochResult& result) {
   const PendingPlot right = state.pending[knot];
   // The knot site's plots make the target's track.
-  track_velocity(state, &right, right.stamp_ns, {});
+  track_velocity(state, &right, right.stamp_ns, {}, command);
   const std::size_t interpolated =
       gather_unit_plots(state, run_begin, run_end, knot, command, result);
   if (interpolated == 0) {
@@ -717,7 +717,7 @@ void TargetPartition::close_simultaneous_unit(TargetState& state, std::size_t kn
   if (!group_index_.empty()) {
     group_index_.push_back(knot);
     group_plots(pending, command);
-    if (!track_velocity(state, nullptr, pending[knot].stamp_ns, group_)) {
+    if (!track_velocity(state, nullptr, pending[knot].stamp_ns, group_, command)) {
       result.unpaired_plots += group_.size() - 1;  // the knot goes on as the chain's last
       return;
     }
@@ -788,7 +788,7 @@ void TargetPartition::close_interpolated_unit(TargetState& state, const PendingP
     r.rows.push_back(row);
   }
   r.closing_knot = 1;
-  if (!track_velocity(state, nullptr, left.stamp_ns, r.plots)) {
+  if (!track_velocity(state, nullptr, left.stamp_ns, r.plots, command)) {
     result.unpaired_plots += r.plots.size() - 2;  // the knots go on in the chain
     chain.whitened.reset();
     chain.tail = AlignmentChain::Tail::none;

@@ -224,12 +224,13 @@ class TargetPartition {
                       const EpochCommand& command);
   double gate_threshold(int rows, const EpochCommand& command) const;
   BiasVector lin_bias(int slot, const EpochCommand& command) const;
-  // With a site that estimates its time bias: adds `plot` (if any) to the target's track and
-  // sets every plot's velocity in `plots` from the track's points stamped before `before_ns`.
-  // False when there is no velocity yet and a plot's site estimates its time bias: the
-  // co-observation cannot be formed.
+  // With a site that estimates its time bias: adds `plot` (if any) to the target's track, at
+  // the position its site's linearisation bias puts it, and sets every plot's velocity in
+  // `plots` from the track's points stamped before `before_ns`. False when there is no
+  // velocity yet and a plot's site estimates its time bias: the co-observation cannot be
+  // formed.
   bool track_velocity(TargetState& state, const PendingPlot* plot, std::int64_t before_ns,
-                      std::span<SiteMeasurement> plots) const;
+                      std::span<SiteMeasurement> plots, const EpochCommand& command) const;
   // The plot of group_index_ the track follows (its site), or nullptr.
   const PendingPlot* track_plot(const TargetState& state) const;
 

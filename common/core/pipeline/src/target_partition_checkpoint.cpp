@@ -205,7 +205,7 @@ void TargetPartition::save_target(const TargetState& s, CheckpointWriter& w) {
   w.i64(s.track.count);
   for (int i = 0; i < s.track.count; ++i) {
     w.i64(s.track.points[static_cast<std::size_t>(i)].stamp_ns);
-    w.matrix(s.track.points[static_cast<std::size_t>(i)].position_ecef);
+    w.matrix(s.track.points[static_cast<std::size_t>(i)].reading);
   }
 
   w.u64(s.provisional.size());
@@ -271,7 +271,7 @@ const TargetState& TargetPartition::restore_target(TargetId id, CheckpointReader
   for (int i = 0; i < s.track.count; ++i) {
     auto& point = s.track.points[static_cast<std::size_t>(i)];
     point.stamp_ns = r.i64("a track point's stamp");
-    r.matrix("a track point's position", point.position_ecef);
+    r.matrix("a track point's reading", point.reading);
   }
 
   s.provisional.resize(r.count("a target's provisional co-observations"));

@@ -32,6 +32,13 @@ struct LocatedChange {
   double statistic = 0.0;   // the GLR of that step from that onset
   Eigen::VectorXd step;     // 5N: the step's estimate from the onset (0 elsewhere)
   Eigen::VectorXd step_sd;  // 5N: its sd (0 elsewhere)
+  // The onsets the window cannot tell from `onset` (its own included), each with its weight
+  // exp(GLR / 2) normalised to a sum of 1: those within 2 ln 1000 of the largest GLR.
+  struct Onset {
+    std::size_t index = 0;
+    double weight = 0.0;
+  };
+  std::vector<Onset> plausible_onsets;
 };
 
 // One epoch of the window: its evidence, the estimate it started from, its length.
