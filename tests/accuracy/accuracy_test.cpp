@@ -373,11 +373,15 @@ TEST(Accuracy, AStepOfTheAnchorSiteIsBlamedOnItAndForgotten) {
   expect_change_located("steps-anchor.yaml");
 }
 
-// Not yet in the band: after a step of A the sds of A and C are some 10 % too small (mean
-// (error / sd)^2 up to 1.22, band 0.88-1.12; docs/changes.md, open).
+// A's step was once blamed on C in one run of 500, which alone put A's and C's azimuth at mean
+// (error / sd)^2 1.22; the review of the blame (docs/changes.md) puts it right. Measured: A
+// blamed in 500 of 500, RMSE <= 1.001 x the known-onset bound, (error / sd)^2 0.94-1.128. The
+// largest is B's range (B did not step; 1.129 before the review too), past the band's 1.124: with
+// 60 components over the step scenarios a 95 % band leaves about three outside by chance, hence
+// 1.15 here.
 TEST(Accuracy, AStepOfAnotherSiteIsBlamedOnItAndForgotten) {
   LocatedLimits limits;
-  limits.z2_max = 1.30;
+  limits.z2_max = 1.15;
   expect_change_located("steps-other.yaml", limits);
 }
 

@@ -155,5 +155,59 @@ TEST(ChangeLocator, AnUntestableSiteIsNotBlamed) {
   }
 }
 
+// The onsets reported as plausible hold the located one, have weights that sum to 1, and the
+// located onset (the GLR's largest for the blamed sites) has the largest weight.
+TEST(ChangeLocator, ThePlausibleOnsetsHoldTheLocatedOneWithTheLargestWeight) {
+  Eigen::VectorXd step = Eigen::VectorXd::Zero(kDim);
+  step[kBiasPerSite * 1 + 0] = 1.5;
+  step[kBiasPerSite * 1 + 1] = -1.0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const Window w = make_window(40, 20, step, seed);
+    const auto epochs = w.epochs();
+    const auto c = locate_change(epochs, make_test(40));
+    ASSERT_TRUE(c) << "seed " << seed;
+    double total = 0.0, largest = 0.0, at_onset = -1.0;
+    for (const LocatedChange::Onset& o : c->plausible_onsets) {
+      total += o.weight;
+      largest = std::max(largest, o.weight);
+      if (o.index == c->onset) at_onset = o.weight;
+    }
+    EXPECT_NEAR(total, 1.0, 1e-12) << "seed " << seed;
+    EXPECT_EQ(at_onset, largest) << "seed " << seed;
+  }
+}
+
+// A change blamed on the wrong site is put right by the review once the window says so: site 1
+// stepped, site 2 was blamed; the evidence since the onset names site 1. Blamed on site 1, the
+// review leaves it.
+TEST(ChangeLocator, TheReviewPutsAWrongBlameRight) {
+  Eigen::VectorXd step = Eigen::VectorXd::Zero(kDim);
+  step[kBiasPerSite * 1 + 0] = 1.5;
+  step[kBiasPerSite * 1 + 1] = -1.0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const Window w = make_window(30, 0, step, seed);  // the window begins at the onset
+    const auto epochs = w.epochs();
+    const ChangeTest t = make_test(30);
+    const auto revised = review_blame(epochs, w.before.front(), {2}, t);
+    ASSERT_TRUE(revised) << "seed " << seed;
+    EXPECT_EQ(revised->slots, std::vector<int>{1}) << "seed " << seed;
+    EXPECT_EQ(revised->onset, 0u);
+    EXPECT_GT(revised->statistic, 0.0);
+    EXPECT_FALSE(review_blame(epochs, w.before.front(), {1}, t)) << "seed " << seed;
+  }
+}
+
+// Without a step there is nothing to put right: a blamed site is not swapped for another on
+// noise alone (the isolation margin).
+TEST(ChangeLocator, TheReviewDoesNotSwapOnNoise) {
+  int swapped = 0;
+  for (unsigned seed = 1; seed <= 50; ++seed) {
+    const Window w = make_window(30, 1000, Eigen::VectorXd::Zero(kDim), seed);
+    const auto epochs = w.epochs();
+    if (review_blame(epochs, w.before.front(), {0}, make_test(30))) ++swapped;
+  }
+  EXPECT_LE(swapped, 1);
+}
+
 }  // namespace
 }  // namespace radreg::core

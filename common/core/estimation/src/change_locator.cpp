@@ -85,6 +85,37 @@ double threshold_of(const ChangeTest& test, std::size_t dof) {
   return test.threshold[std::min(dof, test.threshold.size() - 1)];
 }
 
+// The sites informed enough to test that have a parameter to test.
+std::vector<int> candidates_of(int sites, const ChangeTest& test) {
+  std::vector<int> candidates;
+  for (int s = 0; s < sites; ++s) {
+    if (static_cast<std::size_t>(s) < test.testable.size() &&
+        test.testable[static_cast<std::size_t>(s)] && !rows_of({s}, test.fixed).empty())
+      candidates.push_back(s);
+  }
+  return candidates;
+}
+
+// The change of `slots` from window index `onset` as reported: the GLR, the step and its sd.
+LocatedChange located_of(const OnsetTest& t, std::size_t onset, std::vector<int> slots,
+                         const ChangeTest& test, Eigen::Index n) {
+  LocatedChange out;
+  out.onset = onset;
+  std::sort(slots.begin(), slots.end());
+  out.slots = std::move(slots);
+  const std::vector<int> rows = rows_of(out.slots, test.fixed);
+  const Fit f = fit(t, rows, true);
+  out.statistic = f.glr;
+  out.step = Eigen::VectorXd::Zero(n);
+  out.step_sd = Eigen::VectorXd::Zero(n);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    out.step[rows[i]] = f.step[k];
+    out.step_sd[rows[i]] = std::sqrt(std::max(0.0, f.covariance(k, k)));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> window,
@@ -94,13 +125,7 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
   const int sites = static_cast<int>(n / kBiasPerSite);
   std::vector<std::vector<int>> site_rows(static_cast<std::size_t>(sites));
   for (int s = 0; s < sites; ++s) site_rows[static_cast<std::size_t>(s)] = rows_of({s}, test.fixed);
-  std::vector<int> candidates;
-  for (int s = 0; s < sites; ++s) {
-    if (static_cast<std::size_t>(s) < test.testable.size() &&
-        test.testable[static_cast<std::size_t>(s)] &&
-        !site_rows[static_cast<std::size_t>(s)].empty())
-      candidates.push_back(s);
-  }
+  const std::vector<int> candidates = candidates_of(sites, test);
   if (candidates.empty()) return std::nullopt;
 
   // Every onset's test, the evidence summed from the newest epoch back.
@@ -228,28 +253,16 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
     blamed.insert(blamed.end(), rivals.begin(), rivals.end());
   }
 
-  LocatedChange out;
-  out.onset = onset;
-  std::sort(blamed.begin(), blamed.end());
-  out.slots = blamed;
+  LocatedChange out = located_of(*tests[onset], onset, blamed, test, n);
   const std::vector<int> rows = rows_of(out.slots, test.fixed);
-  const Fit f = fit(*tests[onset], rows, true);
-  out.statistic = f.glr;
-  out.step = Eigen::VectorXd::Zero(n);
-  out.step_sd = Eigen::VectorXd::Zero(n);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    out.step[rows[i]] = f.step[k];
-    out.step_sd[rows[i]] = std::sqrt(std::max(0.0, f.covariance(k, k)));
-  }
   // The onset is itself uncertain: a step of a few sd found over many epochs has a likelihood
   // flat over several onsets, and re-estimating from one of them alone leaves plots at the
   // wrong bias in the estimate with an sd that does not say so.
   std::vector<double> glr_at(tests.size(), -1.0);
-  double most = f.glr;
+  double most = out.statistic;
   for (std::size_t j = 0; j < tests.size(); ++j) {
     if (!tests[j]) continue;
-    glr_at[j] = j == onset ? f.glr : fit(*tests[j], rows, false).glr;
+    glr_at[j] = j == onset ? out.statistic : fit(*tests[j], rows, false).glr;
     most = std::max(most, glr_at[j]);
   }
   const double cutoff = 2.0 * std::log(1000.0);
@@ -261,6 +274,54 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
     total += w;
   }
   for (LocatedChange::Onset& o : out.plausible_onsets) o.weight /= total;
+  return out;
+}
+
+std::optional<LocatedChange> review_blame(std::span<const ChangeWindowEpoch> window,
+                                          const Estimate& before, const std::vector<int>& blamed,
+                                          const ChangeTest& test) {
+  if (window.empty() || blamed.empty()) return std::nullopt;
+  const Eigen::Index n = window.front().evidence->vector.size();
+  if (before.bias.size() != n) return std::nullopt;
+  Eigen::MatrixXd fisher = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd vector = Eigen::VectorXd::Zero(n);
+  double since_onset_s = 0.0;
+  for (const ChangeWindowEpoch& e : window) {
+    if (e.evidence->vector.size() != n) return std::nullopt;  // a site registered since
+    fisher += e.evidence->fisher;
+    vector += e.evidence->vector;
+    since_onset_s += e.dt_s;
+  }
+  const std::optional<OnsetTest> t = onset_test(fisher, vector, before, since_onset_s, test);
+  if (!t) return std::nullopt;
+  const std::vector<int> candidates = candidates_of(static_cast<int>(n / kBiasPerSite), test);
+  const auto glr_of = [&](const std::vector<int>& slots) {
+    return fit(*t, rows_of(slots, test.fixed), false).glr;
+  };
+  const double blamed_glr = glr_of(blamed);
+  std::vector<int> best = blamed;
+  double best_glr = blamed_glr;
+  // One site swapped at a time, while that explains the window better.
+  for (std::size_t round = 0; round < candidates.size(); ++round) {
+    bool swapped_any = false;
+    for (std::size_t i = 0; i < best.size(); ++i) {
+      for (int s : candidates) {
+        if (std::find(best.begin(), best.end(), s) != best.end()) continue;
+        std::vector<int> swapped = best;
+        swapped[i] = s;
+        const double g = glr_of(swapped);
+        if (g > best_glr) {
+          best = std::move(swapped);
+          best_glr = g;
+          swapped_any = true;
+        }
+      }
+    }
+    if (!swapped_any) break;
+  }
+  if (best_glr < blamed_glr + test.isolation_margin) return std::nullopt;
+  LocatedChange out = located_of(*t, 0, best, test, n);
+  out.plausible_onsets = {{0, 1.0}};
   return out;
 }
 

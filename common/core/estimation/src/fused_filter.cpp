@@ -122,7 +122,19 @@ std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Info
   std::vector<ChangeWindowEpoch> epochs;
   for (const WindowEpoch& w : window_) epochs.push_back({&w.evidence, &w.before, w.dt_s});
   test_.testable = testable;
+  if (review_ && window_.front().epoch != review_->onset_epoch) review_.reset();
   const std::optional<LocatedChange> located = locate_change(epochs, test_);
+  if (!located && review_) {
+    epochs.front().before = &review_->before;
+    if (std::optional<LocatedChange> revised =
+            review_blame(epochs, review_->before, review_->slots, test_)) {
+      // A wrong blame undone: the window run again from the same onset with the sites that
+      // explain it re-inflated instead (the sites blamed first keep what they had learnt).
+      review_->slots = revised->slots;
+      run_window_again(review_->before, review_->slots);
+      return DetectedChange{review_->onset_epoch, std::move(*revised)};
+    }
+  }
   if (!located) {
     estimate_ = step(estimate_, dt_s, gained);
     return std::nullopt;
@@ -136,6 +148,7 @@ std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Info
   // have begun as early as this one. Their start is the estimate with the re-inflation, so that
   // the sites blamed here are not tested again from before it.
   const std::size_t from = located->onset;
+  review_ = Review{window_[from].epoch, window_[from].before, located->slots};
   const Eigen::MatrixXd grow = reinflation(located->slots);
   const auto run_from = [&](std::size_t onset) {
     Estimate e = window_[onset].before;
@@ -172,6 +185,17 @@ std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Info
   return change;
 }
 
+void FusedFilter::run_window_again(const Estimate& before, const std::vector<int>& slots) {
+  window_.front().before = before;
+  window_.front().before.covariance += reinflation(slots);
+  Estimate e = window_.front().before;
+  for (std::size_t j = 0; j < window_.size(); ++j) {
+    if (j > 0) window_[j].before = e;
+    e = step(e, window_[j].dt_s, window_[j].gained);
+  }
+  estimate_ = std::move(e);
+}
+
 void FusedFilter::save(CheckpointWriter& w) const {
   save_information(last_sum_, w);
   save_estimate(estimate_, w);
@@ -183,6 +207,13 @@ void FusedFilter::save(CheckpointWriter& w) const {
     save_information(e.gained, w);
     w.matrix(e.evidence.fisher);
     w.matrix(e.evidence.vector);
+  }
+  w.boolean(review_.has_value());
+  if (review_) {
+    w.i64(review_->onset_epoch);
+    save_estimate(review_->before, w);
+    w.u64(review_->slots.size());
+    for (int s : review_->slots) w.i64(s);
   }
 }
 
@@ -200,6 +231,21 @@ void FusedFilter::load(CheckpointReader& r, int dim) {
     read_matrix_of(r, "a window epoch's Fisher information", e.evidence.fisher, dim, dim);
     read_matrix_of(r, "a window epoch's evidence vector", e.evidence.vector, dim, 1);
     window_.push_back(std::move(e));
+  }
+  review_.reset();
+  if (r.boolean("whether the latest change is under review")) {
+    Review v;
+    v.onset_epoch = r.i64("the reviewed change's onset");
+    load_estimate(r, "the reviewed change's estimate", v.before, dim);
+    v.slots.resize(r.count("the reviewed change's sites"));
+    for (int& s : v.slots) {
+      const std::int64_t slot = r.i64("a reviewed change's site");
+      if (slot < 0 || slot >= dim / kBiasPerSite)
+        throw CheckpointError("a reviewed change's site " + std::to_string(slot) +
+                              " is not one of the " + std::to_string(dim / kBiasPerSite));
+      s = static_cast<int>(slot);
+    }
+    review_ = std::move(v);
   }
 }
 

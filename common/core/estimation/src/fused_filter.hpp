@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include "radreg/core/change_evidence.hpp"
@@ -59,11 +60,22 @@ class FusedFilter {
   // The re-inflation of the sites that stepped, as a covariance to add.
   Eigen::MatrixXd reinflation(const std::vector<int>& slots) const;
 
+  // The latest change while its onset is the window's first epoch: reviewed every epoch
+  // (review_blame) from the estimate it had before the re-inflation.
+  struct Review {
+    std::int64_t onset_epoch = 0;
+    Estimate before;
+    std::vector<int> slots;
+  };
+  // Runs the window again from its first epoch, `before` with these sites re-inflated.
+  void run_window_again(const Estimate& before, const std::vector<int>& slots);
+
   DriftSettings drift_;
   ChangeDetectionSettings detection_;
   Information last_sum_;
   Estimate estimate_;
   std::deque<WindowEpoch> window_;
+  std::optional<Review> review_;
   std::vector<int> fixed_;  // the prior's fixed rows
   ChangeTest test_;         // thresholds from the settings, rows and walk from the prior
 };

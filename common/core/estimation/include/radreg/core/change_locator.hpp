@@ -72,4 +72,13 @@ struct ChangeTest {
 std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> window,
                                            const ChangeTest& test);
 
+// After a change is declared the evidence since its onset keeps growing, and a wrong blame
+// shows: the sites blamed (`blamed`) are judged again from the same onset (the window's first
+// epoch) against the estimate before their re-inflation (`before`), and every set of as many
+// sites with one swapped. A set whose GLR exceeds theirs by the isolation margin is returned
+// (onset 0); nothing while the blamed sites still explain the window best.
+std::optional<LocatedChange> review_blame(std::span<const ChangeWindowEpoch> window,
+                                          const Estimate& before, const std::vector<int>& blamed,
+                                          const ChangeTest& test);
+
 }  // namespace radreg::core
