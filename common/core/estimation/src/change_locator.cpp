@@ -85,6 +85,30 @@ double threshold_of(const ChangeTest& test, std::size_t dof) {
   return test.threshold[std::min(dof, test.threshold.size() - 1)];
 }
 
+// One site of `blamed` swapped for a candidate at a time, while that raises the set's GLR
+// (`score` of a set; it is called for every swap tried, `glr` is the set's before the swap).
+template <class Score>
+void swap_while_better(std::vector<int>& blamed, double& glr, const std::vector<int>& candidates,
+                       const Score& score) {
+  for (std::size_t round = 0; round < candidates.size(); ++round) {
+    bool swapped_any = false;
+    for (std::size_t i = 0; i < blamed.size(); ++i) {
+      for (int s : candidates) {
+        if (std::find(blamed.begin(), blamed.end(), s) != blamed.end()) continue;
+        std::vector<int> swapped = blamed;
+        swapped[i] = s;
+        const double g = score(swapped);
+        if (g > glr) {
+          blamed = std::move(swapped);
+          glr = g;
+          swapped_any = true;
+        }
+      }
+    }
+    if (!swapped_any) return;
+  }
+}
+
 // The sites informed enough to test that have a parameter to test.
 std::vector<int> candidates_of(int sites, const ChangeTest& test) {
   std::vector<int> candidates;
@@ -185,24 +209,11 @@ std::optional<LocatedChange> locate_change(std::span<const ChangeWindowEpoch> wi
   // order alone can take, for two sites that stepped, one of them with the site both are
   // compared with (which explains part of either).
   const auto improve_by_swaps = [&] {
-    for (std::size_t round = 0; round < candidates.size(); ++round) {
-      bool swapped_any = false;
-      for (std::size_t i = 0; i < blamed.size(); ++i) {
-        for (int s : candidates) {
-          if (std::find(blamed.begin(), blamed.end(), s) != blamed.end()) continue;
-          std::vector<int> swapped = blamed;
-          swapped[i] = s;
-          const auto [g, j] = best_onset(swapped);
-          if (g > glr) {
-            blamed = std::move(swapped);
-            glr = g;
-            onset = j;
-            swapped_any = true;
-          }
-        }
-      }
-      if (!swapped_any) return;
-    }
+    swap_while_better(blamed, glr, candidates, [&](const std::vector<int>& swapped) {
+      const auto [g, j] = best_onset(swapped);
+      if (g > glr) onset = j;
+      return g;
+    });
   };
   // More sites while one explains significantly more than those already blamed (at the onset
   // of the sites blamed so far).
@@ -301,24 +312,7 @@ std::optional<LocatedChange> review_blame(std::span<const ChangeWindowEpoch> win
   const double blamed_glr = glr_of(blamed);
   std::vector<int> best = blamed;
   double best_glr = blamed_glr;
-  // One site swapped at a time, while that explains the window better.
-  for (std::size_t round = 0; round < candidates.size(); ++round) {
-    bool swapped_any = false;
-    for (std::size_t i = 0; i < best.size(); ++i) {
-      for (int s : candidates) {
-        if (std::find(best.begin(), best.end(), s) != best.end()) continue;
-        std::vector<int> swapped = best;
-        swapped[i] = s;
-        const double g = glr_of(swapped);
-        if (g > best_glr) {
-          best = std::move(swapped);
-          best_glr = g;
-          swapped_any = true;
-        }
-      }
-    }
-    if (!swapped_any) break;
-  }
+  swap_while_better(best, best_glr, candidates, glr_of);
   if (best_glr < blamed_glr + test.isolation_margin) return std::nullopt;
   LocatedChange out = located_of(*t, 0, best, test, n);
   out.plausible_onsets = {{0, 1.0}};
