@@ -35,6 +35,7 @@ FROM debian:12
 COPY --from=build /runtime-packages /usr/share/radreg/runtime-packages
 RUN apt-get update -qq \
  && xargs -a /usr/share/radreg/runtime-packages apt-get install -y -qq --no-install-recommends \
+ && apt-get install -y -qq --no-install-recommends openssl \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --home-dir /var/lib/radreg --create-home radreg \
  && install -d -o radreg -g radreg /var/lib/radreg/state
@@ -43,6 +44,11 @@ COPY --from=build /src/build/release/bin/radreg-registrar /src/build/release/bin
 COPY deploy/config /etc/radreg/config
 COPY deploy/scenarios /etc/radreg/scenarios
 COPY deploy/qos /etc/radreg/qos
+# The compose topology's DDS-Security (compose-secure.yaml): its identities container runs
+# make-identities.sh, which runs make-pki.sh (openssl, above) with radreg's topic table.
+COPY deploy/security/make-pki.sh /usr/local/share/radreg/deploy/security/
+COPY deploy/docker/make-identities.sh /usr/local/share/radreg/deploy/docker/
+COPY idl/topics.txt /usr/local/share/radreg/idl/
 # Containers share no /dev/shm: talk UDP. Domain 0 unless RADREG_DOMAIN says otherwise.
 ENV RADREG_DDS_TRANSPORT=udp RADREG_DOMAIN=0
 USER radreg

@@ -5,7 +5,8 @@
 # No top-level `name:` (docker-compose v1 rejects it): the project name is the -p option.
 # The image is built with the host's network (apt in the build stage; no NAT needed).
 # The registrar keeps its checkpoint in the volume registrar-state, so a registrar container
-# killed and started again goes on from it. tests/compose/compose.sh runs this topology.
+# killed and started again goes on from it. tests/compose/compose.sh runs this topology, plain
+# and with DDS-Security (compose-secure.yaml on top of this file).
 x-radreg: &radreg
   build: {context: ../.., dockerfile: deploy/docker/Dockerfile, network: host}
   image: radreg:latest
@@ -24,16 +25,16 @@ services:
   site-a:
     <<: *radreg
     command: [radreg-site, --config, /etc/radreg/config/site-a.yaml, --speed, "3.5"]
-    depends_on: [registrar]
+    depends_on: {registrar: {condition: service_started}}
   site-b:
     <<: *radreg
     command: [radreg-site, --config, /etc/radreg/config/site-b.yaml, --speed, "3.5"]
-    depends_on: [registrar]
+    depends_on: {registrar: {condition: service_started}}
   monitor:
     <<: *radreg
     command: [radreg-monitor, --every, "5"]
     tty: true
-    depends_on: [registrar]
+    depends_on: {registrar: {condition: service_started}}
 
 networks:
   radar: {driver: bridge}

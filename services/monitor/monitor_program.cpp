@@ -161,7 +161,8 @@ void add_monitor_options(CLI::App& cli, MonitorOptions& o) {
       ->capture_default_str();
   cli.add_flag("--status", o.status,
                "with --json: print RegistrarStatus instead of the estimate (with --once the "
-               "latest one; live, a JSON line for each one published)");
+               "latest one; live, a JSON line for each one published); reads radreg/status "
+               "alone");
   cli.add_option("--every", o.every_s, "live mode: redraw at most every this many seconds")
       ->check(CLI::Range(0.0, 3600.0));
   cli.add_option("--truth", o.truth_file,
@@ -184,7 +185,11 @@ MonitorProgram::MonitorProgram(MonitorOptions options, const dds::DdsSettings& s
       settings_(settings),
       truth_(std::move(truth)),
       participant_(std::make_unique<dds::Participant>(settings, "radreg-monitor")),
-      bias_reader_(participant_->open_reader<radreg::BiasEstimate>(dds::bias_reader_qos(1))),
+      // With --status only radreg/status is read: an identity whose permissions allow that
+      // topic alone (a registrar's, for its container's healthcheck) serves.
+      bias_reader_(options_.status
+                       ? dds::Reader<radreg::BiasEstimate>()
+                       : participant_->open_reader<radreg::BiasEstimate>(dds::bias_reader_qos(1))),
       status_reader_(participant_->open_reader<radreg::RegistrarStatus>(dds::status_reader_qos())) {
 }
 
