@@ -34,6 +34,7 @@ add_library(radreg_core STATIC
   settings/src/registrar_config.cpp
   fusion/src/fusion.cpp
   fusion/src/fusion_node.cpp
+  fusion/src/fusion_records.cpp
   pipeline/src/aligned_unit.cpp
   pipeline/src/publication_policy.cpp
   pipeline/src/registrar.cpp

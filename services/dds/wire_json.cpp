@@ -73,6 +73,7 @@ nlohmann::json to_json(const radreg::RegistrarStatus& s) {
           {"evicted_targets", s.evicted_targets()},
           {"rank", s.rank()},
           {"publishing", s.publishing()},
+          {"fuse_shards", s.fuse_shards()},
           {"close_to_publication_p50_us", s.close_to_publication_p50_us()},
           {"close_to_publication_p99_us", s.close_to_publication_p99_us()},
           {"close_to_publication_histogram",

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "radreg/core/checkpoint.hpp"
 
@@ -115,6 +116,37 @@ std::string move_checkpoint_aside(const std::string& path) {
     aside = fmt::format("{}.refused-{}-{}", path, stamp, i);
   if (::rename(path.c_str(), aside.c_str()) != 0) system_error("cannot move aside", path);
   return aside;
+}
+
+bool restore_checkpoint_file(const std::string& path, double period_s,
+                             const std::function<void(core::CheckpointReader&)>& restore,
+                             const std::function<void()>& clean) {
+  std::string why;
+  try {
+    const std::optional<std::string> payload = read_checkpoint_file(path);
+    if (!payload) {
+      spdlog::info("checkpoint {}: none yet; starting clean, writing one every {} s", path,
+                   period_s);
+      return false;
+    }
+    core::CheckpointReader r(*payload);
+    restore(r);
+    if (!r.at_end()) r.fail("bytes after the end of the state");
+    return true;
+  } catch (const CheckpointFileError& e) {
+    why = e.what();
+  } catch (const core::CheckpointError& e) {
+    why = fmt::format("{} cannot be restored: {}", path, e.what());
+  }
+  clean();
+  try {
+    const std::string aside = move_checkpoint_aside(path);
+    spdlog::error("checkpoint refused: {}. Moved aside to {}; starting clean", why, aside);
+  } catch (const CheckpointFileError& e) {
+    spdlog::error("checkpoint refused: {}. Starting clean; and it could not be moved aside: {}",
+                  why, e.what());
+  }
+  return false;
 }
 
 }  // namespace radreg::registrar

@@ -34,8 +34,13 @@ std::optional<std::string> Failover::preferred(std::int64_t now_ns) const {
   return best;
 }
 
+void Failover::hold(std::int64_t until_ns) {
+  hold_until_ns_ = until_ns;
+  publishing_ = false;
+}
+
 bool Failover::decide(std::int64_t now_ns) {
-  const bool publish = !preferred(now_ns).has_value();
+  const bool publish = now_ns >= hold_until_ns_ && !preferred(now_ns).has_value();
   if (publish == publishing_) return false;
   publishing_ = publish;
   return true;

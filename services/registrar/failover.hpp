@@ -21,6 +21,9 @@ class Failover {
   void gone(const std::string& id);
   // The alive registrar preferred to this one, if any.
   std::optional<std::string> preferred(std::int64_t now_ns) const;
+  // Stands by until `until_ns` whatever it hears: a process that starts (or restarts) first
+  // hears who else is alive, so that it never publishes beside a better-ranked one.
+  void hold(std::int64_t until_ns);
   // Decides again; true when this registrar's role changed (publishing() tells which way).
   bool decide(std::int64_t now_ns);
   bool publishing() const { return publishing_; }
@@ -38,6 +41,7 @@ class Failover {
   std::int64_t timeout_ns_;
   std::map<std::string, Peer> peers_;
   bool publishing_ = true;
+  std::int64_t hold_until_ns_ = 0;
 };
 
 }  // namespace radreg::registrar

@@ -3,12 +3,14 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "checkpoint_file.hpp"
 #include "dds/convert.hpp"
 #include "dds/fusion_convert.hpp"
 #include "radreg/app/version.hpp"
@@ -21,7 +23,12 @@ FusionService::FusionService(const RegistrarServiceConfig& config)
           config.engine, config.fuse_shards,
           [this](const core::EpochEstimate& e) { on_estimate(e); },
           [this](const core::FusedState& s) { on_state(s); }),
-      bias_(config.publication, config.id, std::string(core::to_string(config.engine.estimator))) {
+      bias_(config.publication, config.id, std::string(core::to_string(config.engine.estimator))),
+      failover_(config.id, static_cast<std::uint32_t>(config.rank),
+                std::llround(config.failover_timeout_s * 1e9)),
+      checkpoints_(!config.checkpoint_file.empty(), std::llround(config.checkpoint_period_s * 1e9),
+                   app::wall_clock_ns()) {
+  restore_checkpoint();
   participant_ = std::make_unique<dds::Participant>(config_.dds, "radreg-registrar " + config_.id);
   state_writer_ = participant_->open_writer<radreg::FusedState>(
       dds::fused_state_writer_qos(config_.state_history));
@@ -30,11 +37,82 @@ FusionService::FusionService(const RegistrarServiceConfig& config)
   listener_ = std::make_unique<dds::WakeListener>(wake_);
   information_reader_ = participant_->open_reader<radreg::EpochInformation>(
       dds::information_reader_qos(config_.state_history), listener_.get());
+  status_reader_ = participant_->open_reader<radreg::RegistrarStatus>(dds::status_reader_qos());
 }
 
 FusionService::~FusionService() {
   information_reader_ = {};  // its listener detached before the queue it fills goes away
+  status_reader_ = {};
   participant_.reset();
+}
+
+// What the checkpoint holds: the fusion node's state (core::FusionNode::save), the bias
+// publications and the changes it reported.
+void FusionService::restore_checkpoint() {
+  const std::string& file = config_.checkpoint_file;
+  if (file.empty()) return;
+  std::string id;
+  const auto restore = [&](core::CheckpointReader& r) {
+    r.tag("radreg fusion node 1");
+    id = r.text("the fusion node's id");
+    const std::uint64_t publications = r.u64("the bias publications");
+    ChangeLog changes;
+    changes.load(r);
+    node_.load(r);  // changes nothing unless all of it was read
+    bias_.set_publications(publications);
+    changes_ = std::move(changes);
+  };
+  const auto clean = [&] {
+    bias_.set_publications(0);
+    changes_.clear();
+  };
+  if (!restore_checkpoint_file(file, config_.checkpoint_period_s, restore, clean)) return;
+  spdlog::info(
+      "checkpoint {} (of fusion node {}) restored: {} epochs fused{}; the shards' parts after it "
+      "come from their history",
+      file, id, node_.counters().epochs_fused,
+      node_.last_fused() ? fmt::format(", the last {}", *node_.last_fused()) : std::string());
+}
+
+void FusionService::write_checkpoint() {
+  core::CheckpointWriter w;
+  w.tag("radreg fusion node 1");
+  w.text(config_.id);
+  w.u64(bias_.publications());
+  changes_.save(w);
+  node_.save(w);
+  try {
+    write_checkpoint_file(config_.checkpoint_file, w.bytes());
+  } catch (const CheckpointFileError& e) {
+    spdlog::error("checkpoint not written: {}", e.what());
+  }
+}
+
+void FusionService::take_peer_status(std::int64_t now) {
+  status_reader_.take(
+      [&](const radreg::RegistrarStatus& s) {
+        // Only fusion nodes: a shard's status says nothing of who publishes the estimate.
+        if (s.fuse_shards() > 0) failover_.heard(s.registrar_id(), s.rank(), now);
+      },
+      [&](const radreg::RegistrarStatus& key) { failover_.gone(key.registrar_id()); });
+}
+
+void FusionService::decide_publishing(std::int64_t now) {
+  if (!failover_.decide(now)) return;
+  if (publishing()) {
+    spdlog::warn(
+        "fusion node {} (rank {}) publishes radreg/bias and radreg/fused_state: no fusion node of "
+        "a better rank heard from for {} s",
+        config_.id, config_.rank, config_.failover_timeout_s);
+    // The shards may await a state the last publisher fused and never wrote.
+    for (const core::FusedState& s : recent_states_) on_state(s);
+    if (node_.latest()) bias_.publish(*node_.latest(), std::nullopt);
+  } else {
+    const std::string preferred = failover_.preferred(now).value_or("?");
+    spdlog::warn("fusion node {} (rank {}) stands by: fusion node {} (rank {}) publishes",
+                 config_.id, config_.rank, preferred, failover_.rank_of(preferred));
+  }
+  publish_status();
 }
 
 void FusionService::stop() {
@@ -49,12 +127,9 @@ int FusionService::run() {
       config_.id, config_.dds.domain, config_.fuse_shards,
       core::to_string(config_.engine.estimator),
       static_cast<double>(config_.engine.epoch_ns) * 1e-9);
-  if (!config_.checkpoint_file.empty()) {
-    spdlog::info(
-        "the fusion node keeps no checkpoint ({} is not used): restarted, it is rebuilt from the "
-        "parts the shards' writers keep",
-        config_.checkpoint_file);
-  }
+  // Stands by until it has heard who else is alive: never a second publisher beside a better
+  // one that runs already.
+  failover_.hold(app::wall_clock_ns() + std::llround(config_.failover_timeout_s * 1e9));
   std::vector<int> wakes(256);
   std::int64_t last_status_ns = 0;
   const auto status_period = std::llround(config_.status_period_s * 1e9);
@@ -67,14 +142,21 @@ int FusionService::run() {
     take_parts();
     pass_ns_.reset();
     const std::int64_t now = app::wall_clock_ns();
+    take_peer_status(now);
+    decide_publishing(now);
     report_waiting(now);
-    if (node_.latest()) bias_.refresh(*node_.latest(), now, pass_ns_);
+    if (publishing() && node_.latest()) bias_.refresh(*node_.latest(), now, pass_ns_);
+    if (checkpoints_.due(now)) {
+      write_checkpoint();
+      checkpoints_.written(now);
+    }
     if (now - last_status_ns >= status_period) {
       publish_status();
       last_status_ns = now;
     }
   }
   publish_status();
+  if (checkpoints_.on()) write_checkpoint();
   const auto& c = node_.counters();
   spdlog::info("registrar {}: stopping; {} parts, {} epochs fused, {} bias publications",
                config_.id, c.parts, c.epochs_fused, bias_.publications());
@@ -140,6 +222,12 @@ void FusionService::report_waiting(std::int64_t now) {
 }
 
 void FusionService::on_state(const core::FusedState& s) {
+  if (recent_states_.empty() || recent_states_.back().epoch_index < s.epoch_index) {
+    recent_states_.push_back(s);
+    while (recent_states_.size() > static_cast<std::size_t>(std::max(1, config_.state_history)))
+      recent_states_.pop_front();
+  }
+  if (!publishing()) return;  // a standby fuses everything and writes nothing
   radreg::FusedState wire = dds::to_wire(s, config_.id);
   if (!state_writer_.write(wire))
     spdlog::error("cannot write the FusedState of epoch {}", s.epoch_index);
@@ -147,7 +235,7 @@ void FusionService::on_state(const core::FusedState& s) {
 
 void FusionService::on_estimate(const core::EpochEstimate& e) {
   const bool changed = changes_.add(e);
-  bias_.offer(e, pass_ns_);
+  if (publishing()) bias_.offer(e, pass_ns_);
   if (changed) publish_status();
 }
 
@@ -188,7 +276,9 @@ void FusionService::publish_status() {
   s.queue_depth(information_reader_.unread());
   s.bias_publications(bias_.publications());
   s.health(health());
-  s.publishing(true);
+  s.rank(static_cast<std::uint32_t>(config_.rank));
+  s.publishing(publishing());
+  s.fuse_shards(static_cast<std::uint32_t>(config_.fuse_shards));
   bias_.report_latency(s);
   status_writer_.write(s);
 }

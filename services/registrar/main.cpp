@@ -51,8 +51,9 @@ int main(int argc, char** argv) {
           })
           ->each([&](const std::string& v) { shard_spec = registrar::parse_shard(v); });
   cli.add_option("--fuse", fuse,
-                 "N: run as the fusion node of N shards: fuse their radreg/information and "
-                 "publish radreg/bias and radreg/fused_state")
+                 "N: run as a fusion node of N shards: fuse their radreg/information and "
+                 "publish radreg/bias and radreg/fused_state (of several fusion nodes, the "
+                 "alive one of lowest --rank; the others stand by)")
       ->check(CLI::Range(1, 256))
       ->excludes(shard_option);
   cli.footer(radreg::config::section_help("registrar", registrar::registrar_section_keys()) + "\n" +

@@ -95,56 +95,39 @@ std::unique_ptr<core::Registrar> RegistrarService::make_registrar() {
 void RegistrarService::restore_checkpoint() {
   const std::string& file = config_.checkpoint_file;
   if (file.empty()) return;
-  std::string why;
-  try {
-    const std::optional<std::string> payload = read_checkpoint_file(file);
-    if (!payload) {
-      spdlog::info("checkpoint {}: none yet; starting clean, writing one every {} s", file,
-                   config_.checkpoint_period_s);
-      return;
-    }
-    core::CheckpointReader r(*payload);
+  std::string id;
+  const auto restore = [&](core::CheckpointReader& r) {
     r.tag("radreg registrar service 2");
-    const std::string id = r.text("the registrar id");
+    id = r.text("the registrar id");
     bias_.set_publications(r.u64("the bias publications"));
     changes_.load(r);
     last_site_restart_ = r.text("the last site restart");
     invalid_sites_ = r.u64("the invalid site descriptors");
     registrar_->restore(r);
-    if (!r.at_end()) r.fail("bytes after the end of the state");
-    const std::int64_t now = app::wall_clock_ns();
-    std::vector<core::Plot> none;
-    for (const core::SiteId& site : registrar_->site_ids()) {
-      startup_hold_.site_registered(site, now, none);
-      last_heard_ns_.try_emplace(site, now);
-    }
-    const auto& c = registrar_->counters();
-    spdlog::info(
-        "checkpoint {} (of registrar {}) restored: {} sites, {} targets, {} plots accepted, {} "
-        "epochs closed{}; plots after it come from the sites' history",
-        file, id, registrar_->site_ids().size(), registrar_->targets_held(), c.accepted,
-        c.epochs_closed,
-        registrar_->latest() ? fmt::format(", latest epoch {}", registrar_->latest()->epoch_index)
-                             : std::string());
-    return;
-  } catch (const CheckpointFileError& e) {
-    why = e.what();
-  } catch (const core::CheckpointError& e) {
-    why = fmt::format("{} cannot be restored: {}", file, e.what());
+  };
+  // Nothing of a refused one is kept: a fresh engine and fresh counters.
+  const auto clean = [&] {
+    registrar_ = make_registrar();
+    bias_.set_publications(0);
+    changes_.clear();
+    last_site_restart_.clear();
+    invalid_sites_ = 0;
+  };
+  if (!restore_checkpoint_file(file, config_.checkpoint_period_s, restore, clean)) return;
+  const std::int64_t now = app::wall_clock_ns();
+  std::vector<core::Plot> none;
+  for (const core::SiteId& site : registrar_->site_ids()) {
+    startup_hold_.site_registered(site, now, none);
+    last_heard_ns_.try_emplace(site, now);
   }
-  // Nothing of it is kept: a fresh engine and fresh counters, never a mix of two states.
-  registrar_ = make_registrar();
-  bias_.set_publications(0);
-  changes_.clear();
-  last_site_restart_.clear();
-  invalid_sites_ = 0;
-  try {
-    const std::string aside = move_checkpoint_aside(file);
-    spdlog::error("checkpoint refused: {}. Moved aside to {}; starting clean", why, aside);
-  } catch (const CheckpointFileError& e) {
-    spdlog::error("checkpoint refused: {}. Starting clean; and it could not be moved aside: {}",
-                  why, e.what());
-  }
+  const auto& c = registrar_->counters();
+  spdlog::info(
+      "checkpoint {} (of registrar {}) restored: {} sites, {} targets, {} plots accepted, {} "
+      "epochs closed{}; plots after it come from the sites' history",
+      file, id, registrar_->site_ids().size(), registrar_->targets_held(), c.accepted,
+      c.epochs_closed,
+      registrar_->latest() ? fmt::format(", latest epoch {}", registrar_->latest()->epoch_index)
+                           : std::string());
 }
 
 void RegistrarService::write_checkpoint() {

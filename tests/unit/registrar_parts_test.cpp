@@ -29,6 +29,20 @@ TEST(Failover, PublishesAloneAndStandsByForABetterRank) {
   EXPECT_FALSE(f.decide(2 * kS));  // still standing by
 }
 
+TEST(Failover, HeldItStandsByUntilTheHoldEndsThenDecidesOnWhatItHeard) {
+  Failover alone("a", 0, 3 * kS);
+  alone.hold(2 * kS);
+  EXPECT_FALSE(alone.publishing());
+  EXPECT_FALSE(alone.decide(kS));  // held: no publisher yet, whatever its rank
+  EXPECT_TRUE(alone.decide(2 * kS));
+  EXPECT_TRUE(alone.publishing());
+  Failover behind("b", 1, 3 * kS);
+  behind.hold(2 * kS);
+  behind.heard("a", 0, kS);
+  EXPECT_FALSE(behind.decide(2 * kS));  // a better one heard while held: it stays standing by
+  EXPECT_FALSE(behind.publishing());
+}
+
 TEST(Failover, TakesOverWhenTheBetterOneIsSilentForTheTimeoutOrGone) {
   Failover f("b", 1, 3 * kS);
   f.heard("a", 0, 0);

@@ -76,6 +76,7 @@ class ShardedNetwork {
           continue;
         }
         node_->add(p);
+        delivered_.push_back(p);  // the shards' writers keep their parts for a late reader
         moved = true;
       }
       for (auto& shard : shards_) {
@@ -111,6 +112,21 @@ class ShardedNetwork {
     shards_[static_cast<std::size_t>(i)] = std::move(r);
   }
   FusionNode& node() { return *node_; }
+  // The fusion node killed and started again from `checkpoint`: what it fused since is lost
+  // (its estimates of those epochs are taken back here: they come again), and the shards'
+  // parts it had read are read again from their writers' history.
+  void restart_node(const std::string& checkpoint) {
+    auto node = std::make_unique<FusionNode>(
+        cfg_, node_->shards(), [this](const EpochEstimate& e) { epochs.push_back(e); },
+        [this](const FusedState& s) { states_.push_back(s); });
+    CheckpointReader r(checkpoint);
+    node->load(r);
+    ASSERT_TRUE(r.at_end());
+    const std::int64_t last = node->last_fused().value_or(-1);
+    std::erase_if(epochs, [&](const EpochEstimate& e) { return e.epoch_index > last; });
+    node_ = std::move(node);
+    for (const EpochInformation& p : delivered_) node_->add(p);
+  }
 
   std::vector<EpochEstimate> epochs;
 
@@ -120,6 +136,7 @@ class ShardedNetwork {
   std::vector<std::unique_ptr<Registrar>> shards_;
   std::deque<EpochInformation> parts_;
   std::deque<EpochInformation> kept_;
+  std::vector<EpochInformation> delivered_;
   std::vector<FusedState> states_;
 };
 
@@ -217,6 +234,27 @@ TEST_P(ShardedRegistrar, AShardRestartedFromItsCheckpointChangesNothing) {
   net.flush();
   expect_close(whole_, net.epochs);
   EXPECT_GT(net.node().counters().duplicates, 0u) << "the restarted shard sent its parts again";
+}
+
+TEST_P(ShardedRegistrar, AFusionNodeRestartedFromItsCheckpointChangesNothing) {
+  ShardedNetwork net(sc_, cfg_, GetParam().shards);
+  const std::size_t saved_at = plots_.size() / 3;
+  const std::size_t killed_at = plots_.size() / 2;
+  std::string checkpoint;
+  for (std::size_t i = 0; i < plots_.size(); ++i) {
+    if (i == saved_at) {
+      net.deliver();
+      CheckpointWriter w;
+      net.node().save(w);
+      checkpoint = w.bytes();
+    }
+    if (i == killed_at) net.restart_node(checkpoint);
+    net.submit(plots_[i]);
+    if (i % 29 == 28) net.deliver();
+  }
+  net.flush();
+  expect_close(whole_, net.epochs);
+  EXPECT_GT(net.node().counters().duplicates, 0u) << "the parts before the checkpoint came again";
 }
 
 TEST_P(ShardedRegistrar, AMissingShardHoldsTheFusionAndIsNamed) {

@@ -55,6 +55,8 @@ Fusion::Fusion(const RegistrarConfig& config) : config_(config) {
 }
 
 Fusion::~Fusion() = default;
+Fusion::Fusion(Fusion&&) noexcept = default;
+Fusion& Fusion::operator=(Fusion&&) noexcept = default;
 
 void Fusion::set_sites(const std::vector<SiteId>& sites, const std::vector<BiasModel>& given) {
   std::vector<BiasModel> models = given;

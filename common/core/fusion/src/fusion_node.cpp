@@ -2,6 +2,10 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "fusion_records.hpp"
+#include "radreg/core/types.hpp"
 
 namespace radreg::core {
 
@@ -125,6 +129,94 @@ std::optional<FusionNode::Waiting> FusionNode::waiting() const {
     if (next_part(i, w.epoch) == nullptr) w.shards.push_back(i);
   }
   return w;
+}
+
+namespace {
+
+void save_optional_part(const std::optional<EpochInformation>& p, CheckpointWriter& w) {
+  w.boolean(p.has_value());
+  if (!p) return;
+  w.u64(p->sites.size());  // a part over fewer sites than the fusion (a shard behind)
+  save_part(*p, w);
+}
+
+std::optional<EpochInformation> load_optional_part(CheckpointReader& r) {
+  if (!r.boolean("whether a part is held")) return std::nullopt;
+  const auto sites = r.count("a held part's sites");
+  return load_part(r, static_cast<int>(kBiasPerSite * sites));
+}
+
+}  // namespace
+
+void FusionNode::save(CheckpointWriter& w) const {
+  w.tag("fusion node");
+  w.i64(shards_);
+  w.u64(fusion_.sites().size());
+  for (const SiteId& s : fusion_.sites()) w.text(s);
+  w.u64(fusion_.bias_models().size());
+  for (BiasModel m : fusion_.bias_models()) w.u64(m.estimated);
+  fusion_.save(w);
+  w.u64(held_.size());
+  for (const auto& [epoch, slot] : held_) {
+    w.i64(epoch);
+    for (int i = 0; i < shards_; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      save_optional_part(k < slot.size() ? slot[k] : std::nullopt, w);
+    }
+  }
+  for (const auto& p : last_) save_optional_part(p, w);
+  w.optional_i64(last_fused_);
+  w.optional_i64(last_lost_);
+  w.boolean(latest_.has_value());
+  if (latest_) save_epoch(*latest_, w);
+  for (std::uint64_t v : {counters_.parts, counters_.duplicates, counters_.epochs_fused,
+                          counters_.skipped, counters_.lost_epochs})
+    w.u64(v);
+}
+
+void FusionNode::load(CheckpointReader& r) {
+  r.tag("fusion node");
+  const std::int64_t shards = r.i64("the fusion node's shard count");
+  if (shards != shards_) {
+    r.fail("a fusion node of " + std::to_string(shards) + " shards, this one fuses " +
+           std::to_string(shards_));
+  }
+  std::vector<SiteId> sites(r.count("the fusion's sites"));
+  for (SiteId& s : sites) s = r.text("a site of the fusion");
+  std::vector<BiasModel> models(r.count("the fusion's bias models"));
+  for (BiasModel& m : models) m.estimated = static_cast<std::uint8_t>(r.u64("a bias model"));
+  // Restored into a new Fusion, swapped in only once all of it was read.
+  Fusion fusion(config_);
+  if (!sites.empty()) {
+    try {
+      fusion.set_sites(sites, models);
+    } catch (const FusionProblem& e) {
+      r.fail(std::string("the fusion's sites: ") + e.what());
+    }
+  }
+  fusion.load(r, static_cast<int>(sites.size()));
+  std::map<std::int64_t, std::vector<std::optional<EpochInformation>>> held;
+  const auto epochs = r.count("the epochs held");
+  for (std::size_t e = 0; e < epochs; ++e) {
+    auto& slot = held[r.i64("an epoch held")];
+    for (int i = 0; i < shards_; ++i) slot.push_back(load_optional_part(r));
+  }
+  std::vector<std::optional<EpochInformation>> last;
+  for (int i = 0; i < shards_; ++i) last.push_back(load_optional_part(r));
+  const auto last_fused = r.optional_i64("the last epoch fused");
+  const auto last_lost = r.optional_i64("the last epoch lost");
+  std::optional<EpochEstimate> latest;
+  if (r.boolean("whether an estimate is held")) latest = load_epoch(r);
+  Counters c;
+  for (std::uint64_t* v : {&c.parts, &c.duplicates, &c.epochs_fused, &c.skipped, &c.lost_epochs})
+    *v = r.u64("a fusion node's counter");
+  fusion_ = std::move(fusion);
+  held_ = std::move(held);
+  last_ = std::move(last);
+  last_fused_ = last_fused;
+  last_lost_ = last_lost;
+  latest_ = std::move(latest);
+  counters_ = c;
 }
 
 }  // namespace radreg::core

@@ -76,11 +76,14 @@ class Fusion {
   ~Fusion();
   Fusion(const Fusion&) = delete;
   Fusion& operator=(const Fusion&) = delete;
+  Fusion(Fusion&&) noexcept;
+  Fusion& operator=(Fusion&&) noexcept;
 
   // Sites as a list that only grows at its end, with their bias models (empty: every parameter
   // estimated). A site's model cannot change: FusionProblem.
   void set_sites(const std::vector<SiteId>& sites, const std::vector<BiasModel>& models = {});
   const std::vector<SiteId>& sites() const { return sites_; }
+  const std::vector<BiasModel>& bias_models() const { return bias_models_; }
 
   // Fuses one epoch from its parts, one per shard in shard order. A part over fewer sites (a
   // shard that registered a site later) counts zero for the others; sites that are not a

@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "radreg/core/checkpoint.hpp"
 #include "radreg/core/epoch_estimate.hpp"
 #include "radreg/core/fusion.hpp"
 
@@ -55,6 +56,13 @@ class FusionNode {
   std::optional<std::int64_t> last_lost() const { return last_lost_; }
   int shards() const { return shards_; }
   std::uint64_t bias_changes() const { return fusion_.bias_changes(); }
+
+  // Checkpoint: the fusion, the parts held and the latest fused, the latest estimate and the
+  // counters, so that a fusion node restarted goes on from its last fused epoch (the shards'
+  // parts of it and before are then past). load throws CheckpointError for a checkpoint of
+  // another shard count, and leaves this node as it was.
+  void save(CheckpointWriter& w) const;
+  void load(CheckpointReader& r);
 
  private:
   void fuse_ready();

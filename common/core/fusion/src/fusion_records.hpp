@@ -1,0 +1,17 @@
+#pragma once
+// Checkpoint records of what the fusion holds, shared by the Registrar's checkpoint and the
+// fusion node's: an epoch's estimate and a shard's part of an epoch.
+
+#include "radreg/core/checkpoint.hpp"
+#include "radreg/core/epoch_estimate.hpp"
+#include "radreg/core/fusion.hpp"
+
+namespace radreg::core {
+
+void save_epoch(const EpochEstimate& e, CheckpointWriter& w);
+EpochEstimate load_epoch(CheckpointReader& r);
+void save_part(const EpochInformation& p, CheckpointWriter& w);
+// Throws CheckpointError (r.fail) for a part of another dimension than `dim`.
+EpochInformation load_part(CheckpointReader& r, int dim);
+
+}  // namespace radreg::core
