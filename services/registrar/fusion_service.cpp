@@ -19,10 +19,7 @@ namespace radreg::registrar {
 
 FusionService::FusionService(const RegistrarServiceConfig& config)
     : config_(config),
-      node_(
-          config.engine, config.fuse_shards,
-          [this](const core::EpochEstimate& e) { on_estimate(e); },
-          [this](const core::FusedState& s) { on_state(s); }),
+      node_(make_node()),
       bias_(config.publication, config.id, std::string(core::to_string(config.engine.estimator))),
       failover_(config.id, static_cast<std::uint32_t>(config.rank),
                 std::llround(config.failover_timeout_s * 1e9)),
@@ -38,6 +35,12 @@ FusionService::FusionService(const RegistrarServiceConfig& config)
   information_reader_ = participant_->open_reader<radreg::EpochInformation>(
       dds::information_reader_qos(config_.state_history), listener_.get());
   status_reader_ = participant_->open_reader<radreg::RegistrarStatus>(dds::status_reader_qos());
+}
+
+core::FusionNode FusionService::make_node() {
+  return core::FusionNode(
+      config_.engine, config_.fuse_shards, [this](const core::EpochEstimate& e) { on_estimate(e); },
+      [this](const core::FusedState& s) { on_state(s); });
 }
 
 FusionService::~FusionService() {
@@ -58,11 +61,13 @@ void FusionService::restore_checkpoint() {
     const std::uint64_t publications = r.u64("the bias publications");
     ChangeLog changes;
     changes.load(r);
-    node_.load(r);  // changes nothing unless all of it was read
+    node_.load(r);
     bias_.set_publications(publications);
     changes_ = std::move(changes);
   };
+  // Nothing of a refused one is kept.
   const auto clean = [&] {
+    node_ = make_node();
     bias_.set_publications(0);
     changes_.clear();
   };
@@ -105,7 +110,7 @@ void FusionService::decide_publishing(std::int64_t now) {
         "a better rank heard from for {} s",
         config_.id, config_.rank, config_.failover_timeout_s);
     // The shards may await a state the last publisher fused and never wrote.
-    for (const core::FusedState& s : recent_states_) on_state(s);
+    for (const core::FusedState& s : recent_states_) write_state(s);
     if (node_.latest()) bias_.publish(*node_.latest(), std::nullopt);
   } else {
     const std::string preferred = failover_.preferred(now).value_or("?");
@@ -227,7 +232,10 @@ void FusionService::on_state(const core::FusedState& s) {
     while (recent_states_.size() > static_cast<std::size_t>(std::max(1, config_.state_history)))
       recent_states_.pop_front();
   }
-  if (!publishing()) return;  // a standby fuses everything and writes nothing
+  if (publishing()) write_state(s);  // a standby fuses everything and writes nothing
+}
+
+void FusionService::write_state(const core::FusedState& s) {
   radreg::FusedState wire = dds::to_wire(s, config_.id);
   if (!state_writer_.write(wire))
     spdlog::error("cannot write the FusedState of epoch {}", s.epoch_index);

@@ -43,6 +43,9 @@ class FusionService : public app::Program {
   void report_waiting(std::int64_t now);
   void on_estimate(const core::EpochEstimate& e);
   void on_state(const core::FusedState& s);
+  void write_state(const core::FusedState& s);
+  // A fusion node as at the start, its sinks this service's.
+  core::FusionNode make_node();
   void publish_status();
   std::string health() const;
   void take_peer_status(std::int64_t now);

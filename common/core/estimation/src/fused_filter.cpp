@@ -125,7 +125,6 @@ std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Info
   if (review_ && window_.front().epoch != review_->onset_epoch) review_.reset();
   const std::optional<LocatedChange> located = locate_change(epochs, test_);
   if (!located && review_) {
-    epochs.front().before = &review_->before;
     if (std::optional<LocatedChange> revised =
             review_blame(epochs, review_->before, review_->slots, test_)) {
       // A wrong blame undone: the window run again from the same onset with the sites that
@@ -149,22 +148,29 @@ std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Info
   // the sites blamed here are not tested again from before it.
   const std::size_t from = located->onset;
   review_ = Review{window_[from].epoch, window_[from].before, located->slots};
-  const Eigen::MatrixXd grow = reinflation(located->slots);
-  const auto run_from = [&](std::size_t onset) {
-    Estimate e = window_[onset].before;
-    e.covariance += grow;
-    for (std::size_t j = onset; j < window_.size(); ++j)
-      e = step(e, window_[j].dt_s, window_[j].gained);
-    return e;
-  };
   // The estimate is the mixture of the runs from every onset the window cannot tell apart,
   // weighted by its likelihood: its covariance holds the spread between them (the onset's
-  // uncertainty), which a run from the located onset alone would leave out.
-  Estimate mixture;
-  if (located->plausible_onsets.size() > 1) {
-    std::vector<std::pair<double, Estimate>> runs;
-    for (const LocatedChange::Onset& o : located->plausible_onsets)
-      runs.emplace_back(o.weight, run_from(o.index));
+  // uncertainty), which a run from the located onset alone would leave out. The other onsets'
+  // runs first: those before the located one leave the window below.
+  const Eigen::MatrixXd grow = reinflation(located->slots);
+  std::vector<std::pair<double, Estimate>> runs;
+  double located_weight = 1.0;
+  for (const LocatedChange::Onset& o : located->plausible_onsets) {
+    if (o.index == from) {
+      located_weight = o.weight;
+      continue;
+    }
+    Estimate e = window_[o.index].before;
+    e.covariance += grow;
+    for (std::size_t j = o.index; j < window_.size(); ++j)
+      e = step(e, window_[j].dt_s, window_[j].gained);
+    runs.emplace_back(o.weight, std::move(e));
+  }
+  window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(from));
+  run_window_again(review_->before, located->slots);
+  if (!runs.empty()) {
+    runs.emplace_back(located_weight, estimate_);
+    Estimate mixture;
     mixture.bias = Eigen::VectorXd::Zero(estimate_.bias.size());
     for (const auto& [w, e] : runs) mixture.bias += w * e.bias;
     mixture.covariance =
@@ -173,15 +179,8 @@ std::optional<DetectedChange> FusedFilter::update(std::int64_t epoch, const Info
       const Eigen::VectorXd d = e.bias - mixture.bias;
       mixture.covariance += w * (e.covariance + d * d.transpose());
     }
+    estimate_ = std::move(mixture);
   }
-  window_[from].before.covariance += grow;
-  Estimate e = window_[from].before;
-  for (std::size_t j = from; j < window_.size(); ++j) {
-    if (j > from) window_[j].before = e;
-    e = step(e, window_[j].dt_s, window_[j].gained);
-  }
-  estimate_ = mixture.bias.size() > 0 ? std::move(mixture) : std::move(e);
-  window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(from));
   return change;
 }
 

@@ -5,7 +5,6 @@
 #include <utility>
 
 #include "fusion_records.hpp"
-#include "radreg/core/types.hpp"
 
 namespace radreg::core {
 
@@ -135,15 +134,13 @@ namespace {
 
 void save_optional_part(const std::optional<EpochInformation>& p, CheckpointWriter& w) {
   w.boolean(p.has_value());
-  if (!p) return;
-  w.u64(p->sites.size());  // a part over fewer sites than the fusion (a shard behind)
-  save_part(*p, w);
+  if (p) save_part(*p, w);
 }
 
+// A part over its own sites: a shard behind may have fewer than the fusion.
 std::optional<EpochInformation> load_optional_part(CheckpointReader& r) {
   if (!r.boolean("whether a part is held")) return std::nullopt;
-  const auto sites = r.count("a held part's sites");
-  return load_part(r, static_cast<int>(kBiasPerSite * sites));
+  return load_part(r, std::nullopt);
 }
 
 }  // namespace

@@ -103,30 +103,30 @@ void save_part(const EpochInformation& p, CheckpointWriter& w) {
   }
 }
 
-EpochInformation load_part(CheckpointReader& r, int dim) {
+EpochInformation load_part(CheckpointReader& r, std::optional<int> expected_dim) {
   EpochInformation p;
-  p.shard_index = static_cast<int>(r.i64("the awaited part's shard"));
-  p.shard_count = static_cast<int>(r.i64("the awaited part's shard count"));
-  p.epoch_index = r.i64("the awaited part's epoch");
-  p.stamp_ns = r.i64("the awaited part's stamp");
-  p.previous_epoch = r.optional_i64("the awaited part's previous epoch");
-  p.sites.resize(r.count("the awaited part's sites"));
-  if (static_cast<int>(kBiasPerSite * p.sites.size()) != dim)
-    r.fail("an awaited part of other sites");
-  for (auto& s : p.sites) s = r.text("the awaited part's site");
-  p.bias_models.resize(r.count("the awaited part's bias models"));
+  p.shard_index = static_cast<int>(r.i64("the part's shard"));
+  p.shard_count = static_cast<int>(r.i64("the part's shard count"));
+  p.epoch_index = r.i64("the part's epoch");
+  p.stamp_ns = r.i64("the part's stamp");
+  p.previous_epoch = r.optional_i64("the part's previous epoch");
+  p.sites.resize(r.count("the part's sites"));
+  const int dim = static_cast<int>(kBiasPerSite * p.sites.size());
+  if (expected_dim && dim != *expected_dim) r.fail("a part of other sites");
+  for (auto& s : p.sites) s = r.text("the part's site");
+  p.bias_models.resize(r.count("the part's bias models"));
   for (BiasModel& m : p.bias_models)
-    m.estimated = static_cast<std::uint8_t>(r.u64("the awaited part's bias model"));
-  load_information(r, "the awaited part's information", p.information, dim);
+    m.estimated = static_cast<std::uint8_t>(r.u64("the part's bias model"));
+  load_information(r, "the part's information", p.information, dim);
   p.site_co_observations.resize(p.sites.size());
-  for (auto& n : p.site_co_observations) n = r.u64("the awaited part's co-observations");
+  for (auto& n : p.site_co_observations) n = r.u64("the part's co-observations");
   for (std::uint64_t* v :
        {&p.co_observations, &p.co_observations_in_epoch, &p.excluded_total, &p.targets_used})
-    *v = r.u64("an awaited part's count");
-  p.changed = r.boolean("the awaited part's change");
-  p.excluded_in_epoch.resize(r.count("the awaited part's exclusions"));
+    *v = r.u64("a part's count");
+  p.changed = r.boolean("the part's change");
+  p.excluded_in_epoch.resize(r.count("the part's exclusions"));
   for (TargetId& t : p.excluded_in_epoch) t = r.u64("an excluded target");
-  if (r.boolean("the awaited part's change evidence")) {
+  if (r.boolean("the part's change evidence")) {
     read_matrix_of(r, "the change evidence's Fisher information", p.change_evidence.fisher, dim,
                    dim);
     read_matrix_of(r, "the change evidence's vector", p.change_evidence.vector, dim, 1);
