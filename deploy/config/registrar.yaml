@@ -22,9 +22,11 @@ dds:
 
 registrar:
   id: registrar              # registrar_id in radreg/bias and radreg/status (--id overrides)
-  rank: 0                    # failover: of the registrars alive on the domain, the one of lowest
-                             # rank (then id) publishes radreg/bias; the others compute the same
-                             # estimate and stand by (--rank overrides)
+  rank: 0                    # failover: of the registrars alive on the domain (of the fusion
+                             # nodes, with --fuse N), the one of lowest rank (then id) publishes
+                             # radreg/bias; the others compute the same estimate and stand by
+                             # (--rank overrides). A fusion node stands by for failover_timeout_s
+                             # at its start
   failover_timeout_s: 3      # a better-ranked registrar not heard from on radreg/status for this
                              # long is gone; must exceed publish.status_period_s
   expected_sites: [A, B]     # (example) plots are held until these sites have announced
@@ -39,7 +41,8 @@ registrar:
                              # before it pushes back on the sites; up to 4096 plots each
   # checkpoint:              # the engine's whole state, written atomically every period_s and
   #   file: radreg.ckpt      # at a stop, restored at start (relative to this file; --checkpoint
-  #   period_s: 10           # overrides the file). Off when absent (the default). docs/operations.md.
+  #   period_s: 10           # overrides the file). Off when absent (the default). A fusion node
+  #                          # (--fuse N) checkpoints its fusion too. docs/operations.md.
   shards:                    # registrars in shards (--shard I/N, --fuse N; docs/operations.md), else unused
     state_history: 64        # epochs of parts and fused states their writers keep for a shard
                              # or fusion node that restarts: above checkpoint period / epoch

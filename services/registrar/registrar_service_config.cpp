@@ -32,8 +32,8 @@ const std::vector<config::SectionKey<RegistrarServiceConfig>>& registrar_section
        [](const config::YamlField& f, C& c) { c.id = f.text(); }, [](const C& c) { return c.id; }},
       config::integer_key<C>(
           "rank", "",
-          "failover rank: of the registrars alive on the domain, the one of lowest rank (then "
-          "id) publishes radreg/bias (--rank overrides)",
+          "failover rank: of the registrars alive on the domain (of the fusion nodes, with "
+          "--fuse), the one of lowest rank (then id) publishes radreg/bias (--rank overrides)",
           &C::rank, 0, 1000),
       config::seconds_key<C>(
           "failover_timeout_s",
